@@ -1,0 +1,64 @@
+cmake_minimum_required(VERSION 3.22)
+project(stipple VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(STIPPLE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(STIPPLE_BENCHMARKS "Build the Google Benchmark target" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
+if(STIPPLE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(OpenCV REQUIRED COMPONENTS core imgproc photo)
+find_package(OpenImageIO CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+find_package(Threads REQUIRED)
+
+# The core: tiling, F-codes, sampler, lookup table, point sets, metrics. No I/O libraries.
+file(GLOB STIPPLE_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
+add_library(stipple_core STATIC ${STIPPLE_CORE_SOURCES})
+target_include_directories(stipple_core PUBLIC src)
+
+# The adapters: image input, filters, methods, drawing, command line.
+file(GLOB STIPPLE_ADAPTER_SOURCES CONFIGURE_DEPENDS
+  src/util/*.cpp src/io/*.cpp src/methods/*.cpp src/render/*.cpp src/pipeline/*.cpp src/cli/*.cpp
+  filters/*.cpp styles/*.cpp)
+list(FILTER STIPPLE_ADAPTER_SOURCES EXCLUDE REGEX "src/cli/main\\.cpp$")
+add_library(stipple_adapters STATIC ${STIPPLE_ADAPTER_SOURCES})
+target_include_directories(stipple_adapters PUBLIC src ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(stipple_adapters PUBLIC stipple_core ${OpenCV_LIBS} OpenImageIO::OpenImageIO
+  PkgConfig::CAIRO CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+target_include_directories(stipple_adapters SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+
+add_executable(stipple src/cli/main.cpp)
+target_link_libraries(stipple PRIVATE stipple_adapters)
+
+enable_testing()
+find_package(GTest REQUIRED)
+include(GoogleTest)
+file(GLOB STIPPLE_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+add_executable(stipple_tests ${STIPPLE_TEST_SOURCES})
+target_link_libraries(stipple_tests PRIVATE stipple_adapters GTest::gtest_main GTest::gmock)
+target_compile_definitions(stipple_tests PRIVATE
+  STIPPLE_EXE="$<TARGET_FILE:stipple>" STIPPLE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+add_dependencies(stipple_tests stipple)
+gtest_discover_tests(stipple_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+if(STIPPLE_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  file(GLOB STIPPLE_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
+  add_executable(stipple_bench ${STIPPLE_BENCH_SOURCES})
+  target_link_libraries(stipple_bench PRIVATE stipple_adapters benchmark::benchmark)
+  target_compile_definitions(stipple_bench PRIVATE STIPPLE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+endif()

@@ -1,0 +1,53 @@
+// Speed of the sampler alone (points per second), constant and photo importance.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <vector>
+
+#include "core/sampler.hpp"
+
+namespace stipple {
+namespace {
+
+// A smooth synthetic "photo": a radial gradient times a zone-plate-like ripple,
+// so density varies over several levels across the image.
+std::vector<float> syntheticPhoto(int w, int h) {
+  std::vector<float> v(static_cast<size_t>(w) * h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const double dx = (x - w / 2.0) / w, dy = (y - h / 2.0) / h;
+      const double r2 = dx * dx + dy * dy;
+      v[static_cast<size_t>(y) * w + x] = static_cast<float>(0.05 + 0.95 * (0.5 + 0.5 * std::cos(60 * r2)) * (1 - r2));
+    }
+  return v;
+}
+
+void runSampler(benchmark::State& state, const std::vector<float>& pixels, int w, int h) {
+  const ImportanceView view{pixels.data(), w, h, w};
+  const MaxPyramid pyramid(view);
+  const auto count = static_cast<size_t>(state.range(0));
+  size_t emitted = 0;
+  for (auto _ : state) {
+    SampleSet set = sampleCount(pyramid, count, SamplingDomain::forImage(w, h));
+    emitted = set.samples.size();
+    benchmark::DoNotOptimize(set.samples.data());
+  }
+  state.counters["points_per_s"] = benchmark::Counter(static_cast<double>(emitted), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_SampleConstant(benchmark::State& state) {
+  static const std::vector<float> grey(1024 * 1024, 0.5f);
+  runSampler(state, grey, 1024, 1024);
+}
+BENCHMARK(BM_SampleConstant)->RangeMultiplier(10)->Range(10'000, 10'000'000)->Unit(benchmark::kMillisecond);
+
+void BM_SamplePhoto(benchmark::State& state) {
+  static const std::vector<float> photo = syntheticPhoto(2048, 1536);
+  runSampler(state, photo, 2048, 1536);
+}
+BENCHMARK(BM_SamplePhoto)->RangeMultiplier(10)->Range(10'000, 10'000'000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace stipple
+
+BENCHMARK_MAIN();

@@ -1,0 +1,73 @@
+#pragma once
+// Hierarchical importance sampling by threshold on F-code values
+// (docs/penrose-sampling.md, section 5).
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "core/geometry.hpp"
+#include "core/max_pyramid.hpp"
+
+namespace stipple {
+
+// Where a map sits in the fixed tiling. The root tile depends only on
+// `referenceSize`, and `origin` is the position of the map's pixel (0, 0) in
+// the reference frame, so a crop or a tile of an image, sampled with the full
+// image's domain, sees exactly the full image's points.
+struct SamplingDomain {
+  double referenceSize = 0;  // max(width, height) of the full image
+  Vec2 origin;
+
+  static SamplingDomain forImage(int width, int height) {
+    return {static_cast<double>(width > height ? width : height), {0, 0}};
+  }
+};
+
+struct Sample {
+  Vec2 position;          // in the map's pixel coordinates
+  uint64_t value = 0;     // F-code value of the point tile
+  float importance = 0;   // I at the position
+  uint8_t birthLevel = 0;
+  uint8_t birthDir = 0;
+  uint8_t birthDigits = 0;  // last six F-code digits at birth
+};
+
+struct SamplingStats {
+  size_t trianglesVisited = 0;  // triangles subdivided
+  size_t candidates = 0;        // points emitted before selecting exactly N
+  int deepestLevel = 0;
+  int passes = 0;               // sampling passes spent finding a magnitude for N
+  bool depthLimitReached = false;
+};
+
+struct SampleSet {
+  std::vector<Sample> samples;  // depth-first tiling order: spatially coherent
+  double magnitude = 0;         // samples == { p : value(p) < magnitude · I(p) }
+  double rootScale = 0;         // s0 of the root tile
+  SamplingStats stats;
+};
+
+// All points with value < magnitude · I(p).
+SampleSet sampleByMagnitude(const MaxPyramid& importance, double magnitude, const SamplingDomain& domain);
+
+// Exactly `count` points (fewer only when the map cannot give that many): the
+// `count` smallest ratios value / I(p) among the candidates of a generous
+// magnitude, which is the set of one exact magnitude, since sets are nested in m.
+SampleSet sampleCount(const MaxPyramid& importance, size_t count, const SamplingDomain& domain);
+
+// Expected number of points: m · ∫I dA / (2 · area(root)) (section 5).
+double expectedCount(double importanceIntegral, double magnitude, const SamplingDomain& domain);
+double magnitudeForCount(double importanceIntegral, double count, const SamplingDomain& domain);
+
+// The point's tile carried from its birth level to its local level k(T)
+// (section 6): its frame (u(dir), u(dir + 5)), scale s_k, and structural index.
+struct LocalFrame {
+  int level = 0;
+  int dir = 0;
+  int structure = 0;
+  double scale = 0;
+  double threshold = 0;  // T = m · I(p)
+};
+LocalFrame localFrame(const Sample& sample, double magnitude, double rootScale);
+
+}  // namespace stipple

@@ -1,0 +1,28 @@
+#pragma once
+// The importance map handed from the adapters to the core sampler.
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "core/importance_view.hpp"
+#include "core/sampler.hpp"
+
+namespace stipple {
+
+struct ImportanceMap {
+  cv::Mat values;  // CV_32FC1, finite and >= 0, row 0 at the top (the sampler's precondition)
+  // Where the map sits in the fixed tiling (see SamplingDomain). Crop filters
+  // move `domain.origin`; resize filters scale it and `domain.referenceSize`.
+  SamplingDomain domain;
+  std::string name = "ink";  // layer name (e.g. "cyan" in per-channel modes)
+  double inkRgb[3] = {0, 0, 0};  // colour that draws this layer
+
+  int width() const { return values.cols; }
+  int height() const { return values.rows; }
+  ImportanceView view() const {
+    return {values.ptr<float>(0), values.cols, values.rows,
+            static_cast<std::ptrdiff_t>(values.step1())};
+  }
+};
+
+}  // namespace stipple

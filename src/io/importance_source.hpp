@@ -1,0 +1,33 @@
+#pragma once
+// file -> importance map(s): OpenImageIO input, linear light, then the filter chain.
+#include <string>
+#include <vector>
+
+#include "io/importance_map.hpp"
+
+namespace stipple {
+
+enum class ColorMode { Luminance, Rgb, Cmyk };
+
+struct ImportanceOptions {
+  // Filter specs in the order given, e.g. {"tonemap=reinhard", "gamma=1.8"}.
+  // {"none"} turns every default step off: importance = 1 - linear luminance exactly.
+  std::vector<std::string> filters;
+  ColorMode colorMode = ColorMode::Luminance;
+};
+
+struct ImportanceReport {
+  std::vector<std::string> warnings;  // one line each (bad pixels found, defaults applied, ...)
+  bool highDynamicRange = false;
+  int sourceWidth = 0, sourceHeight = 0;
+};
+
+// One map for Luminance, three (cyan, magenta, yellow inks) for Rgb, four for Cmyk.
+// Throws UserError with a one-line message naming the file on any bad input.
+std::vector<ImportanceMap> loadImportance(const std::string& path, const ImportanceOptions& options,
+                                          ImportanceReport* report = nullptr);
+
+// Writes a map so users can see what will be sampled (.exr keeps floats, .png is 16-bit).
+void saveImportance(const ImportanceMap& map, const std::string& path);
+
+}  // namespace stipple

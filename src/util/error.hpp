@@ -1,0 +1,13 @@
+#pragma once
+#include <stdexcept>
+#include <string>
+
+namespace stipple {
+
+// A problem with what the user gave (a file, an option, an image): reported as
+// one line on stderr and a non-zero exit, never as a crash.
+struct UserError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace stipple
