@@ -1,7 +1,3 @@
-#include <CLI/CLI.hpp>
+#include "cli/app.hpp"
 
-int main(int argc, char** argv) {
-  CLI::App app{"stipple: blue-noise stippling by Penrose-tiling importance sampling"};
-  CLI11_PARSE(app, argc, argv);
-  return 0;
-}
+int main(int argc, char** argv) { return stipple::runCommandLine(argc, argv); }

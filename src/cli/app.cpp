@@ -1,0 +1,196 @@
+#include "cli/app.hpp"
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <filesystem>
+#include <iostream>
+#include <mutex>
+#include <thread>
+
+#include "pipeline/stipple_job.hpp"
+#include "util/error.hpp"
+#include "util/units.hpp"
+
+namespace stipple {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CommandLine {
+  std::vector<std::string> inputs;
+  std::string output;
+  std::string format = "svg";
+  std::optional<size_t> points;
+  std::optional<double> magnitude;
+  unsigned threads = 0;
+  bool quiet = false;
+  int verbosity = 0;
+  std::vector<std::string> filters;
+  bool invert = false;
+  std::optional<double> gamma;
+  std::string colorMode = "luminance";
+  std::string width, height;
+  double dpi = 96;
+  std::string style = "dots";
+  std::vector<std::string> styleOptions;
+  bool plotter = false;
+  std::string lut;
+  bool noLut = false;
+  std::string saveImportance;
+};
+
+const char* kExamples = R"(
+Examples:
+  stipple photo.png -o out.svg                 20000 dots, drawn at 96 dpi
+  stipple photo.jpg -n 5000 -o out.pdf --width 200mm
+  stipple scan.tif --gamma 1.8 --filter unsharp=2 -o out.png --dpi 300
+  stipple photos/*.jpg -o prints/ --format pdf -j 2
+  stipple photo.png -o points.csv              x,y,radius of every dot
+  stipple lut build -o table.txt               learn the relaxation table
+)";
+
+void addOptions(CLI::App& app, CommandLine& c) {
+  app.add_option("inputs", c.inputs, "Images to stipple (PNG, JPEG, TIFF, EXR, HDR, ...)");
+  app.add_option("-o,--output", c.output, "Output file (.svg .pdf .png .csv), a folder, or - for SVG on stdout");
+  app.add_option("--format", c.format, "Format of files written into an output folder")
+      ->check(CLI::IsMember({"svg", "pdf", "png", "csv"}));
+  auto* n = app.add_option("-n,--points", c.points, "Exactly this many points (default 20000)")
+                ->check(CLI::Range(static_cast<size_t>(0), static_cast<size_t>(100'000'000)));
+  app.add_option("-m,--magnitude", c.magnitude, "Instead of -n: keep every point whose F-code value < m * importance")
+      ->check(CLI::PositiveNumber)->excludes(n);
+  app.add_option("--filter", c.filters, "Importance filter NAME[=ARGS], repeatable, applied in order; 'none' = raw darkness");
+  app.add_flag("--invert", c.invert, "White dots on black (shortcut for the invert filter, applied last)");
+  app.add_option("--gamma", c.gamma, "Shortcut for --filter gamma=G (applied after the --filter chain)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--color", c.colorMode, "luminance, rgb (cyan/magenta/yellow layers) or cmyk")
+      ->check(CLI::IsMember({"luminance", "rgb", "cmyk"}));
+  app.add_option("--width", c.width, "Output width with a unit: 200mm, 8in, 600px (height follows the image)");
+  app.add_option("--height", c.height, "Output height with a unit (width follows the image unless given)");
+  app.add_option("--dpi", c.dpi, "Resolution: PNG pixels per inch, and the size of a pixel of the input")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--style", c.style, "Drawing style (see 'stipple list')");
+  app.add_option("--style-opt", c.styleOptions, "Style option KEY=VALUE, repeatable");
+  app.add_flag("--plotter", c.plotter, "Pen-plotter output: marks as paths in a short drawing order");
+  auto* lut = app.add_option("--lut", c.lut, "Relaxation table file instead of the built-in one")->check(CLI::ExistingFile);
+  app.add_flag("--no-lut", c.noLut, "Do not relax the points (raw Penrose samples)")->excludes(lut);
+  app.add_option("--save-importance", c.saveImportance, "Also write the final importance map (.exr or .png)");
+  app.add_option("-j,--threads", c.threads, "Images processed at once in batch runs (default: cores)");
+  app.add_flag("-q,--quiet", c.quiet, "Only errors on stderr");
+  app.add_flag("-v,--verbose", c.verbosity, "Report counts and timings per image on stderr");
+}
+
+StippleJob jobFrom(const CommandLine& c) {
+  StippleJob job;
+  job.importance.filters = c.filters;
+  if (c.gamma) job.importance.filters.push_back("gamma=" + std::to_string(*c.gamma));
+  if (c.invert) job.importance.filters.push_back("invert");
+  job.importance.colorMode = c.colorMode == "rgb" ? ColorMode::Rgb : c.colorMode == "cmyk" ? ColorMode::Cmyk
+                                                                                          : ColorMode::Luminance;
+  job.points = c.points;
+  job.magnitude = c.magnitude;
+  job.lutPath = c.lut;
+  job.correction = !c.noLut;
+  job.invert = c.invert;
+  job.saveImportancePath = c.saveImportance;
+  job.output.style = c.style;
+  job.output.styleOptions = c.styleOptions;
+  job.output.dpi = c.dpi;
+  job.output.plotter = c.plotter;
+  if (!c.width.empty()) job.output.widthMm = parseLengthMm(c.width, c.dpi);
+  if (!c.height.empty()) job.output.heightMm = parseLengthMm(c.height, c.dpi);
+  return job;
+}
+
+// Where each input's drawing goes: a file, stdout, or <folder>/<stem>.<format>.
+std::vector<std::string> outputPaths(const CommandLine& c) {
+  const bool folder = c.inputs.size() > 1 || (!c.output.empty() && (fs::is_directory(c.output) || c.output.back() == '/'));
+  if (!folder) return {c.output.empty() ? fs::path(c.inputs[0]).stem().string() + "." + c.format : c.output};
+  if (c.output == "-") throw UserError("-o - takes one input, not " + std::to_string(c.inputs.size()));
+  const fs::path dir = c.output.empty() ? fs::path(".") : fs::path(c.output);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (!fs::is_directory(dir)) throw UserError("cannot create output folder " + dir.string());
+  std::vector<std::string> paths;
+  for (const std::string& in : c.inputs) paths.push_back((dir / (fs::path(in).stem().string() + "." + c.format)).string());
+  return paths;
+}
+
+void checkOutputs(const CommandLine& c, const std::vector<std::string>& outputs) {
+  for (size_t i = 0; i < outputs.size(); ++i) {
+    std::error_code ec;
+    if (fs::exists(outputs[i], ec) && fs::equivalent(outputs[i], c.inputs[i], ec))
+      throw UserError(outputs[i] + ": output would overwrite its input");
+    for (size_t j = 0; j < i; ++j)
+      if (outputs[j] == outputs[i]) throw UserError(outputs[i] + ": two inputs would write the same output");
+  }
+}
+
+void reportJob(const std::string& input, const std::string& output, const StippleReport& r, int verbosity) {
+  if (verbosity <= 0) return;
+  std::cerr << input << " -> " << output << ": " << r.points << " points (magnitude " << r.magnitude << ", "
+            << r.dropped << " dropped by relaxation); load " << r.loadSeconds * 1e3 << " ms, sample "
+            << r.sampleSeconds * 1e3 << " ms, draw " << r.drawSeconds * 1e3 << " ms\n";
+}
+
+int runStipple(const CommandLine& c) {
+  if (c.inputs.empty()) throw UserError("no input image given (try 'stipple --help')");
+  const StippleJob job = jobFrom(c);
+  const std::vector<std::string> outputs = outputPaths(c);
+  checkOutputs(c, outputs);
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const unsigned threads = std::min<unsigned>(c.threads ? c.threads : cores, static_cast<unsigned>(c.inputs.size()));
+  const bool progress = !c.quiet && c.inputs.size() > 1 && isatty(STDERR_FILENO);
+  std::atomic<size_t> next{0}, done{0}, failed{0};
+  std::mutex stderrLock;
+  auto worker = [&] {
+    for (size_t i; (i = next++) < c.inputs.size();) {
+      try {
+        const StippleReport r = runStippleJob(c.inputs[i], outputs[i], job);
+        std::lock_guard lock(stderrLock);
+        if (!c.quiet)
+          for (const std::string& w : r.warnings) std::cerr << "stipple: warning: " << w << '\n';
+        reportJob(c.inputs[i], outputs[i], r, c.quiet ? 0 : c.verbosity);
+      } catch (const std::exception& e) {
+        ++failed;
+        std::lock_guard lock(stderrLock);
+        std::cerr << "stipple: " << e.what() << '\n';
+      }
+      ++done;
+      if (progress) {
+        std::lock_guard lock(stderrLock);
+        std::cerr << "\r[" << done << "/" << c.inputs.size() << "] " << std::flush;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  if (progress) std::cerr << '\n';
+  return failed ? 1 : 0;
+}
+
+}  // namespace
+
+int runCommandLine(int argc, char** argv) {
+  CLI::App app{"stipple: blue-noise stippling of images by Penrose-tiling importance sampling\n"
+               "(Ostromoukhov, Donohue and Jodoin, SIGGRAPH 2004), drawn to SVG, PDF or PNG."};
+  app.footer(kExamples);
+  CommandLine c;
+  addOptions(app, c);
+  try {
+    app.parse(argc, argv);
+    if (!app.get_subcommands().empty()) return 0;  // a subcommand ran in its callback
+    return runStipple(c);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "stipple: " << e.what() << '\n';
+    return 1;
+  }
+}
+
+}  // namespace stipple

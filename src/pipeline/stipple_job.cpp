@@ -1,0 +1,60 @@
+#include "pipeline/stipple_job.hpp"
+
+#include <chrono>
+
+#include "core/max_pyramid.hpp"
+#include "core/sampler.hpp"
+#include "util/error.hpp"
+
+namespace stipple {
+
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+Layer sampleLayer(const ImportanceMap& map, const StippleJob& job, StippleReport& report) {
+  const MaxPyramid pyramid(map.view());
+  SampleSet set = job.magnitude ? sampleByMagnitude(pyramid, *job.magnitude, map.domain)
+                                : sampleCount(pyramid, job.points.value_or(kDefaultPoints), map.domain);
+  report.magnitude = set.magnitude;
+  Layer layer;
+  layer.map = &map;
+  layer.points.reserve(set.samples.size());
+  for (const Sample& s : set.samples) layer.points.push_back({s.position, s.importance});
+  report.points += layer.points.size();
+  if (job.points && set.samples.size() < *job.points)
+    report.warnings.push_back("the importance map gives only " + std::to_string(set.samples.size()) +
+                              " points, not " + std::to_string(*job.points));
+  return layer;
+}
+
+}  // namespace
+
+StippleReport runStippleJob(const std::string& input, const std::string& output, const StippleJob& job) {
+  if (!isSupportedOutput(output)) throw UserError(output + ": unknown output format (use .svg, .pdf, .png or .csv)");
+  StippleReport report;
+  auto start = std::chrono::steady_clock::now();
+  ImportanceReport loaded;
+  const std::vector<ImportanceMap> maps = loadImportance(input, job.importance, &loaded);
+  report.warnings = loaded.warnings;
+  if (!job.saveImportancePath.empty()) saveImportance(maps.front(), job.saveImportancePath);
+  report.loadSeconds = secondsSince(start);
+
+  start = std::chrono::steady_clock::now();
+  Drawing drawing;
+  drawing.width = maps.front().width();
+  drawing.height = maps.front().height();
+  drawing.invert = job.invert;
+  for (const ImportanceMap& map : maps) drawing.layers.push_back(sampleLayer(map, job, report));
+  report.sampleSeconds = secondsSince(start);
+  if (report.points == 0) report.warnings.push_back(input + ": importance is zero everywhere: no points");
+
+  start = std::chrono::steady_clock::now();
+  writeDrawing(drawing, output, job.output);
+  report.drawSeconds = secondsSince(start);
+  return report;
+}
+
+}  // namespace stipple

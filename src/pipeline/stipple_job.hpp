@@ -1,0 +1,37 @@
+#pragma once
+// One image through the whole pipeline:
+// file -> importance map -> filters -> sampler -> relaxation -> style -> output.
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "io/importance_source.hpp"
+#include "render/drawing.hpp"
+
+namespace stipple {
+
+struct StippleJob {
+  ImportanceOptions importance;
+  std::optional<size_t> points;     // exactly this many per layer (default when neither is set)
+  std::optional<double> magnitude;  // or: every point with value < m · I
+  std::string lutPath;              // empty: the embedded table
+  bool correction = true;           // --no-lut turns it off
+  OutputOptions output;
+  std::string saveImportancePath;
+  bool invert = false;              // white marks on black
+};
+
+inline constexpr size_t kDefaultPoints = 20000;
+
+struct StippleReport {
+  size_t points = 0;
+  size_t dropped = 0;
+  double magnitude = 0;
+  double loadSeconds = 0, sampleSeconds = 0, drawSeconds = 0;
+  std::vector<std::string> warnings;
+};
+
+StippleReport runStippleJob(const std::string& input, const std::string& output, const StippleJob& job);
+
+}  // namespace stipple
