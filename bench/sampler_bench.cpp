@@ -35,6 +35,22 @@ void runSampler(benchmark::State& state, const std::vector<float>& pixels, int w
   state.counters["points_per_s"] = benchmark::Counter(static_cast<double>(emitted), benchmark::Counter::kIsIterationInvariantRate);
 }
 
+// The traversal alone, at the magnitude that gives about N points.
+void BM_TraverseConstant(benchmark::State& state) {
+  static const std::vector<float> grey(1024 * 1024, 0.5f);
+  const MaxPyramid pyramid(ImportanceView{grey.data(), 1024, 1024, 1024});
+  const SamplingDomain domain = SamplingDomain::forImage(1024, 1024);
+  const double m = magnitudeForCount(pyramid.sum(), static_cast<double>(state.range(0)), domain);
+  size_t emitted = 0;
+  for (auto _ : state) {
+    SampleSet set = sampleByMagnitude(pyramid, m, domain);
+    emitted = set.samples.size();
+    benchmark::DoNotOptimize(set.samples.data());
+  }
+  state.counters["points_per_s"] = benchmark::Counter(static_cast<double>(emitted), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_TraverseConstant)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+
 void BM_SampleConstant(benchmark::State& state) {
   static const std::vector<float> grey(1024 * 1024, 0.5f);
   runSampler(state, grey, 1024, 1024);

@@ -186,7 +186,9 @@ int runCommandLine(int argc, char** argv) {
     if (!app.get_subcommands().empty()) return 0;  // a subcommand ran in its callback
     return runStipple(c);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::cerr << "stipple: " << e.what() << " (see 'stipple --help')\n";
+    return e.get_exit_code();
   } catch (const std::exception& e) {
     std::cerr << "stipple: " << e.what() << '\n';
     return 1;

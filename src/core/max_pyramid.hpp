@@ -1,6 +1,8 @@
 #pragma once
 // A mip-map of maxima: a cheap, conservative upper bound of the importance over
 // any rectangle, for the exact pruning of section 5.
+#include <algorithm>
+#include <bit>
 #include <vector>
 
 #include "core/geometry.hpp"
@@ -13,25 +15,45 @@ class MaxPyramid {
   explicit MaxPyramid(ImportanceView base);
 
   // Importance of the pixel containing p; 0 outside the image.
-  float valueAt(Vec2 p) const;
-  // An upper bound of the importance over the pixels meeting [x0,x1]x[y0,y1]
-  // (never below the true maximum); 0 when the box misses the image.
-  float maxOver(double x0, double y0, double x1, double y1) const;
+  float valueAt(Vec2 p) const {
+    if (!(p.x >= 0 && p.y >= 0 && p.x < base_.width && p.y < base_.height)) return 0;
+    return base_.at(static_cast<int>(p.x), static_cast<int>(p.y));
+  }
+
+  // An upper bound of the importance over the pixels meeting [x0,x1]x[y0,y1],
+  // never below the true maximum and never above that of a box containing it;
+  // 0 when the box misses the image.
+  float maxOver(double x0, double y0, double x1, double y1) const {
+    if (!(x1 >= 0 && y1 >= 0 && x0 < base_.width && y0 < base_.height)) return 0;
+    const int ix0 = std::max(0, static_cast<int>(x0)), iy0 = std::max(0, static_cast<int>(y0));
+    const int ix1 = std::min(base_.width - 1, static_cast<int>(x1));
+    const int iy1 = std::min(base_.height - 1, static_cast<int>(y1));
+    // At level j a span shorter than 2^j meets at most two cells per axis.
+    const auto span = static_cast<unsigned>(std::max(ix1 - ix0, iy1 - iy0));
+    const int j = std::min(static_cast<int>(std::bit_width(span)), top_);
+    const Level& l = levels_[static_cast<size_t>(j)];
+    const int cx0 = ix0 >> j, cx1 = ix1 >> j, cy0 = iy0 >> j, cy1 = iy1 >> j;
+    const float* row0 = l.data + static_cast<std::ptrdiff_t>(cy0) * l.stride;
+    const float* row1 = l.data + static_cast<std::ptrdiff_t>(cy1) * l.stride;
+    return std::max(std::max(row0[cx0], row0[cx1]), std::max(row1[cx0], row1[cx1]));
+  }
 
   const ImportanceView& base() const { return base_; }
-  int levels() const { return static_cast<int>(levels_.size()) + 1; }
+  int levels() const { return top_ + 1; }
   double sum() const { return sum_; }
-  float maximum() const;
+  float maximum() const { return base_.empty() ? 0 : levels_.back().data[0]; }
 
  private:
   struct Level {
+    const float* data;
+    std::ptrdiff_t stride;
     int width, height;
-    std::vector<float> values;
   };
-  float cell(int level, int x, int y) const;
 
   ImportanceView base_;
-  std::vector<Level> levels_;  // levels_[j-1] holds blocks of 2^j x 2^j pixels
+  std::vector<std::vector<float>> storage_;  // levels 1.. : blocks of 2^j x 2^j pixels
+  std::vector<Level> levels_;                // level 0 is the base map itself
+  int top_ = 0;
   double sum_ = 0;
 };
 

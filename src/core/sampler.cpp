@@ -19,23 +19,48 @@ struct Traversal {
   std::vector<Sample>& out;
   SamplingStats& stats;
 
+  struct Pending {
+    Tile tile;
+    TriangleVertices corners;
+    float bound;  // upper bound of I over the triangle
+  };
+
+  // F_{2L+2} as doubles: the smallest value a level-L triangle's points can have.
+  static const std::array<double, kDeepestLevel + 2>& smallestDescendantValue() {
+    static const auto table = [] {
+      std::array<double, kDeepestLevel + 2> t{};
+      for (int level = 0; level <= kDeepestLevel + 1; ++level)
+        t[static_cast<size_t>(level)] = static_cast<double>(fibonacci(std::min(2 * level + 2, kLargestFibonacciIndex)));
+      return t;
+    }();
+    return table;
+  }
+  const std::array<double, kDeepestLevel + 2>& needed = smallestDescendantValue();
+
   // Section 5: a level-L triangle's descendants all have values >= F_{2L+2},
   // so it is subdivided iff m · (upper bound of max I over it) >= F_{2L+2}.
-  bool worthSubdividing(const Tile& t) const {
+  // A child's bound never exceeds its parent's, so the parent's bound rejects
+  // most deepest-level children before any geometry is computed.
+  bool worthSubdividing(const Tile& t, float parentBound, Pending& pending) const {
+    const double threshold = needed[t.level];
+    if (magnitude * parentBound < threshold) return false;
     if (t.level >= kDeepestLevel) {
       stats.depthLimitReached = true;
       return false;
     }
     const TriangleVertices v = vertices(t);
-    const double x0 = std::min({v.p1.x, v.p2.x, v.p3.x}) - origin.x;
-    const double x1 = std::max({v.p1.x, v.p2.x, v.p3.x}) - origin.x;
-    const double y0 = std::min({v.p1.y, v.p2.y, v.p3.y}) - origin.y;
-    const double y1 = std::max({v.p1.y, v.p2.y, v.p3.y}) - origin.y;
-    const double bound = importance.maxOver(x0, y0, x1, y1);
-    return magnitude * bound >= static_cast<double>(fibonacci(2 * t.level + 2));
+    const double x0 = std::min(std::min(v.p1.x, v.p2.x), v.p3.x) - origin.x;
+    const double x1 = std::max(std::max(v.p1.x, v.p2.x), v.p3.x) - origin.x;
+    const double y0 = std::min(std::min(v.p1.y, v.p2.y), v.p3.y) - origin.y;
+    const double y1 = std::max(std::max(v.p1.y, v.p2.y), v.p3.y) - origin.y;
+    const float bound = importance.maxOver(x0, y0, x1, y1);
+    if (magnitude * bound < threshold) return false;
+    pending = {t, v, bound};
+    return true;
   }
 
-  void emitIfBelowThreshold(const Tile& point) {
+  void emitIfBelowThreshold(const Tile& point, float parentBound) {
+    if (static_cast<double>(point.value) >= magnitude * parentBound) return;  // no pixel lookup needed
     const Vec2 p = point.p1 - origin;
     const float value = importance.valueAt(p);
     // Strict <, so that zero importance never emits (the 2004 prototype used >=
@@ -47,20 +72,25 @@ struct Traversal {
   }
 
   void run(const Tile& root) {
-    std::vector<Tile> stack;
-    stack.reserve(4 * kDeepestLevel);
-    if (worthSubdividing(root)) stack.push_back(root);
+    // Depth-first, at most three triangles pushed per level: a fixed stack.
+    std::array<Pending, 3 * kDeepestLevel + 4> stack;
+    size_t top = 0;
+    if (worthSubdividing(root, importance.maximum(), stack[top])) ++top;
     std::array<Tile, 4> children;
-    while (!stack.empty()) {
-      const Tile tile = stack.back();
-      stack.pop_back();
+    while (top > 0) {
+      const Pending current = stack[--top];
       ++stats.trianglesVisited;
-      const int n = subdivide(tile, children);
+      if (magnitude * current.bound < needed[current.tile.level + 1u]) {
+        // No child triangle can pass: only the new point matters.
+        if (pointChild(current.tile, current.corners, children[0])) emitIfBelowThreshold(children[0], current.bound);
+        continue;
+      }
+      const int n = subdivide(current.tile, current.corners, children);
       for (int i = n - 1; i >= 0; --i) {
         if (isPointTile(children[i].type))
-          emitIfBelowThreshold(children[i]);
-        else if (worthSubdividing(children[i]))
-          stack.push_back(children[i]);
+          emitIfBelowThreshold(children[i], current.bound);
+        else if (worthSubdividing(children[i], current.bound, stack[top]))
+          ++top;
       }
     }
   }
@@ -91,24 +121,25 @@ SampleSet sampleByMagnitude(const MaxPyramid& importance, double magnitude, cons
 
 namespace {
 
-// Keeps, in their original order, the `count` samples of smallest value / I.
+// Keeps, in their original order, the `count` samples of smallest value / I
+// (ties at the boundary broken by order, so the result is deterministic).
 // Returns the magnitude of the kept set: the smallest rejected ratio.
 double keepSmallestRatios(std::vector<Sample>& samples, size_t count, double fallbackMagnitude) {
   if (samples.size() <= count) return fallbackMagnitude;
-  struct Key {
-    double ratio;
-    uint64_t value;
-    bool operator<(const Key& o) const { return ratio < o.ratio || (ratio == o.ratio && value < o.value); }
-  };
-  std::vector<Key> keys(samples.size());
-  for (size_t i = 0; i < samples.size(); ++i)
-    keys[i] = {static_cast<double>(samples[i].value) / samples[i].importance, samples[i].value};
-  std::nth_element(keys.begin(), keys.begin() + static_cast<std::ptrdiff_t>(count), keys.end());
-  const Key firstRejected = keys[count];
-  std::erase_if(samples, [&](const Sample& s) {
-    return !(Key{static_cast<double>(s.value) / s.importance, s.value} < firstRejected);
-  });
-  return firstRejected.ratio;
+  std::vector<double> ratios(samples.size());
+  for (size_t i = 0; i < samples.size(); ++i) ratios[i] = static_cast<double>(samples[i].value) / samples[i].importance;
+  std::vector<double> order = ratios;
+  std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(count), order.end());
+  const double firstRejected = order[count];
+  const size_t below = static_cast<size_t>(
+      std::count_if(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(count), [&](double r) { return r < firstRejected; }));
+  size_t tiesToKeep = count - below, kept = 0;
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const bool keep = ratios[i] < firstRejected || (ratios[i] == firstRejected && tiesToKeep > 0 && tiesToKeep--);
+    if (keep) samples[kept++] = samples[i];
+  }
+  samples.resize(kept);
+  return firstRejected;
 }
 
 }  // namespace
@@ -121,7 +152,7 @@ SampleSet sampleCount(const MaxPyramid& importance, size_t count, const Sampling
     return empty;
   }
   // A little more than the expected magnitude, so one pass nearly always suffices.
-  const double margin = 1.05 + 4 / std::sqrt(static_cast<double>(count));
+  const double margin = 1.03 + 4 / std::sqrt(static_cast<double>(count));
   double magnitude = magnitudeForCount(integral, static_cast<double>(count), domain) * margin;
   SampleSet set;
   int passes = 0;

@@ -14,8 +14,13 @@ enum class TileType : uint8_t { A, B, C, D, E, F };
 
 // u(k) = (-sin(kπ/10), cos(kπ/10)), k mod 20: every angle of the tiling is a
 // multiple of π/10, so a table replaces trigonometry.
-const std::array<Vec2, 20>& directionTable();
-inline Vec2 direction(int k) { return directionTable()[static_cast<size_t>(((k % 20) + 20) % 20)]; }
+// Twice round, so that a direction plus an offset below 20 needs no modulo.
+inline const std::array<Vec2, 40> kDirections = [] {
+  std::array<Vec2, 40> t{};
+  for (int k = 0; k < 40; ++k) t[static_cast<size_t>(k)] = {-std::sin(k * kPi / 10), std::cos(k * kPi / 10)};
+  return t;
+}();
+inline Vec2 direction(int k) { return kDirections[static_cast<size_t>(((k % 20) + 20) % 20)]; }
 
 struct Tile {
   Vec2 p1;              // reference point; for point tiles, the sample position
@@ -31,13 +36,30 @@ struct TriangleVertices {
   Vec2 p1, p2, p3;
 };
 
-TriangleVertices vertices(const Tile& triangle);
+// Vertex p2 and p3 of a triangle (section 3); p1 is the reference point.
+inline Vec2 vertexP2(const Tile& t) {
+  const bool thin = t.type == TileType::C || t.type == TileType::D;
+  return t.p1 + (thin ? t.scale : kPhi * kPhi * t.scale) * kDirections[t.dir];
+}
+inline Vec2 vertexP3(const Tile& t) {
+  const bool thin = t.type == TileType::C || t.type == TileType::D;
+  return t.p1 + kPhi * t.scale * kDirections[t.dir + (thin ? 4u : 2u)];
+}
+inline TriangleVertices vertices(const Tile& t) { return {t.p1, vertexP2(t), vertexP3(t)}; }
 
 constexpr bool isPointTile(TileType t) { return t == TileType::A || t == TileType::B; }
 
 // Writes the children of a triangle tile (c, d, e or f) and returns how many (2 to 4).
 // Point children come last, so callers can treat them apart.
-int subdivide(const Tile& parent, std::array<Tile, 4>& children);
+int subdivide(const Tile& parent, const TriangleVertices& parentVertices, std::array<Tile, 4>& children);
+inline int subdivide(const Tile& parent, std::array<Tile, 4>& children) {
+  return subdivide(parent, vertices(parent), children);
+}
+
+// Only the point child of a triangle (what subdivide puts last), for
+// triangles whose triangle children would be pruned anyway; false for d tiles,
+// which have none.
+bool pointChild(const Tile& parent, const TriangleVertices& parentVertices, Tile& point);
 
 // The root f tile covering [0, referenceSize]² and so any image of that size
 // or smaller whose pixel (0, 0) sits at the origin (section 4, "Root").

@@ -1,0 +1,147 @@
+// The command line as a user meets it: the main job, its errors, its promises.
+#include <gtest/gtest.h>
+
+#include "test_support.hpp"
+
+namespace stipple::testing {
+namespace {
+
+std::vector<std::array<double, 3>> parseCsv(const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "x,y,radius");
+  std::vector<std::array<double, 3>> rows;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::array<double, 3> r{};
+    char comma;
+    std::istringstream fields(line);
+    fields >> r[0] >> comma >> r[1] >> comma >> r[2];
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+void expectOneLineErrorNaming(const RunResult& r, const std::string& name) {
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(name), std::string::npos) << r.err;
+}
+
+TEST(Cli, MissingInputIsAOneLineErrorAndWritesNothing) {
+  TempDir dir;
+  const RunResult r = runStipple(quoted(dir / "nope.png") + " -o " + quoted(dir / "out.svg"));
+  expectOneLineErrorNaming(r, "nope.png");
+  EXPECT_TRUE(dir.files().empty());
+}
+
+TEST(Cli, NotAnImageIsAOneLineErrorAndTheInputIsUntouched) {
+  TempDir dir;
+  {
+    std::ofstream(dir / "notes.png") << "this is not a picture\n";
+  }
+  const RunResult r = runStipple(quoted(dir / "notes.png") + " -o " + quoted(dir / "out.pdf"));
+  expectOneLineErrorNaming(r, "notes.png");
+  EXPECT_EQ(dir.files(), std::vector<std::string>{"notes.png"});
+  EXPECT_EQ(readFile(dir / "notes.png"), "this is not a picture\n");
+}
+
+TEST(Cli, UnknownOutputExtensionIsRefusedBeforeAnyWork) {
+  TempDir dir;
+  const RunResult r = runStipple(quoted(samplePath("camera.png")) + " -o " + quoted(dir / "out.xyz"));
+  expectOneLineErrorNaming(r, "out.xyz");
+  EXPECT_TRUE(dir.files().empty());
+}
+
+TEST(Cli, MainJobWritesSvgPdfPngAndCsv) {
+  TempDir dir;
+  for (const std::string ext : {"svg", "pdf", "png", "csv"}) {
+    const RunResult r = runStipple(quoted(samplePath("camera.png")) + " -n 3000 -o " + quoted(dir / ("out." + ext)));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_GT(fs::file_size(dir / ("out." + ext)), 1000u) << ext;
+  }
+  EXPECT_EQ(dir.files().size(), 4u) << "no temporary files left behind";
+  const std::string svg = readFile(dir / "out.svg");
+  EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
+  EXPECT_EQ(readFile(dir / "out.pdf").rfind("%PDF", 0), 0u);
+}
+
+TEST(Cli, ExactPointCountOnARealPhoto) {
+  TempDir dir;
+  for (int n : {1, 17, 1000, 25000}) {
+    const RunResult r = runStipple(quoted(samplePath("camera.png")) + " -n " + std::to_string(n) + " -o " +
+                                   quoted(dir / "points.csv"));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto rows = parseCsv(readFile(dir / "points.csv"));
+    EXPECT_EQ(rows.size(), static_cast<size_t>(n));
+    for (const auto& row : rows) {
+      EXPECT_GE(row[0], 0);
+      EXPECT_LT(row[0], 512);
+      EXPECT_GE(row[1], 0);
+      EXPECT_LT(row[1], 512);
+    }
+  }
+}
+
+TEST(Cli, OutputsAreByteIdenticalAcrossRuns) {
+  TempDir dir;
+  for (const std::string ext : {"svg", "png", "csv", "pdf"}) {
+    const std::string args = quoted(samplePath("camera.png")) + " -n 4000 -o " + quoted(dir / ("a." + ext));
+    ASSERT_EQ(runStipple(args).exitCode, 0);
+    ASSERT_EQ(runStipple(quoted(samplePath("camera.png")) + " -n 4000 -o " + quoted(dir / ("b." + ext))).exitCode, 0);
+    const std::string a = readFile(dir / ("a." + ext)), b = readFile(dir / ("b." + ext));
+    if (ext == "pdf") {
+      // PDFs carry a creation date; everything else must match.
+      EXPECT_EQ(a.size(), b.size());
+    } else {
+      EXPECT_EQ(a, b) << ext;
+    }
+  }
+}
+
+TEST(Cli, OneDarkPixelOnALargeWhiteImageGetsTheOnlyPoint) {
+  TempDir dir;
+  const int w = 3000, h = 2000, px = 2222, py = 1111;
+  std::vector<float> pixels(static_cast<size_t>(w) * h, 1.0f);
+  pixels[static_cast<size_t>(py) * w + px] = 0.0f;
+  writeImage(dir / "white.png", w, h, 1, pixels);
+  const RunResult r = runStipple(quoted(dir / "white.png") + " -n 1 --no-lut -o " + quoted(dir / "p.csv"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto rows = parseCsv(readFile(dir / "p.csv"));
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(static_cast<int>(rows[0][0]), px);
+  EXPECT_EQ(static_cast<int>(rows[0][1]), py);
+}
+
+TEST(Cli, StdoutTakesSvg) {
+  const RunResult r = runStipple(quoted(samplePath("camera.png")) + " -n 500 -o -");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("<svg"), std::string::npos);
+}
+
+TEST(Cli, FolderOutputForSeveralInputs) {
+  TempDir dir;
+  const RunResult r = runStipple(quoted(samplePath("camera.png")) + " " + quoted(samplePath("camera.png")) + " -o " +
+                                 quoted(dir / "prints/"));
+  EXPECT_NE(r.exitCode, 0) << "two inputs with one name would write the same output";
+  std::vector<float> grey(64 * 64, 0.5f);
+  writeImage(dir / "grey.png", 64, 64, 1, grey);
+  const RunResult ok = runStipple(quoted(samplePath("camera.png")) + " " + quoted(dir / "grey.png") +
+                                  " -n 200 --format csv -j 2 -o " + quoted(dir / "prints/"));
+  ASSERT_EQ(ok.exitCode, 0) << ok.err;
+  EXPECT_EQ(parseCsv(readFile(dir / "prints/camera.csv")).size(), 200u);
+  EXPECT_EQ(parseCsv(readFile(dir / "prints/grey.csv")).size(), 200u);
+}
+
+TEST(Cli, BadOptionValuesAreOneLineErrors) {
+  TempDir dir;
+  const std::string in = quoted(samplePath("camera.png")) + " -o " + quoted(dir / "o.svg") + " ";
+  expectOneLineErrorNaming(runStipple(in + "--width 20parsecs"), "parsecs");
+  expectOneLineErrorNaming(runStipple(in + "-n -5"), "points");
+  expectOneLineErrorNaming(runStipple(in + "--frobnicate"), "frobnicate");
+  EXPECT_TRUE(dir.files().empty());
+}
+
+}  // namespace
+}  // namespace stipple::testing
