@@ -25,9 +25,10 @@ class MaxPyramid {
   // 0 when the box misses the image.
   float maxOver(double x0, double y0, double x1, double y1) const {
     if (!(x1 >= 0 && y1 >= 0 && x0 < base_.width && y0 < base_.height)) return 0;
-    const int ix0 = std::max(0, static_cast<int>(x0)), iy0 = std::max(0, static_cast<int>(y0));
-    const int ix1 = std::min(base_.width - 1, static_cast<int>(x1));
-    const int iy1 = std::min(base_.height - 1, static_cast<int>(y1));
+    // Clamped as doubles first: a far-away tile's corners overflow int.
+    const int ix0 = static_cast<int>(std::max(0.0, x0)), iy0 = static_cast<int>(std::max(0.0, y0));
+    const int ix1 = static_cast<int>(std::min(base_.width - 1.0, x1));
+    const int iy1 = static_cast<int>(std::min(base_.height - 1.0, y1));
     // At level j a span shorter than 2^j meets at most two cells per axis.
     const auto span = static_cast<unsigned>(std::max(ix1 - ix0, iy1 - iy0));
     const int j = std::min(static_cast<int>(std::bit_width(span)), top_);
