@@ -22,13 +22,13 @@ std::vector<float> syntheticPhoto(int w, int h) {
   return v;
 }
 
-void runSampler(benchmark::State& state, const std::vector<float>& pixels, int w, int h) {
+void runSampler(benchmark::State& state, const std::vector<float>& pixels, int w, int h, unsigned threads = 1) {
   const ImportanceView view{pixels.data(), w, h, w};
   const MaxPyramid pyramid(view);
   const auto count = static_cast<size_t>(state.range(0));
   size_t emitted = 0;
   for (auto _ : state) {
-    SampleSet set = sampleCount(pyramid, count, SamplingDomain::forImage(w, h));
+    SampleSet set = sampleCount(pyramid, count, SamplingDomain::forImage(w, h), threads);
     emitted = set.samples.size();
     benchmark::DoNotOptimize(set.samples.data());
   }
@@ -62,6 +62,13 @@ void BM_SamplePhoto(benchmark::State& state) {
   runSampler(state, photo, 2048, 1536);
 }
 BENCHMARK(BM_SamplePhoto)->RangeMultiplier(10)->Range(10'000, 10'000'000)->Unit(benchmark::kMillisecond);
+
+// Bands of rows on both cores of this machine.
+void BM_SamplePhotoTwoThreads(benchmark::State& state) {
+  static const std::vector<float> photo = syntheticPhoto(2048, 1536);
+  runSampler(state, photo, 2048, 1536, 2);
+}
+BENCHMARK(BM_SamplePhotoTwoThreads)->Arg(1'000'000)->Arg(10'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace stipple

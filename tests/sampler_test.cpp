@@ -75,17 +75,10 @@ TEST(Sampler, HighDynamicRangeDensityFollowsImportanceOverSixDecades) {
   EXPECT_NEAR(static_cast<double>(bands[0]), expectedCount(100 * 100 * 1e-3, magnitude, domain), 3.0);
 }
 
-TEST(Sampler, PruningIsExactAgainstBruteForce) {
-  // All points of a uniform subdivision deep enough, thresholded one by one,
-  // must be exactly the set the pruned traversal emits.
-  const Map image = smoothTestImage(64, 48);
-  const MaxPyramid pyramid(image.view());
-  const SamplingDomain domain = SamplingDomain::forImage(64, 48);
-  const double magnitude = 30000;
-  const SampleSet pruned = sampleByMagnitude(pyramid, magnitude, domain);
-  ASSERT_GT(pruned.samples.size(), 100u);
-  const int depth = localLevel(magnitude * 1.0) + 1;
-  std::set<uint64_t> brute;
+// Every point of a uniform subdivision deep enough, thresholded one by one.
+std::set<uint64_t> bruteForceValues(const MaxPyramid& pyramid, double magnitude, const SamplingDomain& domain) {
+  const int depth = localLevel(magnitude * pyramid.maximum()) + 1;
+  std::set<uint64_t> values;
   std::vector<Tile> stack{rootTile(domain.referenceSize)};
   std::array<Tile, 4> children;
   while (!stack.empty()) {
@@ -97,14 +90,41 @@ TEST(Sampler, PruningIsExactAgainstBruteForce) {
       if (!isPointTile(children[i].type)) {
         stack.push_back(children[i]);
       } else if (static_cast<double>(children[i].value) < magnitude * pyramid.valueAt(children[i].p1)) {
-        brute.insert(children[i].value);
+        values.insert(children[i].value);
       }
     }
   }
-  std::set<uint64_t> fast;
-  for (const Sample& s : pruned.samples) fast.insert(s.value);
-  EXPECT_EQ(fast, brute);
+  return values;
+}
+
+std::set<uint64_t> valuesOf(const SampleSet& set) {
+  std::set<uint64_t> values;
+  for (const Sample& s : set.samples) values.insert(s.value);
+  return values;
+}
+
+TEST(Sampler, PruningIsExactAgainstBruteForce) {
+  const Map image = smoothTestImage(64, 48);
+  const MaxPyramid pyramid(image.view());
+  const SamplingDomain domain = SamplingDomain::forImage(64, 48);
+  const SampleSet pruned = sampleByMagnitude(pyramid, 30000, domain);
+  ASSERT_GT(pruned.samples.size(), 100u);
+  EXPECT_EQ(valuesOf(pruned), bruteForceValues(pyramid, 30000, domain));
   EXPECT_LT(pruned.stats.trianglesVisited, 4 * pruned.samples.size()) << "visits grow with points emitted";
+}
+
+TEST(Sampler, BandsAndThreadsDoNotChangeTheSet) {
+  // About 400 000 points: traversed as four bands of rows.
+  const Map image = smoothTestImage(300, 200);
+  const MaxPyramid pyramid(image.view());
+  const SamplingDomain domain = SamplingDomain::forImage(300, 200);
+  const double magnitude = magnitudeForCount(pyramid.sum(), 4e5, domain);
+  const SampleSet one = sampleByMagnitude(pyramid, magnitude, domain, 1);
+  const SampleSet two = sampleByMagnitude(pyramid, magnitude, domain, 2);
+  ASSERT_EQ(one.samples.size(), two.samples.size());
+  for (size_t i = 0; i < one.samples.size(); ++i) ASSERT_EQ(one.samples[i].value, two.samples[i].value) << i;
+  EXPECT_EQ(valuesOf(one), bruteForceValues(pyramid, magnitude, domain));
+  EXPECT_EQ(sampleCount(pyramid, 123456, domain, 1).magnitude, sampleCount(pyramid, 123456, domain, 2).magnitude);
 }
 
 TEST(Sampler, ExactCountIsNestedAndProgressive) {

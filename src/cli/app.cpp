@@ -137,11 +137,14 @@ void reportJob(const std::string& input, const std::string& output, const Stippl
 
 int runStipple(const CommandLine& c) {
   if (c.inputs.empty()) throw UserError("no input image given (try 'stipple --help')");
-  const StippleJob job = jobFrom(c);
+  StippleJob job = jobFrom(c);
   const std::vector<std::string> outputs = outputPaths(c);
   checkOutputs(c, outputs);
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const unsigned threads = std::min<unsigned>(c.threads ? c.threads : cores, static_cast<unsigned>(c.inputs.size()));
+  const unsigned requested = c.threads ? c.threads : cores;
+  // Images in parallel in batch runs; bands of one image's sampling otherwise.
+  const unsigned threads = std::min<unsigned>(requested, static_cast<unsigned>(c.inputs.size()));
+  job.samplerThreads = c.inputs.size() == 1 ? requested : 1;
   const bool progress = !c.quiet && c.inputs.size() > 1 && isatty(STDERR_FILENO);
   std::atomic<size_t> next{0}, done{0}, failed{0};
   std::mutex stderrLock;

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
+#include <thread>
 
 #include "core/tiling.hpp"
 
@@ -16,6 +18,7 @@ struct Traversal {
   const MaxPyramid& importance;
   double magnitude;
   Vec2 origin;
+  double bandTop, bandBottom;  // rows [bandTop, bandBottom) of the map: this traversal's share
   std::vector<Sample>& out;
   SamplingStats& stats;
 
@@ -53,7 +56,9 @@ struct Traversal {
     const double x1 = std::max(std::max(v.p1.x, v.p2.x), v.p3.x) - origin.x;
     const double y0 = std::min(std::min(v.p1.y, v.p2.y), v.p3.y) - origin.y;
     const double y1 = std::max(std::max(v.p1.y, v.p2.y), v.p3.y) - origin.y;
-    const float bound = importance.maxOver(x0, y0, x1, y1);
+    if (!(y0 < bandBottom && y1 >= bandTop)) return false;
+    // Rows are whole: bandBottom - 1 lies in the band's last row.
+    const float bound = importance.maxOver(x0, std::max(y0, bandTop), x1, std::min(y1, bandBottom - 1));
     if (magnitude * bound < threshold) return false;
     pending = {t, v, bound};
     return true;
@@ -62,6 +67,7 @@ struct Traversal {
   void emitIfBelowThreshold(const Tile& point, float parentBound) {
     if (static_cast<double>(point.value) >= magnitude * parentBound) return;  // no pixel lookup needed
     const Vec2 p = point.p1 - origin;
+    if (!(p.y >= bandTop && p.y < bandBottom)) return;
     const float value = importance.valueAt(p);
     // Strict <, so that zero importance never emits (the 2004 prototype used >=
     // on integer importance).
@@ -106,14 +112,58 @@ double magnitudeForCount(double importanceIntegral, double count, const Sampling
   return importanceIntegral > 0 ? count * 2 * rootArea(domain) / importanceIntegral : 0;
 }
 
-SampleSet sampleByMagnitude(const MaxPyramid& importance, double magnitude, const SamplingDomain& domain) {
+namespace {
+
+// Bands of rows traversed separately: crop invariance makes their union the
+// whole map's set. The split depends on the map and the expected count only,
+// never on the thread count, so the output order is the same for any -j.
+int bandCount(const MaxPyramid& importance, double expected) {
+  return static_cast<int>(std::clamp(expected / 100000.0, 1.0, std::min(16.0, static_cast<double>(importance.base().height))));
+}
+
+void mergeStats(SamplingStats& total, const SamplingStats& part) {
+  total.trianglesVisited += part.trianglesVisited;
+  total.deepestLevel = std::max(total.deepestLevel, part.deepestLevel);
+  total.depthLimitReached = total.depthLimitReached || part.depthLimitReached;
+}
+
+}  // namespace
+
+SampleSet sampleByMagnitude(const MaxPyramid& importance, double magnitude, const SamplingDomain& domain,
+                            unsigned threads) {
   SampleSet set;
   set.magnitude = magnitude;
   const Tile root = rootTile(domain.referenceSize);
   set.rootScale = root.scale;
   if (!(magnitude > 0) || importance.base().empty()) return set;
-  set.samples.reserve(static_cast<size_t>(std::min(1e8, 1.1 * expectedCount(importance.sum(), magnitude, domain) + 16)));
-  Traversal{importance, magnitude, domain.origin, set.samples, set.stats}.run(root);
+  const double expected = expectedCount(importance.sum(), magnitude, domain);
+  const int bands = bandCount(importance, expected);
+  const int height = importance.base().height;
+  std::vector<std::vector<Sample>> parts(static_cast<size_t>(bands));
+  std::vector<SamplingStats> stats(static_cast<size_t>(bands));
+  std::atomic<int> nextBand{0};
+  auto work = [&] {
+    for (int b; (b = nextBand++) < bands;) {
+      const double top = std::floor(static_cast<double>(height) * b / bands);
+      const double bottom = std::floor(static_cast<double>(height) * (b + 1) / bands);
+      auto& out = parts[static_cast<size_t>(b)];
+      out.reserve(static_cast<size_t>(std::min(1e8, 1.1 * expected / bands + 16)));
+      Traversal{importance, magnitude, domain.origin, top, bottom, out, stats[static_cast<size_t>(b)]}.run(root);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < std::min<unsigned>(threads, static_cast<unsigned>(bands)); ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  if (bands == 1) {
+    set.samples = std::move(parts[0]);
+  } else {
+    size_t total = 0;
+    for (const auto& part : parts) total += part.size();
+    set.samples.reserve(total);
+    for (const auto& part : parts) set.samples.insert(set.samples.end(), part.begin(), part.end());
+  }
+  for (const SamplingStats& part : stats) mergeStats(set.stats, part);
   set.stats.passes = 1;
   set.stats.candidates = set.samples.size();
   return set;
@@ -144,7 +194,7 @@ double keepSmallestRatios(std::vector<Sample>& samples, size_t count, double fal
 
 }  // namespace
 
-SampleSet sampleCount(const MaxPyramid& importance, size_t count, const SamplingDomain& domain) {
+SampleSet sampleCount(const MaxPyramid& importance, size_t count, const SamplingDomain& domain, unsigned threads) {
   const double integral = importance.sum();
   if (count == 0 || !(integral > 0)) {
     SampleSet empty;
@@ -157,7 +207,7 @@ SampleSet sampleCount(const MaxPyramid& importance, size_t count, const Sampling
   SampleSet set;
   int passes = 0;
   for (;;) {
-    set = sampleByMagnitude(importance, magnitude, domain);
+    set = sampleByMagnitude(importance, magnitude, domain, threads);
     ++passes;
     if (set.samples.size() > count || set.stats.depthLimitReached || passes >= 64) break;
     const double have = static_cast<double>(std::max<size_t>(set.samples.size(), 1));

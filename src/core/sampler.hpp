@@ -47,13 +47,16 @@ struct SampleSet {
   SamplingStats stats;
 };
 
-// All points with value < magnitude · I(p).
-SampleSet sampleByMagnitude(const MaxPyramid& importance, double magnitude, const SamplingDomain& domain);
+// All points with value < magnitude · I(p). Large sets are traversed in bands
+// of rows, on up to `threads` threads; the result does not depend on `threads`.
+SampleSet sampleByMagnitude(const MaxPyramid& importance, double magnitude, const SamplingDomain& domain,
+                            unsigned threads = 1);
 
 // Exactly `count` points (fewer only when the map cannot give that many): the
 // `count` smallest ratios value / I(p) among the candidates of a generous
 // magnitude, which is the set of one exact magnitude, since sets are nested in m.
-SampleSet sampleCount(const MaxPyramid& importance, size_t count, const SamplingDomain& domain);
+SampleSet sampleCount(const MaxPyramid& importance, size_t count, const SamplingDomain& domain,
+                      unsigned threads = 1);
 
 // Expected number of points: m · ∫I dA / (2 · area(root)) (section 5).
 double expectedCount(double importanceIntegral, double magnitude, const SamplingDomain& domain);

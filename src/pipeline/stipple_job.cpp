@@ -16,8 +16,8 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 
 Layer sampleLayer(const ImportanceMap& map, const StippleJob& job, StippleReport& report) {
   const MaxPyramid pyramid(map.view());
-  SampleSet set = job.magnitude ? sampleByMagnitude(pyramid, *job.magnitude, map.domain)
-                                : sampleCount(pyramid, job.points.value_or(kDefaultPoints), map.domain);
+  SampleSet set = job.magnitude ? sampleByMagnitude(pyramid, *job.magnitude, map.domain, job.samplerThreads)
+                                : sampleCount(pyramid, job.points.value_or(kDefaultPoints), map.domain, job.samplerThreads);
   report.magnitude = set.magnitude;
   Layer layer;
   layer.map = &map;

@@ -20,6 +20,7 @@ struct StippleJob {
   OutputOptions output;
   std::string saveImportancePath;
   bool invert = false;              // white marks on black
+  unsigned samplerThreads = 1;      // threads for the bands of one large map
 };
 
 inline constexpr size_t kDefaultPoints = 20000;
