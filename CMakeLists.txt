@@ -17,7 +17,7 @@ if(STIPPLE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-find_package(OpenCV REQUIRED COMPONENTS core imgproc photo)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc photo flann)
 find_package(OpenImageIO CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
@@ -34,7 +34,7 @@ target_compile_options(stipple_core PRIVATE $<$<CONFIG:Release>:-O3>)
 
 # The adapters: image input, filters, methods, drawing, command line.
 file(GLOB STIPPLE_ADAPTER_SOURCES CONFIGURE_DEPENDS
-  src/util/*.cpp src/io/*.cpp src/methods/*.cpp src/render/*.cpp src/pipeline/*.cpp src/cli/*.cpp
+  src/util/*.cpp src/io/*.cpp src/methods/*.cpp src/render/*.cpp src/pipeline/*.cpp src/cli/*.cpp src/lights/*.cpp
   filters/*.cpp styles/*.cpp)
 list(FILTER STIPPLE_ADAPTER_SOURCES EXCLUDE REGEX "src/cli/main\\.cpp$")
 add_library(stipple_adapters STATIC ${STIPPLE_ADAPTER_SOURCES})

@@ -9,6 +9,7 @@
 #include <mutex>
 #include <thread>
 
+#include "cli/lights_command.hpp"
 #include "pipeline/stipple_job.hpp"
 #include "util/error.hpp"
 #include "util/units.hpp"
@@ -49,6 +50,7 @@ Examples:
   stipple scan.tif --gamma 1.8 --filter unsharp=2 -o out.png --dpi 300
   stipple photos/*.jpg -o prints/ --format pdf -j 2
   stipple photo.png -o points.csv              x,y,radius of every dot
+  stipple lights sky.exr -n 300 -o lights.json the paper's environment-map case study
   stipple lut build -o table.txt               learn the relaxation table
 )";
 
@@ -184,6 +186,7 @@ int runCommandLine(int argc, char** argv) {
   app.footer(kExamples);
   CommandLine c;
   addOptions(app, c);
+  registerLightsCommand(app);
   try {
     app.parse(argc, argv);
     if (!app.get_subcommands().empty()) return 0;  // a subcommand ran in its callback

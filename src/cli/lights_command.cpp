@@ -1,0 +1,137 @@
+#include "cli/lights_command.hpp"
+
+#include <OpenImageIO/imageio.h>
+
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+#include "io/image_input.hpp"
+#include "lights/environment_lights.hpp"
+#include "util/atomic_file.hpp"
+#include "util/error.hpp"
+
+namespace stipple {
+
+namespace {
+
+struct LightsCommand {
+  std::string input, output = "-", format, preview;
+  size_t count = 300;
+  bool noLut = false, verbose = false;
+  unsigned threads = 1;
+};
+
+cv::Mat readRadiance(const std::string& path) {
+  const LinearImage image = readLinearImage(path);
+  cv::Mat rgb;
+  if (image.channels >= 3) {
+    std::vector<cv::Mat> planes;
+    cv::split(image.pixels, planes);
+    cv::merge(std::vector<cv::Mat>{planes[0], planes[1], planes[2]}, rgb);
+  } else {
+    cv::Mat grey;
+    cv::extractChannel(image.pixels, grey, 0);
+    cv::merge(std::vector<cv::Mat>{grey, grey, grey}, rgb);
+  }
+  return rgb;
+}
+
+std::string asJson(const LightsResult& r, const std::string& input) {
+  nlohmann::json j;
+  j["source"] = input;
+  j["convention"] = "lat-long: u -> azimuth 2*pi*u/W, v -> polar angle pi*v/H from +y; "
+                    "direction (sin t cos p, cos t, sin t sin p); rgb = radiance * solid angle over the light's cell";
+  j["total_rgb"] = {r.totalRgb[0], r.totalRgb[1], r.totalRgb[2]};
+  for (const EnvironmentLight& l : r.lights)
+    j["lights"].push_back({{"direction", {l.direction.x, l.direction.y, l.direction.z}},
+                           {"pixel", {l.pixel.x, l.pixel.y}},
+                           {"rgb", {l.rgb[0], l.rgb[1], l.rgb[2]}},
+                           {"solid_angle", l.solidAngle}});
+  return j.dump(1) + "\n";
+}
+
+std::string asCsv(const LightsResult& r) {
+  std::ostringstream out;
+  out << std::setprecision(9) << "x,y,z,r,g,b,solid_angle\n";
+  for (const EnvironmentLight& l : r.lights)
+    out << l.direction.x << ',' << l.direction.y << ',' << l.direction.z << ',' << l.rgb[0] << ',' << l.rgb[1] << ','
+        << l.rgb[2] << ',' << l.solidAngle << '\n';
+  return out.str();
+}
+
+// pbrt-v4 scene lines: one distant light per sample, shining from its direction.
+std::string asPbrt(const LightsResult& r) {
+  std::ostringstream out;
+  out << std::setprecision(9);
+  for (const EnvironmentLight& l : r.lights)
+    out << "LightSource \"distant\" \"point3 from\" [" << l.direction.x << ' ' << l.direction.y << ' '
+        << l.direction.z << "] \"point3 to\" [0 0 0] \"rgb L\" [" << l.rgb[0] << ' ' << l.rgb[1] << ' ' << l.rgb[2]
+        << "]\n";
+  return out.str();
+}
+
+std::string formatFor(const LightsCommand& c) {
+  if (!c.format.empty()) return c.format;
+  const std::string ext = std::filesystem::path(c.output).extension().string();
+  if (ext == ".csv") return "csv";
+  if (ext == ".pbrt") return "pbrt";
+  return "json";
+}
+
+// The map tone-mapped by y / (1 + y), with a ring around every light.
+void writePreview(const cv::Mat& radiance, const LightsResult& r, const std::string& path) {
+  cv::Mat shown;
+  cv::divide(radiance, radiance + cv::Scalar::all(1.0), shown);
+  shown.convertTo(shown, CV_8UC3, 255.0);
+  for (const EnvironmentLight& l : r.lights)
+    cv::circle(shown, cv::Point(static_cast<int>(l.pixel.x), static_cast<int>(l.pixel.y)), 3, cv::Scalar(255, 0, 0), 1,
+               cv::LINE_AA);
+  AtomicFile file(path);
+  auto out = OIIO::ImageOutput::create(path);
+  if (!out) throw UserError(path + ": cannot write an image of this type");
+  const OIIO::ImageSpec spec(shown.cols, shown.rows, 3, OIIO::TypeDesc::UINT8);
+  if (!out->open(file.temporaryPath().string(), spec) || !out->write_image(OIIO::TypeDesc::UINT8, shown.data) ||
+      !out->close())
+    throw UserError(path + ": cannot write preview");
+  file.commit();
+}
+
+void run(const LightsCommand& c) {
+  const cv::Mat radiance = readRadiance(c.input);
+  LightsOptions options;
+  options.count = c.count;
+  options.correction = !c.noLut;
+  options.threads = c.threads;
+  const LightsResult r = environmentLights(radiance, options);
+  if (r.lights.empty()) throw UserError(c.input + ": the map is black: no lights");
+  const std::string format = formatFor(c);
+  writeFileAtomically(c.output, format == "csv" ? asCsv(r) : format == "pbrt" ? asPbrt(r) : asJson(r, c.input));
+  if (!c.preview.empty()) writePreview(radiance, r, c.preview);
+  if (c.verbose)
+    std::cerr << c.input << ": " << r.lights.size() << " lights from " << radiance.cols << "x" << radiance.rows
+              << " in " << r.samplingSeconds * 1e3 << " ms (cells integrated in " << r.integrationSeconds * 1e3
+              << " ms)\n";
+}
+
+}  // namespace
+
+void registerLightsCommand(CLI::App& app) {
+  auto command = std::make_shared<LightsCommand>();
+  CLI::App* sub = app.add_subcommand("lights", "Reduce an HDR environment map (lat-long) to point lights");
+  sub->add_option("map", command->input, "Environment map (EXR, HDR, ...), latitude-longitude")->required();
+  sub->add_option("-n,--lights", command->count, "Number of lights")->check(CLI::Range(1, 1'000'000));
+  sub->add_option("-o,--output", command->output, "lights.json, lights.csv, lights.pbrt, or - (JSON on stdout)");
+  sub->add_option("--format", command->format, "json, csv or pbrt (default: from the extension)")
+      ->check(CLI::IsMember({"json", "csv", "pbrt"}));
+  sub->add_option("--preview", command->preview, "Also write a PNG of the map with the lights marked");
+  sub->add_flag("--no-lut", command->noLut, "Raw Penrose samples, not relaxed by the table");
+  sub->add_option("-j,--threads", command->threads, "Threads for the sampler");
+  sub->add_flag("-v,--verbose", command->verbose, "Report timings on stderr");
+  sub->callback([command] { run(*command); });
+}
+
+}  // namespace stipple
