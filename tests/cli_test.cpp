@@ -23,7 +23,7 @@ std::vector<std::array<double, 3>> parseCsv(const std::string& text) {
   return rows;
 }
 
-void expectOneLineErrorNaming(const RunResult& r, const std::string& name) {
+inline void expectOneLineErrorNaming(const RunResult& r, const std::string& name) {
   EXPECT_NE(r.exitCode, 0);
   EXPECT_EQ(lineCount(r.err), 1) << r.err;
   EXPECT_NE(r.err.find(name), std::string::npos) << r.err;
@@ -141,6 +141,54 @@ TEST(Cli, BadOptionValuesAreOneLineErrors) {
   expectOneLineErrorNaming(runStipple(in + "-n -5"), "points");
   expectOneLineErrorNaming(runStipple(in + "--frobnicate"), "frobnicate");
   EXPECT_TRUE(dir.files().empty());
+}
+
+}  // namespace
+}  // namespace stipple::testing
+
+namespace stipple::testing {
+namespace {
+
+TEST(CliBatch, FoldersShardsAndSkipExisting) {
+  TempDir dir;
+  fs::create_directories(dir.path() / "photos/more");
+  std::vector<float> grey(32 * 32, 0.5f);
+  for (const std::string name : {"a.png", "b.png", "c.tif", "more/d.png"}) writeImage(dir / ("photos/" + name), 32, 32, 1, grey);
+  {
+    std::ofstream(dir / "photos/notes.txt") << "not an image\n";
+  }
+  // Two shards of the recursive listing a, b, c, more/d: 1/2 takes a and c, 2/2 takes b and more/d.
+  const std::string common = quoted(dir / "photos") + " -r -n 50 --format csv -o " + quoted(dir / "out/");
+  const RunResult first = runStipple(common + " --shard 1/2");
+  ASSERT_EQ(first.exitCode, 0) << first.err;
+  EXPECT_TRUE(fs::exists(dir / "out/a.csv"));
+  EXPECT_TRUE(fs::exists(dir / "out/c.csv"));
+  EXPECT_FALSE(fs::exists(dir / "out/b.csv"));
+  const RunResult second = runStipple(common + " --shard 2/2");
+  ASSERT_EQ(second.exitCode, 0) << second.err;
+  EXPECT_TRUE(fs::exists(dir / "out/b.csv"));
+  EXPECT_TRUE(fs::exists(dir / "out/more/d.csv"));
+  const auto before = fs::last_write_time(dir / "out/a.csv");
+  const RunResult again = runStipple(common + " --skip-existing -v");
+  ASSERT_EQ(again.exitCode, 0) << again.err;
+  EXPECT_NE(again.err.find("4 skipped"), std::string::npos) << again.err;
+  EXPECT_EQ(fs::last_write_time(dir / "out/a.csv"), before);
+  expectOneLineErrorNaming(runStipple(common + " --shard 3/2"), "shard");
+}
+
+TEST(CliBatch, OneBadImageDoesNotStopTheOthers) {
+  TempDir dir;
+  std::vector<float> grey(32 * 32, 0.5f);
+  writeImage(dir / "good.png", 32, 32, 1, grey);
+  {
+    std::ofstream(dir / "bad.png") << "garbage";
+  }
+  const RunResult r = runStipple(quoted(dir / "bad.png") + " " + quoted(dir / "good.png") + " -n 40 --format csv -o " +
+                                 quoted(dir / "out/"));
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.err.find("bad.png"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir / "out/good.csv"));
+  EXPECT_FALSE(fs::exists(dir / "out/bad.csv"));
 }
 
 }  // namespace

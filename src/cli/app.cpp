@@ -7,8 +7,10 @@
 #include <filesystem>
 #include <iostream>
 #include <mutex>
+#include <set>
 #include <thread>
 
+#include "cli/batch.hpp"
 #include "cli/lights_command.hpp"
 #include "pipeline/stipple_job.hpp"
 #include "util/error.hpp"
@@ -41,6 +43,9 @@ struct CommandLine {
   std::string lut;
   bool noLut = false;
   std::string saveImportance;
+  bool recursive = false;
+  std::string shard;
+  bool skipExisting = false;
 };
 
 const char* kExamples = R"(
@@ -55,7 +60,7 @@ Examples:
 )";
 
 void addOptions(CLI::App& app, CommandLine& c) {
-  app.add_option("inputs", c.inputs, "Images to stipple (PNG, JPEG, TIFF, EXR, HDR, ...)");
+  app.add_option("inputs", c.inputs, "Images to stipple (PNG, JPEG, TIFF, EXR, HDR, ...), or folders of them");
   app.add_option("-o,--output", c.output, "Output file (.svg .pdf .png .csv), a folder, or - for SVG on stdout");
   app.add_option("--format", c.format, "Format of files written into an output folder")
       ->check(CLI::IsMember({"svg", "pdf", "png", "csv"}));
@@ -79,7 +84,10 @@ void addOptions(CLI::App& app, CommandLine& c) {
   auto* lut = app.add_option("--lut", c.lut, "Relaxation table file instead of the built-in one")->check(CLI::ExistingFile);
   app.add_flag("--no-lut", c.noLut, "Do not relax the points (raw Penrose samples)")->excludes(lut);
   app.add_option("--save-importance", c.saveImportance, "Also write the final importance map (.exr or .png)");
-  app.add_option("-j,--threads", c.threads, "Images processed at once in batch runs (default: cores)");
+  app.add_option("-j,--threads", c.threads, "Threads: images at once in batch runs, else bands of one image (default: cores)");
+  app.add_flag("-r,--recursive", c.recursive, "Look for images in sub-folders of folder inputs too");
+  app.add_option("--shard", c.shard, "K/N: process only every N-th input from the K-th (cluster array jobs)");
+  app.add_flag("--skip-existing", c.skipExisting, "In batch runs, leave inputs whose output already exists");
   app.add_flag("-q,--quiet", c.quiet, "Only errors on stderr");
   app.add_flag("-v,--verbose", c.verbosity, "Report counts and timings per image on stderr");
 }
@@ -106,27 +114,29 @@ StippleJob jobFrom(const CommandLine& c) {
   return job;
 }
 
-// Where each input's drawing goes: a file, stdout, or <folder>/<stem>.<format>.
-std::vector<std::string> outputPaths(const CommandLine& c) {
-  const bool folder = c.inputs.size() > 1 || (!c.output.empty() && (fs::is_directory(c.output) || c.output.back() == '/'));
-  if (!folder) return {c.output.empty() ? fs::path(c.inputs[0]).stem().string() + "." + c.format : c.output};
-  if (c.output == "-") throw UserError("-o - takes one input, not " + std::to_string(c.inputs.size()));
+// Where each input's drawing goes: a file, stdout, or <folder>/<name>.<format>.
+std::vector<std::string> outputPaths(const CommandLine& c, const std::vector<BatchItem>& items, bool batch) {
+  if (!batch) return {c.output.empty() ? fs::path(items[0].input).stem().string() + "." + c.format : c.output};
+  if (c.output == "-") throw UserError("-o - takes one input, not " + std::to_string(items.size()));
   const fs::path dir = c.output.empty() ? fs::path(".") : fs::path(c.output);
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (!fs::is_directory(dir)) throw UserError("cannot create output folder " + dir.string());
   std::vector<std::string> paths;
-  for (const std::string& in : c.inputs) paths.push_back((dir / (fs::path(in).stem().string() + "." + c.format)).string());
+  for (const BatchItem& item : items) {
+    const fs::path out = dir / fs::path(item.relativeName).replace_extension(c.format);
+    std::error_code ec;
+    fs::create_directories(out.parent_path(), ec);
+    if (!fs::is_directory(out.parent_path())) throw UserError("cannot create output folder " + out.parent_path().string());
+    paths.push_back(out.string());
+  }
   return paths;
 }
 
-void checkOutputs(const CommandLine& c, const std::vector<std::string>& outputs) {
+void checkOutputs(const std::vector<BatchItem>& items, const std::vector<std::string>& outputs) {
+  std::set<std::string> seen;
   for (size_t i = 0; i < outputs.size(); ++i) {
     std::error_code ec;
-    if (fs::exists(outputs[i], ec) && fs::equivalent(outputs[i], c.inputs[i], ec))
+    if (fs::exists(outputs[i], ec) && fs::equivalent(outputs[i], items[i].input, ec))
       throw UserError(outputs[i] + ": output would overwrite its input");
-    for (size_t j = 0; j < i; ++j)
-      if (outputs[j] == outputs[i]) throw UserError(outputs[i] + ": two inputs would write the same output");
+    if (!seen.insert(outputs[i]).second) throw UserError(outputs[i] + ": two inputs would write the same output");
   }
 }
 
@@ -140,33 +150,41 @@ void reportJob(const std::string& input, const std::string& output, const Stippl
 int runStipple(const CommandLine& c) {
   if (c.inputs.empty()) throw UserError("no input image given (try 'stipple --help')");
   StippleJob job = jobFrom(c);
-  const std::vector<std::string> outputs = outputPaths(c);
-  checkOutputs(c, outputs);
+  const bool batch = c.inputs.size() > 1 || fs::is_directory(c.inputs[0]) || !c.shard.empty() ||
+                     (!c.output.empty() && (fs::is_directory(c.output) || c.output.back() == '/'));
+  std::vector<BatchItem> items = expandInputs(c.inputs, c.recursive);
+  if (!c.shard.empty()) items = selectShard(items, c.shard);
+  const std::vector<std::string> outputs = outputPaths(c, items, batch);
+  checkOutputs(items, outputs);
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   const unsigned requested = c.threads ? c.threads : cores;
   // Images in parallel in batch runs; bands of one image's sampling otherwise.
-  const unsigned threads = std::min<unsigned>(requested, static_cast<unsigned>(c.inputs.size()));
-  job.samplerThreads = c.inputs.size() == 1 ? requested : 1;
-  const bool progress = !c.quiet && c.inputs.size() > 1 && isatty(STDERR_FILENO);
-  std::atomic<size_t> next{0}, done{0}, failed{0};
+  const unsigned threads = std::max(1u, std::min<unsigned>(requested, static_cast<unsigned>(items.size())));
+  job.samplerThreads = batch ? 1 : requested;
+  const bool progress = !c.quiet && batch && isatty(STDERR_FILENO);
+  std::atomic<size_t> next{0}, done{0}, failed{0}, skipped{0};
   std::mutex stderrLock;
   auto worker = [&] {
-    for (size_t i; (i = next++) < c.inputs.size();) {
-      try {
-        const StippleReport r = runStippleJob(c.inputs[i], outputs[i], job);
-        std::lock_guard lock(stderrLock);
-        if (!c.quiet)
-          for (const std::string& w : r.warnings) std::cerr << "stipple: warning: " << w << '\n';
-        reportJob(c.inputs[i], outputs[i], r, c.quiet ? 0 : c.verbosity);
-      } catch (const std::exception& e) {
-        ++failed;
-        std::lock_guard lock(stderrLock);
-        std::cerr << "stipple: " << e.what() << '\n';
+    for (size_t i; (i = next++) < items.size();) {
+      if (c.skipExisting && batch && fs::exists(outputs[i])) {
+        ++skipped;
+      } else {
+        try {
+          const StippleReport r = runStippleJob(items[i].input, outputs[i], job);
+          std::lock_guard lock(stderrLock);
+          if (!c.quiet)
+            for (const std::string& w : r.warnings) std::cerr << "stipple: warning: " << w << '\n';
+          reportJob(items[i].input, outputs[i], r, c.quiet ? 0 : c.verbosity);
+        } catch (const std::exception& e) {
+          ++failed;
+          std::lock_guard lock(stderrLock);
+          std::cerr << (progress ? "\r" : "") << "stipple: " << e.what() << '\n';
+        }
       }
       ++done;
       if (progress) {
         std::lock_guard lock(stderrLock);
-        std::cerr << "\r[" << done << "/" << c.inputs.size() << "] " << std::flush;
+        std::cerr << "\r[" << done << "/" << items.size() << "] " << items[i].relativeName << "\033[K" << std::flush;
       }
     }
   };
@@ -175,6 +193,9 @@ int runStipple(const CommandLine& c) {
   worker();
   for (std::thread& t : pool) t.join();
   if (progress) std::cerr << '\n';
+  if (batch && !c.quiet && (c.verbosity > 0 || failed || skipped))
+    std::cerr << "stipple: " << items.size() - failed - skipped << " written, " << skipped << " skipped, " << failed
+              << " failed\n";
   return failed ? 1 : 0;
 }
 
