@@ -1,21 +1,47 @@
 #pragma once
-// Image files in, linear light out (OpenImageIO).
+// Image files in, linear light out (OpenImageIO): every format OpenImageIO reads;
+// grey, grey+alpha, RGB, RGBA, palette (expanded by OpenImageIO).
+//
+// Decoding rules (docs/filters.md, "Input"):
+// - 8/16-bit files: sRGB transfer decoded, unless the file declares linear data
+//   ("oiio:ColorSpace" = Linear) or a plain gamma ("oiio:Gamma").
+// - float/half files: taken as linear; NaN -> 0, +Inf -> the largest finite value,
+//   negative and -Inf -> 0, each kind reported once (count, first location).
+// - alpha: composited over white in linear light (transparent = paper, no dots).
+// - the "Orientation" attribute (EXIF 1-8) is applied, so row 0 is the top as seen.
 #include <opencv2/core.hpp>
+
+#include <array>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace stipple {
 
+struct ReadOptions {
+  // Set: reduce colour to one channel with these weights while reading, so that
+  // no full-size colour copy is ever made (luminance mode without tone mapping).
+  std::optional<std::array<float, 3>> luminanceWeights;
+};
+
 struct LinearImage {
-  cv::Mat pixels;             // CV_32FC(channels), linear light, row 0 at the top
-  int channels = 0;
-  bool floatingPoint = false; // the file stores floats (taken as linear, maybe HDR)
-  std::string colorSpace;     // as the file declares it ("sRGB", "Linear", ...)
+  cv::Mat pixels;               // CV_32FC1 (grey or reduced) or CV_32FC3 (RGB), linear light, top row first
+  bool floatingPoint = false;   // the file stores floats (taken as linear, maybe HDR)
+  int bitsPerSample = 0;        // as stored: 8, 16, 32 (half: 16)
+  std::string colorSpace;       // as the file declares it ("sRGB", "Linear", ...)
+  std::string decoding;         // what was done: "sRGB", "linear", "gamma 2.2"
+  int orientation = 1;          // EXIF orientation found in the file (already applied)
+  double peak = 0;              // largest linear value after repair (> 1: high dynamic range)
+  std::vector<std::string> warnings;  // bad float values found and how they were replaced
 };
 
 // Throws UserError naming the file when it is missing or not a readable image.
-LinearImage readLinearImage(const std::string& path);
+LinearImage readLinearImage(const std::string& path, const ReadOptions& options = {});
 
 // The sRGB transfer function, decoded (IEC 61966-2-1).
 float srgbToLinear(float encoded);
+
+// Rotates/flips `pixels` from file order to display order for EXIF orientation 1-8.
+cv::Mat orientedForDisplay(const cv::Mat& pixels, int orientation);
 
 }  // namespace stipple

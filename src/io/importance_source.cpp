@@ -1,51 +1,167 @@
 #include "io/importance_source.hpp"
 
-#include <algorithm>
+#include <OpenImageIO/imageio.h>
 
+#include <algorithm>
+#include <optional>
+
+#include "filters/filter.hpp"
+#include "filters/luminance.hpp"
 #include "io/image_input.hpp"
+#include "util/atomic_file.hpp"
 #include "util/error.hpp"
 
 namespace stipple {
 
 namespace {
 
-// Rec. 709 / sRGB luminance weights for linear light.
-cv::Mat linearLuminance(const LinearImage& image) {
-  const int n = image.channels;
-  cv::Mat y(image.pixels.rows, image.pixels.cols, CV_32FC1);
-  for (int r = 0; r < y.rows; ++r) {
-    const float* src = image.pixels.ptr<float>(r);
-    float* dst = y.ptr<float>(r);
-    for (int c = 0; c < y.cols; ++c, src += n)
-      dst[c] = n >= 3 ? 0.2126f * src[0] + 0.7152f * src[1] + 0.0722f * src[2] : src[0];
+// The --filter chain split at the point where light becomes darkness.
+struct ChainPlan {
+  std::vector<FilterStep> light, importance;
+  bool defaultsOff = false;       // "none" was named
+  bool namesToneMapping = false;  // a tonemap or exposure step: no automatic HDR default
+  bool needsColour = false;       // a tonemap step acts on colour before any luminance step
+  std::optional<std::array<float, 3>> weights;  // of the first luminance step
+};
+
+void addStep(ChainPlan& plan, FilterStep step) {
+  const FilterStage stage = step.info->stage;
+  if (stage == FilterStage::Light && !plan.importance.empty())
+    throw UserError("filter " + step.spec + " acts on light and must come before " + plan.importance.front().spec +
+                    " (which acts on the importance)");
+  const std::string& name = step.info->name;
+  if (name == "tonemap" || name == "exposure") plan.namesToneMapping = true;
+  if (name == "tonemap" && !plan.weights) plan.needsColour = true;
+  if (name == "luminance" && !plan.weights) plan.weights = luminanceWeights(step.args);
+  const bool lightSide = stage == FilterStage::Light || (stage == FilterStage::Either && plan.importance.empty());
+  (lightSide ? plan.light : plan.importance).push_back(std::move(step));
+}
+
+ChainPlan planChain(const std::vector<std::string>& specs) {
+  ChainPlan plan;
+  for (const std::string& spec : specs) {
+    FilterStep step = parseFilterSpec(spec);
+    if (step.info->name == "none")
+      plan.defaultsOff = true;
+    else
+      addStep(plan, std::move(step));
   }
-  return y;
+  return plan;
+}
+
+// Luminance mode reduces colour while reading unless tone mapping needs the colour.
+ReadOptions readOptionsFor(const ChainPlan& plan, ColorMode mode) {
+  ReadOptions options;
+  if (mode == ColorMode::Luminance && !plan.needsColour) options.luminanceWeights = plan.weights.value_or(kRec709Weights);
+  return options;
+}
+
+// HDR rule (docs/filters.md): a float file with linear values above 1 and no tone
+// mapping named gets tonemap=reinhard, unless "none" turned defaults off.
+void addAutomaticToneMapping(ChainPlan& plan, const LinearImage& image, const std::string& path,
+                             ImportanceReport& report) {
+  if (!report.highDynamicRange || plan.namesToneMapping || plan.defaultsOff) return;
+  FilterStep step = parseFilterSpec("tonemap=reinhard");
+  step.spec += " (automatic: HDR input)";
+  plan.light.insert(plan.light.begin(), std::move(step));
+  report.warnings.push_back(path + ": high dynamic range (values up to " + std::to_string(image.peak) +
+                            "), tone mapped with tonemap=reinhard; name a tonemap or exposure filter, or "
+                            "'none', to choose");
+}
+
+void runSteps(const std::vector<FilterStep>& steps, FilterImage& image, std::vector<std::string>* log) {
+  for (const FilterStep& step : steps) {
+    step.run(image);
+    if (log) log->push_back(step.spec);
+  }
+}
+
+// Darkness of one channel of light, in place: 1 - clamp(light, 0, 1).
+cv::Mat darknessOf(cv::Mat light) {
+  cv::max(light, 0.0, light);
+  cv::min(light, 1.0, light);
+  cv::subtract(1.0, light, light);
+  return light;
+}
+
+ImportanceMap inkMap(cv::Mat values, const SamplingDomain& domain, const char* name, double r, double g, double b) {
+  ImportanceMap map;
+  map.values = std::move(values);
+  map.domain = domain;
+  map.name = name;
+  map.inkRgb[0] = r, map.inkRgb[1] = g, map.inkRgb[2] = b;
+  return map;
+}
+
+std::vector<cv::Mat> colourChannels(const cv::Mat& light) {
+  if (light.channels() == 1) return {light, light.clone(), light.clone()};
+  std::vector<cv::Mat> rgb;
+  cv::split(light, rgb);
+  return rgb;
+}
+
+// Full under-colour removal: black takes the grey part, the colour inks the rest.
+std::vector<ImportanceMap> cmykMaps(const cv::Mat& light, const SamplingDomain& domain) {
+  std::vector<cv::Mat> ink = colourChannels(light);
+  for (cv::Mat& channel : ink) channel = darknessOf(channel);
+  cv::Mat black = cv::min(cv::min(ink[0], ink[1]), ink[2]);
+  for (cv::Mat& channel : ink) channel -= black;
+  return {inkMap(ink[0], domain, "cyan", 0, 1, 1), inkMap(ink[1], domain, "magenta", 1, 0, 1),
+          inkMap(ink[2], domain, "yellow", 1, 1, 0), inkMap(black, domain, "black", 0, 0, 0)};
+}
+
+std::vector<ImportanceMap> darknessMaps(const FilterImage& light, ColorMode mode) {
+  if (mode == ColorMode::Cmyk) return cmykMaps(light.pixels, light.domain);
+  if (mode == ColorMode::Rgb) {
+    std::vector<cv::Mat> ink = colourChannels(light.pixels);
+    return {inkMap(darknessOf(ink[0]), light.domain, "cyan", 0, 1, 1),
+            inkMap(darknessOf(ink[1]), light.domain, "magenta", 1, 0, 1),
+            inkMap(darknessOf(ink[2]), light.domain, "yellow", 1, 1, 0)};
+  }
+  cv::Mat luminance = light.pixels;
+  if (luminance.channels() == 3)
+    cv::transform(luminance, luminance, cv::Matx13f(kRec709Weights[0], kRec709Weights[1], kRec709Weights[2]));
+  return {inkMap(darknessOf(luminance), light.domain, "ink", 0, 0, 0)};
+}
+
+// The sampler's precondition: finite and >= 0. Filters keep it; this is the last guard.
+// A crop view is copied out so the full-size buffer behind it is released.
+void finish(ImportanceMap& map) {
+  cv::patchNaNs(map.values, 0);
+  cv::max(map.values, 0.0, map.values);
+  if (!map.values.isContinuous()) map.values = map.values.clone();
 }
 
 }  // namespace
 
-std::vector<ImportanceMap> loadImportance(const std::string& path, const ImportanceOptions& /*options*/,
+std::vector<ImportanceMap> loadImportance(const std::string& path, const ImportanceOptions& options,
                                           ImportanceReport* report) {
-  const LinearImage image = readLinearImage(path);
-  ImportanceMap map;
-  cv::Mat luminance = linearLuminance(image);
-  map.values = 1.0f - cv::min(cv::max(luminance, 0.0f), 1.0f);
-  map.domain = SamplingDomain::forImage(map.values.cols, map.values.rows);
-  if (report) {
-    report->sourceWidth = image.pixels.cols;
-    report->sourceHeight = image.pixels.rows;
-    report->highDynamicRange = image.floatingPoint;
+  ImportanceReport local;
+  ImportanceReport& r = report ? *report : local;
+  ChainPlan plan = planChain(options.filters);  // bad specs fail before the file is read
+  LinearImage image = readLinearImage(path, readOptionsFor(plan, options.colorMode));
+  r.sourceWidth = image.pixels.cols;
+  r.sourceHeight = image.pixels.rows;
+  r.highDynamicRange = image.floatingPoint && image.peak > 1;
+  r.warnings.insert(r.warnings.end(), image.warnings.begin(), image.warnings.end());
+  r.steps.push_back("read " + std::to_string(image.bitsPerSample) + "-bit " +
+                    (image.floatingPoint ? "float" : "integer") + ", decoded " + image.decoding);
+  addAutomaticToneMapping(plan, image, path, r);
+
+  FilterImage light{image.pixels, SamplingDomain::forImage(image.pixels.cols, image.pixels.rows)};
+  image.pixels.release();
+  runSteps(plan.light, light, &r.steps);
+  std::vector<ImportanceMap> maps = darknessMaps(light, options.colorMode);
+  light.pixels.release();
+  for (size_t i = 0; i < maps.size(); ++i) {
+    FilterImage layer{maps[i].values, maps[i].domain};
+    runSteps(plan.importance, layer, i == 0 ? &r.steps : nullptr);
+    maps[i].values = layer.pixels;
+    maps[i].domain = layer.domain;
+    finish(maps[i]);
   }
-  return {map};
+  return maps;
 }
-
-}  // namespace stipple
-
-#include <OpenImageIO/imageio.h>
-
-#include "util/atomic_file.hpp"
-
-namespace stipple {
 
 void saveImportance(const ImportanceMap& map, const std::string& path) {
   AtomicFile file(path);
@@ -53,11 +169,11 @@ void saveImportance(const ImportanceMap& map, const std::string& path) {
   if (!out) throw UserError(path + ": cannot write an image of this type");
   const bool exr = path.size() >= 4 && path.substr(path.size() - 4) == ".exr";
   OIIO::ImageSpec spec(map.width(), map.height(), 1, exr ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT16);
-  cv::Mat pixels = map.values;
+  cv::Mat pixels = map.values.isContinuous() ? map.values : map.values.clone();
   if (!exr) {
     double peak = 0;
     cv::minMaxLoc(map.values, nullptr, &peak);
-    pixels = map.values / std::max(peak, 1e-30);  // PNG keeps the shape, scaled to [0, 1]
+    pixels = map.values / std::max(peak, 1e-30);  // PNG keeps the shape, scaled to [0, 1]; a zero map stays 0
   }
   if (!out->open(file.temporaryPath().string(), spec) ||
       !out->write_image(OIIO::TypeDesc::FLOAT, pixels.ptr<float>(0)) || !out->close())

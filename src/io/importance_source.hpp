@@ -1,5 +1,6 @@
 #pragma once
-// file -> importance map(s): OpenImageIO input, linear light, then the filter chain.
+// file -> importance map(s): OpenImageIO input, linear light, then the filter chain
+// (filters/filter.hpp: light filters, darkness = 1 - light per ink, importance filters).
 #include <string>
 #include <vector>
 
@@ -18,11 +19,15 @@ struct ImportanceOptions {
 
 struct ImportanceReport {
   std::vector<std::string> warnings;  // one line each (bad pixels found, defaults applied, ...)
-  bool highDynamicRange = false;
-  int sourceWidth = 0, sourceHeight = 0;
+  bool highDynamicRange = false;      // a float file with linear values above 1
+  int sourceWidth = 0, sourceHeight = 0;  // as displayed (orientation applied)
+  // What was done, in order: the decoding, then each filter run (automatic ones marked).
+  std::vector<std::string> steps;
 };
 
-// One map for Luminance, three (cyan, magenta, yellow inks) for Rgb, four for Cmyk.
+// One map for Luminance ("ink"), three for Rgb (cyan = 1 - R, magenta = 1 - G,
+// yellow = 1 - B), four for Cmyk (full under-colour removal: black = min(c, m, y),
+// each colour ink = its darkness - black), all in linear light.
 // Throws UserError with a one-line message naming the file on any bad input.
 std::vector<ImportanceMap> loadImportance(const std::string& path, const ImportanceOptions& options,
                                           ImportanceReport* report = nullptr);

@@ -1,0 +1,24 @@
+#include "filters/brightness.hpp"
+
+namespace stipple {
+
+namespace {
+
+// Brighter picture = less darkness: I - amount, clipped to [0, 1].
+void applyBrightness(FilterImage& image, const FilterArgs& args) {
+  image.pixels -= args.number("amount");
+  cv::max(image.pixels, 0.0, image.pixels);
+  cv::min(image.pixels, 1.0, image.pixels);
+}
+
+}  // namespace
+
+FilterInfo brightnessFilter() {
+  return {"brightness",
+          "Brightens (amount > 0) or darkens (amount < 0) the picture: importance - amount, clipped to [0, 1].",
+          FilterStage::Importance,
+          {numberParam("amount", "added to the brightness, in units of full white", 0, -1, 1)},
+          applyBrightness};
+}
+
+}  // namespace stipple

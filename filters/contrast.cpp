@@ -1,0 +1,25 @@
+#include "filters/contrast.hpp"
+
+namespace stipple {
+
+namespace {
+
+void applyContrast(FilterImage& image, const FilterArgs& args) {
+  const double factor = args.number("factor"), pivot = args.number("pivot");
+  image.pixels.convertTo(image.pixels, CV_32F, factor, pivot * (1 - factor));  // (I - pivot) * factor + pivot
+  cv::max(image.pixels, 0.0, image.pixels);
+  cv::min(image.pixels, 1.0, image.pixels);
+}
+
+}  // namespace
+
+FilterInfo contrastFilter() {
+  return {"contrast",
+          "Scales the importance about a pivot: (I - pivot) * factor + pivot, clipped to [0, 1]; "
+          "factor > 1 adds contrast.",
+          FilterStage::Importance,
+          {numberParam("factor", "contrast factor", 1, 0, 10), numberParam("pivot", "importance that stays fixed", 0.5, 0, 1)},
+          applyContrast};
+}
+
+}  // namespace stipple

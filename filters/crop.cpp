@@ -1,0 +1,46 @@
+#include "filters/crop.hpp"
+
+#include <string>
+
+#include "util/error.hpp"
+
+namespace stipple {
+
+namespace {
+
+cv::Rect cropRect(const cv::Mat& pixels, const FilterArgs& args) {
+  const int x = args.integer("x"), y = args.integer("y");
+  if (x >= pixels.cols || y >= pixels.rows)
+    throw UserError("filter crop: corner " + std::to_string(x) + "," + std::to_string(y) + " is outside the " +
+                    std::to_string(pixels.cols) + "x" + std::to_string(pixels.rows) + " image");
+  const int width = args.given("width") ? args.integer("width") : pixels.cols - x;
+  const int height = args.given("height") ? args.integer("height") : pixels.rows - y;
+  if (x + width > pixels.cols || y + height > pixels.rows)
+    throw UserError("filter crop: " + std::to_string(width) + "x" + std::to_string(height) + " at " +
+                    std::to_string(x) + "," + std::to_string(y) + " does not fit the " +
+                    std::to_string(pixels.cols) + "x" + std::to_string(pixels.rows) + " image");
+  return {x, y, width, height};
+}
+
+// A view, not a copy: later filters work on the crop only.
+void applyCrop(FilterImage& image, const FilterArgs& args) {
+  const cv::Rect r = cropRect(image.pixels, args);
+  image.pixels = image.pixels(r);
+  image.domain.origin = image.domain.origin + Vec2{static_cast<double>(r.x), static_cast<double>(r.y)};
+}
+
+}  // namespace
+
+FilterInfo cropFilter() {
+  return {"crop",
+          "Keeps a rectangle of the image. The sampling domain moves with it, so the crop gets exactly the "
+          "points the full image has inside it. Width and height default to the rest of the image.",
+          FilterStage::Either,
+          {wholeParam("x", "left edge, pixels", 0, 0, 1e6),
+           wholeParam("y", "top edge, pixels", 0, 0, 1e6),
+           wholeParam("width", "pixels", 0, 1, 1e6),
+           wholeParam("height", "pixels", 0, 1, 1e6)},
+          applyCrop};
+}
+
+}  // namespace stipple

@@ -1,0 +1,7 @@
+#pragma once
+#include "filters/filter.hpp"
+
+namespace stipple {
+// Geometry: a rectangle of the image; moves the sampling domain.
+FilterInfo cropFilter();
+}  // namespace stipple

@@ -1,0 +1,96 @@
+#pragma once
+// Importance filters: small transforms chained from the command line
+// (`--filter name=args`, docs/filters.md). Each filter lives in its own file and
+// declares its parameters once, in a FilterInfo; filters/registry.cpp lists them.
+//
+// The chain model: an image enters as linear light (1 or 3 channels). Light
+// filters (luminance weights, exposure, tone mapping) act there. At the first
+// importance filter, or at the end of the chain, the light becomes darkness,
+// 1 - clamp(light, 0, 1), one map per ink; importance filters (gamma, levels,
+// blur, ...) act on each map. Geometry filters (crop, resize) work in either stage.
+#include <opencv2/core.hpp>
+#include <string>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/sampler.hpp"
+
+namespace stipple {
+
+enum class FilterStage { Light, Importance, Either };
+
+struct FilterParam {
+  std::string name;
+  std::string help;
+  double defaultValue = 0;  // for a choice: the index of the default choice
+  double min = 0, max = 0;  // inclusive range of a number
+  bool integer = false;
+  std::vector<std::string> choices;  // non-empty: the value names one of these
+  std::string onlyFor;               // non-empty: only valid when the first (choice) parameter is this
+};
+
+// The image a filter transforms. Light stage: CV_32FC1 or CV_32FC3 (RGB) linear
+// light. Importance stage: CV_32FC1 importance, finite and >= 0 after each filter.
+// May be a view (ROI) of a larger buffer: filters write in place or replace it.
+struct FilterImage {
+  cv::Mat pixels;
+  SamplingDomain domain;
+};
+
+// Table rows: a number in [min, max], a whole number, a choice (default: the first).
+FilterParam numberParam(std::string name, std::string help, double defaultValue, double min, double max,
+                        std::string onlyFor = {});
+FilterParam wholeParam(std::string name, std::string help, double defaultValue, double min, double max);
+FilterParam choiceParam(std::string name, std::string help, std::vector<std::string> choices);
+
+class FilterArgs;
+using FilterFn = void (*)(FilterImage&, const FilterArgs&);
+
+struct FilterInfo {
+  std::string name;
+  std::string summary;
+  FilterStage stage = FilterStage::Importance;
+  std::vector<FilterParam> params;
+  FilterFn apply = nullptr;
+};
+
+// Parameter values of one filter step, each checked against its FilterParam.
+class FilterArgs {
+ public:
+  FilterArgs() = default;
+  explicit FilterArgs(const FilterInfo& info);
+  double number(std::string_view name) const;
+  int integer(std::string_view name) const { return static_cast<int>(number(name)); }
+  const std::string& choice(std::string_view name) const;
+  bool given(std::string_view name) const;
+  void set(std::string_view name, double value);  // marks the parameter as given
+
+ private:
+  const FilterParam& param(std::string_view name) const;
+  size_t index(std::string_view name) const;
+  const FilterInfo* info_ = nullptr;
+  std::vector<double> values_;
+  std::vector<bool> given_;
+};
+
+// One parsed `--filter` argument, ready to run.
+struct FilterStep {
+  const FilterInfo* info = nullptr;
+  FilterArgs args;
+  std::string spec;  // as the user wrote it
+  void run(FilterImage& image) const { info->apply(image, args); }
+};
+
+// Every filter, in the order of filters/registry.cpp.
+const std::vector<FilterInfo>& filterCatalogue();
+
+// `name`, `name=value` (the first parameter) or `name=key:value,key:value`.
+// Throws UserError with a one-line message on an unknown filter or parameter,
+// a malformed or out-of-range value, or a parameter given twice.
+FilterStep parseFilterSpec(const std::string& spec);
+
+// The catalogue as the Markdown reference section of docs/filters.md.
+std::string filterCatalogueMarkdown();
+
+}  // namespace stipple

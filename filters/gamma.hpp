@@ -1,0 +1,7 @@
+#pragma once
+#include "filters/filter.hpp"
+
+namespace stipple {
+// Importance: I^gamma.
+FilterInfo gammaFilter();
+}  // namespace stipple

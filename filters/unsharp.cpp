@@ -1,0 +1,29 @@
+#include "filters/unsharp.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+namespace stipple {
+
+namespace {
+
+// I + amount * (I - G_sigma * I); overshoots below 0 are clipped (importance cannot be
+// negative), overshoots above 1 are kept: they only mean more dots at the edge.
+void applyUnsharp(FilterImage& image, const FilterArgs& args) {
+  const double sigma = args.number("sigma"), amount = args.number("amount");
+  cv::Mat blurred;
+  cv::GaussianBlur(image.pixels, blurred, cv::Size(0, 0), sigma, sigma, cv::BORDER_REFLECT);
+  cv::addWeighted(image.pixels, 1 + amount, blurred, -amount, 0, image.pixels);
+  cv::max(image.pixels, 0.0, image.pixels);
+}
+
+}  // namespace
+
+FilterInfo unsharpFilter() {
+  return {"unsharp",
+          "Unsharp mask for edge emphasis: I + amount * (I - blur_sigma(I)), clipped below at 0.",
+          FilterStage::Importance,
+          {numberParam("sigma", "radius of the blur, pixels", 2, 0.1, 500), numberParam("amount", "strength", 1, 0, 20)},
+          applyUnsharp};
+}
+
+}  // namespace stipple
