@@ -7,8 +7,7 @@ namespace {
 // Brighter picture = less darkness: I - amount, clipped to [0, 1].
 void applyBrightness(FilterImage& image, const FilterArgs& args) {
   image.pixels -= args.number("amount");
-  cv::max(image.pixels, 0.0, image.pixels);
-  cv::min(image.pixels, 1.0, image.pixels);
+  clampValues(image.pixels, 0, 1);
 }
 
 }  // namespace

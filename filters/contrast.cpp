@@ -7,8 +7,7 @@ namespace {
 void applyContrast(FilterImage& image, const FilterArgs& args) {
   const double factor = args.number("factor"), pivot = args.number("pivot");
   image.pixels.convertTo(image.pixels, CV_32F, factor, pivot * (1 - factor));  // (I - pivot) * factor + pivot
-  cv::max(image.pixels, 0.0, image.pixels);
-  cv::min(image.pixels, 1.0, image.pixels);
+  clampValues(image.pixels, 0, 1);
 }
 
 }  // namespace

@@ -55,6 +55,12 @@ void FilterArgs::set(std::string_view name, double value) {
   given_[i] = true;
 }
 
+void clampValues(cv::Mat& pixels, double lo, double hi) {
+  cv::Mat samples = pixels.reshape(1);  // a scalar bound acts on the first channel only otherwise
+  cv::max(samples, lo, samples);
+  cv::min(samples, hi, samples);
+}
+
 namespace {
 
 const FilterInfo& findFilter(const std::string& name) {
@@ -170,7 +176,8 @@ std::string describeRange(const FilterParam& p) {
 }
 
 std::string describeDefault(const FilterParam& p) {
-  return p.choices.empty() ? formatNumber(p.defaultValue) : p.choices.at(static_cast<size_t>(p.defaultValue));
+  if (!p.choices.empty()) return p.choices.at(static_cast<size_t>(p.defaultValue));
+  return p.defaultValue < p.min ? "not set" : formatNumber(p.defaultValue);  // e.g. crop's width: the rest
 }
 
 }  // namespace

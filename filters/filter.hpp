@@ -90,6 +90,9 @@ const std::vector<FilterInfo>& filterCatalogue();
 // a malformed or out-of-range value, or a parameter given twice.
 FilterStep parseFilterSpec(const std::string& spec);
 
+// Clips every channel of `pixels` to [lo, hi], in place (also for ROI views).
+void clampValues(cv::Mat& pixels, double lo, double hi);
+
 // The catalogue as the Markdown reference section of docs/filters.md.
 std::string filterCatalogueMarkdown();
 

@@ -10,8 +10,7 @@ void applyLevels(FilterImage& image, const FilterArgs& args) {
   const double black = args.number("black"), white = args.number("white");
   if (white <= black) throw UserError("filter levels: white must be above black");
   image.pixels.convertTo(image.pixels, CV_32F, 1 / (white - black), -black / (white - black));
-  cv::max(image.pixels, 0.0, image.pixels);
-  cv::min(image.pixels, 1.0, image.pixels);
+  clampValues(image.pixels, 0, 1);
 }
 
 }  // namespace

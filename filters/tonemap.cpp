@@ -32,7 +32,7 @@ void toneMapWithOpenCv(cv::Mat& light, const FilterArgs& args) {
 
 // Each channel c -> log(1 + c) / log(1 + max): the brightest value becomes white.
 void toneMapLog(cv::Mat& light, double peak) {
-  cv::Mat shifted = light + 1.0;
+  cv::Mat shifted = light + cv::Scalar::all(1.0);
   cv::log(shifted, light);
   light *= 1.0 / std::log1p(peak);
 }
@@ -46,8 +46,7 @@ void applyTonemap(FilterImage& image, const FilterArgs& args) {
     toneMapLog(image.pixels, peak);
   else
     toneMapWithOpenCv(image.pixels, args);
-  cv::max(image.pixels, 0.0, image.pixels);
-  cv::min(image.pixels, 1.0, image.pixels);
+  clampValues(image.pixels, 0, 1);
 }
 
 }  // namespace

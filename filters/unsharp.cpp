@@ -2,6 +2,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <cmath>
+
 namespace stipple {
 
 namespace {
@@ -13,7 +15,7 @@ void applyUnsharp(FilterImage& image, const FilterArgs& args) {
   cv::Mat blurred;
   cv::GaussianBlur(image.pixels, blurred, cv::Size(0, 0), sigma, sigma, cv::BORDER_REFLECT);
   cv::addWeighted(image.pixels, 1 + amount, blurred, -amount, 0, image.pixels);
-  cv::max(image.pixels, 0.0, image.pixels);
+  clampValues(image.pixels, 0, HUGE_VALF);
 }
 
 }  // namespace

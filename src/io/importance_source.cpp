@@ -3,6 +3,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 
 #include "filters/filter.hpp"
@@ -78,8 +79,7 @@ void runSteps(const std::vector<FilterStep>& steps, FilterImage& image, std::vec
 
 // Darkness of one channel of light, in place: 1 - clamp(light, 0, 1).
 cv::Mat darknessOf(cv::Mat light) {
-  cv::max(light, 0.0, light);
-  cv::min(light, 1.0, light);
+  clampValues(light, 0, 1);
   cv::subtract(1.0, light, light);
   return light;
 }
@@ -128,7 +128,7 @@ std::vector<ImportanceMap> darknessMaps(const FilterImage& light, ColorMode mode
 // A crop view is copied out so the full-size buffer behind it is released.
 void finish(ImportanceMap& map) {
   cv::patchNaNs(map.values, 0);
-  cv::max(map.values, 0.0, map.values);
+  clampValues(map.values, 0, HUGE_VALF);
   if (!map.values.isContinuous()) map.values = map.values.clone();
 }
 

@@ -1,0 +1,19 @@
+#include <gtest/gtest.h>
+
+#include "tests/filter_test_support.hpp"
+
+namespace stipple {
+namespace {
+
+TEST(BrightnessFilter, ABrighterPictureHasLessDarkness) {
+  EXPECT_NEAR(testing::at(testing::filtered("brightness=0.2", testing::constant(1, 1, 0.5f)), 0, 0), 0.3f, 1e-6f);
+  EXPECT_NEAR(testing::at(testing::filtered("brightness=-0.2", testing::constant(1, 1, 0.5f)), 0, 0), 0.7f, 1e-6f);
+}
+
+TEST(BrightnessFilter, ClipsToZeroOne) {
+  EXPECT_FLOAT_EQ(testing::at(testing::filtered("brightness=0.5", testing::constant(1, 1, 0.2f)), 0, 0), 0.0f);
+  EXPECT_FLOAT_EQ(testing::at(testing::filtered("brightness=-0.5", testing::constant(1, 1, 0.8f)), 0, 0), 1.0f);
+}
+
+}  // namespace
+}  // namespace stipple

@@ -1,0 +1,21 @@
+#include <gtest/gtest.h>
+
+#include "tests/filter_test_support.hpp"
+
+namespace stipple {
+namespace {
+
+TEST(ContrastFilter, ScalesAboutThePivot) {
+  EXPECT_NEAR(testing::at(testing::filtered("contrast=2", testing::constant(1, 1, 0.6f)), 0, 0), 0.7f, 1e-6f);
+  EXPECT_NEAR(testing::at(testing::filtered("contrast=2", testing::constant(1, 1, 0.5f)), 0, 0), 0.5f, 1e-6f);
+  EXPECT_NEAR(testing::at(testing::filtered("contrast=factor:0.5,pivot:0", testing::constant(1, 1, 0.6f)), 0, 0),
+              0.3f, 1e-6f);
+}
+
+TEST(ContrastFilter, ClipsToZeroOne) {
+  EXPECT_FLOAT_EQ(testing::at(testing::filtered("contrast=10", testing::constant(1, 1, 0.9f)), 0, 0), 1.0f);
+  EXPECT_FLOAT_EQ(testing::at(testing::filtered("contrast=10", testing::constant(1, 1, 0.1f)), 0, 0), 0.0f);
+}
+
+}  // namespace
+}  // namespace stipple

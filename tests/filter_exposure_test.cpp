@@ -1,0 +1,14 @@
+#include <gtest/gtest.h>
+
+#include "tests/filter_test_support.hpp"
+
+namespace stipple {
+namespace {
+
+TEST(ExposureFilter, OneStopDoublesTheLight) {
+  EXPECT_FLOAT_EQ(testing::at(testing::filtered("exposure=1", testing::constant(1, 1, 0.2f)), 0, 0), 0.4f);
+  EXPECT_FLOAT_EQ(testing::at(testing::filtered("exposure=-2", testing::constant(1, 1, 8.0f)), 0, 0), 2.0f);
+}
+
+}  // namespace
+}  // namespace stipple

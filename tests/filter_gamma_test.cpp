@@ -1,0 +1,21 @@
+#include <gtest/gtest.h>
+
+#include "tests/filter_test_support.hpp"
+
+namespace stipple {
+namespace {
+using testing::constant;
+using testing::filtered;
+
+TEST(GammaFilter, SquaresAQuarterToOneSixteenth) {
+  EXPECT_NEAR(testing::at(filtered("gamma=2", constant(3, 2, 0.25f)), 2, 1), 0.0625f, 1e-6f);
+}
+
+TEST(GammaFilter, KeepsBlackAndWhiteAndLightensMidtones) {
+  EXPECT_FLOAT_EQ(testing::at(filtered("gamma=1.8", constant(1, 1, 0.0f)), 0, 0), 0.0f);
+  EXPECT_FLOAT_EQ(testing::at(filtered("gamma=1.8", constant(1, 1, 1.0f)), 0, 0), 1.0f);
+  EXPECT_LT(testing::at(filtered("gamma=1.8", constant(1, 1, 0.5f)), 0, 0), 0.5f);
+}
+
+}  // namespace
+}  // namespace stipple

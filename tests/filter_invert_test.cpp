@@ -1,0 +1,20 @@
+#include <gtest/gtest.h>
+
+#include "tests/filter_test_support.hpp"
+
+namespace stipple {
+namespace {
+
+TEST(InvertFilter, TurnsDarknessIntoLightness) {
+  EXPECT_NEAR(testing::at(testing::filtered("invert", testing::constant(1, 1, 0.3f)), 0, 0), 0.7f, 1e-6f);
+}
+
+TEST(InvertFilter, TwiceIsTheIdentity) {
+  const cv::Mat original = testing::randomMap(17, 9);
+  const FilterImage once = testing::filtered("invert", original.clone());
+  const FilterImage twice = testing::filtered("invert", once.pixels.clone());
+  EXPECT_LT(cv::norm(twice.pixels, original, cv::NORM_INF), 1e-6);
+}
+
+}  // namespace
+}  // namespace stipple

@@ -1,0 +1,24 @@
+#include <gtest/gtest.h>
+
+#include "tests/filter_test_support.hpp"
+#include "util/error.hpp"
+
+namespace stipple {
+namespace {
+
+cv::Mat rgb(float r, float g, float b) { return cv::Mat(2, 2, CV_32FC3, cv::Scalar(r, g, b)); }
+
+TEST(LuminanceFilter, DefaultWeightsAreRec709) {
+  const FilterImage y = testing::filtered("luminance", rgb(1, 0, 0));
+  EXPECT_EQ(y.pixels.channels(), 1);
+  EXPECT_NEAR(testing::at(y, 1, 1), 0.2126f, 1e-5f);
+}
+
+TEST(LuminanceFilter, WeightsAreNormalisedSoWhiteStaysWhite) {
+  EXPECT_NEAR(testing::at(testing::filtered("luminance=r:1,g:1,b:0", rgb(1, 1, 1)), 0, 0), 1.0f, 1e-6f);
+  EXPECT_NEAR(testing::at(testing::filtered("luminance=r:1,g:0,b:0", rgb(0.3f, 0.9f, 0.9f)), 0, 0), 0.3f, 1e-6f);
+  EXPECT_THROW(testing::filtered("luminance=r:0,g:0,b:0", rgb(1, 1, 1)), UserError);
+}
+
+}  // namespace
+}  // namespace stipple

@@ -1,0 +1,30 @@
+#include <gtest/gtest.h>
+
+#include "tests/filter_test_support.hpp"
+#include "util/error.hpp"
+
+namespace stipple {
+namespace {
+
+TEST(ResizeFilter, HalvesTheSizeKeepsTheMeanAndScalesTheDomain) {
+  const cv::Mat original = testing::randomMap(40, 30);
+  FilterImage image{original.clone(), SamplingDomain{100, {10, 4}}};
+  parseFilterSpec("resize=0.5").run(image);
+  EXPECT_EQ(image.pixels.cols, 20);
+  EXPECT_EQ(image.pixels.rows, 15);
+  EXPECT_NEAR(cv::mean(image.pixels)[0], cv::mean(original)[0], 1e-5);
+  EXPECT_DOUBLE_EQ(image.domain.referenceSize, 50);
+  EXPECT_DOUBLE_EQ(image.domain.origin.x, 5);
+  EXPECT_DOUBLE_EQ(image.domain.origin.y, 2);
+}
+
+TEST(ResizeFilter, AWidthKeepsTheAspectRatio) {
+  const FilterImage image = testing::filtered("resize=width:80", testing::randomMap(40, 30));
+  EXPECT_EQ(image.pixels.cols, 80);
+  EXPECT_EQ(image.pixels.rows, 60);
+  EXPECT_DOUBLE_EQ(image.domain.referenceSize, 80);
+  EXPECT_THROW(testing::filtered("resize=width:80,height:10", testing::randomMap(40, 30)), UserError);
+}
+
+}  // namespace
+}  // namespace stipple
