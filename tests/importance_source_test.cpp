@@ -1,0 +1,216 @@
+// File to importance maps end to end (src/io/importance_source.cpp): every input
+// format written by OpenImageIO in the test, the chain model, the HDR rule, inks.
+#include "io/importance_source.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+
+#include "core/max_pyramid.hpp"
+#include "core/sampler.hpp"
+#include "filters/tonemap.hpp"
+#include "io/image_input.hpp"
+#include "tests/filter_test_support.hpp"
+#include "util/error.hpp"
+
+namespace stipple {
+namespace {
+using testing::TempDir;
+using testing::writeImage;
+
+// A 4x2 grey ramp in linear light: the known answer is importance = 1 - value.
+const std::vector<float> kLinearRamp{0.0f, 0.1f, 0.25f, 0.5f, 0.6f, 0.75f, 0.9f, 1.0f};
+
+std::vector<float> srgbEncoded(const std::vector<float>& linear) {
+  std::vector<float> out;
+  for (float v : linear) out.push_back(v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1 / 2.4f) - 0.055f);
+  return out;
+}
+
+void expectDarkness(const cv::Mat& values, const std::vector<float>& linear, float tolerance) {
+  ASSERT_EQ(values.total(), linear.size());
+  for (int i = 0; i < static_cast<int>(linear.size()); ++i)
+    EXPECT_NEAR(values.at<float>(i / values.cols, i % values.cols), 1 - linear[i], tolerance) << "pixel " << i;
+}
+
+std::vector<ImportanceMap> load(const std::string& path, std::vector<std::string> filters = {},
+                                ColorMode mode = ColorMode::Luminance, ImportanceReport* report = nullptr) {
+  return loadImportance(path, ImportanceOptions{std::move(filters), mode}, report);
+}
+
+struct Format {
+  const char* file;
+  OIIO::TypeDesc type;
+  bool encoded;     // integer: stored sRGB-encoded
+  float tolerance;  // quantisation of the format
+};
+
+class EveryFormat : public ::testing::TestWithParam<Format> {};
+
+TEST_P(EveryFormat, GivesTheDarknessOfTheLinearLight) {
+  const Format f = GetParam();
+  TempDir dir;
+  std::vector<float> rgb;
+  for (float v : f.encoded ? srgbEncoded(kLinearRamp) : kLinearRamp) rgb.insert(rgb.end(), {v, v, v});
+  writeImage(dir.file(f.file), 4, 2, 3, f.type, rgb);
+  ImportanceReport report;
+  const std::vector<ImportanceMap> maps = load(dir.file(f.file), {}, ColorMode::Luminance, &report);
+  ASSERT_EQ(maps.size(), 1u);
+  expectDarkness(maps[0].values, kLinearRamp, f.tolerance);
+  EXPECT_FALSE(report.highDynamicRange);
+  EXPECT_DOUBLE_EQ(maps[0].domain.referenceSize, 4);
+}
+
+// The built binary reads the same file and writes the map it will sample.
+TEST_P(EveryFormat, TheBinarySavesTheSameImportance) {
+  const Format f = GetParam();
+  TempDir dir;
+  std::vector<float> rgb;
+  for (float v : f.encoded ? srgbEncoded(kLinearRamp) : kLinearRamp) rgb.insert(rgb.end(), {v, v, v});
+  writeImage(dir.file(f.file), 4, 2, 3, f.type, rgb);
+  const std::string command = std::string(STIPPLE_EXE) + " -q " + dir.file(f.file) + " -o " + dir.file("out.csv") +
+                              " -n 10 --save-importance " + dir.file("saved.exr");
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  const LinearImage saved = readLinearImage(dir.file("saved.exr"));
+  expectDarkness(saved.pixels, kLinearRamp, f.tolerance);
+}
+
+INSTANTIATE_TEST_SUITE_P(Importance, EveryFormat,
+                         ::testing::Values(Format{"ramp.png", OIIO::TypeDesc::UINT8, true, 4e-3f},
+                                           Format{"ramp.tif", OIIO::TypeDesc::UINT16, true, 1e-4f},
+                                           Format{"ramp.exr", OIIO::TypeDesc::FLOAT, false, 1e-6f},
+                                           Format{"ramp.hdr", OIIO::TypeDesc::FLOAT, false, 8e-3f}),
+                         [](const auto& p) { return std::string(p.param.file).substr(5); });
+
+// Five decades: a sky from 0.01 to 10 and a bright sun at 1000.
+std::string writeHdrScene(const TempDir& dir, const std::string& name) {
+  std::vector<float> grey;
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 32; ++x) grey.push_back(x >= 28 && y < 4 ? 1000.0f : 0.01f * std::pow(1000.0f, x / 31.0f));
+  writeImage(dir.file(name), 32, 8, 1, OIIO::TypeDesc::FLOAT, grey);
+  return dir.file(name);
+}
+
+TEST(HdrRule, AFloatFileAboveOneIsToneMappedAutomaticallyAndSaysSo) {
+  TempDir dir;
+  ImportanceReport report;
+  const std::vector<ImportanceMap> maps = load(writeHdrScene(dir, "sun.exr"), {}, ColorMode::Luminance, &report);
+  EXPECT_TRUE(report.highDynamicRange);
+  ASSERT_GE(report.steps.size(), 2u);
+  EXPECT_EQ(report.steps[1], "tonemap=reinhard (automatic: HDR input)");
+  ASSERT_EQ(report.warnings.size(), 1u);
+  EXPECT_NE(report.warnings[0].find("tone mapped with tonemap=reinhard"), std::string::npos);
+  // Without it the whole sky (>= 1 above x ~ 21) would be white: no dots at all.
+  EXPECT_GT(maps[0].values.at<float>(6, 24), 0.05f);
+}
+
+TEST(HdrRule, NoneGivesExactlyTheClampedDarkness) {
+  TempDir dir;
+  const std::string path = writeHdrScene(dir, "sun.exr");
+  ImportanceReport report;
+  const cv::Mat values = load(path, {"none"}, ColorMode::Luminance, &report)[0].values;
+  EXPECT_EQ(report.steps.size(), 1u);  // only the read
+  const LinearImage light = readLinearImage(path);
+  for (int y = 0; y < values.rows; ++y)
+    for (int x = 0; x < values.cols; ++x)
+      EXPECT_FLOAT_EQ(values.at<float>(y, x), 1 - std::clamp(light.pixels.at<float>(y, x), 0.0f, 1.0f));
+}
+
+TEST(HdrRule, ANamedExposureReplacesTheDefault) {
+  TempDir dir;
+  ImportanceReport report;
+  load(writeHdrScene(dir, "sun.exr"), {"exposure=-10"}, ColorMode::Luminance, &report);
+  EXPECT_EQ(report.steps, (std::vector<std::string>{report.steps[0], "exposure=-10"}));
+  EXPECT_TRUE(report.warnings.empty());
+}
+
+TEST(HdrRule, EightBitFilesNeverReachToneMapping) {
+  TempDir dir;
+  writeImage(dir.file("w.png"), 2, 2, 3, OIIO::TypeDesc::UINT8, std::vector<float>(12, 1.0f));
+  const long before = toneMappingRuns();
+  ImportanceReport report;
+  load(dir.file("w.png"), {"gamma=2", "blur=1"}, ColorMode::Luminance, &report);
+  load(dir.file("w.png"), {}, ColorMode::Rgb);
+  EXPECT_EQ(toneMappingRuns(), before);
+  EXPECT_EQ(report.steps, (std::vector<std::string>{"read 8-bit integer, decoded sRGB", "gamma=2", "blur=1"}));
+}
+
+TEST(Chain, RunsOnlyWhatItNamesInTheGivenOrder) {
+  TempDir dir;
+  writeImage(dir.file("g.exr"), 1, 1, 1, OIIO::TypeDesc::FLOAT, {0.5f});
+  // darkness 0.5 -> gamma 2 -> 0.25 -> invert -> 0.75; the other order: 0.5 -> 0.5 -> 0.25.
+  EXPECT_NEAR(load(dir.file("g.exr"), {"gamma=2", "invert"})[0].values.at<float>(0, 0), 0.75f, 1e-6f);
+  EXPECT_NEAR(load(dir.file("g.exr"), {"invert", "gamma=2"})[0].values.at<float>(0, 0), 0.25f, 1e-6f);
+}
+
+TEST(Chain, ALightFilterAfterAnImportanceFilterIsAUserError) {
+  TempDir dir;
+  writeImage(dir.file("g.exr"), 1, 1, 1, OIIO::TypeDesc::FLOAT, {0.5f});
+  EXPECT_THROW(load(dir.file("g.exr"), {"gamma=2", "exposure=1"}), UserError);
+  EXPECT_THROW(load(dir.file("g.exr"), {"blurr"}), UserError);
+}
+
+TEST(Inks, RgbGivesCyanMagentaYellowFromTheChannels) {
+  TempDir dir;
+  writeImage(dir.file("c.exr"), 1, 1, 3, OIIO::TypeDesc::FLOAT, {0.2f, 0.5f, 0.9f});
+  const std::vector<ImportanceMap> maps = load(dir.file("c.exr"), {"gamma=1"}, ColorMode::Rgb);
+  ASSERT_EQ(maps.size(), 3u);
+  EXPECT_EQ(maps[0].name, "cyan");
+  EXPECT_EQ(maps[2].name, "yellow");
+  EXPECT_NEAR(maps[0].values.at<float>(0, 0), 0.8f, 1e-6f);
+  EXPECT_NEAR(maps[1].values.at<float>(0, 0), 0.5f, 1e-6f);
+  EXPECT_NEAR(maps[2].values.at<float>(0, 0), 0.1f, 1e-6f);
+  EXPECT_EQ(maps[1].inkRgb[0], 1);
+  EXPECT_EQ(maps[1].inkRgb[1], 0);
+}
+
+TEST(Inks, CmykPutsTheGreyPartIntoBlack) {
+  TempDir dir;
+  writeImage(dir.file("c.exr"), 1, 1, 3, OIIO::TypeDesc::FLOAT, {0.2f, 0.5f, 0.9f});
+  const std::vector<ImportanceMap> maps = load(dir.file("c.exr"), {}, ColorMode::Cmyk);
+  ASSERT_EQ(maps.size(), 4u);
+  EXPECT_EQ(maps[3].name, "black");
+  EXPECT_NEAR(maps[3].values.at<float>(0, 0), 0.1f, 1e-6f);  // min(0.8, 0.5, 0.1)
+  EXPECT_NEAR(maps[0].values.at<float>(0, 0), 0.7f, 1e-6f);
+  EXPECT_NEAR(maps[1].values.at<float>(0, 0), 0.4f, 1e-6f);
+  EXPECT_NEAR(maps[2].values.at<float>(0, 0), 0.0f, 1e-6f);
+}
+
+TEST(ZeroImportance, AWhiteImageGivesAZeroMapNotACrash) {
+  TempDir dir;
+  writeImage(dir.file("w.png"), 8, 8, 1, OIIO::TypeDesc::UINT8, std::vector<float>(64, 1.0f));
+  const std::vector<ImportanceMap> maps = load(dir.file("w.png"), {"blur=2", "unsharp=1", "gamma=2", "dog"});
+  EXPECT_EQ(cv::countNonZero(maps[0].values), 0);
+  saveImportance(maps[0], dir.file("zero.png"));  // scaled by the peak: must not divide by zero
+  EXPECT_EQ(cv::norm(readLinearImage(dir.file("zero.png")).pixels, cv::NORM_INF), 0);
+  const std::string command = std::string(STIPPLE_EXE) + " " + dir.file("w.png") + " -o " + dir.file("w.csv") +
+                              " 2> " + dir.file("err.txt");
+  std::system(command.c_str());
+  std::ifstream err(dir.file("err.txt"));
+  const std::string message((std::istreambuf_iterator<char>(err)), {});
+  EXPECT_NE(message.find("importance is zero everywhere"), std::string::npos) << message;
+}
+
+// A crop through the chain samples exactly the full image's points inside it.
+TEST(CropInvariance, TheCropSeesTheFullImagesPoints) {
+  TempDir dir;
+  std::vector<float> noise(64 * 48);
+  cv::Mat(48, 64, CV_32FC1, noise.data()) = testing::randomMap(64, 48, 7);
+  writeImage(dir.file("n.exr"), 64, 48, 1, OIIO::TypeDesc::FLOAT, noise);
+  const ImportanceMap full = load(dir.file("n.exr"))[0];
+  const ImportanceMap crop = load(dir.file("n.exr"), {"crop=x:16,y:8,width:32,height:24"})[0];
+  EXPECT_DOUBLE_EQ(crop.domain.origin.x, 16);
+  const SampleSet all = sampleByMagnitude(MaxPyramid(full.view()), 20000, full.domain);
+  const SampleSet part = sampleByMagnitude(MaxPyramid(crop.view()), 20000, crop.domain);
+  size_t inside = 0;
+  for (const Sample& s : all.samples)
+    inside += s.position.x >= 16 && s.position.x < 48 && s.position.y >= 8 && s.position.y < 32;
+  EXPECT_GT(inside, 100u);
+  EXPECT_EQ(part.samples.size(), inside);
+}
+
+}  // namespace
+}  // namespace stipple
