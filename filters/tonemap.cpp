@@ -1,6 +1,7 @@
 #include "filters/tonemap.hpp"
 
 #include <opencv2/imgproc.hpp>
+#include <opencv2/core/utils/logger.hpp>
 #include <opencv2/photo.hpp>
 
 #include <atomic>
@@ -25,7 +26,11 @@ cv::Ptr<cv::Tonemap> openCvOperator(const FilterArgs& args) {
 void toneMapWithOpenCv(cv::Mat& light, const FilterArgs& args) {
   cv::Mat bgr, mapped;
   cv::cvtColor(light, bgr, light.channels() == 1 ? cv::COLOR_GRAY2BGR : cv::COLOR_RGB2BGR);
+  // OpenCV's own operators log a deprecation warning about their internal
+  // multi-channel arithmetic; it is not about our input, so keep stderr clean.
+  const auto level = cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
   openCvOperator(args)->process(bgr, mapped);
+  cv::utils::logging::setLogLevel(level);
   cv::patchNaNs(mapped, 0);  // the operators take logarithms; a black pixel must not poison the map
   cv::cvtColor(mapped, light, light.channels() == 1 ? cv::COLOR_BGR2GRAY : cv::COLOR_BGR2RGB);
 }
