@@ -24,6 +24,7 @@ find_package(nlohmann_json CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(Threads REQUIRED)
+find_package(pugixml REQUIRED)
 
 # The core: tiling, F-codes, sampler, lookup table, point sets, metrics. No I/O libraries.
 file(GLOB STIPPLE_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
@@ -38,7 +39,7 @@ list(FILTER STIPPLE_ADAPTER_SOURCES EXCLUDE REGEX "src/cli/main\\.cpp$")
 add_library(stipple_adapters STATIC ${STIPPLE_ADAPTER_SOURCES})
 target_include_directories(stipple_adapters PUBLIC src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stipple_adapters PUBLIC stipple_core ${OpenCV_LIBS} OpenImageIO::OpenImageIO
-  PkgConfig::CAIRO CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+  PkgConfig::CAIRO CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads pugixml::pugixml)
 target_include_directories(stipple_adapters SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 
 add_executable(stipple src/cli/main.cpp)

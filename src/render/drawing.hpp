@@ -25,6 +25,11 @@ struct Drawing {
   bool invert = false;        // white marks on black paper
 };
 
+// A raster halftone (any method of the comparisons) as a layer of points:
+// one point at the centre of every pixel of `dots` (CV_8UC1) that is not 0,
+// so every style can draw a dithered image too.
+Layer rasterLayer(const cv::Mat& dots, const ImportanceMap* map);
+
 // Physical size and format of the output; unset sizes follow the map's pixels at `dpi`.
 struct OutputOptions {
   std::string style = "dots";
@@ -32,11 +37,29 @@ struct OutputOptions {
   std::optional<double> widthMm, heightMm;
   double dpi = 96;
   bool plotter = false;  // pen-plotter paths in a travel-optimised order (SVG)
+  double plotterSeconds = 4;  // time limit of the tour improvement
 };
+
+// Pen-up travel of the plotter order, from the home corner (0, 0) and back,
+// before (the sampler's order) and after optimisation.
+struct PlotterReport {
+  size_t marks = 0;
+  double travelBeforeMm = 0, travelAfterMm = 0;
+  double seconds = 0;
+};
+
+struct DrawingReport {
+  size_t marks = 0;
+  std::optional<PlotterReport> plotter;  // set when OutputOptions::plotter
+};
+
+// One line for stderr, e.g. "plotter: 20000 marks, pen-up travel 51234 mm -> 8123 mm (0.4 s)".
+std::string describe(const PlotterReport& report);
 
 // Draws to path by extension: .svg .pdf .png, or .csv (x,y,radius per mark);
 // "-" writes SVG to stdout. Written atomically. Throws UserError on bad options.
-void writeDrawing(const Drawing& drawing, const std::string& path, const OutputOptions& options);
+// options.style is a style name or a preset FILE.txt (see styles/style.hpp).
+DrawingReport writeDrawing(const Drawing& drawing, const std::string& path, const OutputOptions& options);
 
 // The output formats writeDrawing accepts, for early checks of -o.
 bool isSupportedOutput(const std::string& path);

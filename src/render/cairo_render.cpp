@@ -1,0 +1,122 @@
+// PDF and PNG through Cairo, from the same marks as the SVG text.
+#include <cairo-pdf.h>
+#include <cairo.h>
+
+#include <cmath>
+
+#include "render/scene.hpp"
+#include "util/error.hpp"
+
+namespace stipple {
+
+namespace {
+
+void tracePolyline(cairo_t* cr, const Polyline& line, bool closed) {
+  if (line.empty()) return;
+  cairo_move_to(cr, line[0].x, line[0].y);
+  for (size_t i = 1; i < line.size(); ++i) cairo_line_to(cr, line[i].x, line[i].y);
+  if (closed) cairo_close_path(cr);
+}
+
+// Circles and ellipses as true arcs (Cairo keeps them as Béziers in PDF);
+// the rest as their outline polygons.
+void traceMark(cairo_t* cr, const MarkLayer& layer, const Mark& m) {
+  switch (layer.shape) {
+    case MarkShape::Circle:
+      cairo_new_sub_path(cr);
+      cairo_arc(cr, m.center.x, m.center.y, m.radius, 0, 2 * kPi);
+      return;
+    case MarkShape::Ellipse:
+      cairo_save(cr);  // the path stays in device space; only the transform is restored
+      cairo_translate(cr, m.center.x, m.center.y);
+      cairo_rotate(cr, m.angle);
+      cairo_scale(cr, m.radius, m.radius / m.aspect);
+      cairo_new_sub_path(cr);
+      cairo_arc(cr, 0, 0, 1, 0, 2 * kPi);
+      cairo_restore(cr);
+      return;
+    case MarkShape::Stroke:
+      tracePolyline(cr, markOutlines(layer, m, 1).front(), false);
+      return;
+    case MarkShape::Square:
+    case MarkShape::Glyph:
+      for (const Polyline& contour : markOutlines(layer, m, 1)) tracePolyline(cr, contour, true);
+      return;
+  }
+}
+
+void setInk(cairo_t* cr, const Scene& scene, const MarkLayer& layer) {
+  const RGB ink = scene.inkOf(layer);
+  cairo_set_source_rgb(cr, ink.r, ink.g, ink.b);
+  if (scene.blendsLayers()) cairo_set_operator(cr, scene.invert ? CAIRO_OPERATOR_SCREEN : CAIRO_OPERATOR_MULTIPLY);
+}
+
+void drawPenLayer(cairo_t* cr, const Scene& scene, const PenLayer& pen) {
+  for (size_t k = 0; k < pen.paths.size(); ++k) tracePolyline(cr, pen.paths[k], pen.closed[k]);
+  cairo_set_line_width(cr, scene.penWidth);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  cairo_stroke(cr);
+}
+
+void drawMarkLayer(cairo_t* cr, const MarkLayer& layer) {
+  for (const Mark& m : layer.marks) traceMark(cr, layer, m);
+  if (layer.shape != MarkShape::Stroke) return cairo_fill(cr);
+  cairo_set_line_width(cr, layer.strokeWidth);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+  cairo_stroke(cr);
+}
+
+// Draws the scene into a context whose user space is map pixels.
+void drawScene(cairo_t* cr, const Scene& scene) {
+  const RGB paper = scene.paper();
+  cairo_set_source_rgb(cr, paper.r, paper.g, paper.b);
+  cairo_paint(cr);
+  for (size_t i = 0; i < scene.layers.size(); ++i) {
+    setInk(cr, scene, scene.layers[i]);
+    if (scene.plotter) drawPenLayer(cr, scene, scene.pen[i]);
+    else drawMarkLayer(cr, scene.layers[i]);
+  }
+}
+
+// Maps map pixels onto a surface of the page's size in `unitsPerMm`.
+void placeOnPage(cairo_t* cr, const Page& page, double unitsPerMm) {
+  const Vec2 offset = page.offsetMm();
+  cairo_translate(cr, offset.x * unitsPerMm, offset.y * unitsPerMm);
+  cairo_scale(cr, page.mmPerPixel() * unitsPerMm, page.mmPerPixel() * unitsPerMm);
+}
+
+void check(cairo_status_t status, const std::string& path) {
+  if (status != CAIRO_STATUS_SUCCESS) throw UserError(path + ": " + cairo_status_to_string(status));
+}
+
+}  // namespace
+
+void writePdf(const Scene& scene, const std::string& path) {
+  cairo_surface_t* surface = cairo_pdf_surface_create(path.c_str(), scene.page.widthPt(), scene.page.heightPt());
+  cairo_t* cr = cairo_create(surface);
+  placeOnPage(cr, scene.page, 72 / 25.4);
+  drawScene(cr, scene);
+  cairo_destroy(cr);
+  cairo_surface_finish(surface);
+  const cairo_status_t status = cairo_surface_status(surface);
+  cairo_surface_destroy(surface);
+  check(status, path);
+}
+
+void writePng(const Scene& scene, const std::string& path, double dpi) {
+  const int w = std::max(1, static_cast<int>(std::lround(scene.page.widthMm / 25.4 * dpi)));
+  const int h = std::max(1, static_cast<int>(std::lround(scene.page.heightMm / 25.4 * dpi)));
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+  check(cairo_surface_status(surface), path);
+  cairo_t* cr = cairo_create(surface);
+  cairo_set_antialias(cr, CAIRO_ANTIALIAS_GOOD);
+  placeOnPage(cr, scene.page, dpi / 25.4);
+  drawScene(cr, scene);
+  cairo_destroy(cr);
+  const cairo_status_t status = cairo_surface_write_to_png(surface, path.c_str());
+  cairo_surface_destroy(surface);
+  check(status, path);
+}
+
+}  // namespace stipple

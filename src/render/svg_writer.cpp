@@ -1,0 +1,179 @@
+// SVG written as text from the marks: one <g> per ink layer carrying the
+// Inkscape layer attributes and the paint, then bare elements with
+// coordinates at two decimals (1/100 map pixel is far below what any print
+// or plotter resolves). Cairo's SVG surface would repeat a style per path.
+#include <charconv>
+#include <cmath>
+
+#include "render/scene.hpp"
+
+namespace stipple {
+
+namespace {
+
+class SvgText {
+ public:
+  std::string& str() { return out_; }
+
+  SvgText& operator<<(const char* s) {
+    out_ += s;
+    return *this;
+  }
+  SvgText& operator<<(const std::string& s) {
+    out_ += s;
+    return *this;
+  }
+  // A number with at most `decimals` decimals, trailing zeros dropped.
+  SvgText& num(double x, int decimals = 2) {
+    char buffer[64];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, x, std::chars_format::fixed, decimals);
+    char* end = result.ptr;
+    if (decimals > 0) {
+      while (end[-1] == '0') --end;
+      if (end[-1] == '.') --end;
+    }
+    std::string_view text(buffer, static_cast<size_t>(end - buffer));
+    if (text == "-0") text = "0";
+    out_.append(text);
+    return *this;
+  }
+  SvgText& attr(const char* name, double x, int decimals = 2) {
+    *this << " " << name << "=\"";
+    num(x, decimals);
+    return *this << "\"";
+  }
+
+ private:
+  std::string out_;
+};
+
+double degrees(double radians) { return radians * 180 / kPi; }
+
+std::string hexColour(const RGB& c) {
+  char buffer[8];
+  const auto byte = [](double v) { return static_cast<int>(std::lround(std::clamp(v, 0.0, 1.0) * 255)); };
+  std::snprintf(buffer, sizeof buffer, "#%02x%02x%02x", byte(c.r), byte(c.g), byte(c.b));
+  return buffer;
+}
+
+void rotation(SvgText& svg, const Mark& m) {
+  if (std::abs(m.angle) < 1e-9) return;
+  svg << " transform=\"rotate(";
+  svg.num(degrees(m.angle), 1) << " ";
+  svg.num(m.center.x) << " ";
+  svg.num(m.center.y) << ")\"";
+}
+
+void writeMark(SvgText& svg, const MarkLayer& layer, const Mark& m) {
+  switch (layer.shape) {
+    case MarkShape::Circle:
+      svg << "<circle";
+      svg.attr("cx", m.center.x).attr("cy", m.center.y).attr("r", m.radius) << "/>\n";
+      return;
+    case MarkShape::Square:
+      svg << "<rect";
+      svg.attr("x", m.center.x - m.radius).attr("y", m.center.y - m.radius);
+      svg.attr("width", 2 * m.radius).attr("height", 2 * m.radius);
+      rotation(svg, m);
+      svg << "/>\n";
+      return;
+    case MarkShape::Ellipse:
+      svg << "<ellipse";
+      svg.attr("cx", m.center.x).attr("cy", m.center.y).attr("rx", m.radius).attr("ry", m.radius / m.aspect);
+      rotation(svg, m);
+      svg << "/>\n";
+      return;
+    case MarkShape::Stroke: {
+      const Vec2 half = m.radius * Vec2{std::cos(m.angle), std::sin(m.angle)};
+      svg << "<line";
+      svg.attr("x1", m.center.x - half.x).attr("y1", m.center.y - half.y);
+      svg.attr("x2", m.center.x + half.x).attr("y2", m.center.y + half.y) << "/>\n";
+      return;
+    }
+    case MarkShape::Glyph:
+      svg << "<use xlink:href=\"#glyph\" transform=\"translate(";
+      svg.num(m.center.x) << " ";
+      svg.num(m.center.y) << ")";
+      if (std::abs(m.angle) >= 1e-9) {
+        svg << " rotate(";
+        svg.num(degrees(m.angle), 1) << ")";
+      }
+      svg << " scale(";
+      svg.num(m.radius, 3) << ")\"/>\n";
+      return;
+  }
+}
+
+void pathData(SvgText& svg, const Polyline& line, bool closed, int decimals) {
+  svg << "M";
+  for (size_t i = 0; i < line.size(); ++i) {
+    if (i == 1) svg << "L";
+    else if (i > 1) svg << " ";
+    svg.num(line[i].x, decimals) << ",";
+    svg.num(line[i].y, decimals);
+  }
+  if (closed) svg << "Z";
+}
+
+void glyphSymbol(SvgText& svg, const Glyph& glyph) {
+  svg << "<defs><symbol id=\"glyph\" overflow=\"visible\"><path d=\"";
+  for (const Polyline& contour : glyph.contours) pathData(svg, contour, true, 4);
+  svg << "\"/></symbol></defs>\n";
+}
+
+void openLayer(SvgText& svg, const Scene& scene, const MarkLayer& layer, size_t index) {
+  svg << "<g inkscape:groupmode=\"layer\" id=\"layer" << std::to_string(index + 1) << "\" inkscape:label=\""
+      << layer.name << "\"";
+  const std::string ink = hexColour(scene.inkOf(layer));
+  if (scene.plotter) {
+    svg << " fill=\"none\" stroke=\"" << ink << "\" stroke-linecap=\"round\" stroke-linejoin=\"round\"";
+    svg.attr("stroke-width", scene.penWidth, 3);
+  } else if (layer.shape == MarkShape::Stroke) {
+    svg << " fill=\"none\" stroke=\"" << ink << "\"";
+    svg.attr("stroke-width", layer.strokeWidth, 3);
+  } else {
+    svg << " fill=\"" << ink << "\"";
+  }
+  if (scene.blendsLayers()) svg << " style=\"mix-blend-mode:" << (scene.invert ? "screen" : "multiply") << "\"";
+  svg << ">\n";
+}
+
+}  // namespace
+
+std::string svgText(const Scene& scene) {
+  SvgText svg;
+  const Page& page = scene.page;
+  svg << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      << "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" "
+      << "xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\"";
+  svg << " width=\"";
+  svg.num(page.widthMm, 3) << "mm\" height=\"";
+  svg.num(page.heightMm, 3) << "mm\" viewBox=\"0 0 " << std::to_string(page.width) << " "
+                             << std::to_string(page.height) << "\">\n";
+  if (scene.invert)
+    svg << "<rect width=\"" << std::to_string(page.width) << "\" height=\"" << std::to_string(page.height)
+        << "\" fill=\"#000000\"/>\n";
+  for (const MarkLayer& layer : scene.layers)
+    if (!scene.plotter && layer.shape == MarkShape::Glyph && layer.glyph) {
+      glyphSymbol(svg, *layer.glyph);
+      break;
+    }
+  for (size_t i = 0; i < scene.layers.size(); ++i) {
+    openLayer(svg, scene, scene.layers[i], i);
+    if (scene.plotter) {
+      const PenLayer& pen = scene.pen[i];
+      for (size_t k = 0; k < pen.paths.size(); ++k) {
+        svg << "<path d=\"";
+        pathData(svg, pen.paths[k], pen.closed[k], 2);
+        svg << "\"/>\n";
+      }
+    } else {
+      for (const Mark& m : scene.layers[i].marks) writeMark(svg, scene.layers[i], m);
+    }
+    svg << "</g>\n";
+  }
+  svg << "</svg>\n";
+  return std::move(svg.str());
+}
+
+}  // namespace stipple

@@ -1,0 +1,44 @@
+// Elongated dots along (or across) the image structure: a soft hatching look.
+#include <cmath>
+
+#include "styles/orientation.hpp"
+#include "styles/shared_params.hpp"
+#include "styles/style_list.hpp"
+
+namespace stipple {
+
+namespace {
+
+class Ellipses : public Style {
+ public:
+  explicit Ellipses(const StyleOptions& options) : options_(options) {}
+
+  MarkLayer marks(const StyleInput& input) const override {
+    MarkLayer out;
+    out.shape = MarkShape::Ellipse;
+    const double aspect = options_.number("aspect");
+    const std::vector<double> areas = markAreas(input, options_);
+    const std::vector<double> angles = markAngles(input, options_);
+    out.marks.reserve(areas.size());
+    for (size_t i = 0; i < areas.size(); ++i) {
+      // Area π a b with b = a / aspect keeps the tone of the equal-area dot.
+      const double semiMajor = std::sqrt(areas[i] * aspect / kPi);
+      out.marks.push_back({input.layer.points[i].position, semiMajor, angles[i], aspect});
+    }
+    return out;
+  }
+
+ private:
+  StyleOptions options_;
+};
+
+}  // namespace
+
+StyleInfo ellipsesStyle() {
+  return {"ellipses", "ellipses of the tone-reproducing area, long axis along the image structure",
+          withSharedParams(joined({{"aspect", "long axis / short axis", "2.5", ParamKind::Number, 1, 50}},
+                                  orientationParams("edge", "45"))),
+          [](const StyleOptions& o) { return std::make_unique<Ellipses>(o); }};
+}
+
+}  // namespace stipple

@@ -1,0 +1,74 @@
+#include "styles/shared_params.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace stipple {
+
+std::vector<ParamSpec> withSharedParams(std::vector<ParamSpec> own, const std::string& modulateDefault) {
+  const std::vector<ParamSpec> shared = {
+      {"size", "mark area as a multiple of the tone-reproducing area", "1", ParamKind::Number, 0.01, 100},
+      {"modulate", "0: equal marks; 1: mark area proportional to importance (same total ink)", modulateDefault,
+       ParamKind::Number, 0, 1},
+      {"min", "radius (map px) of the equal-area circle at importance 0; with max, replaces the tone rule", "0",
+       ParamKind::Number, 0, 1000},
+      {"max", "radius (map px) of the equal-area circle at importance 1; 0: use the tone rule", "0",
+       ParamKind::Number, 0, 1000},
+      {"ink", "colour of a one-layer drawing: #rrggbb or a name (black, red, ...); default: the layer's ink", "",
+       ParamKind::Text},
+      {"pen", "pen width in mm for --plotter output", "0.3", ParamKind::Number, 0.01, 10},
+  };
+  return joined(std::move(own), shared);
+}
+
+std::vector<ParamSpec> joined(std::vector<ParamSpec> a, const std::vector<ParamSpec>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+double importanceScale(const Layer& layer) {
+  if (!layer.map) return 1;
+  double peak = 0;
+  cv::minMaxLoc(layer.map->values, nullptr, &peak);
+  return std::max(peak, 1.0);
+}
+
+namespace {
+
+// Area per mark that reproduces the map's tone when marks do not overlap.
+double toneArea(const StyleInput& input, double scale) {
+  const size_t n = input.layer.points.size();
+  if (n == 0) return 0;
+  if (!input.layer.map) return kPi * 0.25;  // no map: one-pixel dots
+  const double ink = cv::sum(cv::min(input.layer.map->values / scale, 1.0))[0];
+  return ink / static_cast<double>(n);
+}
+
+std::vector<double> normalisedImportance(const Layer& layer, double scale) {
+  std::vector<double> t;
+  t.reserve(layer.points.size());
+  for (const Stipple& s : layer.points) t.push_back(std::clamp(s.importance / scale, 0.0, 1.0));
+  return t;
+}
+
+}  // namespace
+
+std::vector<double> markAreas(const StyleInput& input, const StyleOptions& options) {
+  const double scale = importanceScale(input.layer);
+  const std::vector<double> t = normalisedImportance(input.layer, scale);
+  std::vector<double> areas(t.size());
+  if (options.number("max") > 0) {
+    const double rMin = options.number("min"), rMax = options.number("max");
+    for (size_t i = 0; i < t.size(); ++i) areas[i] = kPi * (rMin * rMin + (rMax * rMax - rMin * rMin) * t[i]);
+    return areas;
+  }
+  const double base = options.number("size") * toneArea(input, scale);
+  const double m = options.number("modulate");
+  double meanT = 0;
+  for (double x : t) meanT += x / static_cast<double>(t.size());
+  for (size_t i = 0; i < t.size(); ++i)
+    areas[i] = base * ((1 - m) + (meanT > 0 ? m * t[i] / meanT : m));
+  return areas;
+}
+
+}  // namespace stipple

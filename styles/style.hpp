@@ -1,0 +1,78 @@
+#pragma once
+// A drawing style turns one layer's points into marks. Each style lives in its
+// own file, declares its parameters once in a table (name, help, default,
+// range) and a factory; styles/registry.cpp lists them. `stipple list`, the
+// option checks and docs/styles.md all come from those tables.
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "render/drawing.hpp"
+#include "render/marks.hpp"
+
+namespace stipple {
+
+enum class ParamKind { Number, Text };
+
+struct ParamSpec {
+  std::string name;
+  std::string help;
+  std::string defaultValue;  // as the user would type it
+  ParamKind kind = ParamKind::Number;
+  double min = 0, max = 0;  // inclusive range of a Number
+  std::vector<std::string> choices = {};  // allowed values of a Text; empty: any
+};
+
+// Option values checked against a style's table: an unknown key, a value that
+// is not a number or out of range is a UserError naming the style and key.
+class StyleOptions {
+ public:
+  StyleOptions(const std::string& style, const std::vector<ParamSpec>& params,
+               const std::vector<std::string>& keyValues);
+  double number(const std::string& key) const;
+  const std::string& text(const std::string& key) const;
+  bool isSet(const std::string& key) const { return given_.count(key) > 0; }  // given by the user
+
+ private:
+  std::string style_;
+  std::map<std::string, std::string> values_;
+  std::map<std::string, std::string> given_;
+};
+
+// What a style sees of the drawing: the layer to draw and the frame size.
+struct StyleInput {
+  const Layer& layer;
+  int width, height;  // map pixels
+};
+
+class Style {
+ public:
+  virtual ~Style() = default;
+  // The layer's marks (shape and geometry; the ink is filled in by the caller).
+  virtual MarkLayer marks(const StyleInput& input) const = 0;
+};
+
+struct StyleInfo {
+  std::string name;
+  std::string summary;
+  std::vector<ParamSpec> params;  // the style's own and the shared ones
+  std::function<std::unique_ptr<Style>(const StyleOptions&)> make;
+};
+
+// Every style, in the order `stipple list` shows them.
+std::vector<StyleInfo> styleCatalogue();
+const StyleInfo& findStyle(const std::string& name);  // UserError if unknown
+
+// A style with its options resolved: `--style NAME` or `--style FILE.txt`
+// (a preset: a `style=NAME` line, then `key=value` lines; lines starting
+// with # are comments).
+// Options given on the command line override the preset's.
+struct ResolvedStyle {
+  const StyleInfo* info = nullptr;
+  std::vector<std::string> keyValues;
+};
+ResolvedStyle resolveStyle(const std::string& styleOrPreset, const std::vector<std::string>& keyValues);
+
+}  // namespace stipple

@@ -1,0 +1,109 @@
+// Option parsing and preset files, shared by every style.
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+
+#include "styles/style.hpp"
+#include "util/error.hpp"
+
+namespace stipple {
+
+namespace {
+
+std::string trimmed(const std::string& s) {
+  const size_t begin = s.find_first_not_of(" \t\r");
+  if (begin == std::string::npos) return "";
+  return s.substr(begin, s.find_last_not_of(" \t\r") - begin + 1);
+}
+
+std::pair<std::string, std::string> splitKeyValue(const std::string& keyValue, const std::string& where) {
+  const size_t eq = keyValue.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw UserError(where + ": '" + keyValue + "' is not KEY=VALUE");
+  return {trimmed(keyValue.substr(0, eq)), trimmed(keyValue.substr(eq + 1))};
+}
+
+std::string optionNames(const std::vector<ParamSpec>& params) {
+  std::string names;
+  for (const ParamSpec& p : params) names += (names.empty() ? "" : ", ") + p.name;
+  return names;
+}
+
+void checkValue(const std::string& where, const ParamSpec& spec, const std::string& value) {
+  if (spec.kind == ParamKind::Text) {
+    if (spec.choices.empty()) return;
+    for (const std::string& c : spec.choices)
+      if (c == value) return;
+    std::string allowed;
+    for (const std::string& c : spec.choices) allowed += (allowed.empty() ? "" : ", ") + c;
+    throw UserError(where + ": " + spec.name + "=" + value + " is not one of " + allowed);
+  }
+  char* end = nullptr;
+  const double x = std::strtod(value.c_str(), &end);
+  if (value.empty() || *end != '\0' || !std::isfinite(x))
+    throw UserError(where + ": " + spec.name + "=" + value + " is not a number");
+  if (x < spec.min || x > spec.max)
+    throw UserError(where + ": " + spec.name + "=" + value + " is outside [" + std::to_string(spec.min) + ", " +
+                    std::to_string(spec.max) + "]");
+}
+
+bool looksLikePresetFile(const std::string& style) {
+  return style.size() > 4 && style.substr(style.size() - 4) == ".txt";
+}
+
+}  // namespace
+
+StyleOptions::StyleOptions(const std::string& style, const std::vector<ParamSpec>& params,
+                           const std::vector<std::string>& keyValues)
+    : style_(style) {
+  for (const ParamSpec& p : params) values_[p.name] = p.defaultValue;
+  const std::string where = "style " + style;
+  for (const std::string& kv : keyValues) {
+    auto [key, value] = splitKeyValue(kv, where);
+    const auto spec = std::find_if(params.begin(), params.end(), [&](const ParamSpec& p) { return p.name == key; });
+    if (spec == params.end())
+      throw UserError(where + " has no option '" + key + "' (options: " + optionNames(params) + ")");
+    checkValue(where, *spec, value);
+    values_[key] = given_[key] = value;
+  }
+}
+
+double StyleOptions::number(const std::string& key) const { return std::strtod(text(key).c_str(), nullptr); }
+
+const std::string& StyleOptions::text(const std::string& key) const {
+  const auto it = values_.find(key);
+  // A style asking for a key its own table lacks is a programming error, not the user's.
+  if (it == values_.end()) throw std::logic_error("style " + style_ + " reads undeclared option " + key);
+  return it->second;
+}
+
+const StyleInfo& findStyle(const std::string& name) {
+  static const std::vector<StyleInfo> catalogue = styleCatalogue();
+  for (const StyleInfo& info : catalogue)
+    if (info.name == name) return info;
+  std::string names;
+  for (const StyleInfo& info : catalogue) names += (names.empty() ? "" : ", ") + info.name;
+  throw UserError("unknown style '" + name + "' (styles: " + names + "; or a preset FILE.txt)");
+}
+
+ResolvedStyle resolveStyle(const std::string& styleOrPreset, const std::vector<std::string>& keyValues) {
+  if (!looksLikePresetFile(styleOrPreset)) return {&findStyle(styleOrPreset), keyValues};
+  std::ifstream in(styleOrPreset);
+  if (!in) throw UserError("cannot read style preset " + styleOrPreset);
+  std::string styleName;
+  std::vector<std::string> merged;
+  std::string line;
+  for (int lineNumber = 1; std::getline(in, line); ++lineNumber) {
+    line = trimmed(line);
+    if (line.empty() || line[0] == '#') continue;  // whole-line comments only: inks are #rrggbb
+    auto [key, value] = splitKeyValue(line, styleOrPreset + ":" + std::to_string(lineNumber));
+    if (key == "style") styleName = value;
+    else merged.push_back(key + "=" + value);
+  }
+  if (styleName.empty()) throw UserError(styleOrPreset + ": a preset needs a 'style=NAME' line");
+  merged.insert(merged.end(), keyValues.begin(), keyValues.end());  // later keys win
+  return {&findStyle(styleName), merged};
+}
+
+}  // namespace stipple
