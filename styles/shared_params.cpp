@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 namespace stipple {
 
@@ -14,6 +15,8 @@ std::vector<ParamSpec> withSharedParams(std::vector<ParamSpec> own, const std::s
        ParamKind::Number, 0, 1000},
       {"max", "radius (map px) of the equal-area circle at importance 1; 0: use the tone rule", "0",
        ParamKind::Number, 0, 1000},
+      {"overlap", "1: enlarge marks where the tone needs them to overlap (dark areas); 0: plain area rule", "1",
+       ParamKind::Number, 0, 1},
       {"ink", "colour of a one-layer drawing: #rrggbb or a name (black, red, ...); default: the layer's ink", "",
        ParamKind::Text},
       {"pen", "pen width in mm for --plotter output", "0.3", ParamKind::Number, 0.01, 10},
@@ -44,6 +47,27 @@ double toneArea(const StyleInput& input, double scale) {
   return ink / static_cast<double>(n);
 }
 
+// Coverage C(x) of stipple dots against x = density · dot area, measured by
+// rendering constant patches of Penrose samples (800² px, 5000 and 20000
+// points, averaged; tests/tone_reproduction_test.cpp checks the result). Equal
+// dots of the plain area rule cover C(t) where the darkness is t, less than t
+// once they overlap.
+constexpr double kCoverageX[] = {0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2, 1.4, 1.6, 1.8};
+constexpr double kCoverageC[] = {0,     0.0975, 0.1965, 0.2955, 0.394, 0.487, 0.576, 0.653,
+                                 0.719, 0.779,  0.832,  0.878,  0.909, 0.959, 0.991, 0.998};
+
+// Area factor C⁻¹(t) / t that makes the local coverage t instead of C(t).
+double overlapFactor(double t) {
+  constexpr size_t n = std::size(kCoverageX);
+  if (t <= kCoverageC[1]) return kCoverageX[1] / kCoverageC[1];
+  for (size_t i = 1; i < n; ++i)
+    if (t <= kCoverageC[i]) {
+      const double f = (t - kCoverageC[i - 1]) / (kCoverageC[i] - kCoverageC[i - 1]);
+      return (kCoverageX[i - 1] + f * (kCoverageX[i] - kCoverageX[i - 1])) / t;
+    }
+  return kCoverageX[n - 1] / t;
+}
+
 std::vector<double> normalisedImportance(const Layer& layer, double scale) {
   std::vector<double> t;
   t.reserve(layer.points.size());
@@ -66,8 +90,9 @@ std::vector<double> markAreas(const StyleInput& input, const StyleOptions& optio
   const double m = options.number("modulate");
   double meanT = 0;
   for (double x : t) meanT += x / static_cast<double>(t.size());
+  const bool overlap = options.number("overlap") > 0;
   for (size_t i = 0; i < t.size(); ++i)
-    areas[i] = base * ((1 - m) + (meanT > 0 ? m * t[i] / meanT : m));
+    areas[i] = base * ((1 - m) + (meanT > 0 ? m * t[i] / meanT : m)) * (overlap ? overlapFactor(t[i]) : 1);
   return areas;
 }
 

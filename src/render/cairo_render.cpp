@@ -2,6 +2,7 @@
 #include <cairo-pdf.h>
 #include <cairo.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "render/scene.hpp"
@@ -18,14 +19,11 @@ void tracePolyline(cairo_t* cr, const Polyline& line, bool closed) {
   if (closed) cairo_close_path(cr);
 }
 
-// Circles and ellipses as true arcs (Cairo keeps them as Béziers in PDF);
+// Ellipses as true arcs (Cairo keeps them as Béziers in PDF);
 // the rest as their outline polygons.
 void traceMark(cairo_t* cr, const MarkLayer& layer, const Mark& m) {
   switch (layer.shape) {
-    case MarkShape::Circle:
-      cairo_new_sub_path(cr);
-      cairo_arc(cr, m.center.x, m.center.y, m.radius, 0, 2 * kPi);
-      return;
+    case MarkShape::Circle:  // drawn by drawDots; traced here as an ellipse of aspect 1
     case MarkShape::Ellipse:
       cairo_save(cr);  // the path stays in device space; only the transform is restored
       cairo_translate(cr, m.center.x, m.center.y);
@@ -59,7 +57,29 @@ void drawPenLayer(cairo_t* cr, const Scene& scene, const PenLayer& pen) {
   cairo_stroke(cr);
 }
 
+// Dots as zero-length round-capped strokes, one stroke per distinct radius:
+// PDF renders those as exact discs (PDF 1.7, 8.5.3.2) and the file holds one
+// point per dot instead of four Bézier curves, which is what makes 10^5 dots
+// cheap to write and to compress.
+void drawDots(cairo_t* cr, const MarkLayer& layer) {
+  std::vector<std::pair<double, Vec2>> dots;
+  dots.reserve(layer.marks.size());
+  for (const Mark& m : layer.marks) dots.push_back({std::round(m.radius * 1e3) / 1e3, m.center});
+  std::sort(dots.begin(), dots.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  for (size_t i = 0; i < dots.size();) {
+    const double radius = dots[i].first;
+    for (; i < dots.size() && dots[i].first == radius; ++i) {
+      cairo_move_to(cr, dots[i].second.x, dots[i].second.y);
+      cairo_close_path(cr);
+    }
+    cairo_set_line_width(cr, 2 * radius);
+    cairo_stroke(cr);
+  }
+}
+
 void drawMarkLayer(cairo_t* cr, const MarkLayer& layer) {
+  if (layer.shape == MarkShape::Circle) return drawDots(cr, layer);
   for (const Mark& m : layer.marks) traceMark(cr, layer, m);
   if (layer.shape != MarkShape::Stroke) return cairo_fill(cr);
   cairo_set_line_width(cr, layer.strokeWidth);

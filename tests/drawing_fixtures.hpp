@@ -1,0 +1,74 @@
+#pragma once
+// Importance maps and sampled drawings for the render tests and benchmarks.
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include <OpenImageIO/imageio.h>
+
+#include "core/max_pyramid.hpp"
+#include "core/sampler.hpp"
+#include "render/drawing.hpp"
+
+namespace stipple::fixtures {
+
+inline ImportanceMap constantMap(int width, int height, float darkness) {
+  ImportanceMap map;
+  map.values = cv::Mat(height, width, CV_32FC1, cv::Scalar(darkness));
+  map.domain = SamplingDomain::forImage(width, height);
+  return map;
+}
+
+// Darkness rising from left to right with a soft diagonal ripple: density and
+// structure direction both vary.
+inline ImportanceMap photoLikeMap(int width, int height) {
+  ImportanceMap map = constantMap(width, height, 0);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      map.values.at<float>(y, x) =
+          static_cast<float>(0.1 + 0.7 * x / width + 0.15 * std::sin(0.05 * (x + y)));
+  return map;
+}
+
+// Exactly n Penrose samples of the map (fewer if it cannot give them), the map kept by pointer.
+inline Layer sampledLayer(const ImportanceMap& map, size_t n) {
+  const MaxPyramid pyramid(map.view());
+  Layer layer;
+  layer.map = &map;
+  for (const Sample& s : sampleCount(pyramid, n, map.domain).samples) layer.points.push_back({s.position, s.importance});
+  return layer;
+}
+
+inline Drawing drawingOf(const ImportanceMap& map, size_t n) {
+  Drawing d;
+  d.width = map.width();
+  d.height = map.height();
+  d.layers.push_back(sampledLayer(map, n));
+  return d;
+}
+
+// A rendered image as darkness (1 − mean of R, G, B), CV_32FC1; empty if unreadable.
+inline cv::Mat readDarkness(const std::string& path) {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) return {};
+  const OIIO::ImageSpec& spec = in->spec();
+  std::vector<float> pixels(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data())) return {};
+  cv::Mat darkness(spec.height, spec.width, CV_32FC1);
+  const int colours = std::min(spec.nchannels, 3);
+  for (int i = 0; i < spec.width * spec.height; ++i) {
+    float sum = 0;
+    for (int c = 0; c < colours; ++c) sum += pixels[static_cast<size_t>(i) * spec.nchannels + c];
+    darkness.at<float>(i / spec.width, i % spec.width) = 1 - sum / static_cast<float>(colours);
+  }
+  return darkness;
+}
+
+// A fresh file path under the system's temporary folder.
+inline std::string temporaryPath(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / "stipple-render-tests";
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+}  // namespace stipple::fixtures
