@@ -19,11 +19,14 @@ void tracePolyline(cairo_t* cr, const Polyline& line, bool closed) {
   if (closed) cairo_close_path(cr);
 }
 
-// Ellipses as true arcs (Cairo keeps them as Béziers in PDF);
+// Circles and ellipses as true arcs (Cairo keeps them as Béziers in PDF);
 // the rest as their outline polygons.
 void traceMark(cairo_t* cr, const MarkLayer& layer, const Mark& m) {
   switch (layer.shape) {
-    case MarkShape::Circle:  // drawn by drawDots; traced here as an ellipse of aspect 1
+    case MarkShape::Circle:
+      cairo_new_sub_path(cr);
+      cairo_arc(cr, m.center.x, m.center.y, m.radius, 0, 2 * kPi);
+      return;
     case MarkShape::Ellipse:
       cairo_save(cr);  // the path stays in device space; only the transform is restored
       cairo_translate(cr, m.center.x, m.center.y);
@@ -57,10 +60,11 @@ void drawPenLayer(cairo_t* cr, const Scene& scene, const PenLayer& pen) {
   cairo_stroke(cr);
 }
 
-// Dots as zero-length round-capped strokes, one stroke per distinct radius:
-// PDF renders those as exact discs (PDF 1.7, 8.5.3.2) and the file holds one
-// point per dot instead of four Bézier curves, which is what makes 10^5 dots
-// cheap to write and to compress.
+// PDF dots as zero-length round-capped strokes, one stroke per distinct
+// radius: viewers render those as exact discs (PDF 1.7, 8.5.3.2) and the file
+// holds one point per dot instead of four Bézier curves, which is what makes
+// 10^5 dots cheap to write and to compress. (Cairo's own rasteriser draws
+// such caps slightly small, so PNG dots are filled arcs.)
 void drawDots(cairo_t* cr, const MarkLayer& layer) {
   std::vector<std::pair<double, Vec2>> dots;
   dots.reserve(layer.marks.size());
@@ -78,8 +82,10 @@ void drawDots(cairo_t* cr, const MarkLayer& layer) {
   }
 }
 
-void drawMarkLayer(cairo_t* cr, const MarkLayer& layer) {
-  if (layer.shape == MarkShape::Circle) return drawDots(cr, layer);
+enum class Surface { Vector, Raster };
+
+void drawMarkLayer(cairo_t* cr, const MarkLayer& layer, Surface surface) {
+  if (layer.shape == MarkShape::Circle && surface == Surface::Vector) return drawDots(cr, layer);
   for (const Mark& m : layer.marks) traceMark(cr, layer, m);
   if (layer.shape != MarkShape::Stroke) return cairo_fill(cr);
   cairo_set_line_width(cr, layer.strokeWidth);
@@ -88,14 +94,14 @@ void drawMarkLayer(cairo_t* cr, const MarkLayer& layer) {
 }
 
 // Draws the scene into a context whose user space is map pixels.
-void drawScene(cairo_t* cr, const Scene& scene) {
+void drawScene(cairo_t* cr, const Scene& scene, Surface surface) {
   const RGB paper = scene.paper();
   cairo_set_source_rgb(cr, paper.r, paper.g, paper.b);
   cairo_paint(cr);
   for (size_t i = 0; i < scene.layers.size(); ++i) {
     setInk(cr, scene, scene.layers[i]);
     if (scene.plotter) drawPenLayer(cr, scene, scene.pen[i]);
-    else drawMarkLayer(cr, scene.layers[i]);
+    else drawMarkLayer(cr, scene.layers[i], surface);
   }
 }
 
@@ -116,7 +122,7 @@ void writePdf(const Scene& scene, const std::string& path) {
   cairo_surface_t* surface = cairo_pdf_surface_create(path.c_str(), scene.page.widthPt(), scene.page.heightPt());
   cairo_t* cr = cairo_create(surface);
   placeOnPage(cr, scene.page, 72 / 25.4);
-  drawScene(cr, scene);
+  drawScene(cr, scene, Surface::Vector);
   cairo_destroy(cr);
   cairo_surface_finish(surface);
   const cairo_status_t status = cairo_surface_status(surface);
@@ -132,7 +138,7 @@ void writePng(const Scene& scene, const std::string& path, double dpi) {
   cairo_t* cr = cairo_create(surface);
   cairo_set_antialias(cr, CAIRO_ANTIALIAS_GOOD);
   placeOnPage(cr, scene.page, dpi / 25.4);
-  drawScene(cr, scene);
+  drawScene(cr, scene, Surface::Raster);
   cairo_destroy(cr);
   const cairo_status_t status = cairo_surface_write_to_png(surface, path.c_str());
   cairo_surface_destroy(surface);

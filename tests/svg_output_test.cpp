@@ -1,0 +1,145 @@
+// SVG written from the marks: valid XML, one mark element per point, paint set
+// once per Inkscape layer, short numbers, the asked physical size; and,
+// rendered back to a raster, the same picture as the PNG back end.
+#include <cairo.h>
+#include <gtest/gtest.h>
+
+#include <pugixml.hpp>
+#include <regex>
+
+#include "tests/drawing_fixtures.hpp"
+
+namespace stipple {
+namespace {
+
+pugi::xml_document writeAndParse(const Drawing& drawing, const OutputOptions& options, const std::string& name) {
+  const std::string path = fixtures::temporaryPath(name);
+  writeDrawing(drawing, path, options);
+  pugi::xml_document doc;
+  EXPECT_TRUE(doc.load_file(path.c_str())) << path;
+  return doc;
+}
+
+size_t count(const pugi::xml_node& node, const char* tag) {
+  return node.select_nodes((std::string(".//") + tag).c_str()).size();
+}
+
+OutputOptions withStyle(const std::string& style) {
+  OutputOptions o;
+  o.style = style;
+  return o;
+}
+
+class SvgOutput : public testing::Test {
+ protected:
+  ImportanceMap map = fixtures::photoLikeMap(300, 200);
+  Drawing drawing = fixtures::drawingOf(map, 3000);
+  size_t points() const { return drawing.layers[0].points.size(); }
+};
+
+TEST_F(SvgOutput, OneCircleperDotInOneInkscapeLayerWithItsFillSetOnce) {
+  const pugi::xml_document doc = writeAndParse(drawing, {}, "dots.svg");
+  const pugi::xml_node svg = doc.child("svg");
+  const pugi::xpath_node_set layers = svg.select_nodes("g[@inkscape:groupmode='layer']");
+  ASSERT_EQ(layers.size(), 1u);
+  const pugi::xml_node layer = layers[0].node();
+  EXPECT_STREQ(layer.attribute("inkscape:label").as_string(), "ink");
+  EXPECT_STREQ(layer.attribute("fill").as_string(), "#000000");
+  EXPECT_EQ(count(layer, "circle"), points());
+  const std::regex shortNumber(R"(-?\d+(\.\d{1,2})?)");
+  for (const pugi::xml_node& c : layer.children("circle")) {
+    EXPECT_TRUE(c.attribute("fill").empty() && c.attribute("style").empty());
+    for (const char* a : {"cx", "cy", "r"}) ASSERT_TRUE(std::regex_match(c.attribute(a).as_string(), shortNumber)) << a;
+  }
+}
+
+TEST_F(SvgOutput, EachStyleWritesItsElements) {
+  const std::pair<const char*, const char*> expected[] = {
+      {"squares", "rect"}, {"ellipses", "ellipse"}, {"strokes", "line"}, {"glyph", "use"}};
+  for (const auto& [style, tag] : expected) {
+    const pugi::xml_document doc = writeAndParse(drawing, withStyle(style), std::string(style) + ".svg");
+    EXPECT_EQ(count(doc.child("svg").child("g"), tag), points()) << style;
+  }
+  const pugi::xml_document glyph = writeAndParse(drawing, withStyle("glyph"), "glyph.svg");
+  EXPECT_EQ(count(glyph, "symbol"), 1u);
+  const pugi::xml_document strokes = writeAndParse(drawing, withStyle("strokes"), "strokes.svg");
+  EXPECT_GT(strokes.child("svg").child("g").attribute("stroke-width").as_double(), 0);
+}
+
+TEST_F(SvgOutput, PhysicalSizeInMillimetresAndViewBoxInMapPixels) {
+  OutputOptions o;
+  o.widthMm = 200;
+  const pugi::xml_node svg = writeAndParse(drawing, o, "size.svg").child("svg");
+  EXPECT_STREQ(svg.attribute("width").as_string(), "200mm");
+  EXPECT_NEAR(std::stod(svg.attribute("height").as_string()), 200.0 * 200 / 300, 1e-3);
+  EXPECT_STREQ(svg.attribute("viewBox").as_string(), "0 0 300 200");
+}
+
+TEST_F(SvgOutput, ColourLayersBlendAndInvertDrawsLightOnBlack) {
+  ImportanceMap cyan = map, magenta = map;
+  cyan.name = "cyan", cyan.inkRgb[0] = 0, cyan.inkRgb[1] = 1, cyan.inkRgb[2] = 1;
+  magenta.name = "magenta", magenta.inkRgb[0] = 1, magenta.inkRgb[1] = 0, magenta.inkRgb[2] = 1;
+  Drawing colour = drawing;
+  colour.layers = {fixtures::sampledLayer(cyan, 500), fixtures::sampledLayer(magenta, 500)};
+  const pugi::xpath_node_set layers = writeAndParse(colour, {}, "cmy.svg").select_nodes("//g");
+  ASSERT_EQ(layers.size(), 2u);
+  EXPECT_STREQ(layers[0].node().attribute("inkscape:label").as_string(), "cyan");
+  EXPECT_STREQ(layers[0].node().attribute("fill").as_string(), "#00ffff");
+  EXPECT_STREQ(layers[1].node().attribute("style").as_string(), "mix-blend-mode:multiply");
+  drawing.invert = true;
+  const pugi::xml_document inverted = writeAndParse(drawing, {}, "invert.svg");
+  EXPECT_STREQ(inverted.child("svg").child("rect").attribute("fill").as_string(), "#000000");
+  EXPECT_STREQ(inverted.child("svg").child("g").attribute("fill").as_string(), "#ffffff");
+}
+
+TEST_F(SvgOutput, PlotterPathsAreStrokedOutlinesOnePerMark) {
+  OutputOptions o;
+  o.plotter = true;
+  o.widthMm = 100;
+  const std::string path = fixtures::temporaryPath("plot.svg");
+  const DrawingReport report = writeDrawing(drawing, path, o);
+  ASSERT_TRUE(report.plotter.has_value());
+  EXPECT_EQ(report.plotter->marks, points());
+  EXPECT_LT(report.plotter->travelAfterMm, report.plotter->travelBeforeMm);
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_file(path.c_str()));
+  const pugi::xml_node layer = doc.child("svg").child("g");
+  EXPECT_STREQ(layer.attribute("fill").as_string(), "none");
+  EXPECT_NEAR(layer.attribute("stroke-width").as_double(), 0.3 / (100.0 / 300), 1e-3);  // 0.3 mm pen in map px
+  EXPECT_EQ(count(layer, "path"), points());
+}
+
+// Draws the SVG's circles with Cairo, independently of the back ends.
+cv::Mat rasteriseCircles(const pugi::xml_document& doc, int w, int h) {
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_A8, w, h);
+  cairo_t* cr = cairo_create(surface);
+  for (const pugi::xpath_node& c : doc.select_nodes("//circle")) {
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, c.node().attribute("cx").as_double(), c.node().attribute("cy").as_double(),
+              c.node().attribute("r").as_double(), 0, 2 * kPi);
+  }
+  cairo_fill(cr);
+  cairo_surface_flush(surface);
+  cv::Mat coverage(h, w, CV_32FC1);
+  const unsigned char* data = cairo_image_surface_get_data(surface);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) coverage.at<float>(y, x) = data[y * cairo_image_surface_get_stride(surface) + x] / 255.0f;
+  cairo_destroy(cr);
+  cairo_surface_destroy(surface);
+  return coverage;
+}
+
+TEST_F(SvgOutput, RenderedBackItMatchesThePng) {
+  const cv::Mat fromSvg = rasteriseCircles(writeAndParse(drawing, {}, "back.svg"), 300, 200);
+  const std::string png = fixtures::temporaryPath("back.png");
+  writeDrawing(drawing, png, {});
+  const cv::Mat fromPng = fixtures::readDarkness(png);
+  ASSERT_EQ(fromPng.size(), fromSvg.size());
+  cv::Mat difference;
+  cv::absdiff(fromSvg, fromPng, difference);
+  EXPECT_LT(cv::mean(difference)[0], 0.02);  // antialiasing and 2-decimal rounding only
+  EXPECT_NEAR(cv::mean(fromSvg)[0], cv::mean(fromPng)[0], 0.005);
+}
+
+}  // namespace
+}  // namespace stipple
