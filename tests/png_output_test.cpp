@@ -65,5 +65,33 @@ TEST_F(PngOutput, InvertDrawsWhiteMarksOnBlack) {
   EXPECT_NEAR(brightness, cv::mean(map.values)[0], 0.04);
 }
 
+TEST(PngColour, InkLayersMixLikeInksOnPaper) {
+  ImportanceMap cyan = fixtures::constantMap(20, 20, 0.5f), magenta = cyan;
+  cyan.inkRgb[1] = cyan.inkRgb[2] = 1;
+  magenta.inkRgb[0] = magenta.inkRgb[2] = 1;
+  Drawing drawing;
+  drawing.width = drawing.height = 20;
+  for (const ImportanceMap* map : {&cyan, &magenta}) {
+    Layer layer;
+    layer.map = map;
+    layer.points = {{{10, 10}, 0.5f}, {{10.5, 10}, 0.5f}};  // overlapping dots of one ink stay that ink
+    drawing.layers.push_back(layer);
+  }
+  OutputOptions o;
+  o.styleOptions = {"radius=5"};
+  const std::string path = fixtures::temporaryPath("cm.png");
+  writeDrawing(drawing, path, o);
+  auto in = OIIO::ImageInput::open(path);
+  ASSERT_TRUE(in);
+  std::vector<float> rgb(20 * 20 * in->spec().nchannels);
+  ASSERT_TRUE(in->read_image(0, 0, 0, in->spec().nchannels, OIIO::TypeDesc::FLOAT, rgb.data()));
+  const float* centre = &rgb[(10 * 20 + 10) * in->spec().nchannels];
+  EXPECT_NEAR(centre[0], 0, 0.01);  // cyan × magenta = blue
+  EXPECT_NEAR(centre[1], 0, 0.01);
+  EXPECT_NEAR(centre[2], 1, 0.01);
+  const float* corner = &rgb[0];
+  EXPECT_NEAR(corner[0] + corner[1] + corner[2], 3, 0.01);  // paper
+}
+
 }  // namespace
 }  // namespace stipple

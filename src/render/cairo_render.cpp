@@ -49,7 +49,6 @@ void traceMark(cairo_t* cr, const MarkLayer& layer, const Mark& m) {
 void setInk(cairo_t* cr, const Scene& scene, const MarkLayer& layer) {
   const RGB ink = scene.inkOf(layer);
   cairo_set_source_rgb(cr, ink.r, ink.g, ink.b);
-  if (scene.blendsLayers()) cairo_set_operator(cr, scene.invert ? CAIRO_OPERATOR_SCREEN : CAIRO_OPERATOR_MULTIPLY);
 }
 
 void drawPenLayer(cairo_t* cr, const Scene& scene, const PenLayer& pen) {
@@ -86,8 +85,16 @@ enum class Surface { Vector, Raster };
 
 void drawMarkLayer(cairo_t* cr, const MarkLayer& layer, Surface surface) {
   if (layer.shape == MarkShape::Circle && surface == Surface::Vector) return drawDots(cr, layer);
+  if (layer.shape != MarkShape::Stroke) {
+    // Filled in batches of neighbouring marks (the sampler's order is
+    // spatially coherent): Cairo's scan converter then sweeps small areas.
+    for (size_t i = 0; i < layer.marks.size(); ++i) {
+      traceMark(cr, layer, layer.marks[i]);
+      if (i % 512 == 511) cairo_fill(cr);
+    }
+    return cairo_fill(cr);
+  }
   for (const Mark& m : layer.marks) traceMark(cr, layer, m);
-  if (layer.shape != MarkShape::Stroke) return cairo_fill(cr);
   cairo_set_line_width(cr, layer.strokeWidth);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
   cairo_stroke(cr);
@@ -99,9 +106,17 @@ void drawScene(cairo_t* cr, const Scene& scene, Surface surface) {
   cairo_set_source_rgb(cr, paper.r, paper.g, paper.b);
   cairo_paint(cr);
   for (size_t i = 0; i < scene.layers.size(); ++i) {
+    // Each layer is drawn whole, then mixed with the others like inks on
+    // paper (multiply) or lights on black (screen).
+    if (scene.blendsLayers()) cairo_push_group(cr);
     setInk(cr, scene, scene.layers[i]);
     if (scene.plotter) drawPenLayer(cr, scene, scene.pen[i]);
     else drawMarkLayer(cr, scene.layers[i], surface);
+    if (!scene.blendsLayers()) continue;
+    cairo_pop_group_to_source(cr);
+    cairo_set_operator(cr, scene.invert ? CAIRO_OPERATOR_SCREEN : CAIRO_OPERATOR_MULTIPLY);
+    cairo_paint(cr);
+    cairo_set_operator(cr, CAIRO_OPERATOR_OVER);
   }
 }
 
