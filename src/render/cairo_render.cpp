@@ -1,0 +1,163 @@
+// PDF and PNG through Cairo, from the same marks as the SVG text.
+#include <cairo-pdf.h>
+#include <cairo.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "render/scene.hpp"
+#include "util/error.hpp"
+
+namespace stipple {
+
+namespace {
+
+void tracePolyline(cairo_t* cr, const Polyline& line, bool closed) {
+  if (line.empty()) return;
+  cairo_move_to(cr, line[0].x, line[0].y);
+  for (size_t i = 1; i < line.size(); ++i) cairo_line_to(cr, line[i].x, line[i].y);
+  if (closed) cairo_close_path(cr);
+}
+
+// Circles and ellipses as true arcs (Cairo keeps them as Béziers in PDF);
+// the rest as their outline polygons.
+void traceMark(cairo_t* cr, const MarkLayer& layer, const Mark& m) {
+  switch (layer.shape) {
+    case MarkShape::Circle:
+      cairo_new_sub_path(cr);
+      cairo_arc(cr, m.center.x, m.center.y, m.radius, 0, 2 * kPi);
+      return;
+    case MarkShape::Ellipse:
+      cairo_save(cr);  // the path stays in device space; only the transform is restored
+      cairo_translate(cr, m.center.x, m.center.y);
+      cairo_rotate(cr, m.angle);
+      cairo_scale(cr, m.radius, m.radius / m.aspect);
+      cairo_new_sub_path(cr);
+      cairo_arc(cr, 0, 0, 1, 0, 2 * kPi);
+      cairo_restore(cr);
+      return;
+    case MarkShape::Stroke:
+      tracePolyline(cr, markOutlines(layer, m, 1).front(), false);
+      return;
+    case MarkShape::Square:
+    case MarkShape::Glyph:
+      for (const Polyline& contour : markOutlines(layer, m, 1)) tracePolyline(cr, contour, true);
+      return;
+  }
+}
+
+void setInk(cairo_t* cr, const Scene& scene, const MarkLayer& layer) {
+  const RGB ink = scene.inkOf(layer);
+  cairo_set_source_rgb(cr, ink.r, ink.g, ink.b);
+}
+
+void drawPenLayer(cairo_t* cr, const Scene& scene, const PenLayer& pen) {
+  for (size_t k = 0; k < pen.paths.size(); ++k) tracePolyline(cr, pen.paths[k], pen.closed[k]);
+  cairo_set_line_width(cr, scene.penWidth);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  cairo_stroke(cr);
+}
+
+// PDF dots as zero-length round-capped strokes, one stroke per distinct
+// radius: viewers render those as exact discs (PDF 1.7, 8.5.3.2) and the file
+// holds one point per dot instead of four Bézier curves, which is what makes
+// 10^5 dots cheap to write and to compress. (Cairo's own rasteriser draws
+// such caps slightly small, so PNG dots are filled arcs.)
+void drawDots(cairo_t* cr, const MarkLayer& layer) {
+  std::vector<std::pair<double, Vec2>> dots;
+  dots.reserve(layer.marks.size());
+  for (const Mark& m : layer.marks) dots.push_back({std::round(m.radius * 1e3) / 1e3, m.center});
+  std::sort(dots.begin(), dots.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  for (size_t i = 0; i < dots.size();) {
+    const double radius = dots[i].first;
+    for (; i < dots.size() && dots[i].first == radius; ++i) {
+      cairo_move_to(cr, dots[i].second.x, dots[i].second.y);
+      cairo_close_path(cr);
+    }
+    cairo_set_line_width(cr, 2 * radius);
+    cairo_stroke(cr);
+  }
+}
+
+enum class Surface { Vector, Raster };
+
+void drawMarkLayer(cairo_t* cr, const MarkLayer& layer, Surface surface) {
+  if (layer.shape == MarkShape::Circle && surface == Surface::Vector) return drawDots(cr, layer);
+  if (layer.shape != MarkShape::Stroke) {
+    // Filled in batches of neighbouring marks (the sampler's order is
+    // spatially coherent): Cairo's scan converter then sweeps small areas.
+    for (size_t i = 0; i < layer.marks.size(); ++i) {
+      traceMark(cr, layer, layer.marks[i]);
+      if (i % 512 == 511) cairo_fill(cr);
+    }
+    return cairo_fill(cr);
+  }
+  for (const Mark& m : layer.marks) traceMark(cr, layer, m);
+  cairo_set_line_width(cr, layer.strokeWidth);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+  cairo_stroke(cr);
+}
+
+// Draws the scene into a context whose user space is map pixels.
+void drawScene(cairo_t* cr, const Scene& scene, Surface surface) {
+  const RGB paper = scene.paper();
+  cairo_set_source_rgb(cr, paper.r, paper.g, paper.b);
+  cairo_paint(cr);
+  for (size_t i = 0; i < scene.layers.size(); ++i) {
+    // Each layer is drawn whole, then mixed with the others like inks on
+    // paper (multiply) or lights on black (screen).
+    if (scene.blendsLayers()) cairo_push_group(cr);
+    setInk(cr, scene, scene.layers[i]);
+    if (scene.plotter) drawPenLayer(cr, scene, scene.pen[i]);
+    else drawMarkLayer(cr, scene.layers[i], surface);
+    if (!scene.blendsLayers()) continue;
+    cairo_pop_group_to_source(cr);
+    cairo_set_operator(cr, scene.invert ? CAIRO_OPERATOR_SCREEN : CAIRO_OPERATOR_MULTIPLY);
+    cairo_paint(cr);
+    cairo_set_operator(cr, CAIRO_OPERATOR_OVER);
+  }
+}
+
+// Maps map pixels onto a surface of the page's size in `unitsPerMm`.
+void placeOnPage(cairo_t* cr, const Page& page, double unitsPerMm) {
+  const Vec2 offset = page.offsetMm();
+  cairo_translate(cr, offset.x * unitsPerMm, offset.y * unitsPerMm);
+  cairo_scale(cr, page.mmPerPixel() * unitsPerMm, page.mmPerPixel() * unitsPerMm);
+}
+
+void check(cairo_status_t status, const std::string& path) {
+  if (status != CAIRO_STATUS_SUCCESS) throw UserError(path + ": " + cairo_status_to_string(status));
+}
+
+}  // namespace
+
+void writePdf(const Scene& scene, const std::string& path) {
+  cairo_surface_t* surface = cairo_pdf_surface_create(path.c_str(), scene.page.widthPt(), scene.page.heightPt());
+  cairo_t* cr = cairo_create(surface);
+  placeOnPage(cr, scene.page, 72 / 25.4);
+  drawScene(cr, scene, Surface::Vector);
+  cairo_destroy(cr);
+  cairo_surface_finish(surface);
+  const cairo_status_t status = cairo_surface_status(surface);
+  cairo_surface_destroy(surface);
+  check(status, path);
+}
+
+void writePng(const Scene& scene, const std::string& path, double dpi) {
+  const int w = std::max(1, static_cast<int>(std::lround(scene.page.widthMm / 25.4 * dpi)));
+  const int h = std::max(1, static_cast<int>(std::lround(scene.page.heightMm / 25.4 * dpi)));
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+  check(cairo_surface_status(surface), path);
+  cairo_t* cr = cairo_create(surface);
+  cairo_set_antialias(cr, CAIRO_ANTIALIAS_GOOD);
+  placeOnPage(cr, scene.page, dpi / 25.4);
+  drawScene(cr, scene, Surface::Raster);
+  cairo_destroy(cr);
+  const cairo_status_t status = cairo_surface_write_to_png(surface, path.c_str());
+  cairo_surface_destroy(surface);
+  check(status, path);
+}
+
+}  // namespace stipple
