@@ -1,4 +1,5 @@
 #pragma once
+#include <unistd.h>
 // Importance maps and sampled drawings for the render tests and benchmarks.
 #include <cmath>
 #include <filesystem>
@@ -64,9 +65,10 @@ inline cv::Mat readDarkness(const std::string& path) {
   return darkness;
 }
 
-// A fresh file path under the system's temporary folder.
+// A fresh file path under the system's temporary folder, private to this
+// process: ctest runs tests of one binary in parallel processes.
 inline std::string temporaryPath(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "stipple-render-tests";
+  const auto dir = std::filesystem::temp_directory_path() / ("stipple-render-tests-" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   return (dir / name).string();
 }

@@ -21,22 +21,18 @@ namespace {
 struct LightsCommand {
   std::string input, output = "-", format, preview;
   size_t count = 300;
-  bool noLut = false, verbose = false;
+  bool noLut = false, verbose = false, quiet = false;
   unsigned threads = 1;
 };
 
-cv::Mat readRadiance(const std::string& path) {
+// Linear RGB, with bad float values already repaired by readLinearImage's stated rule.
+cv::Mat readRadiance(const std::string& path, bool quiet) {
   const LinearImage image = readLinearImage(path);
+  if (!quiet)
+    for (const std::string& w : image.warnings) std::cerr << "stipple: warning: " << w << '\n';
+  if (image.pixels.channels() == 3) return image.pixels;
   cv::Mat rgb;
-  if (image.channels >= 3) {
-    std::vector<cv::Mat> planes;
-    cv::split(image.pixels, planes);
-    cv::merge(std::vector<cv::Mat>{planes[0], planes[1], planes[2]}, rgb);
-  } else {
-    cv::Mat grey;
-    cv::extractChannel(image.pixels, grey, 0);
-    cv::merge(std::vector<cv::Mat>{grey, grey, grey}, rgb);
-  }
+  cv::merge(std::vector<cv::Mat>{image.pixels, image.pixels, image.pixels}, rgb);
   return rgb;
 }
 
@@ -101,7 +97,7 @@ void writePreview(const cv::Mat& radiance, const LightsResult& r, const std::str
 }
 
 void run(const LightsCommand& c) {
-  const cv::Mat radiance = readRadiance(c.input);
+  const cv::Mat radiance = readRadiance(c.input, c.quiet);
   LightsOptions options;
   options.count = c.count;
   options.correction = !c.noLut;
@@ -131,6 +127,7 @@ void registerLightsCommand(CLI::App& app) {
   sub->add_flag("--no-lut", command->noLut, "Raw Penrose samples, not relaxed by the table");
   sub->add_option("-j,--threads", command->threads, "Threads for the sampler");
   sub->add_flag("-v,--verbose", command->verbose, "Report timings on stderr");
+  sub->add_flag("-q,--quiet", command->quiet, "Only errors on stderr");
   sub->callback([command] { run(*command); });
 }
 
