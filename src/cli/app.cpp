@@ -12,6 +12,7 @@
 
 #include "cli/batch.hpp"
 #include "cli/lights_command.hpp"
+#include "cli/list_command.hpp"
 #include "pipeline/stipple_job.hpp"
 #include "util/error.hpp"
 #include "util/units.hpp"
@@ -55,39 +56,62 @@ Examples:
   stipple scan.tif --gamma 1.8 --filter unsharp=2 -o out.png --dpi 300
   stipple photos/*.jpg -o prints/ --format pdf -j 2
   stipple photo.png -o points.csv              x,y,radius of every dot
+  stipple list                                 every filter and style, with parameters
   stipple lights sky.exr -n 300 -o lights.json the paper's environment-map case study
   stipple lut build -o table.txt               learn the relaxation table
 )";
 
 void addOptions(CLI::App& app, CommandLine& c) {
   app.add_option("inputs", c.inputs, "Images to stipple (PNG, JPEG, TIFF, EXR, HDR, ...), or folders of them");
-  app.add_option("-o,--output", c.output, "Output file (.svg .pdf .png .csv), a folder, or - for SVG on stdout");
+  app.add_option("-o,--output", c.output, "Output file (.svg .pdf .png .csv), a folder, or - for SVG on stdout")
+      ->group("Output");
   app.add_option("--format", c.format, "Format of files written into an output folder")
-      ->check(CLI::IsMember({"svg", "pdf", "png", "csv"}));
+      ->check(CLI::IsMember({"svg", "pdf", "png", "csv"}))
+      ->group("Output");
   auto* n = app.add_option("-n,--points", c.points, "Exactly this many points (default 20000)")
-                ->check(CLI::Range(static_cast<size_t>(0), static_cast<size_t>(100'000'000)));
+                ->check(CLI::Range(static_cast<size_t>(0), static_cast<size_t>(100'000'000)))
+                ->group("Points");
   app.add_option("-m,--magnitude", c.magnitude, "Instead of -n: keep every point whose F-code value < m * importance")
-      ->check(CLI::PositiveNumber)->excludes(n);
-  app.add_option("--filter", c.filters, "Importance filter NAME[=ARGS], repeatable, applied in order; 'none' = raw darkness");
-  app.add_flag("--invert", c.invert, "White dots on black (shortcut for the invert filter, applied last)");
+      ->check(CLI::PositiveNumber)->excludes(n)
+      ->group("Points");
+  app.add_option("--filter", c.filters, "Importance filter NAME[=ARGS], repeatable, applied in order; 'none' = raw darkness")
+      ->group("Importance");
+  app.add_flag("--invert", c.invert, "White dots on black (shortcut for the invert filter, applied last)")
+      ->group("Importance");
   app.add_option("--gamma", c.gamma, "Shortcut for --filter gamma=G (applied after the --filter chain)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::PositiveNumber)
+      ->group("Importance");
   app.add_option("--color", c.colorMode, "luminance, rgb (cyan/magenta/yellow layers) or cmyk")
-      ->check(CLI::IsMember({"luminance", "rgb", "cmyk"}));
-  app.add_option("--width", c.width, "Output width with a unit: 200mm, 8in, 600px (height follows the image)");
-  app.add_option("--height", c.height, "Output height with a unit (width follows the image unless given)");
+      ->check(CLI::IsMember({"luminance", "rgb", "cmyk"}))
+      ->group("Importance");
+  app.add_option("--width", c.width, "Output width with a unit: 200mm, 8in, 600px (height follows the image)")
+      ->group("Output");
+  app.add_option("--height", c.height, "Output height with a unit (width follows the image unless given)")
+      ->group("Output");
   app.add_option("--dpi", c.dpi, "Resolution: PNG pixels per inch, and the size of a pixel of the input")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--style", c.style, "Drawing style (see 'stipple list')");
-  app.add_option("--style-opt", c.styleOptions, "Style option KEY=VALUE, repeatable");
-  app.add_flag("--plotter", c.plotter, "Pen-plotter output: marks as paths in a short drawing order");
-  auto* lut = app.add_option("--lut", c.lut, "Relaxation table file instead of the built-in one")->check(CLI::ExistingFile);
-  app.add_flag("--no-lut", c.noLut, "Do not relax the points (raw Penrose samples)")->excludes(lut);
-  app.add_option("--save-importance", c.saveImportance, "Also write the final importance map (.exr or .png)");
-  app.add_option("-j,--threads", c.threads, "Threads: images at once in batch runs, else bands of one image (default: cores)");
-  app.add_flag("-r,--recursive", c.recursive, "Look for images in sub-folders of folder inputs too");
-  app.add_option("--shard", c.shard, "K/N: process only every N-th input from the K-th (cluster array jobs)");
-  app.add_flag("--skip-existing", c.skipExisting, "In batch runs, leave inputs whose output already exists");
+      ->check(CLI::PositiveNumber)
+      ->group("Output");
+  app.add_option("--style", c.style, "Drawing style (see 'stipple list')")
+      ->group("Drawing");
+  app.add_option("--style-opt", c.styleOptions, "Style option KEY=VALUE, repeatable")
+      ->group("Drawing");
+  app.add_flag("--plotter", c.plotter, "Pen-plotter output: marks as paths in a short drawing order")
+      ->group("Drawing");
+  auto* lut = app.add_option("--lut", c.lut, "Relaxation table file instead of the built-in one")
+                  ->check(CLI::ExistingFile)
+                  ->group("Points");
+  app.add_flag("--no-lut", c.noLut, "Do not relax the points (raw Penrose samples)")->excludes(lut)
+      ->group("Points");
+  app.add_option("--save-importance", c.saveImportance, "Also write the final importance map (.exr or .png)")
+      ->group("Importance");
+  app.add_option("-j,--threads", c.threads, "Threads: images at once in batch runs, else bands of one image (default: cores)")
+      ->group("Batch");
+  app.add_flag("-r,--recursive", c.recursive, "Look for images in sub-folders of folder inputs too")
+      ->group("Batch");
+  app.add_option("--shard", c.shard, "K/N: process only every N-th input from the K-th (cluster array jobs)")
+      ->group("Batch");
+  app.add_flag("--skip-existing", c.skipExisting, "In batch runs, leave inputs whose output already exists")
+      ->group("Batch");
   app.add_flag("-q,--quiet", c.quiet, "Only errors on stderr");
   app.add_flag("-v,--verbose", c.verbosity, "Report counts and timings per image on stderr");
 }
@@ -208,6 +232,7 @@ int runCommandLine(int argc, char** argv) {
   CommandLine c;
   addOptions(app, c);
   registerLightsCommand(app);
+  registerListCommand(app);
   try {
     app.parse(argc, argv);
     if (!app.get_subcommands().empty()) return 0;  // a subcommand ran in its callback

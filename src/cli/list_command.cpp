@@ -1,0 +1,71 @@
+#include "cli/list_command.hpp"
+
+#include <iostream>
+#include <sstream>
+
+#include "filters/filter.hpp"
+#include "styles/style.hpp"
+
+namespace stipple {
+
+namespace {
+
+std::string number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+std::string describe(const FilterParam& p) {
+  if (!p.choices.empty()) {
+    std::string all;
+    for (const std::string& c : p.choices) all += (all.empty() ? "" : "|") + c;
+    return all + " (default " + p.choices[static_cast<size_t>(p.defaultValue)] + ")";
+  }
+  return "default " + number(p.defaultValue) + ", " + number(p.min) + ".." + number(p.max);
+}
+
+std::string describe(const ParamSpec& p) {
+  if (p.kind == ParamKind::Text) {
+    std::string all;
+    for (const std::string& c : p.choices) all += (all.empty() ? "" : "|") + c;
+    return (all.empty() ? std::string("text") : all) + (p.defaultValue.empty() ? "" : " (default " + p.defaultValue + ")");
+  }
+  return "default " + p.defaultValue + ", " + number(p.min) + ".." + number(p.max);
+}
+
+template <typename Param>
+void printParams(const std::vector<Param>& params) {
+  for (const Param& p : params) std::cout << "      " << p.name << ": " << p.help << " [" << describe(p) << "]\n";
+}
+
+void printFilters() {
+  std::cout << "Filters (--filter NAME, NAME=VALUE or NAME=KEY:VALUE,KEY:VALUE; applied in the order given):\n";
+  for (const FilterInfo& f : filterCatalogue()) {
+    std::cout << "  " << f.name << " - " << f.summary << '\n';
+    printParams(f.params);
+  }
+}
+
+void printStyles() {
+  std::cout << "Styles (--style NAME or a preset FILE.txt; options with --style-opt KEY=VALUE):\n";
+  for (const StyleInfo& s : styleCatalogue()) {
+    std::cout << "  " << s.name << " - " << s.summary << '\n';
+    printParams(s.params);
+  }
+}
+
+}  // namespace
+
+void registerListCommand(CLI::App& app) {
+  auto what = std::make_shared<std::string>("all");
+  CLI::App* sub = app.add_subcommand("list", "List the filters and drawing styles with their parameters");
+  sub->add_option("what", *what, "filters, styles or all")->check(CLI::IsMember({"filters", "styles", "all"}));
+  sub->callback([what] {
+    if (*what != "styles") printFilters();
+    if (*what == "all") std::cout << '\n';
+    if (*what != "filters") printStyles();
+  });
+}
+
+}  // namespace stipple
