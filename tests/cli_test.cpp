@@ -193,3 +193,22 @@ TEST(CliBatch, OneBadImageDoesNotStopTheOthers) {
 
 }  // namespace
 }  // namespace stipple::testing
+
+namespace stipple::testing {
+namespace {
+
+TEST(CliExtremes, OnePixelImageAndAllWhiteImage) {
+  TempDir dir;
+  writeImage(dir / "dot.png", 1, 1, 1, {0.2f});
+  const RunResult tiny = runStipple(quoted(dir / "dot.png") + " -n 5 -o " + quoted(dir / "dot.csv"));
+  ASSERT_EQ(tiny.exitCode, 0) << tiny.err;
+  EXPECT_EQ(lineCount(readFile(dir / "dot.csv")), 6);
+  writeImage(dir / "white.png", 40, 30, 1, std::vector<float>(1200, 1.0f));
+  const RunResult white = runStipple(quoted(dir / "white.png") + " -o " + quoted(dir / "white.svg"));
+  EXPECT_EQ(white.exitCode, 0) << white.err;
+  EXPECT_NE(white.err.find("zero everywhere"), std::string::npos) << white.err;
+  EXPECT_EQ(lineCount(white.err), 1);
+}
+
+}  // namespace
+}  // namespace stipple::testing
