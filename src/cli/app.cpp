@@ -198,6 +198,8 @@ int runStipple(const CommandLine& c) {
           std::lock_guard lock(stderrLock);
           if (!c.quiet)
             for (const std::string& w : r.warnings) std::cerr << "stipple: warning: " << w << '\n';
+          if (!c.quiet)
+            for (const std::string& note : r.notes) std::cerr << "stipple: " << note << '\n';
           reportJob(items[i].input, outputs[i], r, c.quiet ? 0 : c.verbosity);
         } catch (const std::exception& e) {
           ++failed;

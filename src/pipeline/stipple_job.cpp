@@ -52,7 +52,8 @@ StippleReport runStippleJob(const std::string& input, const std::string& output,
   if (report.points == 0) report.warnings.push_back(input + ": importance is zero everywhere: no points");
 
   start = std::chrono::steady_clock::now();
-  writeDrawing(drawing, output, job.output);
+  const DrawingReport drawn = writeDrawing(drawing, output, job.output);
+  if (drawn.plotter) report.notes.push_back(describe(*drawn.plotter));
   report.drawSeconds = secondsSince(start);
   return report;
 }

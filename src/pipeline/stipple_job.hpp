@@ -31,6 +31,7 @@ struct StippleReport {
   double magnitude = 0;
   double loadSeconds = 0, sampleSeconds = 0, drawSeconds = 0;
   std::vector<std::string> warnings;
+  std::vector<std::string> notes;  // reported unless --quiet (e.g. the plotter's pen-up travel)
 };
 
 StippleReport runStippleJob(const std::string& input, const std::string& output, const StippleJob& job);
