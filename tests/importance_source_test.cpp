@@ -82,8 +82,14 @@ INSTANTIATE_TEST_SUITE_P(Importance, EveryFormat,
                          ::testing::Values(Format{"ramp.png", OIIO::TypeDesc::UINT8, true, 4e-3f},
                                            Format{"ramp.tif", OIIO::TypeDesc::UINT16, true, 1e-4f},
                                            Format{"ramp.exr", OIIO::TypeDesc::FLOAT, false, 1e-6f},
-                                           Format{"ramp.hdr", OIIO::TypeDesc::FLOAT, false, 8e-3f}),
-                         [](const auto& p) { return std::string(p.param.file).substr(5); });
+                                           Format{"ramp.hdr", OIIO::TypeDesc::FLOAT, false, 8e-3f},
+                                           Format{"ramp.bmp", OIIO::TypeDesc::UINT8, true, 4e-3f},
+                                           Format{"ramp.jpg", OIIO::TypeDesc::UINT8, true, 3e-2f},
+                                           Format{"half.exr", OIIO::TypeDesc::HALF, false, 1e-3f}),
+                         [](const auto& p) {
+                           const std::string file = p.param.file;
+                           return file.substr(0, file.find('.')) + "_" + file.substr(file.find('.') + 1);
+                         });
 
 // Five decades: a sky from 0.01 to 10 and a bright sun at 1000.
 std::string writeHdrScene(const TempDir& dir, const std::string& name) {
@@ -144,6 +150,17 @@ TEST(Chain, RunsOnlyWhatItNamesInTheGivenOrder) {
   // darkness 0.5 -> gamma 2 -> 0.25 -> invert -> 0.75; the other order: 0.5 -> 0.5 -> 0.25.
   EXPECT_NEAR(load(dir.file("g.exr"), {"gamma=2", "invert"})[0].values.at<float>(0, 0), 0.75f, 1e-6f);
   EXPECT_NEAR(load(dir.file("g.exr"), {"invert", "gamma=2"})[0].values.at<float>(0, 0), 0.25f, 1e-6f);
+}
+
+TEST(Chain, AFilterThatDoesNotFitTheImageNamesTheFile) {
+  TempDir dir;
+  writeImage(dir.file("g.exr"), 4, 4, 1, OIIO::TypeDesc::FLOAT, std::vector<float>(16, 0.5f));
+  try {
+    load(dir.file("g.exr"), {"crop=x:9"});
+    FAIL() << "no error";
+  } catch (const UserError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(dir.file("g.exr") + ": filter crop:", 0), 0u) << e.what();
+  }
 }
 
 TEST(Chain, ALightFilterAfterAnImportanceFilterIsAUserError) {

@@ -70,9 +70,16 @@ void addAutomaticToneMapping(ChainPlan& plan, const LinearImage& image, const st
                             "'none', to choose");
 }
 
-void runSteps(const std::vector<FilterStep>& steps, FilterImage& image, std::vector<std::string>* log) {
+// A filter that finds the image unfit (a crop outside it) names the file too: in a
+// batch run the message must say which image.
+void runSteps(const std::vector<FilterStep>& steps, FilterImage& image, const std::string& path,
+              std::vector<std::string>* log) {
   for (const FilterStep& step : steps) {
-    step.run(image);
+    try {
+      step.run(image);
+    } catch (const UserError& e) {
+      throw UserError(path + ": " + e.what());
+    }
     if (log) log->push_back(step.spec);
   }
 }
@@ -150,12 +157,12 @@ std::vector<ImportanceMap> loadImportance(const std::string& path, const Importa
 
   FilterImage light{image.pixels, SamplingDomain::forImage(image.pixels.cols, image.pixels.rows)};
   image.pixels.release();
-  runSteps(plan.light, light, &r.steps);
+  runSteps(plan.light, light, path, &r.steps);
   std::vector<ImportanceMap> maps = darknessMaps(light, options.colorMode);
   light.pixels.release();
   for (size_t i = 0; i < maps.size(); ++i) {
     FilterImage layer{maps[i].values, maps[i].domain};
-    runSteps(plan.importance, layer, i == 0 ? &r.steps : nullptr);
+    runSteps(plan.importance, layer, path, i == 0 ? &r.steps : nullptr);
     maps[i].values = layer.pixels;
     maps[i].domain = layer.domain;
     finish(maps[i]);
