@@ -48,14 +48,19 @@ struct Format {
   float tolerance;  // quantisation of the format
 };
 
+// The ramp as grey RGB, encoded as the format stores it.
+void writeRamp(const std::string& path, const Format& f) {
+  std::vector<float> rgb;
+  for (float v : f.encoded ? srgbEncoded(kLinearRamp) : kLinearRamp) rgb.insert(rgb.end(), {v, v, v});
+  writeImage(path, 4, 2, 3, f.type, rgb);
+}
+
 class EveryFormat : public ::testing::TestWithParam<Format> {};
 
 TEST_P(EveryFormat, GivesTheDarknessOfTheLinearLight) {
   const Format f = GetParam();
   TempDir dir;
-  std::vector<float> rgb;
-  for (float v : f.encoded ? srgbEncoded(kLinearRamp) : kLinearRamp) rgb.insert(rgb.end(), {v, v, v});
-  writeImage(dir.file(f.file), 4, 2, 3, f.type, rgb);
+  writeRamp(dir.file(f.file), f);
   ImportanceReport report;
   const std::vector<ImportanceMap> maps = load(dir.file(f.file), {}, ColorMode::Luminance, &report);
   ASSERT_EQ(maps.size(), 1u);
@@ -68,9 +73,7 @@ TEST_P(EveryFormat, GivesTheDarknessOfTheLinearLight) {
 TEST_P(EveryFormat, TheBinarySavesTheSameImportance) {
   const Format f = GetParam();
   TempDir dir;
-  std::vector<float> rgb;
-  for (float v : f.encoded ? srgbEncoded(kLinearRamp) : kLinearRamp) rgb.insert(rgb.end(), {v, v, v});
-  writeImage(dir.file(f.file), 4, 2, 3, f.type, rgb);
+  writeRamp(dir.file(f.file), f);
   const std::string command = std::string(STIPPLE_EXE) + " -q " + dir.file(f.file) + " -o " + dir.file("out.csv") +
                               " -n 10 --save-importance " + dir.file("saved.exr");
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
