@@ -6,8 +6,7 @@ namespace {
 
 // Brighter picture = less darkness: I - amount, clipped to [0, 1].
 void applyBrightness(FilterImage& image, const FilterArgs& args) {
-  image.pixels -= args.number("amount");
-  clampValues(image.pixels, 0, 1);
+  mapAffineClipped(image.pixels, 1, -args.number("amount"));
 }
 
 }  // namespace

@@ -6,8 +6,7 @@ namespace {
 
 void applyContrast(FilterImage& image, const FilterArgs& args) {
   const double factor = args.number("factor"), pivot = args.number("pivot");
-  image.pixels.convertTo(image.pixels, CV_32F, factor, pivot * (1 - factor));  // (I - pivot) * factor + pivot
-  clampValues(image.pixels, 0, 1);
+  mapAffineClipped(image.pixels, factor, pivot * (1 - factor));  // (I - pivot) * factor + pivot
 }
 
 }  // namespace

@@ -61,6 +61,11 @@ void clampValues(cv::Mat& pixels, double lo, double hi) {
   cv::min(samples, hi, samples);
 }
 
+void mapAffineClipped(cv::Mat& pixels, double scale, double offset) {
+  pixels.convertTo(pixels, CV_32F, scale, offset);
+  clampValues(pixels, 0, 1);
+}
+
 namespace {
 
 const FilterInfo& findFilter(const std::string& name) {

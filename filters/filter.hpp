@@ -93,6 +93,10 @@ FilterStep parseFilterSpec(const std::string& spec);
 // Clips every channel of `pixels` to [lo, hi], in place (also for ROI views).
 void clampValues(cv::Mat& pixels, double lo, double hi);
 
+// pixels = clamp(pixels * scale + offset, 0, 1), in place: the tone curve of
+// brightness, contrast and levels.
+void mapAffineClipped(cv::Mat& pixels, double scale, double offset);
+
 // The catalogue as the Markdown reference section of docs/filters.md.
 std::string filterCatalogueMarkdown();
 

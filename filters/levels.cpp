@@ -9,8 +9,7 @@ namespace {
 void applyLevels(FilterImage& image, const FilterArgs& args) {
   const double black = args.number("black"), white = args.number("white");
   if (white <= black) throw UserError("filter levels: white must be above black");
-  image.pixels.convertTo(image.pixels, CV_32F, 1 / (white - black), -black / (white - black));
-  clampValues(image.pixels, 0, 1);
+  mapAffineClipped(image.pixels, 1 / (white - black), -black / (white - black));
 }
 
 }  // namespace

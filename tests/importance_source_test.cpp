@@ -66,6 +66,7 @@ TEST_P(EveryFormat, GivesTheDarknessOfTheLinearLight) {
   ASSERT_EQ(maps.size(), 1u);
   expectDarkness(maps[0].values, kLinearRamp, f.tolerance);
   EXPECT_FALSE(report.highDynamicRange);
+  EXPECT_EQ(report.steps.size(), 1u) << "nothing but the read may run without filters";
   EXPECT_DOUBLE_EQ(maps[0].domain.referenceSize, 4);
 }
 
@@ -145,6 +146,17 @@ TEST(HdrRule, EightBitFilesNeverReachToneMapping) {
   load(dir.file("w.png"), {}, ColorMode::Rgb);
   EXPECT_EQ(toneMappingRuns(), before);
   EXPECT_EQ(report.steps, (std::vector<std::string>{"read 8-bit integer, decoded sRGB", "gamma=2", "blur=1"}));
+}
+
+TEST(Orientation, TheMapAndItsDomainAreThePictureAsShown) {
+  TempDir dir;
+  writeImage(dir.file("r.tif"), 6, 2, 1, OIIO::TypeDesc::FLOAT, std::vector<float>(12, 0.5f), {{"Orientation", 8}});
+  ImportanceReport report;
+  const ImportanceMap map = load(dir.file("r.tif"), {}, ColorMode::Luminance, &report)[0];
+  EXPECT_EQ(map.width(), 2);
+  EXPECT_EQ(map.height(), 6);
+  EXPECT_EQ(report.sourceHeight, 6);
+  EXPECT_DOUBLE_EQ(map.domain.referenceSize, 6);
 }
 
 TEST(Chain, RunsOnlyWhatItNamesInTheGivenOrder) {
