@@ -26,5 +26,9 @@ TEST(ResizeFilter, AWidthKeepsTheAspectRatio) {
   EXPECT_THROW(testing::filtered("resize=width:80,height:10", testing::randomMap(40, 30)), UserError);
 }
 
+TEST(ResizeFilter, RefusesAnAbsurdSize) {
+  EXPECT_THROW(testing::filtered("resize=width:100000", testing::randomMap(40, 30)), UserError);
+}
+
 }  // namespace
 }  // namespace stipple

@@ -226,23 +226,44 @@ TEST(ZeroImportance, AWhiteImageGivesAZeroMapNotACrash) {
   EXPECT_NE(message.find("importance is zero everywhere"), std::string::npos) << message;
 }
 
-// A crop through the chain samples exactly the full image's points inside it.
-TEST(CropInvariance, TheCropSeesTheFullImagesPoints) {
+// A crop through the chain samples exactly the full image's points inside it,
+// also after a resize has scaled the domain.
+struct CropCase {
+  std::vector<std::string> before;  // filters ahead of the crop
+  double x, y, width, height;       // the crop, in the pixels it sees
+};
+
+class CropInvariance : public ::testing::TestWithParam<CropCase> {};
+
+std::string cropSpec(const CropCase& c) {
+  const auto whole = [](double v) { return std::to_string(static_cast<int>(v)); };
+  return "crop=x:" + whole(c.x) + ",y:" + whole(c.y) + ",width:" + whole(c.width) + ",height:" + whole(c.height);
+}
+
+TEST_P(CropInvariance, TheCropSeesTheFullImagesPoints) {
+  const CropCase c = GetParam();
   TempDir dir;
   std::vector<float> noise(64 * 48);
   cv::Mat(48, 64, CV_32FC1, noise.data()) = testing::randomMap(64, 48, 7);
   writeImage(dir.file("n.exr"), 64, 48, 1, OIIO::TypeDesc::FLOAT, noise);
-  const ImportanceMap full = load(dir.file("n.exr"))[0];
-  const ImportanceMap crop = load(dir.file("n.exr"), {"crop=x:16,y:8,width:32,height:24"})[0];
-  EXPECT_DOUBLE_EQ(crop.domain.origin.x, 16);
+  std::vector<std::string> cropped = c.before;
+  cropped.push_back(cropSpec(c));
+  const ImportanceMap full = load(dir.file("n.exr"), c.before)[0];
+  const ImportanceMap crop = load(dir.file("n.exr"), cropped)[0];
+  EXPECT_DOUBLE_EQ(crop.domain.origin.x, full.domain.origin.x + c.x);
   const SampleSet all = sampleByMagnitude(MaxPyramid(full.view()), 20000, full.domain);
   const SampleSet part = sampleByMagnitude(MaxPyramid(crop.view()), 20000, crop.domain);
   size_t inside = 0;
   for (const Sample& s : all.samples)
-    inside += s.position.x >= 16 && s.position.x < 48 && s.position.y >= 8 && s.position.y < 32;
-  EXPECT_GT(inside, 100u);
+    inside += s.position.x >= c.x && s.position.x < c.x + c.width && s.position.y >= c.y &&
+              s.position.y < c.y + c.height;
+  EXPECT_GT(inside, 30u);
   EXPECT_EQ(part.samples.size(), inside);
 }
+
+INSTANTIATE_TEST_SUITE_P(Importance, CropInvariance,
+                         ::testing::Values(CropCase{{}, 16, 8, 32, 24}, CropCase{{"resize=0.5"}, 8, 4, 16, 12},
+                                           CropCase{{"resize=2", "blur=1"}, 40, 20, 50, 40}));
 
 }  // namespace
 }  // namespace stipple
