@@ -129,6 +129,16 @@ TEST(HdrRule, NoneGivesExactlyTheClampedDarkness) {
       EXPECT_FLOAT_EQ(values.at<float>(y, x), 1 - std::clamp(light.pixels.at<float>(y, x), 0.0f, 1.0f));
 }
 
+TEST(HdrRule, NoneCombinesWithOtherFilters) {
+  TempDir dir;
+  const std::string path = writeHdrScene(dir, "sun.exr");
+  ImportanceReport report;
+  const cv::Mat raw = load(path, {"none"})[0].values;
+  const cv::Mat squared = load(path, {"none", "gamma=2"}, ColorMode::Luminance, &report)[0].values;
+  EXPECT_EQ(report.steps.size(), 2u);  // the read and gamma: no tone mapping
+  EXPECT_LT(cv::norm(squared, raw.mul(raw), cv::NORM_INF), 1e-6);
+}
+
 TEST(HdrRule, ANamedExposureReplacesTheDefault) {
   TempDir dir;
   ImportanceReport report;
