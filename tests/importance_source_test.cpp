@@ -48,19 +48,25 @@ struct Format {
   float tolerance;  // quantisation of the format
 };
 
+// The ramp as grey RGB, encoded as the format stores it.
+void writeRamp(const std::string& path, const Format& f) {
+  std::vector<float> rgb;
+  for (float v : f.encoded ? srgbEncoded(kLinearRamp) : kLinearRamp) rgb.insert(rgb.end(), {v, v, v});
+  writeImage(path, 4, 2, 3, f.type, rgb);
+}
+
 class EveryFormat : public ::testing::TestWithParam<Format> {};
 
 TEST_P(EveryFormat, GivesTheDarknessOfTheLinearLight) {
   const Format f = GetParam();
   TempDir dir;
-  std::vector<float> rgb;
-  for (float v : f.encoded ? srgbEncoded(kLinearRamp) : kLinearRamp) rgb.insert(rgb.end(), {v, v, v});
-  writeImage(dir.file(f.file), 4, 2, 3, f.type, rgb);
+  writeRamp(dir.file(f.file), f);
   ImportanceReport report;
   const std::vector<ImportanceMap> maps = load(dir.file(f.file), {}, ColorMode::Luminance, &report);
   ASSERT_EQ(maps.size(), 1u);
   expectDarkness(maps[0].values, kLinearRamp, f.tolerance);
   EXPECT_FALSE(report.highDynamicRange);
+  EXPECT_EQ(report.steps.size(), 1u) << "nothing but the read may run without filters";
   EXPECT_DOUBLE_EQ(maps[0].domain.referenceSize, 4);
 }
 
@@ -68,9 +74,7 @@ TEST_P(EveryFormat, GivesTheDarknessOfTheLinearLight) {
 TEST_P(EveryFormat, TheBinarySavesTheSameImportance) {
   const Format f = GetParam();
   TempDir dir;
-  std::vector<float> rgb;
-  for (float v : f.encoded ? srgbEncoded(kLinearRamp) : kLinearRamp) rgb.insert(rgb.end(), {v, v, v});
-  writeImage(dir.file(f.file), 4, 2, 3, f.type, rgb);
+  writeRamp(dir.file(f.file), f);
   const std::string command = std::string(STIPPLE_EXE) + " -q " + dir.file(f.file) + " -o " + dir.file("out.csv") +
                               " -n 10 --save-importance " + dir.file("saved.exr");
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
@@ -82,8 +86,14 @@ INSTANTIATE_TEST_SUITE_P(Importance, EveryFormat,
                          ::testing::Values(Format{"ramp.png", OIIO::TypeDesc::UINT8, true, 4e-3f},
                                            Format{"ramp.tif", OIIO::TypeDesc::UINT16, true, 1e-4f},
                                            Format{"ramp.exr", OIIO::TypeDesc::FLOAT, false, 1e-6f},
-                                           Format{"ramp.hdr", OIIO::TypeDesc::FLOAT, false, 8e-3f}),
-                         [](const auto& p) { return std::string(p.param.file).substr(5); });
+                                           Format{"ramp.hdr", OIIO::TypeDesc::FLOAT, false, 8e-3f},
+                                           Format{"ramp.bmp", OIIO::TypeDesc::UINT8, true, 4e-3f},
+                                           Format{"ramp.jpg", OIIO::TypeDesc::UINT8, true, 3e-2f},
+                                           Format{"half.exr", OIIO::TypeDesc::HALF, false, 1e-3f}),
+                         [](const auto& p) {
+                           const std::string file = p.param.file;
+                           return file.substr(0, file.find('.')) + "_" + file.substr(file.find('.') + 1);
+                         });
 
 // Five decades: a sky from 0.01 to 10 and a bright sun at 1000.
 std::string writeHdrScene(const TempDir& dir, const std::string& name) {
@@ -119,6 +129,16 @@ TEST(HdrRule, NoneGivesExactlyTheClampedDarkness) {
       EXPECT_FLOAT_EQ(values.at<float>(y, x), 1 - std::clamp(light.pixels.at<float>(y, x), 0.0f, 1.0f));
 }
 
+TEST(HdrRule, NoneCombinesWithOtherFilters) {
+  TempDir dir;
+  const std::string path = writeHdrScene(dir, "sun.exr");
+  ImportanceReport report;
+  const cv::Mat raw = load(path, {"none"})[0].values;
+  const cv::Mat squared = load(path, {"none", "gamma=2"}, ColorMode::Luminance, &report)[0].values;
+  EXPECT_EQ(report.steps.size(), 2u);  // the read and gamma: no tone mapping
+  EXPECT_LT(cv::norm(squared, raw.mul(raw), cv::NORM_INF), 1e-6);
+}
+
 TEST(HdrRule, ANamedExposureReplacesTheDefault) {
   TempDir dir;
   ImportanceReport report;
@@ -138,12 +158,34 @@ TEST(HdrRule, EightBitFilesNeverReachToneMapping) {
   EXPECT_EQ(report.steps, (std::vector<std::string>{"read 8-bit integer, decoded sRGB", "gamma=2", "blur=1"}));
 }
 
+TEST(Orientation, TheMapAndItsDomainAreThePictureAsShown) {
+  TempDir dir;
+  writeImage(dir.file("r.tif"), 6, 2, 1, OIIO::TypeDesc::FLOAT, std::vector<float>(12, 0.5f), {{"Orientation", 8}});
+  ImportanceReport report;
+  const ImportanceMap map = load(dir.file("r.tif"), {}, ColorMode::Luminance, &report)[0];
+  EXPECT_EQ(map.width(), 2);
+  EXPECT_EQ(map.height(), 6);
+  EXPECT_EQ(report.sourceHeight, 6);
+  EXPECT_DOUBLE_EQ(map.domain.referenceSize, 6);
+}
+
 TEST(Chain, RunsOnlyWhatItNamesInTheGivenOrder) {
   TempDir dir;
   writeImage(dir.file("g.exr"), 1, 1, 1, OIIO::TypeDesc::FLOAT, {0.5f});
   // darkness 0.5 -> gamma 2 -> 0.25 -> invert -> 0.75; the other order: 0.5 -> 0.5 -> 0.25.
   EXPECT_NEAR(load(dir.file("g.exr"), {"gamma=2", "invert"})[0].values.at<float>(0, 0), 0.75f, 1e-6f);
   EXPECT_NEAR(load(dir.file("g.exr"), {"invert", "gamma=2"})[0].values.at<float>(0, 0), 0.25f, 1e-6f);
+}
+
+TEST(Chain, AFilterThatDoesNotFitTheImageNamesTheFile) {
+  TempDir dir;
+  writeImage(dir.file("g.exr"), 4, 4, 1, OIIO::TypeDesc::FLOAT, std::vector<float>(16, 0.5f));
+  try {
+    load(dir.file("g.exr"), {"crop=x:9"});
+    FAIL() << "no error";
+  } catch (const UserError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(dir.file("g.exr") + ": filter crop:", 0), 0u) << e.what();
+  }
 }
 
 TEST(Chain, ALightFilterAfterAnImportanceFilterIsAUserError) {
@@ -194,23 +236,44 @@ TEST(ZeroImportance, AWhiteImageGivesAZeroMapNotACrash) {
   EXPECT_NE(message.find("importance is zero everywhere"), std::string::npos) << message;
 }
 
-// A crop through the chain samples exactly the full image's points inside it.
-TEST(CropInvariance, TheCropSeesTheFullImagesPoints) {
+// A crop through the chain samples exactly the full image's points inside it,
+// also after a resize has scaled the domain.
+struct CropCase {
+  std::vector<std::string> before;  // filters ahead of the crop
+  double x, y, width, height;       // the crop, in the pixels it sees
+};
+
+class CropInvariance : public ::testing::TestWithParam<CropCase> {};
+
+std::string cropSpec(const CropCase& c) {
+  const auto whole = [](double v) { return std::to_string(static_cast<int>(v)); };
+  return "crop=x:" + whole(c.x) + ",y:" + whole(c.y) + ",width:" + whole(c.width) + ",height:" + whole(c.height);
+}
+
+TEST_P(CropInvariance, TheCropSeesTheFullImagesPoints) {
+  const CropCase c = GetParam();
   TempDir dir;
   std::vector<float> noise(64 * 48);
   cv::Mat(48, 64, CV_32FC1, noise.data()) = testing::randomMap(64, 48, 7);
   writeImage(dir.file("n.exr"), 64, 48, 1, OIIO::TypeDesc::FLOAT, noise);
-  const ImportanceMap full = load(dir.file("n.exr"))[0];
-  const ImportanceMap crop = load(dir.file("n.exr"), {"crop=x:16,y:8,width:32,height:24"})[0];
-  EXPECT_DOUBLE_EQ(crop.domain.origin.x, 16);
+  std::vector<std::string> cropped = c.before;
+  cropped.push_back(cropSpec(c));
+  const ImportanceMap full = load(dir.file("n.exr"), c.before)[0];
+  const ImportanceMap crop = load(dir.file("n.exr"), cropped)[0];
+  EXPECT_DOUBLE_EQ(crop.domain.origin.x, full.domain.origin.x + c.x);
   const SampleSet all = sampleByMagnitude(MaxPyramid(full.view()), 20000, full.domain);
   const SampleSet part = sampleByMagnitude(MaxPyramid(crop.view()), 20000, crop.domain);
   size_t inside = 0;
   for (const Sample& s : all.samples)
-    inside += s.position.x >= 16 && s.position.x < 48 && s.position.y >= 8 && s.position.y < 32;
-  EXPECT_GT(inside, 100u);
+    inside += s.position.x >= c.x && s.position.x < c.x + c.width && s.position.y >= c.y &&
+              s.position.y < c.y + c.height;
+  EXPECT_GT(inside, 30u);
   EXPECT_EQ(part.samples.size(), inside);
 }
+
+INSTANTIATE_TEST_SUITE_P(Importance, CropInvariance,
+                         ::testing::Values(CropCase{{}, 16, 8, 32, 24}, CropCase{{"resize=0.5"}, 8, 4, 16, 12},
+                                           CropCase{{"resize=2", "blur=1"}, 40, 20, 50, 40}));
 
 }  // namespace
 }  // namespace stipple
