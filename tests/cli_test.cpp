@@ -212,3 +212,23 @@ TEST(CliExtremes, OnePixelImageAndAllWhiteImage) {
 
 }  // namespace
 }  // namespace stipple::testing
+
+namespace stipple::testing {
+namespace {
+
+TEST(CliImportance, SaveImportanceWritesOneFilePerInk) {
+  TempDir dir;
+  std::vector<float> rgb(16 * 16 * 3, 0.3f);
+  writeImage(dir / "colour.png", 16, 16, 3, rgb);
+  const RunResult r = runStipple(quoted(dir / "colour.png") + " --color rgb -n 100 --save-importance " +
+                                 quoted(dir / "map.exr") + " -o " + quoted(dir / "out.svg"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  for (const std::string ink : {"cyan", "magenta", "yellow"}) EXPECT_TRUE(fs::exists(dir / ("map-" + ink + ".exr"))) << ink;
+  const RunResult one = runStipple(quoted(dir / "colour.png") + " -n 100 --save-importance " + quoted(dir / "grey.png") +
+                                   " -o " + quoted(dir / "out.svg"));
+  ASSERT_EQ(one.exitCode, 0) << one.err;
+  EXPECT_TRUE(fs::exists(dir / "grey.png"));
+}
+
+}  // namespace
+}  // namespace stipple::testing

@@ -1,6 +1,7 @@
 #include "pipeline/stipple_job.hpp"
 
 #include <chrono>
+#include <filesystem>
 
 #include "core/max_pyramid.hpp"
 #include "core/sampler.hpp"
@@ -30,6 +31,14 @@ Layer sampleLayer(const ImportanceMap& map, const StippleJob& job, StippleReport
   return layer;
 }
 
+// One ink: the path as given; several: photo-cyan.exr, photo-magenta.exr, ...
+void saveImportanceMaps(const std::vector<ImportanceMap>& maps, const std::string& path) {
+  if (maps.size() == 1) return saveImportance(maps.front(), path);
+  const std::filesystem::path p(path);
+  for (const ImportanceMap& map : maps)
+    saveImportance(map, (p.parent_path() / (p.stem().string() + "-" + map.name + p.extension().string())).string());
+}
+
 }  // namespace
 
 StippleReport runStippleJob(const std::string& input, const std::string& output, const StippleJob& job) {
@@ -39,7 +48,7 @@ StippleReport runStippleJob(const std::string& input, const std::string& output,
   ImportanceReport loaded;
   const std::vector<ImportanceMap> maps = loadImportance(input, job.importance, &loaded);
   report.warnings = loaded.warnings;
-  if (!job.saveImportancePath.empty()) saveImportance(maps.front(), job.saveImportancePath);
+  if (!job.saveImportancePath.empty()) saveImportanceMaps(maps, job.saveImportancePath);
   report.loadSeconds = secondsSince(start);
 
   start = std::chrono::steady_clock::now();
