@@ -23,9 +23,10 @@ struct Traversal {
   SamplingStats& stats;
 
   struct Pending {
-    Tile tile;
-    TriangleVertices corners;
-    float bound;  // upper bound of I over the triangle
+    Tile tile;      // its p1 is the first corner
+    Vec2 p2, p3;    // the other corners, computed once
+    float bound;    // upper bound of I over the triangle
+    TriangleVertices corners() const { return {tile.p1, p2, p3}; }
   };
 
   // F_{2L+2} as doubles: the smallest value a level-L triangle's points can have.
@@ -60,7 +61,10 @@ struct Traversal {
     // Rows are whole: bandBottom - 1 lies in the band's last row.
     const float bound = importance.maxOver(x0, std::max(y0, bandTop), x1, std::min(y1, bandBottom - 1));
     if (magnitude * bound < threshold) return false;
-    pending = {t, v, bound};
+    pending.tile = t;
+    pending.p2 = v.p2;
+    pending.p3 = v.p3;
+    pending.bound = bound;
     return true;
   }
 
@@ -88,10 +92,10 @@ struct Traversal {
       ++stats.trianglesVisited;
       if (magnitude * current.bound < needed[current.tile.level + 1u]) {
         // No child triangle can pass: only the new point matters.
-        if (pointChild(current.tile, current.corners, children[0])) emitIfBelowThreshold(children[0], current.bound);
+        if (pointChild(current.tile, current.corners(), children[0])) emitIfBelowThreshold(children[0], current.bound);
         continue;
       }
-      const int n = subdivide(current.tile, current.corners, children);
+      const int n = subdivide(current.tile, current.corners(), children);
       for (int i = n - 1; i >= 0; --i) {
         if (isPointTile(children[i].type))
           emitIfBelowThreshold(children[i], current.bound);
