@@ -63,6 +63,11 @@ struct StyleInfo {
 
 // Every style, in the order `stipple list` shows them.
 std::vector<StyleInfo> styleCatalogue();
+
+// The catalogue for `stipple list`: each style, its summary, and its options
+// with default and range, as plain text or as the Markdown of docs/styles.md.
+std::string styleCatalogueText();
+std::string styleCatalogueMarkdown();
 const StyleInfo& findStyle(const std::string& name);  // UserError if unknown
 
 // A style with its options resolved: `--style NAME` or `--style FILE.txt`

@@ -172,3 +172,26 @@ TEST(Styles, ADitheredRasterIsDrawnAsDotsWithItsTone) {
 
 }  // namespace
 }  // namespace stipple
+
+namespace stipple {
+namespace {
+
+// docs/styles.md holds the catalogue between markers; it must match the tables.
+TEST(Styles, DocsCatalogueMatchesTheTables) {
+  std::ifstream in(std::string(STIPPLE_SOURCE_DIR) + "/docs/styles.md");
+  const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string begin = "<!-- catalogue: generated from the style tables -->\n", end = "<!-- /catalogue -->";
+  const size_t from = doc.find(begin), to = doc.find(end);
+  ASSERT_NE(from, std::string::npos);
+  ASSERT_NE(to, std::string::npos);
+  const std::string expected = styleCatalogueMarkdown();
+  if (doc.substr(from + begin.size(), to - from - begin.size()) != expected) {
+    const std::string fresh = fixtures::temporaryPath("styles-catalogue.md");
+    std::ofstream(fresh) << expected;
+    ADD_FAILURE() << "docs/styles.md is out of date: paste " << fresh << " between the catalogue markers";
+  }
+  EXPECT_FALSE(styleCatalogueText().empty());
+}
+
+}  // namespace
+}  // namespace stipple

@@ -1,0 +1,49 @@
+#!/bin/sh
+# Renders samples/camera.png in every drawing style (and each shipped preset)
+# to samples/gallery/styles-*.png, plus a montage of them all.
+# Usage: scripts/make-gallery-styles.sh [path/to/stipple]   (default: build/stipple)
+set -eu
+root=$(cd "$(dirname "$0")/.." && pwd)
+stipple=${1:-"$root/build/stipple"}
+input="$root/samples/camera.png"
+out="$root/samples/gallery"
+points=7000
+mkdir -p "$out"
+
+render() {  # name, then stipple options
+  name=$1
+  shift
+  "$stipple" "$input" -q -n "$points" -o "$out/styles-$name.png" "$@"
+  echo "samples/gallery/styles-$name.png"
+}
+
+# Black-and-white renderings are stored as one grey channel: a third of the bytes.
+grey() {
+  for name in "$@"; do
+    oiiotool "$out/styles-$name.png" --ch R -o "$out/styles-$name.png"
+  done
+}
+
+render dots
+render dots-modulated --style-opt modulate=1
+render squares --style squares
+render squares-oriented --style squares --style-opt orient=edge
+render ellipses --style ellipses
+render strokes --style strokes
+render glyph --style glyph
+render glyph-letter --style glyph --style-opt char=s --style-opt modulate=0.3
+render dots-ink --style-opt ink=navy
+render dots-invert --invert
+render plotter --plotter --width 135mm --style-opt pen=0.25
+for preset in "$root"/styles/presets/*.txt; do
+  render "preset-$(basename "$preset" .txt)" --style "$preset"
+done
+
+
+# shellcheck disable=SC2046  # the file list is meant to split
+oiiotool $(ls "$out"/styles-*.png) --mosaic:pad=8 5x3 --resize 800x0 -o:quality=70 "$out/styles-montage.jpg"
+echo "samples/gallery/styles-montage.jpg"
+
+grey dots dots-modulated squares squares-oriented ellipses strokes glyph glyph-letter dots-invert plotter \
+  preset-hatching preset-mosaic preset-stars
+
