@@ -8,24 +8,15 @@ namespace stipple {
 
 namespace {
 
-class Dots : public Style {
- public:
-  explicit Dots(const StyleOptions& options) : options_(options) {}
-
-  MarkLayer marks(const StyleInput& input) const override {
-    MarkLayer out;
-    out.shape = MarkShape::Circle;
-    const double fixed = options_.number("radius");
-    const std::vector<double> areas = markAreas(input, options_);
-    out.marks.reserve(areas.size());
-    for (size_t i = 0; i < areas.size(); ++i)
-      out.marks.push_back({input.layer.points[i].position, fixed > 0 ? fixed : std::sqrt(areas[i] / kPi)});
-    return out;
-  }
-
- private:
-  StyleOptions options_;
-};
+MarkLayer dotMarks(const StyleInput& input, const StyleOptions& options) {
+  MarkLayer out;
+  out.shape = MarkShape::Circle;
+  const double fixed = options.number("radius");
+  const std::vector<double> areas = markAreas(input, options);
+  for (size_t i = 0; i < areas.size(); ++i)
+    out.marks.push_back({input.layer.points[i].position, fixed > 0 ? fixed : std::sqrt(areas[i] / kPi)});
+  return out;
+}
 
 }  // namespace
 
@@ -35,7 +26,7 @@ StyleInfo dotsStyle() {
               {"radius", "fixed radius in map pixels for every dot; 0: from the tone rule or min/max", "0",
                ParamKind::Number, 0, 1000},
           }),
-          [](const StyleOptions& o) { return std::make_unique<Dots>(o); }};
+          styleFrom(dotMarks)};
 }
 
 }  // namespace stipple

@@ -9,28 +9,19 @@ namespace stipple {
 
 namespace {
 
-class Ellipses : public Style {
- public:
-  explicit Ellipses(const StyleOptions& options) : options_(options) {}
-
-  MarkLayer marks(const StyleInput& input) const override {
-    MarkLayer out;
-    out.shape = MarkShape::Ellipse;
-    const double aspect = options_.number("aspect");
-    const std::vector<double> areas = markAreas(input, options_);
-    const std::vector<double> angles = markAngles(input, options_);
-    out.marks.reserve(areas.size());
-    for (size_t i = 0; i < areas.size(); ++i) {
-      // Area π a b with b = a / aspect keeps the tone of the equal-area dot.
-      const double semiMajor = std::sqrt(areas[i] * aspect / kPi);
-      out.marks.push_back({input.layer.points[i].position, semiMajor, angles[i], aspect});
-    }
-    return out;
+MarkLayer ellipseMarks(const StyleInput& input, const StyleOptions& options) {
+  MarkLayer out;
+  out.shape = MarkShape::Ellipse;
+  const double aspect = options.number("aspect");
+  const std::vector<double> areas = markAreas(input, options);
+  const std::vector<double> angles = markAngles(input, options);
+  for (size_t i = 0; i < areas.size(); ++i) {
+    // Area π a b with b = a / aspect keeps the tone of the equal-area dot.
+    const double semiMajor = std::sqrt(areas[i] * aspect / kPi);
+    out.marks.push_back({input.layer.points[i].position, semiMajor, angles[i], aspect});
   }
-
- private:
-  StyleOptions options_;
-};
+  return out;
+}
 
 }  // namespace
 
@@ -38,7 +29,7 @@ StyleInfo ellipsesStyle() {
   return {"ellipses", "ellipses of the tone-reproducing area, long axis along the image structure",
           withSharedParams(joined({{"aspect", "long axis / short axis", "2.5", ParamKind::Number, 1, 50}},
                                   orientationParams("edge", "45"))),
-          [](const StyleOptions& o) { return std::make_unique<Ellipses>(o); }};
+          styleFrom(ellipseMarks)};
 }
 
 }  // namespace stipple

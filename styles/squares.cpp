@@ -9,31 +9,21 @@ namespace stipple {
 
 namespace {
 
-class Squares : public Style {
- public:
-  explicit Squares(const StyleOptions& options) : options_(options) {}
-
-  MarkLayer marks(const StyleInput& input) const override {
-    MarkLayer out;
-    out.shape = MarkShape::Square;
-    const std::vector<double> areas = markAreas(input, options_);
-    const std::vector<double> angles = markAngles(input, options_);
-    out.marks.reserve(areas.size());
-    for (size_t i = 0; i < areas.size(); ++i)
-      out.marks.push_back({input.layer.points[i].position, std::sqrt(areas[i]) / 2, angles[i]});
-    return out;
-  }
-
- private:
-  StyleOptions options_;
-};
+MarkLayer squareMarks(const StyleInput& input, const StyleOptions& options) {
+  MarkLayer out;
+  out.shape = MarkShape::Square;
+  const std::vector<double> areas = markAreas(input, options);
+  const std::vector<double> angles = markAngles(input, options);
+  for (size_t i = 0; i < areas.size(); ++i)
+    out.marks.push_back({input.layer.points[i].position, std::sqrt(areas[i]) / 2, angles[i]});
+  return out;
+}
 
 }  // namespace
 
 StyleInfo squaresStyle() {
   return {"squares", "squares of the tone-reproducing area, axis-aligned or turned along the image structure",
-          withSharedParams(orientationParams("fixed", "0")),
-          [](const StyleOptions& o) { return std::make_unique<Squares>(o); }};
+          withSharedParams(orientationParams("fixed", "0")), styleFrom(squareMarks)};
 }
 
 }  // namespace stipple

@@ -11,33 +11,24 @@ namespace stipple {
 
 namespace {
 
-class Strokes : public Style {
- public:
-  explicit Strokes(const StyleOptions& options) : options_(options) {}
+double lineWidth(const std::vector<double>& areas, const StyleOptions& options) {
+  if (options.number("width") > 0) return options.number("width");
+  if (areas.empty()) return 1;
+  const double meanArea = std::accumulate(areas.begin(), areas.end(), 0.0) / static_cast<double>(areas.size());
+  return std::max(std::sqrt(meanArea / options.number("aspect")), 1e-3);
+}
 
-  MarkLayer marks(const StyleInput& input) const override {
-    MarkLayer out;
-    out.shape = MarkShape::Stroke;
-    const std::vector<double> areas = markAreas(input, options_);
-    const std::vector<double> angles = markAngles(input, options_);
-    out.strokeWidth = lineWidth(areas);
-    out.marks.reserve(areas.size());
-    // One width for the layer (set once on the SVG group); the length carries the tone: area = length · width.
-    for (size_t i = 0; i < areas.size(); ++i)
-      out.marks.push_back({input.layer.points[i].position, areas[i] / (2 * out.strokeWidth), angles[i]});
-    return out;
-  }
-
- private:
-  double lineWidth(const std::vector<double>& areas) const {
-    if (options_.number("width") > 0) return options_.number("width");
-    if (areas.empty()) return 1;
-    const double meanArea = std::accumulate(areas.begin(), areas.end(), 0.0) / static_cast<double>(areas.size());
-    return std::max(std::sqrt(meanArea / options_.number("aspect")), 1e-3);
-  }
-
-  StyleOptions options_;
-};
+// One width for the layer (set once on the SVG group); the length carries the tone: area = length · width.
+MarkLayer strokeMarks(const StyleInput& input, const StyleOptions& options) {
+  MarkLayer out;
+  out.shape = MarkShape::Stroke;
+  const std::vector<double> areas = markAreas(input, options);
+  const std::vector<double> angles = markAngles(input, options);
+  out.strokeWidth = lineWidth(areas, options);
+  for (size_t i = 0; i < areas.size(); ++i)
+    out.marks.push_back({input.layer.points[i].position, areas[i] / (2 * out.strokeWidth), angles[i]});
+  return out;
+}
 
 }  // namespace
 
@@ -51,7 +42,7 @@ StyleInfo strokesStyle() {
                    1000},
               },
               orientationParams("edge", "45"))),
-          [](const StyleOptions& o) { return std::make_unique<Strokes>(o); }};
+          styleFrom(strokeMarks)};
 }
 
 }  // namespace stipple

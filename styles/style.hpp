@@ -54,11 +54,16 @@ class Style {
   virtual MarkLayer marks(const StyleInput& input) const = 0;
 };
 
+// Most styles are one function of the layer and their options, wrapped by styleFrom().
+using MarkFunction = MarkLayer (*)(const StyleInput& input, const StyleOptions& options);
+using StyleFactory = std::function<std::unique_ptr<Style>(const StyleOptions&)>;
+StyleFactory styleFrom(MarkFunction marks);
+
 struct StyleInfo {
   std::string name;
   std::string summary;
   std::vector<ParamSpec> params;  // the style's own and the shared ones
-  std::function<std::unique_ptr<Style>(const StyleOptions&)> make;
+  StyleFactory make;
 };
 
 // Every style, in the order `stipple list` shows them.

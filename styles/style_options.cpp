@@ -78,6 +78,24 @@ const std::string& StyleOptions::text(const std::string& key) const {
   return it->second;
 }
 
+namespace {
+
+class FunctionStyle : public Style {
+ public:
+  FunctionStyle(MarkFunction function, const StyleOptions& options) : marks_(function), options_(options) {}
+  MarkLayer marks(const StyleInput& input) const override { return marks_(input, options_); }
+
+ private:
+  MarkFunction marks_;
+  StyleOptions options_;
+};
+
+}  // namespace
+
+StyleFactory styleFrom(MarkFunction marks) {
+  return [marks](const StyleOptions& options) { return std::make_unique<FunctionStyle>(marks, options); };
+}
+
 const StyleInfo& findStyle(const std::string& name) {
   static const std::vector<StyleInfo> catalogue = styleCatalogue();
   for (const StyleInfo& info : catalogue)
