@@ -1,5 +1,7 @@
 #pragma once
 // Importance maps and sampled drawings for the render tests and benchmarks.
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -64,11 +66,23 @@ inline cv::Mat readDarkness(const std::string& path) {
   return darkness;
 }
 
-// A fresh file path under the system's temporary folder.
-inline std::string temporaryPath(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "stipple-render-tests";
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
+// A file path under the system's temporary folder, in a folder of this
+// process: CTest runs tests in parallel processes that reuse names.
+inline std::filesystem::path temporaryFolder() {
+  return std::filesystem::temp_directory_path() / ("stipple-render-tests-" + std::to_string(getpid()));
 }
+
+inline std::string temporaryPath(const std::string& name) {
+  std::filesystem::create_directories(temporaryFolder());
+  return (temporaryFolder() / name).string();
+}
+
+// Removes this process's folder when the test or benchmark binary exits.
+inline const struct TemporaryFolderCleanup {
+  ~TemporaryFolderCleanup() {
+    std::error_code ignored;
+    std::filesystem::remove_all(temporaryFolder(), ignored);
+  }
+} temporaryFolderCleanup;
 
 }  // namespace stipple::fixtures

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <pugixml.hpp>
 
 #include "render/marks.hpp"
 #include "styles/glyph_outline.hpp"
@@ -186,11 +187,55 @@ TEST(Styles, DocsCatalogueMatchesTheTables) {
   ASSERT_NE(to, std::string::npos);
   const std::string expected = styleCatalogueMarkdown();
   if (doc.substr(from + begin.size(), to - from - begin.size()) != expected) {
-    const std::string fresh = fixtures::temporaryPath("styles-catalogue.md");
+    const std::string fresh = (std::filesystem::current_path() / "styles-catalogue.md").string();
     std::ofstream(fresh) << expected;
     ADD_FAILURE() << "docs/styles.md is out of date: paste " << fresh << " between the catalogue markers";
   }
   EXPECT_FALSE(styleCatalogueText().empty());
+}
+
+}  // namespace
+}  // namespace stipple
+
+namespace stipple {
+namespace {
+
+int runStipple(const std::string& arguments, std::string* errors = nullptr) {
+  const std::string stderrPath = fixtures::temporaryPath("stderr.txt");
+  const int status = std::system((std::string(STIPPLE_EXE) + " " + arguments + " 2>" + stderrPath).c_str());
+  if (errors) {
+    std::ifstream in(stderrPath);
+    *errors = std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  }
+  return status;
+}
+
+// Through the command line: style options reach the style, and a misspelt one is a one-line error.
+TEST(Styles, CommandLineSelectsAndChecksStyles) {
+  const std::string input = std::string(STIPPLE_SOURCE_DIR) + "/samples/camera.png";
+  const std::string output = fixtures::temporaryPath("cli.svg");
+  ASSERT_EQ(runStipple(input + " -n 500 -o " + output + " --style ellipses --style-opt aspect=3"), 0);
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_file(output.c_str()));
+  EXPECT_EQ(doc.select_nodes("//ellipse").size(), 500u);
+  std::string errors;
+  EXPECT_NE(runStipple(input + " -n 500 -o " + output + " --style-opt radios=2", &errors), 0);
+  EXPECT_NE(errors.find("no option 'radios'"), std::string::npos) << errors;
+  EXPECT_EQ(std::count(errors.begin(), errors.end(), '\n'), 1) << errors;
+}
+
+TEST(Styles, AnEmptyLayerDrawsAnEmptyPage) {
+  Drawing drawing;
+  drawing.width = 40, drawing.height = 30;
+  drawing.layers.emplace_back();
+  for (const StyleInfo& info : styleCatalogue())
+    for (bool plotter : {false, true}) {
+      OutputOptions o;
+      o.style = info.name;
+      o.plotter = plotter;
+      EXPECT_EQ(writeDrawing(drawing, fixtures::temporaryPath("empty.svg"), o).marks, 0u);
+      EXPECT_NO_THROW(writeDrawing(drawing, fixtures::temporaryPath("empty.png"), o));
+    }
 }
 
 }  // namespace

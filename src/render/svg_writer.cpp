@@ -150,7 +150,7 @@ std::string svgText(const Scene& scene) {
   svg.num(page.widthMm, 3) << "mm\" height=\"";
   svg.num(page.heightMm, 3) << "mm\" viewBox=\"0 0 " << std::to_string(page.width) << " "
                              << std::to_string(page.height) << "\">\n";
-  if (scene.invert)
+  if (scene.invert && !scene.plotter)  // a pen cannot paint the paper: plot on black paper
     svg << "<rect width=\"" << std::to_string(page.width) << "\" height=\"" << std::to_string(page.height)
         << "\" fill=\"#000000\"/>\n";
   for (const MarkLayer& layer : scene.layers)
