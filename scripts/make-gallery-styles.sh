@@ -17,12 +17,6 @@ render() {  # name, then stipple options
   echo "samples/gallery/styles-$name.png"
 }
 
-# Black-and-white renderings are stored as one grey channel: a third of the bytes.
-grey() {
-  for name in "$@"; do
-    oiiotool "$out/styles-$name.png" --ch R -o "$out/styles-$name.png"
-  done
-}
 
 render dots
 render dots-modulated --style-opt modulate=1
@@ -40,10 +34,16 @@ for preset in "$root"/styles/presets/*.txt; do
 done
 
 
-# shellcheck disable=SC2046  # the file list is meant to split
-oiiotool $(ls "$out"/styles-*.png) --mosaic:pad=8 5x3 --resize 800x0 -o:quality=70 "$out/styles-montage.jpg"
+# Grey (one-channel) renderings are widened to RGB so that the montage can mix them with the colour ones.
+tiles=""
+for file in "$out"/styles-*.png; do
+  case $(oiiotool --info "$file") in
+    *"1 channel"*) tiles="$tiles $file --ch 0,0,0" ;;
+    *) tiles="$tiles $file" ;;
+  esac
+done
+# shellcheck disable=SC2086  # the tile list is meant to split
+oiiotool $tiles --mosaic:pad=8 5x3 --resize 800x0 -o:quality=70 "$out/styles-montage.jpg"
 echo "samples/gallery/styles-montage.jpg"
 
-grey dots dots-modulated squares squares-oriented ellipses strokes glyph glyph-letter dots-invert plotter \
-  preset-hatching preset-mosaic preset-stars
 
