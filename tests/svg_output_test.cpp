@@ -77,13 +77,13 @@ TEST_F(SvgOutput, PhysicalSizeInMillimetresAndViewBoxInMapPixels) {
 
 TEST_F(SvgOutput, ColourLayersBlendAndInvertDrawsLightOnBlack) {
   ImportanceMap cyan = map, magenta = map;
-  cyan.name = "cyan", cyan.inkRgb[0] = 0, cyan.inkRgb[1] = 1, cyan.inkRgb[2] = 1;
+  cyan.name = "cyan & co", cyan.inkRgb[0] = 0, cyan.inkRgb[1] = 1, cyan.inkRgb[2] = 1;
   magenta.name = "magenta", magenta.inkRgb[0] = 1, magenta.inkRgb[1] = 0, magenta.inkRgb[2] = 1;
   Drawing colour = drawing;
   colour.layers = {fixtures::sampledLayer(cyan, 500), fixtures::sampledLayer(magenta, 500)};
   const pugi::xpath_node_set layers = writeAndParse(colour, {}, "cmy.svg").select_nodes("//g");
   ASSERT_EQ(layers.size(), 2u);
-  EXPECT_STREQ(layers[0].node().attribute("inkscape:label").as_string(), "cyan");
+  EXPECT_STREQ(layers[0].node().attribute("inkscape:label").as_string(), "cyan & co");
   EXPECT_STREQ(layers[0].node().attribute("fill").as_string(), "#00ffff");
   EXPECT_STREQ(layers[1].node().attribute("style").as_string(), "mix-blend-mode:multiply");
   drawing.invert = true;
@@ -101,6 +101,7 @@ TEST_F(SvgOutput, PlotterPathsAreStrokedOutlinesOnePerMark) {
   ASSERT_TRUE(report.plotter.has_value());
   EXPECT_EQ(report.plotter->marks, points());
   EXPECT_LT(report.plotter->travelAfterMm, report.plotter->travelBeforeMm);
+  EXPECT_NE(describe(*report.plotter).find("pen-up travel"), std::string::npos);
   pugi::xml_document doc;
   ASSERT_TRUE(doc.load_file(path.c_str()));
   const pugi::xml_node layer = doc.child("svg").child("g");

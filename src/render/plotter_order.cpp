@@ -224,7 +224,7 @@ class TourImprover {
       if (removeGain <= kEpsilon) continue;
       for (Node end : {s1, s2})
         for (Node c : near_[end]) {
-          if (d(end, c) >= removeGain) break;
+          if (d(end, c) >= removeGain) break;  // the usual neighbour-list cut-off: farther c rarely pay
           if (insertIfBetter(start, length, c, tour_.next(c), removeGain) ||
               insertIfBetter(start, length, tour_.prev(c), c, removeGain))
             return true;

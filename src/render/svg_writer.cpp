@@ -47,6 +47,20 @@ class SvgText {
   std::string out_;
 };
 
+std::string escapedXml(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
 double degrees(double radians) { return radians * 180 / kPi; }
 
 std::string hexColour(const RGB& c) {
@@ -123,7 +137,7 @@ void glyphSymbol(SvgText& svg, const Glyph& glyph) {
 
 void openLayer(SvgText& svg, const Scene& scene, const MarkLayer& layer, size_t index) {
   svg << "<g inkscape:groupmode=\"layer\" id=\"layer" << std::to_string(index + 1) << "\" inkscape:label=\""
-      << layer.name << "\"";
+      << escapedXml(layer.name) << "\"";
   const std::string ink = hexColour(scene.inkOf(layer));
   if (scene.plotter) {
     svg << " fill=\"none\" stroke=\"" << ink << "\" stroke-linecap=\"round\" stroke-linejoin=\"round\"";
