@@ -2,6 +2,8 @@
 // extension names. The back ends are rows of one table.
 #include "render/drawing.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <filesystem>

@@ -1,5 +1,6 @@
 #include "render/pen_paths.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "render/plotter_order.hpp"

@@ -2,8 +2,11 @@
 // Inkscape layer attributes and the paint, then bare elements with
 // coordinates at two decimals (1/100 map pixel is far below what any print
 // or plotter resolves). Cairo's SVG surface would repeat a style per path.
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <string_view>
 
 #include "render/scene.hpp"
 
@@ -27,6 +30,7 @@ class SvgText {
   SvgText& num(double x, int decimals = 2) {
     char buffer[64];
     const auto result = std::to_chars(buffer, buffer + sizeof buffer, x, std::chars_format::fixed, decimals);
+    if (result.ec != std::errc()) return *this << "0";  // beyond 10^60: no coordinate of a drawing
     char* end = result.ptr;
     if (decimals > 0) {
       while (end[-1] == '0') --end;
