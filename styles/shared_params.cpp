@@ -20,6 +20,8 @@ std::vector<ParamSpec> withSharedParams(std::vector<ParamSpec> own, const std::s
       {"ink", "colour of a one-layer drawing: #rrggbb or a name (black, red, ...); default: the layer's ink", "",
        ParamKind::Text},
       {"pen", "pen width in mm for --plotter output", "0.3", ParamKind::Number, 0.01, 10},
+      {"pendots", "--plotter dots: loop (closed path inside the dot), tick (short pen-down mark) or auto (tick if narrower than the pen)",
+       "auto", ParamKind::Text, 0, 0, {"auto", "loop", "tick"}},
   };
   return joined(std::move(own), shared);
 }

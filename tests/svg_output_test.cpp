@@ -108,6 +108,11 @@ TEST_F(SvgOutput, PlotterPathsAreStrokedOutlinesOnePerMark) {
   EXPECT_STREQ(layer.attribute("fill").as_string(), "none");
   EXPECT_NEAR(layer.attribute("stroke-width").as_double(), 0.3 / (100.0 / 300), 1e-3);  // 0.3 mm pen in map px
   EXPECT_EQ(count(layer, "path"), points());
+  o.styleOptions = {"pendots=tick"};
+  writeDrawing(drawing, path, o);
+  ASSERT_TRUE(doc.load_file(path.c_str()));
+  for (const pugi::xpath_node& p : doc.select_nodes("//path"))  // two points, no closing
+    ASSERT_TRUE(std::regex_match(p.node().attribute("d").as_string(), std::regex(R"(M[-0-9.]+,[-0-9.]+L[-0-9.]+,[-0-9.]+)")));
 }
 
 // Draws the SVG's circles with Cairo, independently of the back ends.

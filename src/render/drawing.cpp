@@ -109,6 +109,8 @@ Scene styledScene(const Drawing& d, const OutputOptions& o) {
     applyInk(marks, layer, options, d.layers.size());
   }
   scene.penWidth = options.number("pen") / scene.page.mmPerPixel();
+  const std::string& penDots = options.text("pendots");
+  scene.penDots = penDots == "loop" ? Scene::PenDots::Loop : penDots == "tick" ? Scene::PenDots::Tick : Scene::PenDots::Auto;
   return scene;
 }
 
@@ -118,7 +120,7 @@ PlotterReport addPenPaths(Scene& scene, double seconds) {
   PlotterReport report;
   for (const MarkLayer& layer : scene.layers) {
     const double layerSeconds = seconds / static_cast<double>(scene.layers.size());
-    PenOrder order = penPathsInPlotterOrder(layer, scene.penWidth, layerSeconds);
+    PenOrder order = penPathsInPlotterOrder(layer, scene, layerSeconds);
     report.marks += layer.marks.size();
     report.travelBeforeMm += order.travelBefore * scene.page.mmPerPixel();
     report.travelAfterMm += order.travelAfter * scene.page.mmPerPixel();

@@ -16,13 +16,17 @@ struct PenMark {
   Vec2 end() const { return closed ? paths.back().front() : paths.back().back(); }
 };
 
-// The pen traces inside the dot's edge; a dot narrower than the pen is a tick.
-PenMark penMark(const MarkLayer& layer, const Mark& mark, double penWidth) {
+// A loop traces inside the dot's edge; a tick is half a pen wide.
+PenMark penMark(const MarkLayer& layer, const Mark& mark, const Scene& scene) {
+  const double penWidth = scene.penWidth;
   const double segment = std::max(penWidth, 0.25);
   if (layer.shape == MarkShape::Circle) {
     Mark inset = mark;
     inset.radius = mark.radius - penWidth / 2;
-    if (inset.radius < penWidth / 4) {
+    const bool tick = scene.penDots == Scene::PenDots::Tick ||
+                      (scene.penDots == Scene::PenDots::Auto && inset.radius < penWidth / 4);
+    if (scene.penDots == Scene::PenDots::Loop) inset.radius = std::max(inset.radius, penWidth / 4);
+    if (tick) {
       const Vec2 half{penWidth / 4, 0};
       return {{{mark.center - half, mark.center + half}}, false};
     }
@@ -52,12 +56,12 @@ void orientOpenPaths(std::vector<PenMark>& marks) {
 
 }  // namespace
 
-PenOrder penPathsInPlotterOrder(const MarkLayer& layer, double penWidth, double timeLimitSeconds) {
+PenOrder penPathsInPlotterOrder(const MarkLayer& layer, const Scene& scene, double timeLimitSeconds) {
   std::vector<PenMark> marks;
   std::vector<Vec2> centres;
   marks.reserve(layer.marks.size());
   for (const Mark& m : layer.marks) {
-    PenMark pm = penMark(layer, m, penWidth);
+    PenMark pm = penMark(layer, m, scene);
     if (pm.paths.empty()) continue;
     marks.push_back(std::move(pm));
     centres.push_back(m.center);

@@ -36,6 +36,7 @@ struct Scene {
   std::vector<MarkLayer> layers;
   bool plotter = false;
   double penWidth = 1;  // map pixels
+  enum class PenDots { Auto, Loop, Tick } penDots = PenDots::Auto;
   std::vector<PenLayer> pen;  // one per layer when plotter
 
   RGB paper() const { return invert ? RGB{0, 0, 0} : RGB{1, 1, 1}; }
