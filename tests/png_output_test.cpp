@@ -58,6 +58,23 @@ TEST_F(PngOutput, AntialiasedAndKeepsTheDarkness) {
   EXPECT_LT(cv::mean(error)[0], 0.06);
 }
 
+// The overlap compensation is measured for dots; elongated marks (ellipses,
+// strokes) and importance-scaled ones (glyph, modulate=0.7) overlap more and
+// come out lighter (docs/styles.md gives the measured values).
+TEST_F(PngOutput, EveryStyleKeepsTheMeanDarkness) {
+  const double wanted = cv::mean(map.values)[0];
+  const std::pair<const char*, double> tolerances[] = {
+      {"dots", 0.02}, {"squares", 0.02}, {"ellipses", 0.03}, {"strokes", 0.05}, {"glyph", 0.07}};
+  for (const auto& [style, tolerance] : tolerances) {
+    OutputOptions o;
+    o.style = style;
+    o.dpi = 2 * 96.0;  // two output pixels per map pixel: small marks are resolved
+    writeDrawing(drawing, path, o);
+    const double rendered = cv::mean(fixtures::readDarkness(path))[0];
+    EXPECT_NEAR(rendered, wanted, tolerance) << style;
+  }
+}
+
 TEST_F(PngOutput, InvertDrawsWhiteMarksOnBlack) {
   drawing.invert = true;
   writeDrawing(drawing, path, {});
