@@ -68,6 +68,25 @@ TEST(Styles, WithoutOverlapCompensationEveryShapeCarriesTheSameInk) {
         << info.name;
 }
 
+TEST(Styles, HighDynamicRangeMapsAreNormalisedByTheirMaximum) {
+  const ImportanceMap hdr = fixtures::photoLikeMap(100, 80);
+  ImportanceMap scaled = hdr;
+  scaled.values = cv::Mat(hdr.values * 6.0);  // a new buffer (assigning the expression would write into hdr's)
+  const Layer a = fixtures::sampledLayer(hdr, 400);
+  Layer b = a;
+  b.map = &scaled;
+  for (Stipple& s : b.points) s.importance *= 6;
+  ImportanceMap peakOne = hdr;
+  double peak = 0;
+  cv::minMaxLoc(hdr.values, nullptr, &peak);
+  peakOne.values = cv::Mat(hdr.values / peak);
+  Layer c = a;
+  c.map = &peakOne;
+  for (Stipple& s : c.points) s.importance /= static_cast<float>(peak);
+  const MarkLayer fromScaled = marksOf("dots", b, 100, 80), fromPeakOne = marksOf("dots", c, 100, 80);
+  for (size_t i = 0; i < a.points.size(); ++i) EXPECT_NEAR(fromScaled.marks[i].radius, fromPeakOne.marks[i].radius, 1e-6);
+}
+
 TEST(Styles, MinMaxRadiiFollowImportance) {
   Layer layer;
   layer.points = {{{1, 1}, 0.0f}, {{2, 2}, 1.0f}, {{3, 3}, 0.5f}};
