@@ -17,6 +17,8 @@ std::vector<ParamSpec> withSharedParams(std::vector<ParamSpec> own, const std::s
        ParamKind::Number, 0, 1000},
       {"overlap", "1: enlarge marks where the tone needs them to overlap (dark areas); 0: plain area rule", "1",
        ParamKind::Number, 0, 1},
+      {"calibrate", "rounds of tone calibration: render, compare with the image through an eye filter, resize marks",
+       "0", ParamKind::Number, 0, 5},
       {"ink", "colour of a one-layer drawing: #rrggbb or a name (black, red, ...); default: the layer's ink", "",
        ParamKind::Text},
       {"pen", "pen width in mm for --plotter output", "0.3", ParamKind::Number, 0.01, 10},

@@ -75,6 +75,19 @@ TEST_F(PngOutput, EveryStyleKeepsTheMeanDarkness) {
   }
 }
 
+TEST_F(PngOutput, CalibrationBringsEveryStyleToTheMeanDarkness) {
+  const double wanted = cv::mean(map.values)[0];
+  for (const char* style : {"ellipses", "strokes", "glyph"}) {
+    OutputOptions o;
+    o.style = style;
+    o.styleOptions = {"calibrate=3"};
+    o.dpi = 2 * 96.0;
+    writeDrawing(drawing, path, o);
+    const double rendered = cv::mean(fixtures::readDarkness(path))[0];
+    EXPECT_NEAR(rendered, wanted, 0.015) << style;
+  }
+}
+
 TEST_F(PngOutput, InvertDrawsWhiteMarksOnBlack) {
   drawing.invert = true;
   writeDrawing(drawing, path, {});

@@ -170,6 +170,20 @@ void writePngFile(cairo_surface_t* surface, const std::string& path, bool grey) 
 
 }  // namespace
 
+cv::Mat coverageOf(const MarkLayer& layer, int width, int height) {
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_A8, width, height);
+  cairo_t* cr = cairo_create(surface);
+  drawMarkLayer(cr, layer, Surface::Raster);
+  cairo_destroy(cr);
+  cairo_surface_flush(surface);
+  const cv::Mat alpha(height, width, CV_8UC1, cairo_image_surface_get_data(surface),
+                      static_cast<size_t>(cairo_image_surface_get_stride(surface)));
+  cv::Mat coverage;
+  alpha.convertTo(coverage, CV_32F, 1.0 / 255);
+  cairo_surface_destroy(surface);
+  return coverage;
+}
+
 void writePdf(const Scene& scene, const std::string& path) {
   cairo_surface_t* surface = cairo_pdf_surface_create(path.c_str(), scene.page.widthPt(), scene.page.heightPt());
   cairo_t* cr = cairo_create(surface);

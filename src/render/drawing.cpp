@@ -12,6 +12,7 @@
 
 #include "render/pen_paths.hpp"
 #include "render/scene.hpp"
+#include "render/tone_calibration.hpp"
 #include "styles/style.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
@@ -104,8 +105,10 @@ Scene styledScene(const Drawing& d, const OutputOptions& o) {
   Scene scene;
   scene.page = pageFor(d, o);
   scene.invert = d.invert;
+  const int calibrationRounds = static_cast<int>(options.number("calibrate"));
   for (const Layer& layer : d.layers) {
     MarkLayer& marks = scene.layers.emplace_back(style->marks({layer, d.width, d.height}));
+    calibrateTone(marks, layer, d.width, d.height, calibrationRounds);
     applyInk(marks, layer, options, d.layers.size());
   }
   scene.penWidth = options.number("pen") / scene.page.mmPerPixel();

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/core.hpp>
+
 #include "render/drawing.hpp"
 #include "render/marks.hpp"
 
@@ -50,6 +52,8 @@ struct Scene {
 };
 
 std::string svgText(const Scene& scene);
+// The layer's ink coverage in [0, 1] per map pixel (CV_32FC1), drawn by the PNG code.
+cv::Mat coverageOf(const MarkLayer& layer, int width, int height);
 std::string csvText(const Scene& scene);
 void writePdf(const Scene& scene, const std::string& path);
 void writePng(const Scene& scene, const std::string& path, double dpi);
