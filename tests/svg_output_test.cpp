@@ -69,7 +69,8 @@ TEST_F(SvgOutput, EachStyleWritesItsElements) {
 TEST_F(SvgOutput, PhysicalSizeInMillimetresAndViewBoxInMapPixels) {
   OutputOptions o;
   o.widthMm = 200;
-  const pugi::xml_node svg = writeAndParse(drawing, o, "size.svg").child("svg");
+  const pugi::xml_document doc = writeAndParse(drawing, o, "size.svg");
+  const pugi::xml_node svg = doc.child("svg");
   EXPECT_STREQ(svg.attribute("width").as_string(), "200mm");
   EXPECT_NEAR(std::stod(svg.attribute("height").as_string()), 200.0 * 200 / 300, 1e-3);
   EXPECT_STREQ(svg.attribute("viewBox").as_string(), "0 0 300 200");
@@ -81,7 +82,8 @@ TEST_F(SvgOutput, ColourLayersBlendAndInvertDrawsLightOnBlack) {
   magenta.name = "magenta", magenta.inkRgb[0] = 1, magenta.inkRgb[1] = 0, magenta.inkRgb[2] = 1;
   Drawing colour = drawing;
   colour.layers = {fixtures::sampledLayer(cyan, 500), fixtures::sampledLayer(magenta, 500)};
-  const pugi::xpath_node_set layers = writeAndParse(colour, {}, "cmy.svg").select_nodes("//g");
+  const pugi::xml_document doc = writeAndParse(colour, {}, "cmy.svg");
+  const pugi::xpath_node_set layers = doc.select_nodes("//g");
   ASSERT_EQ(layers.size(), 2u);
   EXPECT_STREQ(layers[0].node().attribute("inkscape:label").as_string(), "cyan & co");
   EXPECT_STREQ(layers[0].node().attribute("fill").as_string(), "#00ffff");
