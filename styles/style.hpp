@@ -54,15 +54,25 @@ class Style {
   virtual MarkLayer marks(const StyleInput& input) const = 0;
 };
 
+// Most styles are one function of the layer and their options, wrapped by styleFrom().
+using MarkFunction = MarkLayer (*)(const StyleInput& input, const StyleOptions& options);
+using StyleFactory = std::function<std::unique_ptr<Style>(const StyleOptions&)>;
+StyleFactory styleFrom(MarkFunction marks);
+
 struct StyleInfo {
   std::string name;
   std::string summary;
   std::vector<ParamSpec> params;  // the style's own and the shared ones
-  std::function<std::unique_ptr<Style>(const StyleOptions&)> make;
+  StyleFactory make;
 };
 
 // Every style, in the order `stipple list` shows them.
 std::vector<StyleInfo> styleCatalogue();
+
+// The catalogue for `stipple list`: each style, its summary, and its options
+// with default and range, as plain text or as the Markdown of docs/styles.md.
+std::string styleCatalogueText();
+std::string styleCatalogueMarkdown();
 const StyleInfo& findStyle(const std::string& name);  // UserError if unknown
 
 // A style with its options resolved: `--style NAME` or `--style FILE.txt`

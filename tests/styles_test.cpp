@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <pugixml.hpp>
 
 #include "render/marks.hpp"
 #include "styles/glyph_outline.hpp"
@@ -65,6 +66,25 @@ TEST(Styles, WithoutOverlapCompensationEveryShapeCarriesTheSameInk) {
   for (const StyleInfo& info : styleCatalogue())
     EXPECT_NEAR(totalArea(marksOf(info.name, drawing.layers[0], 200, 150, {"overlap=0"})), ink, 0.02 * ink)
         << info.name;
+}
+
+TEST(Styles, HighDynamicRangeMapsAreNormalisedByTheirMaximum) {
+  const ImportanceMap hdr = fixtures::photoLikeMap(100, 80);
+  ImportanceMap scaled = hdr;
+  scaled.values = cv::Mat(hdr.values * 6.0);  // a new buffer (assigning the expression would write into hdr's)
+  const Layer a = fixtures::sampledLayer(hdr, 400);
+  Layer b = a;
+  b.map = &scaled;
+  for (Stipple& s : b.points) s.importance *= 6;
+  ImportanceMap peakOne = hdr;
+  double peak = 0;
+  cv::minMaxLoc(hdr.values, nullptr, &peak);
+  peakOne.values = cv::Mat(hdr.values / peak);
+  Layer c = a;
+  c.map = &peakOne;
+  for (Stipple& s : c.points) s.importance /= static_cast<float>(peak);
+  const MarkLayer fromScaled = marksOf("dots", b, 100, 80), fromPeakOne = marksOf("dots", c, 100, 80);
+  for (size_t i = 0; i < a.points.size(); ++i) EXPECT_NEAR(fromScaled.marks[i].radius, fromPeakOne.marks[i].radius, 1e-6);
 }
 
 TEST(Styles, MinMaxRadiiFollowImportance) {
@@ -168,6 +188,73 @@ TEST(Styles, ADitheredRasterIsDrawnAsDotsWithItsTone) {
   options.dpi = 4 * 96.0;  // 4 output pixels per map pixel: the dots are resolved
   writeDrawing(drawing, path, options);
   EXPECT_NEAR(cv::mean(fixtures::readDarkness(path))[0], 0.5, 0.03);
+}
+
+}  // namespace
+}  // namespace stipple
+
+namespace stipple {
+namespace {
+
+// docs/styles.md holds the catalogue between markers; it must match the tables.
+TEST(Styles, DocsCatalogueMatchesTheTables) {
+  std::ifstream in(std::string(STIPPLE_SOURCE_DIR) + "/docs/styles.md");
+  const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string begin = "<!-- catalogue: generated from the style tables -->\n", end = "<!-- /catalogue -->";
+  const size_t from = doc.find(begin), to = doc.find(end);
+  ASSERT_NE(from, std::string::npos);
+  ASSERT_NE(to, std::string::npos);
+  const std::string expected = styleCatalogueMarkdown();
+  if (doc.substr(from + begin.size(), to - from - begin.size()) != expected) {
+    const std::string fresh = (std::filesystem::current_path() / "styles-catalogue.md").string();
+    std::ofstream(fresh) << expected;
+    ADD_FAILURE() << "docs/styles.md is out of date: paste " << fresh << " between the catalogue markers";
+  }
+  EXPECT_FALSE(styleCatalogueText().empty());
+}
+
+}  // namespace
+}  // namespace stipple
+
+namespace stipple {
+namespace {
+
+int runStipple(const std::string& arguments, std::string* errors = nullptr) {
+  const std::string stderrPath = fixtures::temporaryPath("stderr.txt");
+  const int status = std::system((std::string(STIPPLE_EXE) + " " + arguments + " 2>" + stderrPath).c_str());
+  if (errors) {
+    std::ifstream in(stderrPath);
+    *errors = std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  }
+  return status;
+}
+
+// Through the command line: style options reach the style, and a misspelt one is a one-line error.
+TEST(Styles, CommandLineSelectsAndChecksStyles) {
+  const std::string input = std::string(STIPPLE_SOURCE_DIR) + "/samples/camera.png";
+  const std::string output = fixtures::temporaryPath("cli.svg");
+  ASSERT_EQ(runStipple(input + " -n 500 -o " + output + " --style ellipses --style-opt aspect=3"), 0);
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_file(output.c_str()));
+  EXPECT_EQ(doc.select_nodes("//ellipse").size(), 500u);
+  std::string errors;
+  EXPECT_NE(runStipple(input + " -n 500 -o " + output + " --style-opt radios=2", &errors), 0);
+  EXPECT_NE(errors.find("no option 'radios'"), std::string::npos) << errors;
+  EXPECT_EQ(std::count(errors.begin(), errors.end(), '\n'), 1) << errors;
+}
+
+TEST(Styles, AnEmptyLayerDrawsAnEmptyPage) {
+  Drawing drawing;
+  drawing.width = 40, drawing.height = 30;
+  drawing.layers.emplace_back();
+  for (const StyleInfo& info : styleCatalogue())
+    for (bool plotter : {false, true}) {
+      OutputOptions o;
+      o.style = info.name;
+      o.plotter = plotter;
+      EXPECT_EQ(writeDrawing(drawing, fixtures::temporaryPath("empty.svg"), o).marks, 0u);
+      EXPECT_NO_THROW(writeDrawing(drawing, fixtures::temporaryPath("empty.png"), o));
+    }
 }
 
 }  // namespace

@@ -69,7 +69,8 @@ TEST_F(SvgOutput, EachStyleWritesItsElements) {
 TEST_F(SvgOutput, PhysicalSizeInMillimetresAndViewBoxInMapPixels) {
   OutputOptions o;
   o.widthMm = 200;
-  const pugi::xml_node svg = writeAndParse(drawing, o, "size.svg").child("svg");
+  const pugi::xml_document doc = writeAndParse(drawing, o, "size.svg");
+  const pugi::xml_node svg = doc.child("svg");
   EXPECT_STREQ(svg.attribute("width").as_string(), "200mm");
   EXPECT_NEAR(std::stod(svg.attribute("height").as_string()), 200.0 * 200 / 300, 1e-3);
   EXPECT_STREQ(svg.attribute("viewBox").as_string(), "0 0 300 200");
@@ -77,13 +78,14 @@ TEST_F(SvgOutput, PhysicalSizeInMillimetresAndViewBoxInMapPixels) {
 
 TEST_F(SvgOutput, ColourLayersBlendAndInvertDrawsLightOnBlack) {
   ImportanceMap cyan = map, magenta = map;
-  cyan.name = "cyan", cyan.inkRgb[0] = 0, cyan.inkRgb[1] = 1, cyan.inkRgb[2] = 1;
+  cyan.name = "cyan & co", cyan.inkRgb[0] = 0, cyan.inkRgb[1] = 1, cyan.inkRgb[2] = 1;
   magenta.name = "magenta", magenta.inkRgb[0] = 1, magenta.inkRgb[1] = 0, magenta.inkRgb[2] = 1;
   Drawing colour = drawing;
   colour.layers = {fixtures::sampledLayer(cyan, 500), fixtures::sampledLayer(magenta, 500)};
-  const pugi::xpath_node_set layers = writeAndParse(colour, {}, "cmy.svg").select_nodes("//g");
+  const pugi::xml_document doc = writeAndParse(colour, {}, "cmy.svg");
+  const pugi::xpath_node_set layers = doc.select_nodes("//g");
   ASSERT_EQ(layers.size(), 2u);
-  EXPECT_STREQ(layers[0].node().attribute("inkscape:label").as_string(), "cyan");
+  EXPECT_STREQ(layers[0].node().attribute("inkscape:label").as_string(), "cyan & co");
   EXPECT_STREQ(layers[0].node().attribute("fill").as_string(), "#00ffff");
   EXPECT_STREQ(layers[1].node().attribute("style").as_string(), "mix-blend-mode:multiply");
   drawing.invert = true;
@@ -101,12 +103,18 @@ TEST_F(SvgOutput, PlotterPathsAreStrokedOutlinesOnePerMark) {
   ASSERT_TRUE(report.plotter.has_value());
   EXPECT_EQ(report.plotter->marks, points());
   EXPECT_LT(report.plotter->travelAfterMm, report.plotter->travelBeforeMm);
+  EXPECT_NE(describe(*report.plotter).find("pen-up travel"), std::string::npos);
   pugi::xml_document doc;
   ASSERT_TRUE(doc.load_file(path.c_str()));
   const pugi::xml_node layer = doc.child("svg").child("g");
   EXPECT_STREQ(layer.attribute("fill").as_string(), "none");
   EXPECT_NEAR(layer.attribute("stroke-width").as_double(), 0.3 / (100.0 / 300), 1e-3);  // 0.3 mm pen in map px
   EXPECT_EQ(count(layer, "path"), points());
+  o.styleOptions = {"pendots=tick"};
+  writeDrawing(drawing, path, o);
+  ASSERT_TRUE(doc.load_file(path.c_str()));
+  for (const pugi::xpath_node& p : doc.select_nodes("//path"))  // two points, no closing
+    ASSERT_TRUE(std::regex_match(p.node().attribute("d").as_string(), std::regex(R"(M[-0-9.]+,[-0-9.]+L[-0-9.]+,[-0-9.]+)")));
 }
 
 // Draws the SVG's circles with Cairo, independently of the back ends.

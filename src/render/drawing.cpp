@@ -2,6 +2,8 @@
 // extension names. The back ends are rows of one table.
 #include "render/drawing.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -10,6 +12,7 @@
 
 #include "render/pen_paths.hpp"
 #include "render/scene.hpp"
+#include "render/tone_calibration.hpp"
 #include "styles/style.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
@@ -102,11 +105,15 @@ Scene styledScene(const Drawing& d, const OutputOptions& o) {
   Scene scene;
   scene.page = pageFor(d, o);
   scene.invert = d.invert;
+  const int calibrationRounds = static_cast<int>(options.number("calibrate"));
   for (const Layer& layer : d.layers) {
     MarkLayer& marks = scene.layers.emplace_back(style->marks({layer, d.width, d.height}));
+    calibrateTone(marks, layer, d.width, d.height, calibrationRounds);
     applyInk(marks, layer, options, d.layers.size());
   }
   scene.penWidth = options.number("pen") / scene.page.mmPerPixel();
+  const std::string& penDots = options.text("pendots");
+  scene.penDots = penDots == "loop" ? Scene::PenDots::Loop : penDots == "tick" ? Scene::PenDots::Tick : Scene::PenDots::Auto;
   return scene;
 }
 
@@ -116,7 +123,7 @@ PlotterReport addPenPaths(Scene& scene, double seconds) {
   PlotterReport report;
   for (const MarkLayer& layer : scene.layers) {
     const double layerSeconds = seconds / static_cast<double>(scene.layers.size());
-    PenOrder order = penPathsInPlotterOrder(layer, scene.penWidth, layerSeconds);
+    PenOrder order = penPathsInPlotterOrder(layer, scene, layerSeconds);
     report.marks += layer.marks.size();
     report.travelBeforeMm += order.travelBefore * scene.page.mmPerPixel();
     report.travelAfterMm += order.travelAfter * scene.page.mmPerPixel();

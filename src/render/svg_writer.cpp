@@ -2,8 +2,11 @@
 // Inkscape layer attributes and the paint, then bare elements with
 // coordinates at two decimals (1/100 map pixel is far below what any print
 // or plotter resolves). Cairo's SVG surface would repeat a style per path.
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <string_view>
 
 #include "render/scene.hpp"
 
@@ -27,6 +30,7 @@ class SvgText {
   SvgText& num(double x, int decimals = 2) {
     char buffer[64];
     const auto result = std::to_chars(buffer, buffer + sizeof buffer, x, std::chars_format::fixed, decimals);
+    if (result.ec != std::errc()) return *this << "0";  // beyond 10^60: no coordinate of a drawing
     char* end = result.ptr;
     if (decimals > 0) {
       while (end[-1] == '0') --end;
@@ -46,6 +50,20 @@ class SvgText {
  private:
   std::string out_;
 };
+
+std::string escapedXml(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
 
 double degrees(double radians) { return radians * 180 / kPi; }
 
@@ -123,7 +141,7 @@ void glyphSymbol(SvgText& svg, const Glyph& glyph) {
 
 void openLayer(SvgText& svg, const Scene& scene, const MarkLayer& layer, size_t index) {
   svg << "<g inkscape:groupmode=\"layer\" id=\"layer" << std::to_string(index + 1) << "\" inkscape:label=\""
-      << layer.name << "\"";
+      << escapedXml(layer.name) << "\"";
   const std::string ink = hexColour(scene.inkOf(layer));
   if (scene.plotter) {
     svg << " fill=\"none\" stroke=\"" << ink << "\" stroke-linecap=\"round\" stroke-linejoin=\"round\"";
@@ -150,7 +168,7 @@ std::string svgText(const Scene& scene) {
   svg.num(page.widthMm, 3) << "mm\" height=\"";
   svg.num(page.heightMm, 3) << "mm\" viewBox=\"0 0 " << std::to_string(page.width) << " "
                              << std::to_string(page.height) << "\">\n";
-  if (scene.invert)
+  if (scene.invert && !scene.plotter)  // a pen cannot paint the paper: plot on black paper
     svg << "<rect width=\"" << std::to_string(page.width) << "\" height=\"" << std::to_string(page.height)
         << "\" fill=\"#000000\"/>\n";
   for (const MarkLayer& layer : scene.layers)
