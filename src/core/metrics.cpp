@@ -1,0 +1,210 @@
+#include "core/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace stipple {
+
+double hexagonalSpacing(double density) { return std::sqrt(2 / (std::sqrt(3.0) * density)); }
+
+namespace {
+
+// A uniform bucket grid over the domain for nearest-neighbour queries.
+class PointGrid {
+ public:
+  PointGrid(const std::vector<Vec2>& points, Rect domain, double cellSize)
+      : points_(points), domain_(domain), cell_(cellSize) {
+    columns_ = std::max(1, static_cast<int>(std::ceil(domain.width() / cell_)));
+    rows_ = std::max(1, static_cast<int>(std::ceil(domain.height() / cell_)));
+    std::vector<int> counts(static_cast<size_t>(columns_) * rows_ + 1, 0);
+    for (const Vec2& p : points) ++counts[cellOf(p) + 1];
+    for (size_t i = 1; i < counts.size(); ++i) counts[i] += counts[i - 1];
+    start_ = counts;
+    order_.resize(points.size());
+    for (size_t i = 0; i < points.size(); ++i) order_[static_cast<size_t>(counts[cellOf(points[i])]++)] = static_cast<int>(i);
+  }
+
+  // Distance from points[self] to its nearest other point (infinity if alone).
+  double nearestDistance(size_t self) const {
+    const Vec2 p = points_[self];
+    const int cx = column(p.x), cy = row(p.y);
+    double best2 = std::numeric_limits<double>::infinity();
+    const int maxRing = std::max(columns_, rows_);
+    for (int ring = 0; ring <= maxRing; ++ring) {
+      for (int y = cy - ring; y <= cy + ring; ++y)
+        for (int x = cx - ring; x <= cx + ring; ++x)
+          if (std::max(std::abs(x - cx), std::abs(y - cy)) == ring) best2 = std::min(best2, nearestInCell(x, y, self, p));
+      // Every cell beyond this ring is at least ring · cell away.
+      const double reach = ring * cell_;
+      if (best2 <= reach * reach) break;
+    }
+    return std::sqrt(best2);
+  }
+
+ private:
+  int column(double x) const { return std::clamp(static_cast<int>((x - domain_.x0) / cell_), 0, columns_ - 1); }
+  int row(double y) const { return std::clamp(static_cast<int>((y - domain_.y0) / cell_), 0, rows_ - 1); }
+  int cellOf(Vec2 p) const { return row(p.y) * columns_ + column(p.x); }
+
+  double nearestInCell(int x, int y, size_t self, Vec2 p) const {
+    if (x < 0 || y < 0 || x >= columns_ || y >= rows_) return std::numeric_limits<double>::infinity();
+    double best2 = std::numeric_limits<double>::infinity();
+    const int c = y * columns_ + x;
+    for (int k = start_[static_cast<size_t>(c)]; k < start_[static_cast<size_t>(c) + 1]; ++k) {
+      const auto j = static_cast<size_t>(order_[static_cast<size_t>(k)]);
+      if (j == self) continue;
+      const Vec2 d = points_[j] - p;
+      best2 = std::min(best2, dot(d, d));
+    }
+    return best2;
+  }
+
+  const std::vector<Vec2>& points_;
+  Rect domain_;
+  double cell_;
+  int columns_ = 1, rows_ = 1;
+  std::vector<int> start_;  // first index in order_ of each cell (cells + 1 entries)
+  std::vector<int> order_;  // point indices grouped by cell
+};
+
+double distanceToBorder(Vec2 p, Rect r) { return std::min({p.x - r.x0, r.x1 - p.x, p.y - r.y0, r.y1 - p.y}); }
+
+}  // namespace
+
+NearestNeighbourStats nearestNeighbourRho(const std::vector<Vec2>& points, Rect domain, double borderSpacings) {
+  const double area = domain.width() * domain.height();
+  const double density = area > 0 ? static_cast<double>(points.size()) / area : 0;
+  return nearestNeighbourRho(points, domain, std::vector<double>(points.size(), density), borderSpacings);
+}
+
+NearestNeighbourStats nearestNeighbourRho(const std::vector<Vec2>& points, Rect domain,
+                                          const std::vector<double>& localDensity, double borderSpacings) {
+  NearestNeighbourStats stats;
+  if (points.size() < 2) return stats;
+  const double area = domain.width() * domain.height();
+  const PointGrid grid(points, domain, hexagonalSpacing(static_cast<double>(points.size()) / area));
+  double sum = 0;
+  stats.rhoMin = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (!(localDensity[i] > 0)) continue;
+    const double spacing = hexagonalSpacing(localDensity[i]);
+    if (distanceToBorder(points[i], domain) < borderSpacings * spacing) continue;
+    const double rho = grid.nearestDistance(i) / spacing;
+    stats.rhoMin = std::min(stats.rhoMin, rho);
+    sum += rho;
+    ++stats.measured;
+  }
+  if (stats.measured == 0) return NearestNeighbourStats{};
+  stats.rhoAvg = sum / static_cast<double>(stats.measured);
+  return stats;
+}
+
+std::vector<double> densityFromImportance(const std::vector<Vec2>& points, const ImportanceView& importance) {
+  double integral = 0;
+  for (int y = 0; y < importance.height; ++y)
+    for (int x = 0; x < importance.width; ++x) integral += importance.at(x, y);
+  std::vector<double> density(points.size(), 0);
+  if (!(integral > 0)) return density;
+  const double perUnitImportance = static_cast<double>(points.size()) / integral;
+  for (size_t i = 0; i < points.size(); ++i) {
+    const int x = static_cast<int>(std::floor(points[i].x)), y = static_cast<int>(std::floor(points[i].y));
+    if (x >= 0 && y >= 0 && x < importance.width && y < importance.height)
+      density[i] = perUnitImportance * importance.at(x, y);
+  }
+  return density;
+}
+
+std::vector<Vec2> cropToUnitSquare(const std::vector<Vec2>& points, Rect window) {
+  std::vector<Vec2> out;
+  const double size = window.width();
+  for (const Vec2& p : points)
+    if (window.contains(p)) out.push_back({(p.x - window.x0) / size, (p.y - window.y0) / size});
+  return out;
+}
+
+namespace {
+
+// Σ_j exp(−2πi k·x_j) for kx in [0, K], ky in [−K, K], as real and imaginary
+// parts, row-major by kx. Separable: exp(−2πi(kx·x + ky·y)) = ex(kx) · ey(ky),
+// each a power of one phasor, so no trigonometry inside the double loop.
+struct FourierSums {
+  int maxFrequency;
+  std::vector<double> re, im;
+  std::vector<double> exRe, exIm, eyRe, eyIm;  // per-point phasor powers, reused
+
+  explicit FourierSums(int k)
+      : maxFrequency(k), re(size(), 0), im(size(), 0), exRe(k + 1), exIm(k + 1), eyRe(2 * k + 1), eyIm(2 * k + 1) {}
+  size_t size() const { return static_cast<size_t>(maxFrequency + 1) * (2 * maxFrequency + 1); }
+
+  void add(Vec2 p) {
+    const int k = maxFrequency, width = 2 * k + 1;
+    powersOf(p.x, 0, exRe, exIm);
+    powersOf(p.y, -k, eyRe, eyIm);
+    for (int kx = 0; kx <= k; ++kx) {
+      const double ar = exRe[kx], ai = exIm[kx];
+      double* rowRe = &re[static_cast<size_t>(kx) * width];
+      double* rowIm = &im[static_cast<size_t>(kx) * width];
+      for (int j = 0; j < width; ++j) {
+        rowRe[j] += ar * eyRe[j] - ai * eyIm[j];
+        rowIm[j] += ar * eyIm[j] + ai * eyRe[j];
+      }
+    }
+  }
+
+  // out[j] = exp(−2πi (first + j) t), by recurrence from exact start values.
+  static void powersOf(double t, int first, std::vector<double>& outRe, std::vector<double>& outIm) {
+    const double stepRe = std::cos(-2 * kPi * t), stepIm = std::sin(-2 * kPi * t);
+    double r = std::cos(-2 * kPi * t * first), i = std::sin(-2 * kPi * t * first);
+    for (size_t j = 0; j < outRe.size(); ++j) {
+      outRe[j] = r;
+      outIm[j] = i;
+      const double nr = r * stepRe - i * stepIm;
+      i = r * stepIm + i * stepRe;
+      r = nr;
+    }
+  }
+};
+
+}  // namespace
+
+RadialSpectrum radialSpectrum(const std::vector<std::vector<Vec2>>& unitSquareSets, int maxFrequency) {
+  RadialSpectrum spectrum;
+  const int k = maxFrequency, width = 2 * k + 1;
+  std::vector<double> power(static_cast<size_t>(k + 1) * width, 0);
+  size_t sets = 0;
+  for (const auto& set : unitSquareSets) {
+    if (set.empty()) continue;
+    FourierSums sums(k);
+    for (const Vec2& p : set) sums.add(p);
+    const double n = static_cast<double>(set.size());
+    for (size_t i = 0; i < power.size(); ++i) power[i] += (sums.re[i] * sums.re[i] + sums.im[i] * sums.im[i]) / n;
+    spectrum.meanCount += n;
+    ++sets;
+  }
+  if (sets == 0 || k < 1) return spectrum;
+  spectrum.meanCount /= static_cast<double>(sets);
+  // Rings of |k| over the half plane kx > 0 or (kx = 0, ky > 0): P(−k) = P(k) for real points.
+  std::vector<double> sum(k + 1, 0), sumSquares(k + 1, 0), count(k + 1, 0);
+  for (int kx = 0; kx <= k; ++kx)
+    for (int ky = -k; ky <= k; ++ky) {
+      if (kx == 0 && ky <= 0) continue;
+      const auto ring = static_cast<size_t>(std::lround(std::hypot(kx, ky)));
+      if (ring > static_cast<size_t>(k)) continue;
+      const double p = power[static_cast<size_t>(kx) * width + (ky + k)] / static_cast<double>(sets);
+      sum[ring] += p;
+      sumSquares[ring] += p * p;
+      count[ring] += 1;
+    }
+  const double nyquistScale = std::sqrt(spectrum.meanCount) / 2;
+  for (int r = 1; r <= k; ++r) {
+    const double mean = sum[r] / count[r];
+    const double variance = std::max(0.0, sumSquares[r] / count[r] - mean * mean);
+    spectrum.frequency.push_back(r / nyquistScale);
+    spectrum.power.push_back(mean);
+    spectrum.anisotropyDb.push_back(mean > 0 ? 10 * std::log10(variance / (mean * mean)) : 0);
+  }
+  return spectrum;
+}
+
+}  // namespace stipple

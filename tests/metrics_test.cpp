@@ -1,0 +1,107 @@
+// Blue-noise measures on point sets whose values are known
+// (docs/quality-metrics.md, "Point sets").
+#include "core/metrics.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace stipple {
+namespace {
+
+// A hexagonal lattice of spacing a filling the rectangle.
+std::vector<Vec2> hexagonalLattice(Rect r, double a) {
+  std::vector<Vec2> points;
+  const double rowStep = a * std::sqrt(3.0) / 2;
+  int row = 0;
+  for (double y = r.y0 + 0.1 * a; y < r.y1; y += rowStep, ++row)
+    for (double x = r.x0 + 0.1 * a + (row % 2) * a / 2; x < r.x1; x += a) points.push_back({x, y});
+  return points;
+}
+
+std::vector<Vec2> whiteNoise(size_t n, Rect r, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> ux(r.x0, r.x1), uy(r.y0, r.y1);
+  std::vector<Vec2> points(n);
+  for (Vec2& p : points) p = {ux(rng), uy(rng)};
+  return points;
+}
+
+TEST(Metrics, HexagonalSpacingMatchesTheLatticeDensity) {
+  // One point per hexagon of area (√3/2)·a².
+  const double a = 2.5;
+  EXPECT_NEAR(hexagonalSpacing(1 / (std::sqrt(3.0) / 2 * a * a)), a, 1e-12);
+}
+
+TEST(Metrics, HexagonalLatticeHasRhoOne) {
+  const double a = 3;
+  const Rect domain{0, 0, 300, 300};
+  const std::vector<Vec2> lattice = hexagonalLattice(domain, a);
+  // The density of the lattice itself, not of the domain (the lattice leaves partial rows).
+  const std::vector<double> density(lattice.size(), 1 / (std::sqrt(3.0) / 2 * a * a));
+  const NearestNeighbourStats s = nearestNeighbourRho(lattice, domain, density);
+  EXPECT_NEAR(s.rhoMin, 1, 1e-9);
+  EXPECT_NEAR(s.rhoAvg, 1, 1e-9);
+  EXPECT_GT(s.measured, lattice.size() / 2);
+  EXPECT_LT(s.measured, lattice.size());  // the border is excluded
+}
+
+TEST(Metrics, WhiteNoiseMatchesPoisson) {
+  // Poisson process: mean nearest distance 1 / (2√λ), so ρ_avg = 1 / (2√λ d_hex) ≈ 0.465;
+  // the minimum over many points is close to 0.
+  const Rect domain{0, 0, 1000, 1000};
+  const NearestNeighbourStats s = nearestNeighbourRho(whiteNoise(40000, domain, 7), domain);
+  const double expected = 0.5 / (hexagonalSpacing(40000 / 1e6) * std::sqrt(40000 / 1e6));
+  EXPECT_NEAR(expected, 0.4653, 1e-3);
+  EXPECT_NEAR(s.rhoAvg, expected, 0.01);
+  EXPECT_LT(s.rhoMin, 0.05);
+}
+
+TEST(Metrics, LocalDensityFollowsImportance) {
+  // Left half twice as important as the right: the density is N·I/∫I.
+  std::vector<float> pixels(100 * 100);
+  for (int y = 0; y < 100; ++y)
+    for (int x = 0; x < 100; ++x) pixels[static_cast<size_t>(y) * 100 + x] = x < 50 ? 2.0f : 1.0f;
+  const ImportanceView view{pixels.data(), 100, 100, 100};
+  const std::vector<double> d = densityFromImportance({{10, 10}, {80, 10}, {150, 10}}, view);
+  EXPECT_NEAR(d[0], 3 * 2 / 15000.0, 1e-12);
+  EXPECT_NEAR(d[1], 3 * 1 / 15000.0, 1e-12);
+  EXPECT_EQ(d[2], 0);
+}
+
+TEST(Metrics, WhiteNoiseSpectrumIsFlatAndIsotropic) {
+  std::vector<std::vector<Vec2>> sets;
+  for (unsigned seed = 0; seed < 8; ++seed) sets.push_back(whiteNoise(1000, {0, 0, 1, 1}, seed + 100));
+  const RadialSpectrum s = radialSpectrum(sets, 40);
+  ASSERT_EQ(s.power.size(), 40u);
+  double mean = 0;
+  for (size_t r = 4; r < s.power.size(); ++r) mean += s.power[r] / static_cast<double>(s.power.size() - 4);
+  EXPECT_NEAR(mean, 1, 0.05);
+  // The periodogram of white noise is exponentially distributed (variance = mean²):
+  // averaged over 8 sets its anisotropy is about 10·log10(1/8) = −9 dB.
+  double anisotropy = 0;
+  for (size_t r = 10; r < s.power.size(); ++r) anisotropy += s.anisotropyDb[r] / static_cast<double>(s.power.size() - 10);
+  EXPECT_NEAR(anisotropy, -9.03, 1.0);
+  EXPECT_NEAR(s.frequency[0], 1 / (std::sqrt(1000.0) / 2), 1e-12);
+}
+
+TEST(Metrics, LatticeSpectrumHasPeaksAndNoLowPower) {
+  // A square lattice of 20 x 20 points: power N at multiples of 20 on the axes, zero between.
+  std::vector<Vec2> grid;
+  for (int y = 0; y < 20; ++y)
+    for (int x = 0; x < 20; ++x) grid.push_back({(x + 0.5) / 20, (y + 0.5) / 20});
+  const RadialSpectrum s = radialSpectrum({grid}, 30);
+  for (int r = 1; r < 19; ++r) EXPECT_LT(s.power[static_cast<size_t>(r - 1)], 1e-9) << r;
+  EXPECT_GT(s.power[19], 10);  // ring 20 holds the four lattice peaks of power 400
+  EXPECT_GT(s.anisotropyDb[19], 10);
+}
+
+TEST(Metrics, CropMapsToUnitSquare) {
+  const std::vector<Vec2> c = cropToUnitSquare({{5, 5}, {15, 7.5}, {25, 5}}, {10, 5, 20, 15});
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_DOUBLE_EQ(c[0].x, 0.5);
+  EXPECT_DOUBLE_EQ(c[0].y, 0.25);
+}
+
+}  // namespace
+}  // namespace stipple
