@@ -34,7 +34,7 @@ target_compile_options(stipple_core PRIVATE $<$<CONFIG:Release>:-O3>)
 
 # The adapters: image input, filters, methods, drawing, command line.
 file(GLOB STIPPLE_ADAPTER_SOURCES CONFIGURE_DEPENDS
-  src/util/*.cpp src/io/*.cpp src/methods/*.cpp src/render/*.cpp src/pipeline/*.cpp src/cli/*.cpp
+  src/util/*.cpp src/io/*.cpp src/methods/*.cpp src/render/*.cpp src/pipeline/*.cpp src/cli/*.cpp src/compare/*.cpp
   filters/*.cpp styles/*.cpp)
 list(FILTER STIPPLE_ADAPTER_SOURCES EXCLUDE REGEX "src/cli/main\\.cpp$")
 add_library(stipple_adapters STATIC ${STIPPLE_ADAPTER_SOURCES})

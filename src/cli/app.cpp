@@ -9,6 +9,7 @@
 #include <mutex>
 #include <thread>
 
+#include "cli/compare_command.hpp"
 #include "pipeline/stipple_job.hpp"
 #include "util/error.hpp"
 #include "util/units.hpp"
@@ -181,6 +182,7 @@ int runCommandLine(int argc, char** argv) {
   app.footer(kExamples);
   CommandLine c;
   addOptions(app, c);
+  registerCompareCommand(app);
   try {
     app.parse(argc, argv);
     if (!app.get_subcommands().empty()) return 0;  // a subcommand ran in its callback

@@ -1,0 +1,149 @@
+#include "cli/compare_command.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "compare/compare_images.hpp"
+#include "compare/compare_report.hpp"
+#include "compare/error_plot.hpp"
+#include "io/importance_source.hpp"
+#include "util/atomic_file.hpp"
+#include "util/error.hpp"
+
+namespace stipple {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CompareOptions {
+  std::string input, output;
+  std::vector<std::string> methods, filters;
+  int runs = 5;
+  double sigma = 1.5;
+  size_t points = 0;
+  std::string kernelPath, lutPath;
+  bool serpentine = false, lloydFromRandom = false, noToneCurve = false, quiet = false;
+};
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw UserError("cannot read " + path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The user's image as darkness in [0, 1] (a halftone can only show that range).
+MethodInput loadInput(const CompareOptions& o) {
+  ImportanceOptions importance;
+  importance.filters = o.filters;
+  const std::vector<ImportanceMap> maps = loadImportance(o.input, importance);
+  MethodInput input;
+  cv::min(cv::max(maps.front().values, 0.0), 1.0, input.darkness);
+  input.darkness = input.darkness.clone();  // continuous, whatever the filters did
+  input.domain = maps.front().domain;
+  input.points = o.points;
+  return input;
+}
+
+struct Selection {
+  std::vector<CompareMethod> methods;
+  std::vector<std::string> notes;
+};
+
+Selection chooseMethods(const CompareOptions& o, CompareSettings& settings, CorrectionTable& table) {
+  Selection s;
+  settings.diffusion.serpentine = o.serpentine;
+  settings.lloydFromRandom = o.lloydFromRandom;
+  std::vector<std::string> names = o.methods;
+  if (!o.kernelPath.empty()) {
+    settings.userKernel = parseDiffusionKernel(readText(o.kernelPath), o.kernelPath);
+    for (const CompareMethod& m : compareMethods({}))
+      if (m.name == settings.userKernel->name)
+        throw UserError(o.kernelPath + ": kernel name '" + m.name + "' is taken by a built-in method");
+    if (!names.empty() && std::find(names.begin(), names.end(), settings.userKernel->name) == names.end())
+      names.push_back(settings.userKernel->name);
+  }
+  if (!o.lutPath.empty()) {
+    table = parseCorrectionTable(readText(o.lutPath));
+    settings.table = &table;
+  } else if (names.empty()) {
+    s.notes.push_back("penrose-table left out: the tool has no built-in correction table yet; give one with --lut FILE");
+  }
+  s.methods = selectMethods(settings, names);
+  return s;
+}
+
+void prepareFolder(const std::string& folder) {
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  if (!fs::is_directory(folder)) throw UserError("cannot create output folder " + folder);
+}
+
+void writeReport(const CompareOptions& o, const MethodInput& input, const std::vector<MethodRow>& rows,
+                 const ReportContext& context) {
+  const fs::path dir(o.output);
+  writeFileAtomically((dir / "results.csv").string(), resultsCsv(rows));
+  writeFileAtomically((dir / "results.json").string(), resultsJson(rows, context));
+  PlotOptions plot;
+  plot.title = "Error against run time: " + fs::path(o.input).filename().string() + " (" +
+               std::to_string(input.darkness.cols) + "x" + std::to_string(input.darkness.rows) + ", eye sigma " +
+               reportNumber(o.sigma) + " px, median of " + std::to_string(o.runs) + " runs)";
+  writeErrorPlot(rows, plot, (dir / "error-vs-time.png").string());
+  writeRenderings(rows, o.output);
+  writeContactSheet(input.darkness, rows, (dir / "side-by-side.png").string());
+}
+
+void runCompare(const CompareOptions& o) {
+  if (o.output.empty()) throw UserError("compare needs an output folder: -o FOLDER");
+  CompareSettings settings;
+  CorrectionTable table;
+  const Selection selection = chooseMethods(o, settings, table);
+  MethodInput input = loadInput(o);
+  input.points = stipplePointCount(input.darkness, o.points);
+  prepareFolder(o.output);
+  RunSettings run{o.runs, o.sigma, input.points, !o.noToneCurve};
+  ReportContext context{o.input, input.darkness.cols, input.darkness.rows, run, selection.notes};
+  for (const std::string& note : selection.notes)
+    if (!o.quiet) std::cerr << "stipple: note: " << note << '\n';
+  const auto progress = [&](const std::string& name) {
+    if (!o.quiet) std::cerr << "stipple: running " << name << '\n';
+  };
+  const std::vector<MethodRow> rows = runComparison(input, selection.methods, run, progress);
+  writeReport(o, input, rows, context);
+  std::cout << resultsTable(rows);
+}
+
+}  // namespace
+
+void registerCompareCommand(CLI::App& app) {
+  auto options = std::make_shared<CompareOptions>();
+  CLI::App* cmd = app.add_subcommand("compare", "Halftone and stippling methods side by side on your image: "
+                                                "error against run time, tables, plot and renderings");
+  cmd->add_option("input", options->input, "Image to compare the methods on")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", options->output, "Folder for results.csv/json, error-vs-time.png, <method>.png, "
+                                                  "side-by-side.png")->required();
+  cmd->add_option("--methods", options->methods, "Comma-separated method names (default: all; see 'stipple list')")
+      ->delimiter(',');
+  cmd->add_option("--runs", options->runs, "Timed runs per method (the median is reported)")
+      ->check(CLI::Range(1, 1000));
+  cmd->add_option("--sigma", options->sigma, "Eye filter: Gaussian sigma in pixels")->check(CLI::Range(0.1, 50.0));
+  cmd->add_option("-n,--points", options->points, "Dots of the stippling methods (default: dots of radius 1.5 px)")
+      ->check(CLI::Range(static_cast<size_t>(1), static_cast<size_t>(10'000'000)));
+  cmd->add_option("--filter", options->filters, "Importance filter NAME[=ARGS], repeatable, as for the main command");
+  cmd->add_option("--kernel", options->kernelPath, "One more error diffusion from a JSON kernel file")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--lut", options->lutPath, "Correction table for the penrose-table method")->check(CLI::ExistingFile);
+  cmd->add_flag("--serpentine", options->serpentine, "Error diffusion scans rows alternately left and right");
+  cmd->add_flag("--lloyd-from-random", options->lloydFromRandom, "Start Lloyd from white noise instead of Penrose");
+  cmd->add_flag("--no-tone-curve", options->noToneCurve, "Skip the constant-patch tone reproduction test");
+  cmd->add_flag("-q,--quiet", options->quiet, "No progress on stderr");
+  cmd->callback([options] { runCompare(*options); });
+}
+
+}  // namespace stipple

@@ -1,0 +1,11 @@
+#pragma once
+#include <CLI/CLI.hpp>
+
+namespace stipple {
+
+// `stipple compare IMAGE -o FOLDER [--methods a,b] [--runs 5] [--sigma 1.5] [-n N] ...`:
+// every chosen halftone and stippling method on the user's image, timed and
+// measured, with tables, a plot and the renderings written into FOLDER.
+void registerCompareCommand(CLI::App& app);
+
+}  // namespace stipple

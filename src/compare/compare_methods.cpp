@@ -1,0 +1,168 @@
+#include "compare/compare_methods.hpp"
+
+#include <algorithm>
+
+#include "core/max_pyramid.hpp"
+#include "methods/blue_noise_matrix.hpp"
+#include "methods/cdf_sampling.hpp"
+#include "methods/lloyd.hpp"
+#include "methods/ordered_dither.hpp"
+#include "util/error.hpp"
+
+namespace stipple {
+
+namespace {
+
+constexpr const char* kTableName = "penrose-table";
+
+ImportanceView viewOf(const cv::Mat& darkness) {
+  return {darkness.ptr<float>(0), darkness.cols, darkness.rows, static_cast<std::ptrdiff_t>(darkness.step1())};
+}
+
+MethodOutput raster(cv::Mat halftone) { return {{}, std::move(halftone)}; }
+
+std::vector<Vec2> positionsOf(const std::vector<Sample>& samples) {
+  std::vector<Vec2> points;
+  points.reserve(samples.size());
+  for (const Sample& s : samples) points.push_back(s.position);
+  return points;
+}
+
+std::vector<Vec2> penrosePoints(const MethodInput& in) {
+  const MaxPyramid pyramid(viewOf(in.darkness));
+  return positionsOf(sampleCount(pyramid, in.points, in.domain).samples);
+}
+
+std::vector<Vec2> correctedPenrosePoints(const MethodInput& in, const CorrectionTable& table) {
+  const MaxPyramid pyramid(viewOf(in.darkness));
+  return positionsOf(sampleCountCorrected(pyramid, in.points, in.domain, &table).samples);
+}
+
+// The CDF samplers need some darkness; an empty request or a white map gives no points.
+template <class Sampler>
+std::vector<Vec2> cdfPoints(const MethodInput& in, Sampler sampler) {
+  if (in.points == 0 || cv::countNonZero(in.darkness > 0) == 0) return {};
+  return sampler(InverseCdf(in.darkness), in.points);
+}
+
+std::vector<Vec2> lloydPoints(const MethodInput& in, int iterations, bool fromRandom, uint32_t seed) {
+  std::vector<Vec2> points = fromRandom ? cdfPoints(in, [&](const InverseCdf& c, size_t n) {
+    return whiteNoiseCdfPoints(c, n, seed);
+  })
+                                        : penrosePoints(in);
+  if (points.size() > 1) LloydRelaxation(viewOf(in.darkness)).relax(points, iterations);
+  return points;
+}
+
+void addErrorDiffusion(std::vector<CompareMethod>& methods, const DiffusionKernel& kernel, DiffusionOptions options) {
+  methods.push_back({kernel.name, kernel.summary, MethodFamily::ErrorDiffusion,
+                     "kernel=" + kernel.name + " serpentine=" + (options.serpentine ? "1" : "0"),
+                     [kernel, options](const MethodInput& in) { return raster(diffuseError(in.darkness, kernel, options)); }});
+}
+
+void addOrderedDither(std::vector<CompareMethod>& methods) {
+  for (int n : {2, 4, 8, 16}) {
+    const cv::Mat matrix = bayerMatrix(n);
+    methods.push_back({"bayer-" + std::to_string(n), "Bayer 1973 ordered dither, " + std::to_string(n) + "x" +
+                                                         std::to_string(n) + " recursive index matrix",
+                       MethodFamily::OrderedDither, "matrix=bayer" + std::to_string(n),
+                       [matrix](const MethodInput& in) { return raster(thresholdDither(in.darkness, matrix)); }});
+  }
+  methods.push_back({"blue-noise-64", "threshold matrix by void-and-cluster (Ulichney 1993), 64x64, sigma 1.5",
+                     MethodFamily::OrderedDither, "matrix=void-and-cluster size=64 sigma=1.5",
+                     [](const MethodInput& in) { return raster(thresholdDither(in.darkness, blueNoiseMatrix64())); },
+                     [] { blueNoiseMatrix64(); }});
+}
+
+void addStippling(std::vector<CompareMethod>& methods, const CompareSettings& s) {
+  methods.push_back({"penrose", "Penrose-tiling importance sampling (Ostromoukhov et al. 2004), exact N",
+                     MethodFamily::Stippling, "correction=none",
+                     [](const MethodInput& in) { return MethodOutput{penrosePoints(in), {}}; }});
+  if (s.table) {
+    const CorrectionTable* table = s.table;
+    methods.push_back({kTableName, "Penrose sampling with the corrective-vector lookup table (section 6)",
+                       MethodFamily::Stippling, "correction=table bins=" + std::to_string(table->importanceBins),
+                       [table](const MethodInput& in) { return MethodOutput{correctedPenrosePoints(in, *table), {}}; }});
+  }
+  const char* start = s.lloydFromRandom ? "white-noise" : "penrose";
+  for (int k : kLloydIterations)
+    methods.push_back({"lloyd-" + std::to_string(k),
+                       "weighted Lloyd relaxation (Secord 2002 stippling), " + std::to_string(k) + " iterations",
+                       MethodFamily::Stippling, "iterations=" + std::to_string(k) + " start=" + start,
+                       [k, random = s.lloydFromRandom, seed = s.seed](const MethodInput& in) {
+                         return MethodOutput{lloydPoints(in, k, random, seed), {}};
+                       }});
+}
+
+void addCdfSampling(std::vector<CompareMethod>& methods, uint32_t seed) {
+  methods.push_back({"cdf-white", "white noise: inverse-CDF sampling with a fixed-seed RNG", MethodFamily::CdfSampling,
+                     "seed=" + std::to_string(seed), [seed](const MethodInput& in) {
+                       return MethodOutput{cdfPoints(in, [&](const InverseCdf& c, size_t n) {
+                                             return whiteNoiseCdfPoints(c, n, seed);
+                                           }),
+                                           {}};
+                     }});
+  methods.push_back({"cdf-stratified", "jittered strata of the unit square through the inverse CDF",
+                     MethodFamily::CdfSampling, "seed=" + std::to_string(seed), [seed](const MethodInput& in) {
+                       return MethodOutput{cdfPoints(in, [&](const InverseCdf& c, size_t n) {
+                                             return stratifiedCdfPoints(c, n, seed);
+                                           }),
+                                           {}};
+                     }});
+  methods.push_back({"cdf-halton", "Halton sequence (bases 2, 3) through the inverse CDF", MethodFamily::CdfSampling,
+                     "bases=2,3", [](const MethodInput& in) { return MethodOutput{cdfPoints(in, haltonCdfPoints), {}}; }});
+  methods.push_back({"white-noise-dither", "threshold against per-pixel uniform noise", MethodFamily::Noise,
+                     "seed=" + std::to_string(seed),
+                     [seed](const MethodInput& in) { return raster(whiteNoiseDither(in.darkness, seed)); }});
+}
+
+}  // namespace
+
+const char* familyName(MethodFamily family) {
+  switch (family) {
+    case MethodFamily::ErrorDiffusion: return "error diffusion";
+    case MethodFamily::OrderedDither: return "ordered dither";
+    case MethodFamily::Stippling: return "stippling";
+    case MethodFamily::CdfSampling: return "CDF sampling";
+    case MethodFamily::Noise: return "noise";
+  }
+  return "?";
+}
+
+std::vector<CompareMethod> compareMethods(const CompareSettings& settings) {
+  std::vector<CompareMethod> methods;
+  for (const DiffusionKernel& k : diffusionKernels()) addErrorDiffusion(methods, k, settings.diffusion);
+  if (settings.userKernel) addErrorDiffusion(methods, *settings.userKernel, settings.diffusion);
+  addOrderedDither(methods);
+  addStippling(methods, settings);
+  addCdfSampling(methods, settings.seed);
+  return methods;
+}
+
+std::vector<MethodSummary> compareMethodCatalogue() {
+  std::vector<MethodSummary> catalogue;
+  for (const CompareMethod& m : compareMethods({})) {
+    catalogue.push_back({m.name, m.summary});
+    if (m.name == "penrose")
+      catalogue.push_back({kTableName, "Penrose sampling with the corrective-vector lookup table (needs --lut FILE)"});
+  }
+  return catalogue;
+}
+
+std::vector<CompareMethod> selectMethods(const CompareSettings& settings, const std::vector<std::string>& names) {
+  std::vector<CompareMethod> all = compareMethods(settings);
+  if (names.empty()) return all;
+  std::vector<CompareMethod> chosen;
+  for (const std::string& name : names) {
+    auto found = std::find_if(all.begin(), all.end(), [&](const CompareMethod& m) { return m.name == name; });
+    if (found != all.end()) {
+      chosen.push_back(*found);
+      continue;
+    }
+    if (name == kTableName) throw UserError("method penrose-table needs a correction table: add --lut FILE");
+    throw UserError("unknown method '" + name + "' (see 'stipple list')");
+  }
+  return chosen;
+}
+
+}  // namespace stipple

@@ -1,0 +1,91 @@
+#include "compare/compare_runner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "compare/dot_raster.hpp"
+
+namespace stipple {
+
+namespace {
+
+constexpr int kPatchSize = 64;
+
+double integralOf(const cv::Mat& darkness) { return cv::sum(darkness)[0]; }
+
+Timing timingOf(std::vector<double> seconds) {
+  std::sort(seconds.begin(), seconds.end());
+  const size_t n = seconds.size();
+  const double median = n % 2 ? seconds[n / 2] : (seconds[n / 2 - 1] + seconds[n / 2]) / 2;
+  return {median, seconds.front(), seconds.back()};
+}
+
+// Runs `method` `runs` times (at least once), keeping the last output.
+MethodOutput timedRuns(const CompareMethod& method, const MethodInput& input, int runs, Timing& timing) {
+  std::vector<double> seconds;
+  MethodOutput output;
+  for (int r = 0; r < std::max(1, runs); ++r) {
+    const auto start = std::chrono::steady_clock::now();
+    output = method.run(input);
+    seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  timing = timingOf(std::move(seconds));
+  return output;
+}
+
+MethodRow rowFor(const CompareMethod& method, const MethodInput& input, const RunSettings& settings) {
+  MethodRow row{method.name, familyName(method.family), method.parameters, 0, 0, {}, {}, 0, {}};
+  if (method.prepare) method.prepare();
+  const MethodOutput output = timedRuns(method, input, settings.runs, row.seconds);
+  row.halftone = renderedDarkness(output, input);
+  row.marks = output.isStipple() ? output.points.size() : static_cast<size_t>(cv::countNonZero(output.halftone));
+  if (output.isStipple()) row.dotRadius = coverageMatchedRadius(integralOf(input.darkness), output.points.size());
+  row.error = compareImages(input.darkness, row.halftone, settings.sigma);
+  if (settings.toneCurve) {
+    const double radius = row.dotRadius > 0 ? row.dotRadius : kDefaultDotRadius;
+    row.toneCurveDeviation = toneCurveDeviation(method, radius);
+  }
+  return row;
+}
+
+}  // namespace
+
+size_t stipplePointCount(const cv::Mat& darkness, size_t requested) {
+  if (requested > 0) return requested;
+  const double dotArea = std::numbers::pi * kDefaultDotRadius * kDefaultDotRadius;
+  return static_cast<size_t>(std::lround(integralOf(darkness) / dotArea));
+}
+
+cv::Mat renderedDarkness(const MethodOutput& output, const MethodInput& input) {
+  if (!output.isStipple()) return output.halftone;
+  const double radius = coverageMatchedRadius(integralOf(input.darkness), output.points.size());
+  return rasteriseDots(output.points, radius, input.darkness.cols, input.darkness.rows);
+}
+
+double toneCurveDeviation(const CompareMethod& method, double dotRadius) {
+  double worst = 0;
+  for (int step = 0; step <= 10; ++step) {
+    const double g = step / 10.0;
+    MethodInput patch{cv::Mat(kPatchSize, kPatchSize, CV_32FC1, cv::Scalar(g)),
+                      SamplingDomain::forImage(kPatchSize, kPatchSize), 0};
+    patch.points = static_cast<size_t>(std::lround(g * kPatchSize * kPatchSize / (std::numbers::pi * dotRadius * dotRadius)));
+    const cv::Mat rendered = renderedDarkness(method.run(patch), patch);
+    worst = std::max(worst, std::abs(cv::mean(rendered)[0] - g));
+  }
+  return worst;
+}
+
+std::vector<MethodRow> runComparison(const MethodInput& input, const std::vector<CompareMethod>& methods,
+                                     const RunSettings& settings,
+                                     const std::function<void(const std::string&)>& progress) {
+  std::vector<MethodRow> rows;
+  for (const CompareMethod& method : methods) {
+    if (progress) progress(method.name);
+    rows.push_back(rowFor(method, input, settings));
+  }
+  return rows;
+}
+
+}  // namespace stipple

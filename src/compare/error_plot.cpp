@@ -1,0 +1,188 @@
+#include "compare/error_plot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numbers>
+#include <array>
+
+#include "compare/cairo_png.hpp"
+
+namespace stipple {
+
+namespace {
+
+struct Frame {
+  double left = 80, right = 0, top = 50, bottom = 0;  // plot area in pixels
+  double logMin = 0, logMax = 0, yMin = 0, yMax = 0;   // data ranges (log10 seconds, dB)
+  double px(double seconds) const { return left + (std::log10(seconds) - logMin) / (logMax - logMin) * (right - left); }
+  double py(double db) const { return bottom - (db - yMin) / (yMax - yMin) * (bottom - top); }
+};
+
+struct Box {
+  double x0, y0, x1, y1;
+  bool overlaps(const Box& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
+};
+
+double finiteOr(double v, double fallback) { return std::isfinite(v) ? v : fallback; }
+
+double niceStep(double range) {
+  for (double step : {0.5, 1.0, 2.0, 5.0, 10.0, 20.0})
+    if (range / step <= 10) return step;
+  return 50;
+}
+
+Frame frameFor(const std::vector<MethodRow>& rows, const PlotOptions& o) {
+  Frame f;
+  f.right = o.width - 40.0;
+  f.bottom = o.height - 70.0;
+  double tMin = 1e300, tMax = 0, dbMin = 1e300, dbMax = -1e300;
+  for (const MethodRow& r : rows) {
+    const double t = std::max(r.seconds.median, 1e-7);
+    tMin = std::min(tMin, t), tMax = std::max(tMax, t);
+    const double db = finiteOr(r.error.shiftedPsnr, 100);
+    dbMin = std::min(dbMin, db), dbMax = std::max(dbMax, db);
+  }
+  f.logMin = std::floor(std::log10(tMin));
+  f.logMax = std::max(f.logMin + 1, std::ceil(std::log10(tMax)));
+  const double step = niceStep(std::max(dbMax - dbMin, 1.0));
+  f.yMin = std::floor(dbMin / step) * step - step / 2;
+  f.yMax = std::ceil(dbMax / step) * step + step / 2;
+  return f;
+}
+
+std::string timeLabel(double seconds) {
+  char text[32];
+  if (seconds < 1e-3) std::snprintf(text, sizeof text, "%g µs", seconds * 1e6);
+  else if (seconds < 1) std::snprintf(text, sizeof text, "%g ms", seconds * 1e3);
+  else std::snprintf(text, sizeof text, "%g s", seconds);
+  return text;
+}
+
+void centredText(cairo_t* cr, const std::string& text, double x, double y) {
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, text.c_str(), &e);
+  cairo_move_to(cr, x - e.width / 2 - e.x_bearing, y);
+  cairo_show_text(cr, text.c_str());
+}
+
+void drawTimeAxis(cairo_t* cr, const Frame& f) {
+  for (double d = f.logMin; d <= f.logMax; ++d)
+    for (int m = 1; m < 10 && d + std::log10(m) <= f.logMax + 1e-9; ++m) {
+      const double x = f.px(m * std::pow(10.0, d));
+      cairo_set_source_rgb(cr, m == 1 ? 0.8 : 0.93, m == 1 ? 0.8 : 0.93, m == 1 ? 0.8 : 0.93);
+      cairo_move_to(cr, x, f.top);
+      cairo_line_to(cr, x, f.bottom);
+      cairo_stroke(cr);
+      cairo_set_source_rgb(cr, 0, 0, 0);
+      cairo_move_to(cr, x, f.bottom);
+      cairo_line_to(cr, x, f.bottom + (m == 1 ? 8 : 4));
+      cairo_stroke(cr);
+      if (m == 1) centredText(cr, timeLabel(std::pow(10.0, d)), x, f.bottom + 22);
+    }
+  centredText(cr, "median wall time per run (log scale)", (f.left + f.right) / 2, f.bottom + 48);
+}
+
+void drawErrorAxis(cairo_t* cr, const Frame& f) {
+  const double step = niceStep(f.yMax - f.yMin - 1e-9);
+  for (double db = std::ceil(f.yMin / step) * step; db <= f.yMax; db += step) {
+    const double y = f.py(db);
+    cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
+    cairo_move_to(cr, f.left, y);
+    cairo_line_to(cr, f.right, y);
+    cairo_stroke(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    char text[16];
+    std::snprintf(text, sizeof text, "%g", db);
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, text, &e);
+    cairo_move_to(cr, f.left - 8 - e.width, y + e.height / 2);
+    cairo_show_text(cr, text);
+  }
+  cairo_save(cr);
+  cairo_translate(cr, 22, (f.top + f.bottom) / 2);
+  cairo_rotate(cr, -std::numbers::pi / 2);
+  centredText(cr, "PSNR at best sub-pixel shift (dB, higher is better)", 0, 0);
+  cairo_restore(cr);
+}
+
+void setFamilyColour(cairo_t* cr, const std::string& family) {
+  static const std::map<std::string, std::array<double, 3>> colours = {
+      {"error diffusion", {0.85, 0.33, 0.10}}, {"ordered dither", {0.13, 0.47, 0.71}},
+      {"stippling", {0.17, 0.63, 0.17}},        {"CDF sampling", {0.58, 0.40, 0.74}},
+      {"noise", {0.5, 0.5, 0.5}}};
+  const auto found = colours.find(family);
+  const std::array<double, 3> c = found == colours.end() ? std::array<double, 3>{0, 0, 0} : found->second;
+  cairo_set_source_rgb(cr, c[0], c[1], c[2]);
+}
+
+// The label beside its marker, at the first of a few positions that keeps it
+// clear of the labels already placed.
+void drawLabel(cairo_t* cr, const std::string& text, double x, double y, std::vector<Box>& placed) {
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, text.c_str(), &e);
+  const double offsets[][2] = {{7, 4}, {7, -8}, {7, 16}, {-e.width - 7, 4}, {-e.width - 7, -8}, {-e.width - 7, 16},
+                               {7, -20}, {7, 28}};
+  Box chosen{};
+  for (const auto& o : offsets) {
+    chosen = {x + o[0], y + o[1] - e.height, x + o[0] + e.width, y + o[1] + 2};
+    if (std::none_of(placed.begin(), placed.end(), [&](const Box& b) { return b.overlaps(chosen); })) break;
+  }
+  placed.push_back(chosen);
+  cairo_move_to(cr, chosen.x0, chosen.y1 - 2);
+  cairo_show_text(cr, text.c_str());
+}
+
+void drawLegend(cairo_t* cr, const std::vector<MethodRow>& rows, const Frame& f) {
+  std::vector<std::string> families;
+  for (const MethodRow& r : rows)
+    if (std::find(families.begin(), families.end(), r.family) == families.end()) families.push_back(r.family);
+  double x = f.left;
+  for (const std::string& family : families) {
+    setFamilyColour(cr, family);
+    cairo_arc(cr, x + 5, f.top - 14, 4.5, 0, 2 * std::numbers::pi);
+    cairo_fill(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_move_to(cr, x + 14, f.top - 10);
+    cairo_show_text(cr, family.c_str());
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, family.c_str(), &e);
+    x += e.x_advance + 34;
+  }
+}
+
+}  // namespace
+
+void writeErrorPlot(const std::vector<MethodRow>& rows, const PlotOptions& options, const std::string& path) {
+  SurfacePtr surface = whiteSurface(options.width, options.height);
+  ContextPtr owner = contextFor(surface.get());
+  cairo_t* cr = owner.get();
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, 12);
+  cairo_set_line_width(cr, 1);
+  if (!rows.empty()) {
+    const Frame f = frameFor(rows, options);
+    drawTimeAxis(cr, f);
+    drawErrorAxis(cr, f);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_rectangle(cr, f.left, f.top, f.right - f.left, f.bottom - f.top);
+    cairo_stroke(cr);
+    drawLegend(cr, rows, f);
+    std::vector<Box> placed;
+    for (const MethodRow& r : rows) {
+      const double x = f.px(std::max(r.seconds.median, 1e-7)), y = f.py(finiteOr(r.error.shiftedPsnr, 100));
+      setFamilyColour(cr, r.family);
+      cairo_arc(cr, x, y, 4.5, 0, 2 * std::numbers::pi);
+      cairo_fill(cr);
+      cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+      drawLabel(cr, r.name, x, y, placed);
+    }
+  }
+  cairo_set_font_size(cr, 14);
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  centredText(cr, options.title, options.width / 2.0, 18);
+  writePng(surface.get(), path);
+}
+
+}  // namespace stipple
