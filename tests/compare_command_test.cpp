@@ -1,0 +1,93 @@
+// `stipple compare` as a user meets it: files, tables and errors.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "test_support.hpp"
+
+namespace stipple::testing {
+namespace {
+
+std::vector<std::vector<std::string>> csvRows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> fields;
+    std::istringstream cells(line);
+    for (std::string f; std::getline(cells, f, ',');) fields.push_back(f);
+    rows.push_back(fields);
+  }
+  return rows;
+}
+
+size_t column(const std::vector<std::string>& header, const std::string& name) {
+  for (size_t i = 0; i < header.size(); ++i)
+    if (header[i] == name) return i;
+  ADD_FAILURE() << "no column " << name;
+  return 0;
+}
+
+// A 160 x 120 crop of the camera sample: small enough for quick runs.
+std::string cameraCrop(const TempDir& dir) {
+  auto in = OIIO::ImageInput::open(samplePath("camera.png"));
+  const OIIO::ImageSpec& spec = in->spec();
+  std::vector<float> pixels(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
+  in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data());
+  std::vector<float> crop;
+  for (int y = 100; y < 220; ++y)
+    for (int x = 180; x < 340; ++x) crop.push_back(pixels[(static_cast<size_t>(y) * spec.width + x) * spec.nchannels]);
+  writeImage(dir / "crop.png", 160, 120, 1, crop);
+  return dir / "crop.png";
+}
+
+TEST(CompareCommand, WritesTablesPlotAndRenderings) {
+  TempDir dir;
+  const std::string input = cameraCrop(dir);
+  const RunResult r = runStipple("compare " + quoted(input) + " -o " + quoted(dir / "report") +
+                                 " --methods floyd-steinberg,white-noise-dither,penrose --runs 3 -q");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  for (const char* file : {"results.csv", "results.json", "error-vs-time.png", "side-by-side.png",
+                           "floyd-steinberg.png", "white-noise-dither.png", "penrose.png"})
+    EXPECT_GT(fs::file_size(fs::path(dir / "report") / file), 100u) << file;
+  const auto rows = csvRows(readFile(dir / "report/results.csv"));
+  ASSERT_EQ(rows.size(), 4u);
+  const size_t psnr = column(rows[0], "psnr_best_shift_db"), method = column(rows[0], "method");
+  EXPECT_EQ(rows[1][method], "floyd-steinberg");
+  EXPECT_GT(std::stod(rows[1][psnr]), std::stod(rows[2][psnr]) + 5) << "Floyd-Steinberg beats white noise";
+  const auto json = nlohmann::json::parse(readFile(dir / "report/results.json"));
+  ASSERT_EQ(json["methods"].size(), 3u);
+  EXPECT_EQ(json["width"], 160);
+  EXPECT_EQ(json["methods"][2]["method"], "penrose");
+  EXPECT_EQ(json["methods"][2]["seconds"].size(), 3u);
+  EXPECT_EQ(lineCount(r.out), 4) << r.out;  // header and one line per method
+}
+
+TEST(CompareCommand, UserKernelJoinsTheRun) {
+  TempDir dir;
+  const std::string input = cameraCrop(dir);
+  {
+    std::ofstream(dir / "k.json") << R"({"name": "two-tap", "origin": 0, "weights": [[0, 1], [1, 0]], "divisor": 2})";
+  }
+  const RunResult r = runStipple("compare " + quoted(input) + " -o " + quoted(dir / "out") + " --methods bayer-4 --kernel " +
+                                 quoted(dir / "k.json") + " --runs 1 --no-tone-curve -q");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto rows = csvRows(readFile(dir / "out/results.csv"));
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[2][0], "two-tap");
+  EXPECT_TRUE(fs::exists(fs::path(dir / "out") / "two-tap.png"));
+}
+
+TEST(CompareCommand, BadRequestsAreOneLineErrors) {
+  TempDir dir;
+  const std::string input = cameraCrop(dir);
+  for (const std::string& args : {std::string(" --methods nonsense"), std::string(" --methods penrose-table"),
+                                  std::string(" --runs 0")}) {
+    const RunResult r = runStipple("compare " + quoted(input) + " -o " + quoted(dir / "out") + args);
+    EXPECT_NE(r.exitCode, 0) << args;
+    EXPECT_EQ(lineCount(r.err), 1) << args << ": " << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir / "out/results.csv"));
+}
+
+}  // namespace
+}  // namespace stipple::testing

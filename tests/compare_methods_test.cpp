@@ -1,0 +1,112 @@
+// The comparison's catalogue and runner: every method renders the map it is
+// given, stipples with exactly N coverage-matched dots.
+#include "compare/compare_methods.hpp"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+#include <set>
+
+#include "compare/compare_runner.hpp"
+#include "compare/dot_raster.hpp"
+#include "util/error.hpp"
+
+namespace stipple {
+namespace {
+
+MethodInput gradientInput(int w, int h, size_t points) {
+  cv::Mat map(h, w, CV_32FC1);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) map.at<float>(y, x) = static_cast<float>(0.1 + 0.8 * x / (w - 1.0));
+  return {map, SamplingDomain::forImage(w, h), points};
+}
+
+TEST(CompareMethods, CatalogueNamesAreUniqueAndDescribed) {
+  std::set<std::string> names;
+  for (const MethodSummary& m : compareMethodCatalogue()) {
+    EXPECT_TRUE(names.insert(m.name).second) << m.name;
+    EXPECT_FALSE(m.summary.empty()) << m.name;
+  }
+  for (const char* expected : {"floyd-steinberg", "jarvis-judice-ninke", "stucki", "burkes", "sierra", "sierra-lite",
+                               "atkinson", "bayer-2", "bayer-16", "blue-noise-64", "penrose", "penrose-table",
+                               "lloyd-1", "lloyd-50", "cdf-white", "cdf-stratified", "cdf-halton", "white-noise-dither"})
+    EXPECT_EQ(names.count(expected), 1u) << expected;
+}
+
+TEST(CompareMethods, SelectionKeepsTheOrderGivenAndRejectsUnknownNames) {
+  const auto chosen = selectMethods({}, {"penrose", "bayer-4"});
+  ASSERT_EQ(chosen.size(), 2u);
+  EXPECT_EQ(chosen[0].name, "penrose");
+  EXPECT_EQ(chosen[1].name, "bayer-4");
+  EXPECT_THROW(selectMethods({}, {"floyd"}), UserError);
+  EXPECT_THROW(selectMethods({}, {"penrose-table"}), UserError);  // no table given
+}
+
+TEST(CompareMethods, EveryMethodRendersTheMapItIsGiven) {
+  const MethodInput input = gradientInput(48, 40, 150);
+  for (const CompareMethod& m : compareMethods({})) {
+    const MethodOutput out = m.run(input);
+    const cv::Mat rendered = renderedDarkness(out, input);
+    ASSERT_EQ(rendered.size(), input.darkness.size()) << m.name;
+    if (out.isStipple()) {
+      EXPECT_EQ(out.points.size(), input.points) << m.name;
+    }
+    // Darker on the right, as the map: compare the outer thirds.
+    const double left = cv::mean(rendered(cv::Rect(0, 0, 16, 40)))[0];
+    const double right = cv::mean(rendered(cv::Rect(32, 0, 16, 40)))[0];
+    EXPECT_GT(right, left + 0.2) << m.name;
+  }
+}
+
+TEST(CompareMethods, StipplePointCountMatchesTheDefaultDotRadius) {
+  const cv::Mat grey(100, 100, CV_32FC1, cv::Scalar(0.5));
+  const size_t n = stipplePointCount(grey, 0);
+  EXPECT_NEAR(coverageMatchedRadius(5000, n), kDefaultDotRadius, 0.01);
+  EXPECT_EQ(stipplePointCount(grey, 123), 123u);
+}
+
+TEST(DotRaster, ADotCoversItsArea) {
+  const double r = 3.7;
+  const cv::Mat one = rasteriseDots({{20.3, 15.6}}, r, 40, 32);
+  EXPECT_NEAR(cv::sum(one)[0], std::numbers::pi * r * r, 0.02 * std::numbers::pi * r * r);
+  EXPECT_FLOAT_EQ(one.at<float>(15, 20), 1.0f);
+  EXPECT_FLOAT_EQ(one.at<float>(0, 0), 0.0f);
+}
+
+TEST(DotRaster, OverlappingDotsSaturateAtFullDarkness) {
+  const cv::Mat twice = rasteriseDots({{10, 10}, {10, 10}}, 4, 20, 20);
+  const cv::Mat once = rasteriseDots({{10, 10}}, 4, 20, 20);
+  EXPECT_LE(cv::norm(twice, once, cv::NORM_INF), 1.0 / 255 + 1e-6);
+}
+
+TEST(DotRaster, CoverageMatchedRadius) {
+  EXPECT_NEAR(coverageMatchedRadius(100 * std::numbers::pi, 25), 2.0, 1e-12);
+  EXPECT_EQ(coverageMatchedRadius(10, 0), 0);
+}
+
+TEST(CompareRunner, ToneCurveOfErrorDiffusionIsExactAndOfNoiseIsNot) {
+  const auto methods = selectMethods({}, {"floyd-steinberg", "bayer-4"});
+  EXPECT_LT(toneCurveDeviation(methods[0], 1.5), 1.0 / (64 * 64) + 1e-9);
+  EXPECT_LE(toneCurveDeviation(methods[1], 1.5), 1.0 / 16 + 1e-9);
+}
+
+TEST(CompareRunner, RowsHaveTimingsErrorsAndMarks) {
+  const MethodInput input = gradientInput(64, 64, 300);
+  RunSettings settings;
+  settings.runs = 3;
+  settings.toneCurve = false;
+  const auto rows = runComparison(input, selectMethods({}, {"floyd-steinberg", "penrose"}), settings);
+  ASSERT_EQ(rows.size(), 2u);
+  for (const MethodRow& r : rows) {
+    EXPECT_LE(r.seconds.min, r.seconds.median);
+    EXPECT_LE(r.seconds.median, r.seconds.max);
+    EXPECT_GT(r.error.psnr, 10);
+    EXPECT_GE(r.error.shiftedPsnr, r.error.psnr);
+  }
+  EXPECT_EQ(rows[0].marks, static_cast<size_t>(cv::countNonZero(rows[0].halftone)));
+  EXPECT_EQ(rows[1].marks, 300u);
+  EXPECT_GT(rows[1].dotRadius, 0);
+}
+
+}  // namespace
+}  // namespace stipple
