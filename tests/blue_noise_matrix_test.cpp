@@ -34,7 +34,12 @@ double lowFrequencyPower(const cv::Mat& pattern, double radius) {
   return sum / count;
 }
 
-cv::Mat level(const cv::Mat& ranks, int ones) { return ranks < ones; }
+// The threshold level with `ones` pixels set, as 0 / 1 floats.
+cv::Mat level(const cv::Mat& ranks, int ones) {
+  cv::Mat set;
+  cv::Mat(ranks < ones).convertTo(set, CV_32F, 1.0 / 255);
+  return set;
+}
 
 cv::Mat whiteNoiseRanks(int n) {
   std::vector<int> values(static_cast<size_t>(n * n));
@@ -69,11 +74,11 @@ TEST(BlueNoiseMatrix, SparseLevelsKeepTheirDotsApart) {
   const cv::Mat ones = level(blueNoiseMatrix64(), 410);
   for (int y = 0; y < 64; ++y)
     for (int x = 0; x < 64; ++x) {
-      if (!ones.at<uchar>(y, x)) continue;
+      if (ones.at<float>(y, x) == 0) continue;
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx)
           if (dx || dy) {
-            EXPECT_FALSE(ones.at<uchar>((y + dy + 64) % 64, (x + dx + 64) % 64)) << x << "," << y;
+            EXPECT_EQ(ones.at<float>((y + dy + 64) % 64, (x + dx + 64) % 64), 0) << x << "," << y;
           }
     }
 }

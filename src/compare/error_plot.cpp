@@ -8,6 +8,7 @@
 #include <array>
 
 #include "compare/cairo_png.hpp"
+#include "core/geometry.hpp"
 
 namespace stipple {
 
@@ -45,7 +46,8 @@ Frame frameFor(const std::vector<MethodRow>& rows, const PlotOptions& o) {
     dbMin = std::min(dbMin, db), dbMax = std::max(dbMax, db);
   }
   f.logMin = std::floor(std::log10(tMin));
-  f.logMax = std::max(f.logMin + 1, std::ceil(std::log10(tMax)));
+  // A marker right at a decade line gets that decade's room for its label.
+  f.logMax = std::max(f.logMin + 1, std::ceil(std::log10(tMax) + 0.1));
   const double step = niceStep(std::max(dbMax - dbMin, 1.0));
   f.yMin = std::floor(dbMin / step) * step - step / 2;
   f.yMax = std::ceil(dbMax / step) * step + step / 2;
@@ -117,18 +119,25 @@ void setFamilyColour(cairo_t* cr, const std::string& family) {
   cairo_set_source_rgb(cr, c[0], c[1], c[2]);
 }
 
-// The label beside its marker, at the first of a few positions that keeps it
-// clear of the labels already placed.
-void drawLabel(cairo_t* cr, const std::string& text, double x, double y, std::vector<Box>& placed) {
+// The label beside its marker, at the first of a few positions that stays in
+// the frame and keeps clear of the markers and of the labels already placed.
+void drawLabel(cairo_t* cr, const std::string& text, double x, double y, const Frame& f, std::vector<Box>& placed) {
   cairo_text_extents_t e;
   cairo_text_extents(cr, text.c_str(), &e);
-  const double offsets[][2] = {{7, 4}, {7, -8}, {7, 16}, {-e.width - 7, 4}, {-e.width - 7, -8}, {-e.width - 7, 16},
-                               {7, -20}, {7, 28}};
-  Box chosen{};
-  for (const auto& o : offsets) {
-    chosen = {x + o[0], y + o[1] - e.height, x + o[0] + e.width, y + o[1] + 2};
-    if (std::none_of(placed.begin(), placed.end(), [&](const Box& b) { return b.overlaps(chosen); })) break;
-  }
+  const double w = e.x_advance, h = e.height;
+  const double offsets[][2] = {{7, 4},          {7, -8},  {7, 16},  {-w - 7, 4}, {-w - 7, -8}, {-w - 7, 16},
+                               {-w / 2, -9},    {-w / 2, 19}, {7, -20}, {7, 28},     {-w - 7, -20}, {-w - 7, 28}};
+  auto boxAt = [&](const double* o) { return Box{x + o[0], y + o[1] - h, x + o[0] + w, y + o[1] + 2}; };
+  auto fits = [&](const Box& b) {
+    return b.x0 >= f.left && b.x1 <= f.right && b.y0 >= f.top && b.y1 <= f.bottom &&
+           std::none_of(placed.begin(), placed.end(), [&](const Box& p) { return p.overlaps(b); });
+  };
+  Box chosen = boxAt(offsets[0]);
+  for (const auto& o : offsets)
+    if (fits(boxAt(o))) {
+      chosen = boxAt(o);
+      break;
+    }
   placed.push_back(chosen);
   cairo_move_to(cr, chosen.x0, chosen.y1 - 2);
   cairo_show_text(cr, text.c_str());
@@ -169,14 +178,18 @@ void writeErrorPlot(const std::vector<MethodRow>& rows, const PlotOptions& optio
     cairo_rectangle(cr, f.left, f.top, f.right - f.left, f.bottom - f.top);
     cairo_stroke(cr);
     drawLegend(cr, rows, f);
+    std::vector<Vec2> markers;
     std::vector<Box> placed;
     for (const MethodRow& r : rows) {
-      const double x = f.px(std::max(r.seconds.median, 1e-7)), y = f.py(finiteOr(r.error.shiftedPsnr, 100));
-      setFamilyColour(cr, r.family);
-      cairo_arc(cr, x, y, 4.5, 0, 2 * std::numbers::pi);
+      markers.push_back({f.px(std::max(r.seconds.median, 1e-7)), f.py(finiteOr(r.error.shiftedPsnr, 100))});
+      placed.push_back({markers.back().x - 5, markers.back().y - 5, markers.back().x + 5, markers.back().y + 5});
+    }
+    for (size_t i = 0; i < rows.size(); ++i) {
+      setFamilyColour(cr, rows[i].family);
+      cairo_arc(cr, markers[i].x, markers[i].y, 4.5, 0, 2 * std::numbers::pi);
       cairo_fill(cr);
       cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-      drawLabel(cr, r.name, x, y, placed);
+      drawLabel(cr, rows[i].name, markers[i].x, markers[i].y, f, placed);
     }
   }
   cairo_set_font_size(cr, 14);
