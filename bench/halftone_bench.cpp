@@ -26,37 +26,24 @@ void setPixelRate(benchmark::State& state, const cv::Mat& image) {
       benchmark::Counter(static_cast<double>(image.total()), benchmark::Counter::kIsIterationInvariantRate);
 }
 
-void BM_FloydSteinberg(benchmark::State& state) {
+void BM_ErrorDiffusion(benchmark::State& state, const char* kernelName) {
   const cv::Mat image = smoothDarkness(state.range(0));
-  const DiffusionKernel& kernel = findDiffusionKernel("floyd-steinberg");
+  const DiffusionKernel& kernel = findDiffusionKernel(kernelName);
   for (auto _ : state) benchmark::DoNotOptimize(diffuseError(image, kernel).data);
   setPixelRate(state, image);
 }
-BENCHMARK(BM_FloydSteinberg)->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ErrorDiffusion, floyd_steinberg, "floyd-steinberg")->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ErrorDiffusion, jarvis_judice_ninke, "jarvis-judice-ninke")->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond);
 
-void BM_JarvisJudiceNinke(benchmark::State& state) {
+void BM_ThresholdDither(benchmark::State& state, cv::Mat (*matrix)()) {
   const cv::Mat image = smoothDarkness(state.range(0));
-  const DiffusionKernel& kernel = findDiffusionKernel("jarvis-judice-ninke");
-  for (auto _ : state) benchmark::DoNotOptimize(diffuseError(image, kernel).data);
+  const cv::Mat ranks = matrix();  // made before timing, as in `stipple compare`
+  for (auto _ : state) benchmark::DoNotOptimize(thresholdDither(image, ranks).data);
   setPixelRate(state, image);
 }
-BENCHMARK(BM_JarvisJudiceNinke)->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond);
-
-void BM_Bayer8(benchmark::State& state) {
-  const cv::Mat image = smoothDarkness(state.range(0));
-  const cv::Mat matrix = bayerMatrix(8);
-  for (auto _ : state) benchmark::DoNotOptimize(thresholdDither(image, matrix).data);
-  setPixelRate(state, image);
-}
-BENCHMARK(BM_Bayer8)->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond);
-
-void BM_BlueNoiseDither(benchmark::State& state) {
-  const cv::Mat image = smoothDarkness(state.range(0));
-  const cv::Mat& matrix = blueNoiseMatrix64();
-  for (auto _ : state) benchmark::DoNotOptimize(thresholdDither(image, matrix).data);
-  setPixelRate(state, image);
-}
-BENCHMARK(BM_BlueNoiseDither)->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ThresholdDither, bayer8, [] { return bayerMatrix(8); })->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ThresholdDither, blue_noise_64, [] { return blueNoiseMatrix64(); })
+    ->Arg(1)->Arg(4)->Unit(benchmark::kMillisecond);
 
 // O(size⁴): every rank updates and scans the whole torus.
 void BM_VoidAndClusterMatrix(benchmark::State& state) {

@@ -32,7 +32,7 @@ nlohmann::json rowJson(const MethodRow& r) {
           {"psnr_best_shift_db", jsonNumber(r.error.shiftedPsnr)},
           {"ssim", r.error.ssim},
           {"tone_error", r.error.tone},
-          {"tone_curve_max_deviation", r.toneCurveDeviation}};
+          {"tone_curve_max_deviation", r.toneCurveDeviation ? jsonNumber(*r.toneCurveDeviation) : nlohmann::json()}};
 }
 
 }  // namespace
@@ -53,7 +53,8 @@ std::string resultsCsv(const std::vector<MethodRow>& rows) {
         << reportNumber(r.dotRadius) << ',' << reportNumber(r.seconds.median) << ',' << reportNumber(r.seconds.min) << ','
         << reportNumber(r.seconds.max) << ',' << reportNumber(r.error.mse) << ',' << reportNumber(r.error.psnr) << ','
         << reportNumber(r.error.shifted.dx) << ',' << reportNumber(r.error.shifted.dy) << ',' << reportNumber(r.error.shiftedPsnr)
-        << ',' << reportNumber(r.error.ssim) << ',' << reportNumber(r.error.tone) << ',' << reportNumber(r.toneCurveDeviation) << '\n';
+        << ',' << reportNumber(r.error.ssim) << ',' << reportNumber(r.error.tone) << ','
+        << (r.toneCurveDeviation ? reportNumber(*r.toneCurveDeviation) : "") << '\n';
   return out.str();
 }
 
@@ -77,9 +78,10 @@ std::string resultsTable(const std::vector<MethodRow>& rows) {
                 "PSNR@sh", "SSIM", "tone", "curve");
   out << line;
   for (const MethodRow& r : rows) {
-    std::snprintf(line, sizeof line, "%-22s %9zu %11.2f %8.2f %8.2f %7.4f %+8.4f %7.4f\n", r.name.c_str(), r.marks,
-                  r.seconds.median * 1e3, r.error.psnr, r.error.shiftedPsnr, r.error.ssim, r.error.tone,
-                  r.toneCurveDeviation);
+    char curve[16] = "-";
+    if (r.toneCurveDeviation) std::snprintf(curve, sizeof curve, "%.4f", *r.toneCurveDeviation);
+    std::snprintf(line, sizeof line, "%-22s %9zu %11.2f %8.2f %8.2f %7.4f %+8.4f %7s\n", r.name.c_str(), r.marks,
+                  r.seconds.median * 1e3, r.error.psnr, r.error.shiftedPsnr, r.error.ssim, r.error.tone, curve);
     out << line;
   }
   return out.str();

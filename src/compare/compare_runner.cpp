@@ -36,7 +36,7 @@ MethodOutput timedRuns(const CompareMethod& method, const MethodInput& input, in
 }
 
 MethodRow rowFor(const CompareMethod& method, const MethodInput& input, const RunSettings& settings) {
-  MethodRow row{method.name, familyName(method.family), method.parameters, 0, 0, {}, {}, 0, {}};
+  MethodRow row{method.name, familyName(method.family), method.parameters, 0, 0, {}, {}, {}, {}};
   if (method.prepare) method.prepare();
   const MethodOutput output = timedRuns(method, input, settings.runs, row.seconds);
   row.halftone = renderedDarkness(output, input);

@@ -3,6 +3,7 @@
 // each one draws, and its errors (docs/quality-metrics.md).
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,7 +32,8 @@ struct MethodRow {
   double dotRadius = 0;     // stipples only
   Timing seconds;
   ImageError error;
-  double toneCurveDeviation = 0;  // max |mean darkness − g| over constant patches g = 0, 0.1, … 1
+  // max |mean darkness − g| over constant patches g = 0, 0.1, … 1; empty when not measured
+  std::optional<double> toneCurveDeviation;
   cv::Mat halftone;         // the rendering as darkness, at the input's resolution
 };
 
