@@ -8,15 +8,24 @@
 namespace stipple::testing {
 namespace {
 
+// RFC 4180 fields: commas inside double quotes do not split, "" is a quote.
+std::vector<std::string> csvFields(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (c == '"' && quoted && i + 1 < line.size() && line[i + 1] == '"') fields.back() += line[++i];
+    else if (c == '"') quoted = !quoted;
+    else if (c == ',' && !quoted) fields.emplace_back();
+    else fields.back() += c;
+  }
+  return fields;
+}
+
 std::vector<std::vector<std::string>> csvRows(const std::string& text) {
   std::vector<std::vector<std::string>> rows;
   std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> fields;
-    std::istringstream cells(line);
-    for (std::string f; std::getline(cells, f, ',');) fields.push_back(f);
-    rows.push_back(fields);
-  }
+  for (std::string line; std::getline(in, line);) rows.push_back(csvFields(line));
   return rows;
 }
 
@@ -87,6 +96,31 @@ TEST(CompareCommand, BadRequestsAreOneLineErrors) {
     EXPECT_EQ(lineCount(r.err), 1) << args << ": " << r.err;
   }
   EXPECT_FALSE(fs::exists(dir / "out/results.csv"));
+}
+
+TEST(CompareCommand, TinyImageIsAOneLineError) {
+  TempDir dir;
+  writeImage(dir / "tiny.png", 8, 8, 1, std::vector<float>(64, 0.5f));
+  const RunResult r = runStipple("compare " + quoted(dir / "tiny.png") + " -o " + quoted(dir / "out"));
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("tiny.png"), std::string::npos) << r.err;
+}
+
+TEST(CompareCommand, WhiteImageNeedsNoInk) {
+  TempDir dir;
+  writeImage(dir / "white.png", 40, 30, 1, std::vector<float>(40 * 30, 1.0f));
+  const RunResult r = runStipple("compare " + quoted(dir / "white.png") + " -o " + quoted(dir / "out") +
+                                 " --methods floyd-steinberg,penrose,cdf-halton,lloyd-2 --runs 1 -q");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto rows = csvRows(readFile(dir / "out/results.csv"));
+  ASSERT_EQ(rows.size(), 5u);
+  for (size_t i = 1; i < rows.size(); ++i) {
+    ASSERT_EQ(rows[i].size(), rows[0].size()) << rows[i][0];
+    EXPECT_EQ(rows[i][column(rows[0], "marks")], "0") << rows[i][0];
+    EXPECT_EQ(rows[i][column(rows[0], "psnr_db")], "inf") << rows[i][0];
+  }
+  EXPECT_TRUE(nlohmann::json::parse(readFile(dir / "out/results.json"))["methods"][0]["psnr_db"].is_null());
 }
 
 }  // namespace

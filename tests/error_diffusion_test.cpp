@@ -80,7 +80,8 @@ TEST(ErrorDiffusion, UserKernelFromJsonMatchesTheBuiltIn) {
 TEST(ErrorDiffusion, BadUserKernelsAreOneLineUserErrors) {
   for (const char* text : {"not json", R"({"origin": 0})", R"({"origin": 0, "weights": [[1, 0]]})",
                            R"({"origin": 0, "weights": [[0, 1], [1]]})", R"({"origin": 5, "weights": [[0, 1]]})",
-                           R"({"origin": 0, "weights": [[0, 2]]})", R"({"origin": 0, "weights": [[0, 1]], "divisor": 0})"}) {
+                           R"({"origin": 0, "weights": [[0, 2]]})", R"({"origin": 0, "weights": [[0, 1]], "divisor": 0})",
+                           R"({"name": "../x", "origin": 0, "weights": [[0, 1]]})"}) {
     try {
       parseDiffusionKernel(text, "bad.json");
       ADD_FAILURE() << "accepted " << text;

@@ -43,6 +43,10 @@ MethodInput loadInput(const CompareOptions& o) {
   ImportanceOptions importance;
   importance.filters = o.filters;
   const std::vector<ImportanceMap> maps = loadImportance(o.input, importance);
+  // SSIM's 11 x 11 window must fit inside the image.
+  if (maps.front().width() < 11 || maps.front().height() < 11)
+    throw UserError(o.input + ": image too small to compare (" + std::to_string(maps.front().width()) + "x" +
+                    std::to_string(maps.front().height()) + "; at least 11x11)");
   MethodInput input;
   cv::min(cv::max(maps.front().values, 0.0), 1.0, input.darkness);
   input.darkness = input.darkness.clone();  // continuous, whatever the filters did

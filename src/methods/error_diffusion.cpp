@@ -1,5 +1,7 @@
 #include "methods/error_diffusion.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <numeric>
@@ -77,6 +79,13 @@ void requireKernel(bool ok, const std::string& source, const std::string& what) 
   if (!ok) throw UserError(source + ": " + what);
 }
 
+// The name becomes a file name in the report: letters, digits, '-' and '_' only.
+bool isPlainName(const std::string& name) {
+  return !name.empty() && name.size() <= 64 && std::all_of(name.begin(), name.end(), [](unsigned char c) {
+    return std::isalnum(c) || c == '-' || c == '_';
+  });
+}
+
 }  // namespace
 
 double DiffusionKernel::total() const { return std::accumulate(weights.begin(), weights.end(), 0.0); }
@@ -119,7 +128,9 @@ DiffusionKernel parseDiffusionKernel(const std::string& json, const std::string&
   for (int c = 0; c <= origin; ++c)
     requireKernel(rows.front()[static_cast<size_t>(c)] == 0, source,
                   "row 0 may only weigh pixels right of the origin (not yet visited)");
-  DiffusionKernel k = publishedKernel(doc.value("name", "user-kernel"), "user kernel from " + source, origin, rows, divisor);
+  const std::string name = doc.contains("name") && doc["name"].is_string() ? doc["name"].get<std::string>() : "user-kernel";
+  requireKernel(isPlainName(name), source, "\"name\" may only hold letters, digits, '-' and '_'");
+  DiffusionKernel k = publishedKernel(name, "user kernel from " + source, origin, rows, divisor);
   requireKernel(k.total() > 0 && k.total() <= 1 + 1e-9, source, "weights must sum to a value in (0, 1]");
   return k;
 }
