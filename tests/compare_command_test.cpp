@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/correction_table.hpp"
 #include "test_support.hpp"
 
 namespace stipple::testing {
@@ -121,6 +122,28 @@ TEST(CompareCommand, WhiteImageNeedsNoInk) {
     EXPECT_EQ(rows[i][column(rows[0], "psnr_db")], "inf") << rows[i][0];
   }
   EXPECT_TRUE(nlohmann::json::parse(readFile(dir / "out/results.json"))["methods"][0]["psnr_db"].is_null());
+}
+
+TEST(CompareCommand, PenroseTableRunsWithAGivenTable) {
+  TempDir dir;
+  const std::string input = cameraCrop(dir);
+  CorrectionTable zero;  // every offset 0: the corrected points are the plain ones
+  zero.importanceBins = 4;
+  zero.offsets.assign(4 * kStructuralIndices, Vec2{0, 0});
+  zero.provenance = "test: no correction";
+  {
+    std::ofstream(dir / "zero.lut") << formatCorrectionTable(zero);
+  }
+  const RunResult r = runStipple("compare " + quoted(input) + " -o " + quoted(dir / "out") +
+                                 " --methods penrose,penrose-table --lut " + quoted(dir / "zero.lut") +
+                                 " --runs 1 --no-tone-curve -q");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto rows = csvRows(readFile(dir / "out/results.csv"));
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[2][0], "penrose-table");
+  const size_t marks = column(rows[0], "marks"), psnr = column(rows[0], "psnr_db");
+  EXPECT_EQ(rows[1][marks], rows[2][marks]);
+  EXPECT_EQ(rows[1][psnr], rows[2][psnr]) << "a zero table changes no point";
 }
 
 }  // namespace

@@ -58,6 +58,18 @@ TEST(CompareMethods, EveryMethodRendersTheMapItIsGiven) {
   }
 }
 
+TEST(CompareMethods, LloydCanStartFromWhiteNoise) {
+  CompareSettings settings;
+  settings.lloydFromRandom = true;
+  const MethodInput input = gradientInput(40, 40, 120);
+  const auto lloyd = selectMethods(settings, {"lloyd-5"});
+  EXPECT_NE(lloyd[0].parameters.find("start=white-noise"), std::string::npos);
+  const MethodOutput relaxed = lloyd[0].run(input);
+  ASSERT_EQ(relaxed.points.size(), 120u);
+  const auto fromPenrose = selectMethods({}, {"lloyd-5"})[0].run(input);
+  EXPECT_NE(relaxed.points[0].x, fromPenrose.points[0].x);
+}
+
 TEST(CompareMethods, StipplePointCountMatchesTheDefaultDotRadius) {
   const cv::Mat grey(100, 100, CV_32FC1, cv::Scalar(0.5));
   const size_t n = stipplePointCount(grey, 0);
