@@ -60,16 +60,35 @@ std::vector<Tap> tapsOf(const DiffusionKernel& k) {
   return taps;
 }
 
+struct TapSet {
+  std::vector<Tap> taps;
+  int reach = 0, down = 0;  // farthest column offset either way, farthest row
+  double total = 0;
+};
+
+TapSet tapSetOf(const DiffusionKernel& k) {
+  TapSet set{tapsOf(k), 0, 0, k.total()};
+  for (const Tap& t : set.taps) {
+    set.reach = std::max(set.reach, std::abs(t.dx));
+    set.down = std::max(set.down, t.dy);
+  }
+  return set;
+}
+
 // Adds `error` to the in-image targets of pixel (x, y), scanning in direction `dir`.
-void spreadError(cv::Mat& work, const std::vector<Tap>& taps, double total, int x, int y, int dir, double error) {
+void spreadError(cv::Mat& work, const TapSet& set, int x, int y, int dir, double error) {
+  if (x >= set.reach && x + set.reach < work.cols && y + set.down < work.rows) {
+    for (const Tap& t : set.taps) work.at<double>(y + t.dy, x + dir * t.dx) += error * t.weight;
+    return;  // the common case: every target inside, nothing to share out
+  }
   double inImage = 0;
-  for (const Tap& t : taps) {
+  for (const Tap& t : set.taps) {
     const int tx = x + dir * t.dx, ty = y + t.dy;
     if (tx >= 0 && tx < work.cols && ty < work.rows) inImage += t.weight;
   }
   if (inImage == 0) return;
-  const double scale = error * total / inImage;
-  for (const Tap& t : taps) {
+  const double scale = error * set.total / inImage;
+  for (const Tap& t : set.taps) {
     const int tx = x + dir * t.dx, ty = y + t.dy;
     if (tx >= 0 && tx < work.cols && ty < work.rows) work.at<double>(ty, tx) += scale * t.weight;
   }
@@ -140,8 +159,7 @@ cv::Mat diffuseError(const cv::Mat& darkness, const DiffusionKernel& kernel, con
   cv::Mat work;
   darkness.convertTo(work, CV_64F);  // double: the error sums stay exact enough to keep the mean
   cv::Mat dots(darkness.size(), CV_32FC1, cv::Scalar(0));
-  const std::vector<Tap> taps = tapsOf(kernel);
-  const double total = kernel.total();
+  const TapSet taps = tapSetOf(kernel);
   for (int y = 0; y < work.rows; ++y) {
     const bool reverse = options.serpentine && (y % 2 == 1);
     for (int i = 0; i < work.cols; ++i) {
@@ -149,7 +167,7 @@ cv::Mat diffuseError(const cv::Mat& darkness, const DiffusionKernel& kernel, con
       const double value = work.at<double>(y, x);
       const float dot = value >= 0.5 ? 1.0f : 0.0f;
       dots.at<float>(y, x) = dot;
-      spreadError(work, taps, total, x, y, reverse ? -1 : 1, value - dot);
+      spreadError(work, taps, x, y, reverse ? -1 : 1, value - dot);
     }
   }
   return dots;
