@@ -38,18 +38,20 @@ std::vector<Vec2> correctedPenrosePoints(const MethodInput& in, const Correction
   return positionsOf(sampleCountCorrected(pyramid, in.points, in.domain, &table).samples);
 }
 
+using CdfSampler = std::vector<Vec2> (*)(const InverseCdf&, size_t, uint32_t seed);
+
+std::vector<Vec2> haltonPoints(const InverseCdf& cdf, size_t count, uint32_t) { return haltonCdfPoints(cdf, count); }
+
 // The CDF samplers need some darkness; an empty request or a white map gives no points.
-template <class Sampler>
-std::vector<Vec2> cdfPoints(const MethodInput& in, Sampler sampler) {
+std::vector<Vec2> cdfPoints(const MethodInput& in, CdfSampler sampler, uint32_t seed) {
   if (in.points == 0 || cv::countNonZero(in.darkness > 0) == 0) return {};
-  return sampler(InverseCdf(in.darkness), in.points);
+  return sampler(InverseCdf(in.darkness), in.points, seed);
 }
 
+MethodOutput stippleOutput(std::vector<Vec2> points) { return {std::move(points), {}}; }
+
 std::vector<Vec2> lloydPoints(const MethodInput& in, int iterations, bool fromRandom, uint32_t seed) {
-  std::vector<Vec2> points = fromRandom ? cdfPoints(in, [&](const InverseCdf& c, size_t n) {
-    return whiteNoiseCdfPoints(c, n, seed);
-  })
-                                        : penrosePoints(in);
+  std::vector<Vec2> points = fromRandom ? cdfPoints(in, whiteNoiseCdfPoints, seed) : penrosePoints(in);
   if (points.size() > 1) LloydRelaxation(viewOf(in.darkness)).relax(points, iterations);
   return points;
 }
@@ -77,12 +79,12 @@ void addOrderedDither(std::vector<CompareMethod>& methods) {
 void addStippling(std::vector<CompareMethod>& methods, const CompareSettings& s) {
   methods.push_back({"penrose", "Penrose-tiling importance sampling (Ostromoukhov et al. 2004), exact N",
                      MethodFamily::Stippling, "correction=none",
-                     [](const MethodInput& in) { return MethodOutput{penrosePoints(in), {}}; }});
+                     [](const MethodInput& in) { return stippleOutput(penrosePoints(in)); }});
   if (s.table) {
     const CorrectionTable* table = s.table;
     methods.push_back({kTableName, "Penrose sampling with the corrective-vector lookup table (section 6)",
                        MethodFamily::Stippling, "correction=table bins=" + std::to_string(table->importanceBins),
-                       [table](const MethodInput& in) { return MethodOutput{correctedPenrosePoints(in, *table), {}}; }});
+                       [table](const MethodInput& in) { return stippleOutput(correctedPenrosePoints(in, *table)); }});
   }
   const char* start = s.lloydFromRandom ? "white-noise" : "penrose";
   for (int k : kLloydIterations)
@@ -90,29 +92,25 @@ void addStippling(std::vector<CompareMethod>& methods, const CompareSettings& s)
                        "weighted Lloyd relaxation (Secord 2002 stippling), " + std::to_string(k) + " iterations",
                        MethodFamily::Stippling, "iterations=" + std::to_string(k) + " start=" + start,
                        [k, random = s.lloydFromRandom, seed = s.seed](const MethodInput& in) {
-                         return MethodOutput{lloydPoints(in, k, random, seed), {}};
+                         return stippleOutput(lloydPoints(in, k, random, seed));
                        }});
 }
 
+void addCdfSampler(std::vector<CompareMethod>& methods, std::string name, std::string summary,
+                   std::string parameters, CdfSampler sampler, uint32_t seed) {
+  methods.push_back({std::move(name), std::move(summary), MethodFamily::CdfSampling, std::move(parameters),
+                     [sampler, seed](const MethodInput& in) { return stippleOutput(cdfPoints(in, sampler, seed)); }});
+}
+
 void addCdfSampling(std::vector<CompareMethod>& methods, uint32_t seed) {
-  methods.push_back({"cdf-white", "white noise: inverse-CDF sampling with a fixed-seed RNG", MethodFamily::CdfSampling,
-                     "seed=" + std::to_string(seed), [seed](const MethodInput& in) {
-                       return MethodOutput{cdfPoints(in, [&](const InverseCdf& c, size_t n) {
-                                             return whiteNoiseCdfPoints(c, n, seed);
-                                           }),
-                                           {}};
-                     }});
-  methods.push_back({"cdf-stratified", "jittered strata of the unit square through the inverse CDF",
-                     MethodFamily::CdfSampling, "seed=" + std::to_string(seed), [seed](const MethodInput& in) {
-                       return MethodOutput{cdfPoints(in, [&](const InverseCdf& c, size_t n) {
-                                             return stratifiedCdfPoints(c, n, seed);
-                                           }),
-                                           {}};
-                     }});
-  methods.push_back({"cdf-halton", "Halton sequence (bases 2, 3) through the inverse CDF", MethodFamily::CdfSampling,
-                     "bases=2,3", [](const MethodInput& in) { return MethodOutput{cdfPoints(in, haltonCdfPoints), {}}; }});
-  methods.push_back({"white-noise-dither", "threshold against per-pixel uniform noise", MethodFamily::Noise,
-                     "seed=" + std::to_string(seed),
+  const std::string seeded = "seed=" + std::to_string(seed);
+  addCdfSampler(methods, "cdf-white", "white noise: inverse-CDF sampling with a fixed-seed RNG", seeded,
+                whiteNoiseCdfPoints, seed);
+  addCdfSampler(methods, "cdf-stratified", "jittered strata of the unit square through the inverse CDF", seeded,
+                stratifiedCdfPoints, seed);
+  addCdfSampler(methods, "cdf-halton", "Halton sequence (bases 2, 3) through the inverse CDF", "bases=2,3",
+                haltonPoints, seed);
+  methods.push_back({"white-noise-dither", "threshold against per-pixel uniform noise", MethodFamily::Noise, seeded,
                      [seed](const MethodInput& in) { return raster(whiteNoiseDither(in.darkness, seed)); }});
 }
 
