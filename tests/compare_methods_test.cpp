@@ -39,6 +39,7 @@ TEST(CompareMethods, SelectionKeepsTheOrderGivenAndRejectsUnknownNames) {
   EXPECT_EQ(chosen[0].name, "penrose");
   EXPECT_EQ(chosen[1].name, "bayer-4");
   EXPECT_THROW(selectMethods({}, {"floyd"}), UserError);
+  EXPECT_THROW(selectMethods({}, {"bayer-4", "bayer-4"}), UserError);  // one file per method
   EXPECT_THROW(selectMethods({}, {"penrose-table"}), UserError);  // no table given
 }
 

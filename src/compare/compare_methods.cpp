@@ -152,6 +152,7 @@ std::vector<CompareMethod> selectMethods(const CompareSettings& settings, const 
   if (names.empty()) return all;
   std::vector<CompareMethod> chosen;
   for (const std::string& name : names) {
+    if (std::count(names.begin(), names.end(), name) > 1) throw UserError("method '" + name + "' is named twice");
     auto found = std::find_if(all.begin(), all.end(), [&](const CompareMethod& m) { return m.name == name; });
     if (found != all.end()) {
       chosen.push_back(*found);

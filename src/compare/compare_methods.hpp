@@ -64,7 +64,7 @@ struct MethodSummary {
 std::vector<MethodSummary> compareMethodCatalogue();
 
 // The methods named in `names` (in that order), all of them when `names` is
-// empty. Throws UserError for an unknown name, or penrose-table without a table.
+// empty. Throws UserError for an unknown or repeated name, or penrose-table without a table.
 std::vector<CompareMethod> selectMethods(const CompareSettings& settings, const std::vector<std::string>& names);
 
 }  // namespace stipple
