@@ -119,27 +119,45 @@ void setFamilyColour(cairo_t* cr, const std::string& family) {
   cairo_set_source_rgb(cr, c[0], c[1], c[2]);
 }
 
-// The label beside its marker, at the first of a few positions that stays in
-// the frame and keeps clear of the markers and of the labels already placed.
-void drawLabel(cairo_t* cr, const std::string& text, double x, double y, const Frame& f, std::vector<Box>& placed) {
+// Where a label may go: right of its marker, then left, then centred above
+// and below, at growing vertical distances (a crowd of markers pushes it out).
+std::vector<Vec2> labelOffsets(double width) {
+  std::vector<Vec2> offsets;
+  for (double dy : {4.0, -8.0, 16.0, -20.0, 28.0, -32.0, 40.0, -44.0, 52.0, -56.0, 64.0})
+    for (double dx : {7.0, -width - 7})
+      offsets.push_back({dx, dy});
+  offsets.insert(offsets.begin() + 6, {{-width / 2, -9}, {-width / 2, 19}});
+  return offsets;
+}
+
+// The label beside its marker, at the first offset that stays in the frame and
+// keeps clear of the markers and of the labels already placed; a label pushed
+// away from its marker gets a thin leader line.
+void drawLabel(cairo_t* cr, const std::string& text, Vec2 marker, const Frame& f, std::vector<Box>& placed) {
   cairo_text_extents_t e;
   cairo_text_extents(cr, text.c_str(), &e);
   const double w = e.x_advance, h = e.height;
-  const double offsets[][2] = {{7, 4},          {7, -8},  {7, 16},  {-w - 7, 4}, {-w - 7, -8}, {-w - 7, 16},
-                               {-w / 2, -9},    {-w / 2, 19}, {7, -20}, {7, 28},     {-w - 7, -20}, {-w - 7, 28}};
-  auto boxAt = [&](const double* o) { return Box{x + o[0], y + o[1] - h, x + o[0] + w, y + o[1] + 2}; };
+  auto boxAt = [&](Vec2 o) { return Box{marker.x + o.x, marker.y + o.y - h, marker.x + o.x + w, marker.y + o.y + 2}; };
   auto fits = [&](const Box& b) {
     return b.x0 >= f.left && b.x1 <= f.right && b.y0 >= f.top && b.y1 <= f.bottom &&
            std::none_of(placed.begin(), placed.end(), [&](const Box& p) { return p.overlaps(b); });
   };
-  Box chosen = boxAt(offsets[0]);
-  for (const auto& o : offsets)
+  const std::vector<Vec2> offsets = labelOffsets(w);
+  Vec2 chosen = offsets.front();
+  for (const Vec2& o : offsets)
     if (fits(boxAt(o))) {
-      chosen = boxAt(o);
+      chosen = o;
       break;
     }
-  placed.push_back(chosen);
-  cairo_move_to(cr, chosen.x0, chosen.y1 - 2);
+  const Box box = boxAt(chosen);
+  placed.push_back(box);
+  if (std::abs(chosen.y) > 20) {
+    const double x = chosen.x > 0 ? box.x0 - 2 : chosen.x < -w ? box.x1 + 2 : (box.x0 + box.x1) / 2;
+    cairo_move_to(cr, marker.x, marker.y);
+    cairo_line_to(cr, x, (box.y0 + box.y1) / 2);
+    cairo_stroke(cr);
+  }
+  cairo_move_to(cr, box.x0, box.y1 - 2);
   cairo_show_text(cr, text.c_str());
 }
 
@@ -189,7 +207,8 @@ void writeErrorPlot(const std::vector<MethodRow>& rows, const PlotOptions& optio
       cairo_arc(cr, markers[i].x, markers[i].y, 4.5, 0, 2 * std::numbers::pi);
       cairo_fill(cr);
       cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-      drawLabel(cr, rows[i].name, markers[i].x, markers[i].y, f, placed);
+      cairo_set_line_width(cr, 0.5);
+      drawLabel(cr, rows[i].name, markers[i], f, placed);
     }
   }
   cairo_set_font_size(cr, 14);
