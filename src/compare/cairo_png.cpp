@@ -38,7 +38,7 @@ SurfacePtr surfaceFromDarkness(const cv::Mat& darkness) {
   return surface;
 }
 
-void writePng(cairo_surface_t* surface, const std::string& path) {
+void writeSurfacePng(cairo_surface_t* surface, const std::string& path) {
   AtomicFile file(path);
   if (cairo_surface_write_to_png(surface, file.temporaryPath().c_str()) != CAIRO_STATUS_SUCCESS)
     throw UserError("cannot write " + path);

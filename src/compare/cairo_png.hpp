@@ -19,6 +19,6 @@ ContextPtr contextFor(cairo_surface_t* surface);
 SurfacePtr surfaceFromDarkness(const cv::Mat& darkness);
 
 // Writes the surface as PNG to `path`, atomically; throws UserError on failure.
-void writePng(cairo_surface_t* surface, const std::string& path);
+void writeSurfacePng(cairo_surface_t* surface, const std::string& path);
 
 }  // namespace stipple

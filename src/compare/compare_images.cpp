@@ -43,7 +43,7 @@ void drawTile(cairo_t* cr, const Tile& tile, double x, double y) {
 void writeRenderings(const std::vector<MethodRow>& rows, const std::string& folder) {
   for (const MethodRow& row : rows) {
     SurfacePtr surface = surfaceFromDarkness(row.halftone);
-    writePng(surface.get(), (std::filesystem::path(folder) / (row.name + ".png")).string());
+    writeSurfacePng(surface.get(), (std::filesystem::path(folder) / (row.name + ".png")).string());
   }
 }
 
@@ -62,7 +62,7 @@ void writeContactSheet(const cv::Mat& original, const std::vector<MethodRow>& ro
     const int col = static_cast<int>(i) % columns, row = static_cast<int>(i) / columns;
     drawTile(cr.get(), tiles[i], kGap + col * cellW, kGap + row * cellH);
   }
-  writePng(sheet.get(), path);
+  writeSurfacePng(sheet.get(), path);
 }
 
 }  // namespace stipple

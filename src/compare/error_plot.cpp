@@ -214,7 +214,7 @@ void writeErrorPlot(const std::vector<MethodRow>& rows, const PlotOptions& optio
   cairo_set_font_size(cr, 14);
   cairo_set_source_rgb(cr, 0, 0, 0);
   centredText(cr, options.title, options.width / 2.0, 18);
-  writePng(surface.get(), path);
+  writeSurfacePng(surface.get(), path);
 }
 
 }  // namespace stipple
