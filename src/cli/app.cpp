@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "cli/batch.hpp"
+#include "cli/compare_command.hpp"
 #include "cli/lights_command.hpp"
 #include "cli/list_command.hpp"
 #include "pipeline/stipple_job.hpp"
@@ -235,6 +236,7 @@ int runCommandLine(int argc, char** argv) {
   addOptions(app, c);
   registerLightsCommand(app);
   registerListCommand(app);
+  registerCompareCommand(app);
   try {
     app.parse(argc, argv);
     if (!app.get_subcommands().empty()) return 0;  // a subcommand ran in its callback
