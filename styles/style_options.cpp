@@ -61,7 +61,9 @@ StyleOptions::StyleOptions(const std::string& style, const std::vector<ParamSpec
   const std::string where = "style " + style;
   for (const std::string& kv : keyValues) {
     auto [key, value] = splitKeyValue(kv, where);
-    const auto spec = std::find_if(params.begin(), params.end(), [&](const ParamSpec& p) { return p.name == key; });
+    // A named copy: clang 14 cannot capture structured bindings in lambdas.
+    const std::string& name = key;
+    const auto spec = std::find_if(params.begin(), params.end(), [&](const ParamSpec& p) { return p.name == name; });
     if (spec == params.end())
       throw UserError(where + " has no option '" + key + "' (options: " + optionNames(params) + ")");
     checkValue(where, *spec, value);
