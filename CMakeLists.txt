@@ -10,20 +10,25 @@ endif()
 
 option(STIPPLE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(STIPPLE_BENCHMARKS "Build the Google Benchmark target" ON)
+option(STIPPLE_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang++)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
-if(STIPPLE_SANITIZE)
+if(STIPPLE_SANITIZE OR STIPPLE_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(STIPPLE_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
-find_package(OpenCV REQUIRED COMPONENTS core imgproc photo)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc photo flann)
 find_package(OpenImageIO CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(Threads REQUIRED)
+find_package(pugixml REQUIRED)
 
 # The core: tiling, F-codes, sampler, lookup table, point sets, metrics. No I/O libraries.
 file(GLOB STIPPLE_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
@@ -34,13 +39,13 @@ target_compile_options(stipple_core PRIVATE $<$<CONFIG:Release>:-O3>)
 
 # The adapters: image input, filters, methods, drawing, command line.
 file(GLOB STIPPLE_ADAPTER_SOURCES CONFIGURE_DEPENDS
-  src/util/*.cpp src/io/*.cpp src/methods/*.cpp src/render/*.cpp src/pipeline/*.cpp src/cli/*.cpp src/compare/*.cpp
+  src/util/*.cpp src/io/*.cpp src/methods/*.cpp src/render/*.cpp src/pipeline/*.cpp src/cli/*.cpp src/lights/*.cpp src/compare/*.cpp
   filters/*.cpp styles/*.cpp)
 list(FILTER STIPPLE_ADAPTER_SOURCES EXCLUDE REGEX "src/cli/main\\.cpp$")
 add_library(stipple_adapters STATIC ${STIPPLE_ADAPTER_SOURCES})
 target_include_directories(stipple_adapters PUBLIC src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stipple_adapters PUBLIC stipple_core ${OpenCV_LIBS} OpenImageIO::OpenImageIO
-  PkgConfig::CAIRO CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+  PkgConfig::CAIRO CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads pugixml::pugixml)
 target_include_directories(stipple_adapters SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 
 add_executable(stipple src/cli/main.cpp)
@@ -63,4 +68,14 @@ if(STIPPLE_BENCHMARKS)
   add_executable(stipple_bench ${STIPPLE_BENCH_SOURCES})
   target_link_libraries(stipple_bench PRIVATE stipple_adapters benchmark::benchmark)
   target_compile_definitions(stipple_bench PRIVATE STIPPLE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+endif()
+
+if(STIPPLE_FUZZ)
+  file(GLOB STIPPLE_FUZZ_SOURCES CONFIGURE_DEPENDS fuzz/*_fuzz.cpp)
+  foreach(source ${STIPPLE_FUZZ_SOURCES})
+    get_filename_component(name ${source} NAME_WE)
+    add_executable(${name} ${source})
+    target_link_libraries(${name} PRIVATE stipple_adapters)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  endforeach()
 endif()

@@ -7,9 +7,13 @@
 #include <filesystem>
 #include <iostream>
 #include <mutex>
+#include <set>
 #include <thread>
 
+#include "cli/batch.hpp"
 #include "cli/compare_command.hpp"
+#include "cli/lights_command.hpp"
+#include "cli/list_command.hpp"
 #include "pipeline/stipple_job.hpp"
 #include "util/error.hpp"
 #include "util/units.hpp"
@@ -41,6 +45,9 @@ struct CommandLine {
   std::string lut;
   bool noLut = false;
   std::string saveImportance;
+  bool recursive = false;
+  std::string shard;
+  bool skipExisting = false;
 };
 
 const char* kExamples = R"(
@@ -50,35 +57,62 @@ Examples:
   stipple scan.tif --gamma 1.8 --filter unsharp=2 -o out.png --dpi 300
   stipple photos/*.jpg -o prints/ --format pdf -j 2
   stipple photo.png -o points.csv              x,y,radius of every dot
+  stipple list                                 every filter and style, with parameters
+  stipple lights sky.exr -n 300 -o lights.json the paper's environment-map case study
   stipple lut build -o table.txt               learn the relaxation table
 )";
 
 void addOptions(CLI::App& app, CommandLine& c) {
-  app.add_option("inputs", c.inputs, "Images to stipple (PNG, JPEG, TIFF, EXR, HDR, ...)");
-  app.add_option("-o,--output", c.output, "Output file (.svg .pdf .png .csv), a folder, or - for SVG on stdout");
+  app.add_option("inputs", c.inputs, "Images to stipple (PNG, JPEG, TIFF, EXR, HDR, ...), or folders of them");
+  app.add_option("-o,--output", c.output, "Output file (.svg .pdf .png .csv), a folder, or - for SVG on stdout")
+      ->group("Output");
   app.add_option("--format", c.format, "Format of files written into an output folder")
-      ->check(CLI::IsMember({"svg", "pdf", "png", "csv"}));
+      ->check(CLI::IsMember({"svg", "pdf", "png", "csv"}))
+      ->group("Output");
   auto* n = app.add_option("-n,--points", c.points, "Exactly this many points (default 20000)")
-                ->check(CLI::Range(static_cast<size_t>(0), static_cast<size_t>(100'000'000)));
+                ->check(CLI::Range(static_cast<size_t>(0), static_cast<size_t>(100'000'000)))
+                ->group("Points");
   app.add_option("-m,--magnitude", c.magnitude, "Instead of -n: keep every point whose F-code value < m * importance")
-      ->check(CLI::PositiveNumber)->excludes(n);
-  app.add_option("--filter", c.filters, "Importance filter NAME[=ARGS], repeatable, applied in order; 'none' = raw darkness");
-  app.add_flag("--invert", c.invert, "White dots on black (shortcut for the invert filter, applied last)");
+      ->check(CLI::PositiveNumber)->excludes(n)
+      ->group("Points");
+  app.add_option("--filter", c.filters, "Importance filter NAME[=ARGS], repeatable, applied in order; 'none' = raw darkness")
+      ->group("Importance");
+  app.add_flag("--invert", c.invert, "White dots on black (shortcut for the invert filter, applied last)")
+      ->group("Importance");
   app.add_option("--gamma", c.gamma, "Shortcut for --filter gamma=G (applied after the --filter chain)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::PositiveNumber)
+      ->group("Importance");
   app.add_option("--color", c.colorMode, "luminance, rgb (cyan/magenta/yellow layers) or cmyk")
-      ->check(CLI::IsMember({"luminance", "rgb", "cmyk"}));
-  app.add_option("--width", c.width, "Output width with a unit: 200mm, 8in, 600px (height follows the image)");
-  app.add_option("--height", c.height, "Output height with a unit (width follows the image unless given)");
+      ->check(CLI::IsMember({"luminance", "rgb", "cmyk"}))
+      ->group("Importance");
+  app.add_option("--width", c.width, "Output width with a unit: 200mm, 8in, 600px (height follows the image)")
+      ->group("Output");
+  app.add_option("--height", c.height, "Output height with a unit (width follows the image unless given)")
+      ->group("Output");
   app.add_option("--dpi", c.dpi, "Resolution: PNG pixels per inch, and the size of a pixel of the input")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--style", c.style, "Drawing style (see 'stipple list')");
-  app.add_option("--style-opt", c.styleOptions, "Style option KEY=VALUE, repeatable");
-  app.add_flag("--plotter", c.plotter, "Pen-plotter output: marks as paths in a short drawing order");
-  auto* lut = app.add_option("--lut", c.lut, "Relaxation table file instead of the built-in one")->check(CLI::ExistingFile);
-  app.add_flag("--no-lut", c.noLut, "Do not relax the points (raw Penrose samples)")->excludes(lut);
-  app.add_option("--save-importance", c.saveImportance, "Also write the final importance map (.exr or .png)");
-  app.add_option("-j,--threads", c.threads, "Images processed at once in batch runs (default: cores)");
+      ->check(CLI::PositiveNumber)
+      ->group("Output");
+  app.add_option("--style", c.style, "Drawing style (see 'stipple list')")
+      ->group("Drawing");
+  app.add_option("--style-opt", c.styleOptions, "Style option KEY=VALUE, repeatable")
+      ->group("Drawing");
+  app.add_flag("--plotter", c.plotter, "Pen-plotter output: marks as paths in a short drawing order")
+      ->group("Drawing");
+  auto* lut = app.add_option("--lut", c.lut, "Relaxation table file instead of the built-in one")
+                  ->check(CLI::ExistingFile)
+                  ->group("Points");
+  app.add_flag("--no-lut", c.noLut, "Do not relax the points (raw Penrose samples)")->excludes(lut)
+      ->group("Points");
+  app.add_option("--save-importance", c.saveImportance, "Also write the final importance map (.exr or .png)")
+      ->group("Importance");
+  app.add_option("-j,--threads", c.threads, "Threads: images at once in batch runs, else bands of one image (default: cores)")
+      ->group("Batch");
+  app.add_flag("-r,--recursive", c.recursive, "Look for images in sub-folders of folder inputs too")
+      ->group("Batch");
+  app.add_option("--shard", c.shard, "K/N: process only every N-th input from the K-th (cluster array jobs)")
+      ->group("Batch");
+  app.add_flag("--skip-existing", c.skipExisting, "In batch runs, leave inputs whose output already exists")
+      ->group("Batch");
   app.add_flag("-q,--quiet", c.quiet, "Only errors on stderr");
   app.add_flag("-v,--verbose", c.verbosity, "Report counts and timings per image on stderr");
 }
@@ -105,27 +139,29 @@ StippleJob jobFrom(const CommandLine& c) {
   return job;
 }
 
-// Where each input's drawing goes: a file, stdout, or <folder>/<stem>.<format>.
-std::vector<std::string> outputPaths(const CommandLine& c) {
-  const bool folder = c.inputs.size() > 1 || (!c.output.empty() && (fs::is_directory(c.output) || c.output.back() == '/'));
-  if (!folder) return {c.output.empty() ? fs::path(c.inputs[0]).stem().string() + "." + c.format : c.output};
-  if (c.output == "-") throw UserError("-o - takes one input, not " + std::to_string(c.inputs.size()));
+// Where each input's drawing goes: a file, stdout, or <folder>/<name>.<format>.
+std::vector<std::string> outputPaths(const CommandLine& c, const std::vector<BatchItem>& items, bool batch) {
+  if (!batch) return {c.output.empty() ? fs::path(items[0].input).stem().string() + "." + c.format : c.output};
+  if (c.output == "-") throw UserError("-o - takes one input, not " + std::to_string(items.size()));
   const fs::path dir = c.output.empty() ? fs::path(".") : fs::path(c.output);
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (!fs::is_directory(dir)) throw UserError("cannot create output folder " + dir.string());
   std::vector<std::string> paths;
-  for (const std::string& in : c.inputs) paths.push_back((dir / (fs::path(in).stem().string() + "." + c.format)).string());
+  for (const BatchItem& item : items) {
+    const fs::path out = dir / fs::path(item.relativeName).replace_extension(c.format);
+    std::error_code ec;
+    fs::create_directories(out.parent_path(), ec);
+    if (!fs::is_directory(out.parent_path())) throw UserError("cannot create output folder " + out.parent_path().string());
+    paths.push_back(out.string());
+  }
   return paths;
 }
 
-void checkOutputs(const CommandLine& c, const std::vector<std::string>& outputs) {
+void checkOutputs(const std::vector<BatchItem>& items, const std::vector<std::string>& outputs) {
+  std::set<std::string> seen;
   for (size_t i = 0; i < outputs.size(); ++i) {
     std::error_code ec;
-    if (fs::exists(outputs[i], ec) && fs::equivalent(outputs[i], c.inputs[i], ec))
+    if (fs::exists(outputs[i], ec) && fs::equivalent(outputs[i], items[i].input, ec))
       throw UserError(outputs[i] + ": output would overwrite its input");
-    for (size_t j = 0; j < i; ++j)
-      if (outputs[j] == outputs[i]) throw UserError(outputs[i] + ": two inputs would write the same output");
+    if (!seen.insert(outputs[i]).second) throw UserError(outputs[i] + ": two inputs would write the same output");
   }
 }
 
@@ -138,31 +174,44 @@ void reportJob(const std::string& input, const std::string& output, const Stippl
 
 int runStipple(const CommandLine& c) {
   if (c.inputs.empty()) throw UserError("no input image given (try 'stipple --help')");
-  const StippleJob job = jobFrom(c);
-  const std::vector<std::string> outputs = outputPaths(c);
-  checkOutputs(c, outputs);
+  StippleJob job = jobFrom(c);
+  const bool batch = c.inputs.size() > 1 || fs::is_directory(c.inputs[0]) || !c.shard.empty() ||
+                     (!c.output.empty() && (fs::is_directory(c.output) || c.output.back() == '/'));
+  std::vector<BatchItem> items = expandInputs(c.inputs, c.recursive);
+  if (!c.shard.empty()) items = selectShard(items, c.shard);
+  const std::vector<std::string> outputs = outputPaths(c, items, batch);
+  checkOutputs(items, outputs);
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const unsigned threads = std::min<unsigned>(c.threads ? c.threads : cores, static_cast<unsigned>(c.inputs.size()));
-  const bool progress = !c.quiet && c.inputs.size() > 1 && isatty(STDERR_FILENO);
-  std::atomic<size_t> next{0}, done{0}, failed{0};
+  const unsigned requested = c.threads ? c.threads : cores;
+  // Images in parallel in batch runs; bands of one image's sampling otherwise.
+  const unsigned threads = std::max(1u, std::min<unsigned>(requested, static_cast<unsigned>(items.size())));
+  job.samplerThreads = batch ? 1 : requested;
+  const bool progress = !c.quiet && batch && isatty(STDERR_FILENO);
+  std::atomic<size_t> next{0}, done{0}, failed{0}, skipped{0};
   std::mutex stderrLock;
   auto worker = [&] {
-    for (size_t i; (i = next++) < c.inputs.size();) {
-      try {
-        const StippleReport r = runStippleJob(c.inputs[i], outputs[i], job);
-        std::lock_guard lock(stderrLock);
-        if (!c.quiet)
-          for (const std::string& w : r.warnings) std::cerr << "stipple: warning: " << w << '\n';
-        reportJob(c.inputs[i], outputs[i], r, c.quiet ? 0 : c.verbosity);
-      } catch (const std::exception& e) {
-        ++failed;
-        std::lock_guard lock(stderrLock);
-        std::cerr << "stipple: " << e.what() << '\n';
+    for (size_t i; (i = next++) < items.size();) {
+      if (c.skipExisting && batch && fs::exists(outputs[i])) {
+        ++skipped;
+      } else {
+        try {
+          const StippleReport r = runStippleJob(items[i].input, outputs[i], job);
+          std::lock_guard lock(stderrLock);
+          if (!c.quiet)
+            for (const std::string& w : r.warnings) std::cerr << "stipple: warning: " << w << '\n';
+          if (!c.quiet)
+            for (const std::string& note : r.notes) std::cerr << "stipple: " << note << '\n';
+          reportJob(items[i].input, outputs[i], r, c.quiet ? 0 : c.verbosity);
+        } catch (const std::exception& e) {
+          ++failed;
+          std::lock_guard lock(stderrLock);
+          std::cerr << (progress ? "\r" : "") << "stipple: " << e.what() << '\n';
+        }
       }
       ++done;
       if (progress) {
         std::lock_guard lock(stderrLock);
-        std::cerr << "\r[" << done << "/" << c.inputs.size() << "] " << std::flush;
+        std::cerr << "\r[" << done << "/" << items.size() << "] " << items[i].relativeName << "\033[K" << std::flush;
       }
     }
   };
@@ -171,6 +220,9 @@ int runStipple(const CommandLine& c) {
   worker();
   for (std::thread& t : pool) t.join();
   if (progress) std::cerr << '\n';
+  if (batch && !c.quiet && (c.verbosity > 0 || failed || skipped))
+    std::cerr << "stipple: " << items.size() - failed - skipped << " written, " << skipped << " skipped, " << failed
+              << " failed\n";
   return failed ? 1 : 0;
 }
 
@@ -182,6 +234,8 @@ int runCommandLine(int argc, char** argv) {
   app.footer(kExamples);
   CommandLine c;
   addOptions(app, c);
+  registerLightsCommand(app);
+  registerListCommand(app);
   registerCompareCommand(app);
   try {
     app.parse(argc, argv);

@@ -1,6 +1,7 @@
 #include "pipeline/stipple_job.hpp"
 
 #include <chrono>
+#include <filesystem>
 
 #include "core/max_pyramid.hpp"
 #include "core/sampler.hpp"
@@ -16,8 +17,8 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 
 Layer sampleLayer(const ImportanceMap& map, const StippleJob& job, StippleReport& report) {
   const MaxPyramid pyramid(map.view());
-  SampleSet set = job.magnitude ? sampleByMagnitude(pyramid, *job.magnitude, map.domain)
-                                : sampleCount(pyramid, job.points.value_or(kDefaultPoints), map.domain);
+  SampleSet set = job.magnitude ? sampleByMagnitude(pyramid, *job.magnitude, map.domain, job.samplerThreads)
+                                : sampleCount(pyramid, job.points.value_or(kDefaultPoints), map.domain, job.samplerThreads);
   report.magnitude = set.magnitude;
   Layer layer;
   layer.map = &map;
@@ -30,6 +31,14 @@ Layer sampleLayer(const ImportanceMap& map, const StippleJob& job, StippleReport
   return layer;
 }
 
+// One ink: the path as given; several: photo-cyan.exr, photo-magenta.exr, ...
+void saveImportanceMaps(const std::vector<ImportanceMap>& maps, const std::string& path) {
+  if (maps.size() == 1) return saveImportance(maps.front(), path);
+  const std::filesystem::path p(path);
+  for (const ImportanceMap& map : maps)
+    saveImportance(map, (p.parent_path() / (p.stem().string() + "-" + map.name + p.extension().string())).string());
+}
+
 }  // namespace
 
 StippleReport runStippleJob(const std::string& input, const std::string& output, const StippleJob& job) {
@@ -39,7 +48,7 @@ StippleReport runStippleJob(const std::string& input, const std::string& output,
   ImportanceReport loaded;
   const std::vector<ImportanceMap> maps = loadImportance(input, job.importance, &loaded);
   report.warnings = loaded.warnings;
-  if (!job.saveImportancePath.empty()) saveImportance(maps.front(), job.saveImportancePath);
+  if (!job.saveImportancePath.empty()) saveImportanceMaps(maps, job.saveImportancePath);
   report.loadSeconds = secondsSince(start);
 
   start = std::chrono::steady_clock::now();
@@ -52,7 +61,8 @@ StippleReport runStippleJob(const std::string& input, const std::string& output,
   if (report.points == 0) report.warnings.push_back(input + ": importance is zero everywhere: no points");
 
   start = std::chrono::steady_clock::now();
-  writeDrawing(drawing, output, job.output);
+  const DrawingReport drawn = writeDrawing(drawing, output, job.output);
+  if (drawn.plotter) report.notes.push_back(describe(*drawn.plotter));
   report.drawSeconds = secondsSince(start);
   return report;
 }
