@@ -3,6 +3,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "compare/compare_methods.hpp"
 #include "filters/filter.hpp"
 #include "styles/style.hpp"
 
@@ -55,16 +56,25 @@ void printStyles() {
   }
 }
 
+void printMethods() {
+  std::cout << "Methods of 'stipple compare' (--methods a,b,c):\n";
+  for (const MethodSummary& m : compareMethodCatalogue()) std::cout << "  " << m.name << " - " << m.summary << '\n';
+}
+
 }  // namespace
 
 void registerListCommand(CLI::App& app) {
   auto what = std::make_shared<std::string>("all");
-  CLI::App* sub = app.add_subcommand("list", "List the filters and drawing styles with their parameters");
-  sub->add_option("what", *what, "filters, styles or all")->check(CLI::IsMember({"filters", "styles", "all"}));
+  CLI::App* sub = app.add_subcommand("list", "List the filters, drawing styles and comparison methods");
+  sub->add_option("what", *what, "filters, styles, methods or all")
+      ->check(CLI::IsMember({"filters", "styles", "methods", "all"}));
   sub->callback([what] {
-    if (*what != "styles") printFilters();
-    if (*what == "all") std::cout << '\n';
-    if (*what != "filters") printStyles();
+    const bool all = *what == "all";
+    if (all || *what == "filters") printFilters();
+    if (all) std::cout << '\n';
+    if (all || *what == "styles") printStyles();
+    if (all) std::cout << '\n';
+    if (all || *what == "methods") printMethods();
   });
 }
 
