@@ -78,18 +78,14 @@ TEST(CompareMethods, StipplePointCountMatchesTheDefaultDotRadius) {
   EXPECT_EQ(stipplePointCount(grey, 123), 123u);
 }
 
-TEST(DotRaster, ADotCoversItsArea) {
-  const double r = 3.7;
-  const cv::Mat one = rasteriseDots({{20.3, 15.6}}, r, 40, 32);
-  EXPECT_NEAR(cv::sum(one)[0], std::numbers::pi * r * r, 0.02 * std::numbers::pi * r * r);
-  EXPECT_FLOAT_EQ(one.at<float>(15, 20), 1.0f);
-  EXPECT_FLOAT_EQ(one.at<float>(0, 0), 0.0f);
-}
-
-TEST(DotRaster, OverlappingDotsSaturateAtFullDarkness) {
-  const cv::Mat twice = rasteriseDots({{10, 10}, {10, 10}}, 4, 20, 20);
-  const cv::Mat once = rasteriseDots({{10, 10}}, 4, 20, 20);
-  EXPECT_LE(cv::norm(twice, once, cv::NORM_INF), 1.0 / 255 + 1e-6);
+TEST(CompareRunner, StipplesAreDrawnWithTheToolsToneRule) {
+  // A dark constant grey as Penrose dots: the rendering keeps the darkness,
+  // where dots sized by coverage alone lose what their overlaps cover twice.
+  const cv::Mat grey(200, 200, CV_32FC1, cv::Scalar(0.85));
+  const MethodInput input{grey, SamplingDomain::forImage(200, 200), 4000};
+  const auto methods = selectMethods({}, {"penrose"});
+  const cv::Mat rendered = renderedDarkness(methods[0].run(input), input);
+  EXPECT_NEAR(cv::mean(rendered)[0], 0.85, 0.03);
 }
 
 TEST(DotRaster, CoverageMatchedRadius) {

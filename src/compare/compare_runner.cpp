@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "compare/dot_raster.hpp"
+#include "render/drawing.hpp"
 
 namespace stipple {
 
@@ -58,10 +59,22 @@ size_t stipplePointCount(const cv::Mat& darkness, size_t requested) {
   return static_cast<size_t>(std::lround(integralOf(darkness) / dotArea));
 }
 
+// Stipples are drawn by the tool's own default style (dots whose size follows
+// the tone rule of docs/styles.md), so that the comparison sees what a user gets.
 cv::Mat renderedDarkness(const MethodOutput& output, const MethodInput& input) {
   if (!output.isStipple()) return output.halftone;
-  const double radius = coverageMatchedRadius(integralOf(input.darkness), output.points.size());
-  return rasteriseDots(output.points, radius, input.darkness.cols, input.darkness.rows);
+  ImportanceMap map;
+  map.values = input.darkness;
+  map.domain = input.domain;
+  Drawing drawing;
+  drawing.width = input.darkness.cols;
+  drawing.height = input.darkness.rows;
+  Layer& layer = drawing.layers.emplace_back();
+  layer.map = &map;
+  layer.points.reserve(output.points.size());
+  for (const Vec2& p : output.points)
+    layer.points.push_back({p, input.darkness.at<float>(static_cast<int>(p.y), static_cast<int>(p.x))});
+  return drawingDarkness(drawing, {});
 }
 
 double toneCurveDeviation(const CompareMethod& method, double dotRadius) {

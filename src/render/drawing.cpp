@@ -148,6 +148,13 @@ DrawingReport writeDrawing(const Drawing& d, const std::string& path, const Outp
   return report;
 }
 
+cv::Mat drawingDarkness(const Drawing& d, const OutputOptions& o) {
+  const Scene scene = styledScene(d, o);
+  cv::Mat paper(d.height, d.width, CV_32FC1, cv::Scalar(1.0));
+  for (const MarkLayer& layer : scene.layers) paper = paper.mul(1.0f - coverageOf(layer, d.width, d.height));
+  return 1.0f - paper;
+}
+
 std::string describe(const PlotterReport& r) {
   std::ostringstream out;
   out.setf(std::ios::fixed);

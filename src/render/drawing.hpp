@@ -61,6 +61,12 @@ std::string describe(const PlotterReport& report);
 // options.style is a style name or a preset FILE.txt (see styles/style.hpp).
 DrawingReport writeDrawing(const Drawing& drawing, const std::string& path, const OutputOptions& options);
 
+// The drawing as seen, at the map's resolution: darkness in [0, 1] per map
+// pixel (CV_32FC1), from the same marks every output draws, antialiased. Inks
+// count as black; layers overlap multiplicatively, as inks on paper. For
+// comparisons of methods and for tests.
+cv::Mat drawingDarkness(const Drawing& drawing, const OutputOptions& options);
+
 // The output formats writeDrawing accepts, for early checks of -o.
 bool isSupportedOutput(const std::string& path);
 
