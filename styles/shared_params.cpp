@@ -7,7 +7,7 @@
 namespace stipple {
 
 std::vector<ParamSpec> withSharedParams(std::vector<ParamSpec> own, const std::string& modulateDefault) {
-  const std::vector<ParamSpec> shared = {
+  std::vector<ParamSpec> shared = {
       {"size", "mark area as a multiple of the tone-reproducing area", "1", ParamKind::Number, 0.01, 100},
       {"modulate", "0: equal marks; 1: mark area proportional to importance (same total ink)", modulateDefault,
        ParamKind::Number, 0, 1},
@@ -25,6 +25,7 @@ std::vector<ParamSpec> withSharedParams(std::vector<ParamSpec> own, const std::s
       {"pendots", "--plotter dots: loop (closed path inside the dot), tick (short pen-down mark) or auto (tick if narrower than the pen)",
        "auto", ParamKind::Text, 0, 0, {"auto", "loop", "tick"}},
   };
+  for (ParamSpec& p : shared) p.shared = true;
   return joined(std::move(own), shared);
 }
 

@@ -23,6 +23,7 @@ struct ParamSpec {
   ParamKind kind = ParamKind::Number;
   double min = 0, max = 0;  // inclusive range of a Number
   std::vector<std::string> choices = {};  // allowed values of a Text; empty: any
+  bool shared = false;                    // one of the options every style takes (listed once)
 };
 
 // Option values checked against a style's table: an unknown key, a value that
