@@ -6,6 +6,7 @@ set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
 stipple=${1:-"$root/build/stipple"}
 input="$root/samples/camera.png"
+colour_input=/usr/lib/python3/dist-packages/skimage/data/astronaut.png
 out="$root/samples/gallery"
 points=7000
 mkdir -p "$out"
@@ -15,6 +16,15 @@ render() {  # name, then stipple options
   shift
   "$stipple" "$input" -q -n "$points" -o "$out/styles-$name.png" "$@"
   echo "samples/gallery/styles-$name.png"
+}
+
+# The colour modes need a colour photo: skimage's astronaut, where installed.
+render_colour() {
+  [ -f "$colour_input" ] || return 0
+  input_saved=$input
+  input=$colour_input
+  render "$@"
+  input=$input_saved
 }
 
 
@@ -28,6 +38,10 @@ render glyph --style glyph
 render glyph-letter --style glyph --style-opt char=s --style-opt modulate=0.3
 render dots-ink --style-opt ink=navy
 render dots-invert --invert
+points=5000  # per ink layer
+render_colour colour-cmyk --color cmyk
+render_colour colour-rgb --color rgb
+points=7000
 render plotter --plotter --width 135mm --style-opt pen=0.25
 for preset in "$root"/styles/presets/*.txt; do
   render "preset-$(basename "$preset" .txt)" --style "$preset"
@@ -43,7 +57,7 @@ for file in "$out"/styles-*.png; do
   esac
 done
 # shellcheck disable=SC2086  # the tile list is meant to split
-oiiotool $tiles --mosaic:pad=8 5x3 --resize 800x0 -o:quality=70 "$out/styles-montage.jpg"
+oiiotool $tiles --mosaic:pad=8 6x3 --resize 720x0 -o:quality=65 "$out/styles-montage.jpg"
 echo "samples/gallery/styles-montage.jpg"
 
 
