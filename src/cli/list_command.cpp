@@ -26,18 +26,8 @@ std::string describe(const FilterParam& p) {
   return "default " + number(p.defaultValue) + ", " + number(p.min) + ".." + number(p.max);
 }
 
-std::string describe(const ParamSpec& p) {
-  if (p.kind == ParamKind::Text) {
-    std::string all;
-    for (const std::string& c : p.choices) all += (all.empty() ? "" : "|") + c;
-    return (all.empty() ? std::string("text") : all) + (p.defaultValue.empty() ? "" : " (default " + p.defaultValue + ")");
-  }
-  return "default " + p.defaultValue + ", " + number(p.min) + ".." + number(p.max);
-}
-
-template <typename Param>
-void printParams(const std::vector<Param>& params) {
-  for (const Param& p : params) std::cout << "      " << p.name << ": " << p.help << " [" << describe(p) << "]\n";
+void printParams(const std::vector<FilterParam>& params) {
+  for (const FilterParam& p : params) std::cout << "      " << p.name << ": " << p.help << " [" << describe(p) << "]\n";
 }
 
 void printFilters() {
@@ -49,11 +39,8 @@ void printFilters() {
 }
 
 void printStyles() {
-  std::cout << "Styles (--style NAME or a preset FILE.txt; options with --style-opt KEY=VALUE):\n";
-  for (const StyleInfo& s : styleCatalogue()) {
-    std::cout << "  " << s.name << " - " << s.summary << '\n';
-    printParams(s.params);
-  }
+  std::cout << "Styles (--style NAME or a preset FILE.txt; options with --style-opt KEY=VALUE):\n"
+            << styleCatalogueText();
 }
 
 void printMethods() {
