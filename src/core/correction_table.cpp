@@ -31,17 +31,51 @@ int importanceIndex(double threshold, int bins) {
   return binOf(positionInLevel(threshold, localLevel(threshold)), bins);
 }
 
+int importanceIndexAtLevel(double threshold, int level, int bins) {
+  return binOf(positionInLevel(threshold, level), bins);
+}
+
+int structuralClass(const Sample& sample, const LocalFrame& frame, int digits) {
+  if (digits == kPaperStructuralDigits) return frame.structure;  // kept by the sampler as it descends
+  // Greedy Zeckendorf digits from position 2k down (value < F_{2k+2}, so the
+  // greedy start is valid); the digit at position i weighs F_{i+1}.
+  uint64_t rest = sample.value;
+  int index = 0;
+  const int top = 2 * frame.level;
+  for (int position = top; position > top - digits && position >= 1; --position) {
+    const uint64_t weight = fibonacci(position + 1);
+    if (weight <= rest) {
+      rest -= weight;
+      index += static_cast<int>(fibonacci(position - (top - digits) + 1));
+    }
+  }
+  return index;
+}
+
+int coarserStructuralClass(int index, int digits, int coarserDigits) {
+  // A D-digit index is a Zeckendorf code; its greedy digits are its digits.
+  int coarse = 0;
+  for (int j = digits; j >= 1; --j) {
+    const int weight = static_cast<int>(fibonacci(j + 1));
+    if (weight > index) continue;
+    index -= weight;
+    if (j > digits - coarserDigits) coarse += static_cast<int>(fibonacci(j - (digits - coarserDigits) + 1));
+  }
+  return coarse;
+}
+
 Vec2 correctedPosition(const Sample& sample, double magnitude, double rootScale, const CorrectionTable& table) {
   const LocalFrame frame = localFrame(sample, magnitude, rootScale);
-  const int iv = binOf(positionInLevel(frame.threshold, frame.level), table.importanceBins);
-  const Vec2 offset = table.at(iv, frame.structure);
+  const int iv = importanceIndexAtLevel(frame.threshold, frame.level, table.importanceBins);
+  const Vec2 offset = table.at(iv, structuralClass(sample, frame, table.structuralDigits));
   return sample.position + frame.scale * (offset.x * direction(frame.dir) + offset.y * direction(frame.dir + 5));
 }
 
 // ---------------------------------------------------------------------------
 // Plain-text format:
 //   stipple-correction-table 1
-//   size <n_iv> 21
+//   size <n_iv> <n_s>             (n_s = 21 for the paper's 6 structural digits;
+//                                  55, 144, 377, ... for 8, 10, 12 digits)
 //   provenance <free text>        (any number of lines)
 //   <i_v> <i_s> <L_u> <L_v>       (n_iv x 21 rows, each pair once)
 //   end
@@ -66,12 +100,12 @@ std::string formatNumber(double v) {
 std::string formatCorrectionTable(const CorrectionTable& table) {
   std::string out;
   out += std::string(kMagic) + " " + std::to_string(kFormatVersion) + "\n";
-  out += "size " + std::to_string(table.importanceBins) + " " + std::to_string(kStructuralIndices) + "\n";
+  out += "size " + std::to_string(table.importanceBins) + " " + std::to_string(table.structuralClasses()) + "\n";
   std::istringstream provenance(table.provenance);
   for (std::string line; std::getline(provenance, line);) out += "provenance " + line + "\n";
   out += "# i_v i_s L_u L_v: offset in the point's frame (u(d_k), u(d_k+5)), in units of s_k\n";
   for (int iv = 0; iv < table.importanceBins; ++iv)
-    for (int is = 0; is < kStructuralIndices; ++is) {
+    for (int is = 0; is < table.structuralClasses(); ++is) {
       const Vec2 o = table.at(iv, is);
       out += std::to_string(iv) + " " + std::to_string(is) + " " + formatNumber(o.x) + " " + formatNumber(o.y) + "\n";
     }
@@ -90,8 +124,10 @@ class TableParser {
     expectSize();
     readProvenanceAndRows();
     for (size_t i = 0; i < seen_.size(); ++i)
-      if (!seen_[i])
-        fail("missing row " + std::to_string(i / kStructuralIndices) + " " + std::to_string(i % kStructuralIndices));
+      if (!seen_[i]) {
+        const size_t classes = static_cast<size_t>(table_.structuralClasses());
+        fail("missing row " + std::to_string(i / classes) + " " + std::to_string(i % classes));
+      }
     return std::move(table_);
   }
 
@@ -133,13 +169,20 @@ class TableParser {
     std::istringstream in(requireLine("'size'"));
     std::string word;
     int bins = 0, structural = 0;
-    if (!(in >> word >> bins >> structural) || word != "size") fail("expected 'size <n_iv> 21'");
+    if (!(in >> word >> bins >> structural) || word != "size") fail("expected 'size <n_iv> <n_s>'");
     if (bins < 1 || bins > kMaxImportanceBins) fail("importance bins out of range: " + std::to_string(bins));
-    if (structural != kStructuralIndices) fail("the structural index has 21 values, not " + std::to_string(structural));
+    table_.structuralDigits = digitsForClassCount(structural);
     requireEnd(in);
     table_.importanceBins = bins;
-    table_.offsets.assign(static_cast<size_t>(bins) * kStructuralIndices, Vec2{});
+    table_.offsets.assign(static_cast<size_t>(bins) * static_cast<size_t>(table_.structuralClasses()), Vec2{});
     seen_.assign(table_.offsets.size(), false);
+  }
+
+  int digitsForClassCount(int classes) const {
+    for (int digits = kMinStructuralDigits; digits <= kMaxStructuralDigits; digits += 2)
+      if (structuralClassCount(digits) == classes) return digits;
+    fail("the structural index has F_{D+2} values for an even D (21, 55, 144, 377, ...), not " +
+         std::to_string(classes));
   }
 
   void readProvenanceAndRows() {
@@ -167,11 +210,11 @@ class TableParser {
     double lu = 0, lv = 0;
     if (!(in >> iv >> is >> lu >> lv)) fail("expected '<i_v> <i_s> <L_u> <L_v>'");
     requireEnd(in);
-    if (iv < 0 || iv >= table_.importanceBins || is < 0 || is >= kStructuralIndices)
+    if (iv < 0 || iv >= table_.importanceBins || is < 0 || is >= table_.structuralClasses())
       fail("index out of range: " + std::to_string(iv) + " " + std::to_string(is));
     if (!std::isfinite(lu) || !std::isfinite(lv) || std::abs(lu) > kLargestOffset || std::abs(lv) > kLargestOffset)
       fail("offset not finite or implausibly large");
-    const size_t index = static_cast<size_t>(iv) * kStructuralIndices + static_cast<size_t>(is);
+    const size_t index = table_.indexOf(iv, is);
     if (seen_[index]) fail("duplicate row " + std::to_string(iv) + " " + std::to_string(is));
     seen_[index] = true;
     table_.offsets[index] = {lu, lv};

@@ -4,25 +4,51 @@
 #include <string_view>
 #include <vector>
 
+#include "core/fibonacci.hpp"
 #include "core/geometry.hpp"
 #include "core/sampler.hpp"
 
 namespace stipple {
 
+// The paper's structural index: six digits, 21 values.
 inline constexpr int kStructuralIndices = 21;
+inline constexpr int kPaperStructuralDigits = 6;
+
+// A structural index of D digits (D even, 2..16) reads the D most significant
+// digits of the point's 2k-digit F-code as a D-digit code: F_{D+2} values
+// (6 digits: 21, 8: 55, 10: 144, 12: 377). More digits describe more of the
+// point's neighbourhood in the tiling (docs/relaxation.md measures how much
+// that helps); D = 6 is section 6's i_s.
+constexpr int structuralClassCount(int digits) { return static_cast<int>(fibonacci(digits + 2)); }
+inline constexpr int kMinStructuralDigits = 2, kMaxStructuralDigits = 16;
+
+// The D-digit structural index of a sample whose frame is `frame`. The digits
+// come from the Zeckendorf form of its value (unique, so the value holds them all):
+// the 2k-digit code's top digits above the birth level are 00.
+int structuralClass(const Sample& sample, const LocalFrame& frame, int digits);
+
+// The index of the same point with only the `coarserDigits` most significant of
+// its `digits` digits (e.g. 10 -> 6: the paper's i_s).
+int coarserStructuralClass(int index, int digits, int coarserDigits);
 
 struct CorrectionTable {
   int importanceBins = 0;      // n_iv
-  std::vector<Vec2> offsets;   // importanceBins x 21, (L_u, L_v) in tile scales
+  int structuralDigits = kPaperStructuralDigits;
+  std::vector<Vec2> offsets;   // importanceBins x structuralClasses(), (L_u, L_v) in tile scales
   std::string provenance;      // how and with which settings it was made
 
-  Vec2 at(int importanceIndex, int structuralIndex) const {
-    return offsets[static_cast<size_t>(importanceIndex) * kStructuralIndices + structuralIndex];
+  int structuralClasses() const { return structuralClassCount(structuralDigits); }
+  size_t indexOf(int importanceIndex, int structuralIndex) const {
+    return static_cast<size_t>(importanceIndex) * static_cast<size_t>(structuralClasses()) +
+           static_cast<size_t>(structuralIndex);
   }
+  Vec2 at(int importanceIndex, int structuralIndex) const { return offsets[indexOf(importanceIndex, structuralIndex)]; }
 };
 
 // i_v = floor(n · frac(log_{φ²}(1 + √5 · T))).
 int importanceIndex(double threshold, int bins);
+// The same, for a point whose frame sits at `level` (clamped into the level's bins).
+int importanceIndexAtLevel(double threshold, int level, int bins);
 
 // The corrected position: p + s_k · (L_u · u(d_k) + L_v · u(d_k + 5)).
 Vec2 correctedPosition(const Sample& sample, double magnitude, double rootScale, const CorrectionTable& table);
