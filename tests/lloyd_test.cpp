@@ -6,16 +6,11 @@
 
 #include <random>
 
+#include "random_points.hpp"
+
 namespace stipple {
 namespace {
 
-std::vector<Vec2> randomPoints(size_t n, Rect r, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> ux(r.x0, r.x1), uy(r.y0, r.y1);
-  std::vector<Vec2> points(n);
-  for (Vec2& p : points) p = {ux(rng), uy(rng)};
-  return points;
-}
 
 bool insideConvex(const Polygon& poly, Vec2 p) {
   double orientation = 0;
@@ -40,7 +35,7 @@ TEST(Lloyd, PolygonMomentsOfAUnitSquare) {
 
 TEST(Lloyd, CellsPartitionTheDomainAndContainTheirPoints) {
   const Rect domain{10, 20, 110, 70};
-  const std::vector<Vec2> points = randomPoints(2000, domain, 1);
+  const std::vector<Vec2> points = whiteNoise(2000, domain, 1);
   const LloydRelaxation lloyd(domain);
   const std::vector<Polygon> cells = lloyd.cells(points);
   double area = 0;
@@ -57,7 +52,7 @@ TEST(Lloyd, CellsPartitionTheDomainAndContainTheirPoints) {
 
 TEST(Lloyd, EveryCellIsNearerToItsPointThanToAnyOther) {
   const Rect domain{0, 0, 50, 50};
-  const std::vector<Vec2> points = randomPoints(300, domain, 2);
+  const std::vector<Vec2> points = whiteNoise(300, domain, 2);
   const std::vector<Polygon> cells = LloydRelaxation(domain).cells(points);
   for (size_t i = 0; i < points.size(); ++i)
     for (const Vec2& v : cells[i]) {
@@ -68,7 +63,7 @@ TEST(Lloyd, EveryCellIsNearerToItsPointThanToAnyOther) {
 
 TEST(Lloyd, EnergyDecreasesAndMovementShrinks) {
   const Rect domain{0, 0, 100, 100};
-  std::vector<Vec2> points = randomPoints(1500, domain, 3);
+  std::vector<Vec2> points = whiteNoise(1500, domain, 3);
   const std::vector<LloydIteration> steps = LloydRelaxation(domain).relax(points, 20);
   for (size_t i = 1; i < steps.size(); ++i) EXPECT_LE(steps[i].energy, steps[i - 1].energy * (1 + 1e-9)) << i;
   EXPECT_LT(steps.back().meanMovement, 0.2 * steps.front().meanMovement);
@@ -101,7 +96,7 @@ TEST(Lloyd, TwoPointsSplitARectangle) {
 
 TEST(Lloyd, FixedPointsStay) {
   const Rect domain{0, 0, 40, 40};
-  std::vector<Vec2> points = randomPoints(200, domain, 5);
+  std::vector<Vec2> points = whiteNoise(200, domain, 5);
   const std::vector<Vec2> before = points;
   std::vector<uint8_t> fixed(points.size(), 0);
   for (size_t i = 0; i < fixed.size(); i += 3) fixed[i] = 1;
@@ -152,13 +147,13 @@ TEST(Lloyd, WeightedRelaxationPutsMorePointsWhereDensityIsHigher) {
     return static_cast<double>(left) / static_cast<double>(points.size());
   };
   // From uniform points, Lloyd moves points toward the dense half (slowly: cells trade places one by one).
-  std::vector<Vec2> uniform = randomPoints(200, {0, 0, 64, 64}, 6);
+  std::vector<Vec2> uniform = whiteNoise(200, {0, 0, 64, 64}, 6);
   const std::vector<LloydIteration> steps = lloyd.relax(uniform, 100);
   for (size_t i = 1; i < steps.size(); ++i) EXPECT_LE(steps[i].energy, steps[i - 1].energy * (1 + 1e-9)) << i;
   EXPECT_GT(leftFraction(uniform), 0.56);
   // From the optimal split, it stays there.
-  std::vector<Vec2> split = randomPoints(134, {0, 0, 32, 64}, 7);
-  for (const Vec2& p : randomPoints(66, {32, 0, 64, 64}, 8)) split.push_back(p);
+  std::vector<Vec2> split = whiteNoise(134, {0, 0, 32, 64}, 7);
+  for (const Vec2& p : whiteNoise(66, {32, 0, 64, 64}, 8)) split.push_back(p);
   lloyd.relax(split, 60);
   EXPECT_NEAR(leftFraction(split), 2.0 / 3, 0.03);
 }

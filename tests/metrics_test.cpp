@@ -6,6 +6,8 @@
 
 #include <random>
 
+#include "random_points.hpp"
+
 namespace stipple {
 namespace {
 
@@ -19,13 +21,6 @@ std::vector<Vec2> hexagonalLattice(Rect r, double a) {
   return points;
 }
 
-std::vector<Vec2> whiteNoise(size_t n, Rect r, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> ux(r.x0, r.x1), uy(r.y0, r.y1);
-  std::vector<Vec2> points(n);
-  for (Vec2& p : points) p = {ux(rng), uy(rng)};
-  return points;
-}
 
 TEST(Metrics, HexagonalSpacingMatchesTheLatticeDensity) {
   // One point per hexagon of area (√3/2)·a².

@@ -71,6 +71,27 @@ Vec2 correctedPosition(const Sample& sample, double magnitude, double rootScale,
   return sample.position + frame.scale * (offset.x * direction(frame.dir) + offset.y * direction(frame.dir + 5));
 }
 
+Corrector::Corrector(const CorrectionTable& table, double magnitude, double rootScale)
+    : table_(table), magnitude_(magnitude), rootScale_(rootScale) {
+  const int bins = table.importanceBins;
+  binStarts_.reserve(static_cast<size_t>(kDeepestLevel + 1) * static_cast<size_t>(std::max(bins - 1, 0)));
+  // The inverse of positionInLevel: T = (φ^{2(k + b/n)} − 1) / √5.
+  for (int level = 0; level <= kDeepestLevel; ++level)
+    for (int b = 1; b < bins; ++b)
+      binStarts_.push_back(std::expm1(kLogPhiSquared * (level + static_cast<double>(b) / bins)) / std::sqrt(5.0));
+}
+
+int Corrector::binAt(double threshold, int level) const {
+  const auto first = binStarts_.begin() + static_cast<std::ptrdiff_t>(level) * (table_.importanceBins - 1);
+  return static_cast<int>(std::upper_bound(first, first + (table_.importanceBins - 1), threshold) - first);
+}
+
+Vec2 Corrector::operator()(const Sample& sample) const {
+  const LocalFrame frame = localFrame(sample, magnitude_, rootScale_);
+  const Vec2 offset = table_.at(binAt(frame.threshold, frame.level), structuralClass(sample, frame, table_.structuralDigits));
+  return sample.position + frame.scale * (offset.x * direction(frame.dir) + offset.y * direction(frame.dir + 5));
+}
+
 // ---------------------------------------------------------------------------
 // Plain-text format:
 //   stipple-correction-table 1
@@ -258,10 +279,13 @@ struct RatioKey {
   bool operator<(const RatioKey& o) const { return ratio < o.ratio || (ratio == o.ratio && value < o.value); }
 };
 
+RatioKey ratioKey(const Sample& s, size_t index) {
+  return {static_cast<double>(s.value) / s.importance, s.value, static_cast<uint32_t>(index)};
+}
+
 std::vector<RatioKey> ratioKeys(const std::vector<Sample>& samples) {
   std::vector<RatioKey> keys(samples.size());
-  for (size_t i = 0; i < samples.size(); ++i)
-    keys[i] = {static_cast<double>(samples[i].value) / samples[i].importance, samples[i].value, static_cast<uint32_t>(i)};
+  for (size_t i = 0; i < samples.size(); ++i) keys[i] = ratioKey(samples[i], i);
   return keys;
 }
 
@@ -271,18 +295,15 @@ struct Selection {
   size_t dropped = 0;
 };
 
-// Corrects the candidates named by keys[first, last) in place; keeps the ones inside.
-void correctRange(std::vector<Sample>& candidates, const std::vector<RatioKey>& keys, size_t first, size_t last,
-                  double magnitude, double rootScale, const CorrectionTable& table, Rect image, Selection& sel) {
-  for (size_t k = first; k < last; ++k) {
-    Sample& s = candidates[keys[k].index];
-    s.position = correctedPosition(s, magnitude, rootScale, table);
-    if (image.contains(s.position)) {
-      sel.kept[keys[k].index] = 1;
-      ++sel.keptCount;
-    } else {
-      ++sel.dropped;
-    }
+// Corrects one candidate in place; keeps it if it stays inside.
+void correctOne(std::vector<Sample>& candidates, size_t index, const Corrector& correct, Rect image, Selection& sel) {
+  Sample& s = candidates[index];
+  s.position = correct(s);
+  if (image.contains(s.position)) {
+    sel.kept[index] = 1;
+    ++sel.keptCount;
+  } else {
+    ++sel.dropped;
   }
 }
 
@@ -292,9 +313,14 @@ bool selectCorrected(std::vector<Sample>& candidates, size_t count, double rootS
   std::vector<RatioKey> keys = ratioKeys(candidates);
   const auto nth = keys.begin() + static_cast<std::ptrdiff_t>(count);
   std::nth_element(keys.begin(), nth, keys.end());
-  magnitude = keys[count].ratio;
+  const RatioKey firstRejected = keys[count];
+  magnitude = firstRejected.ratio;
+  const Corrector correct(table, magnitude, rootScale);
   sel.kept.assign(candidates.size(), 0);
-  correctRange(candidates, keys, 0, count, magnitude, rootScale, table, image, sel);
+  // The first N in candidate order, not key order: the candidates are then
+  // read in sequence (key order jumps around memory and cost more than the correction).
+  for (size_t i = 0; i < candidates.size(); ++i)
+    if (ratioKey(candidates[i], i) < firstRejected) correctOne(candidates, i, correct, image, sel);
   size_t next = count;
   while (sel.keptCount < count && next < keys.size()) {
     // Order only as many of the rest as are likely needed (drops are rare).
@@ -302,7 +328,7 @@ bool selectCorrected(std::vector<Sample>& candidates, size_t count, double rootS
     std::partial_sort(keys.begin() + static_cast<std::ptrdiff_t>(next), keys.begin() + static_cast<std::ptrdiff_t>(want),
                       keys.end());
     for (; next < want && sel.keptCount < count; ++next)
-      correctRange(candidates, keys, next, next + 1, magnitude, rootScale, table, image, sel);
+      correctOne(candidates, keys[next].index, correct, image, sel);
   }
   return sel.keptCount == count;
 }
@@ -335,9 +361,9 @@ CorrectedSet sampleCountCorrected(const MaxPyramid& importance, size_t count, co
     } else if (exhausted) {
       // Fewer candidates than asked for: keep all that stay inside.
       sel = {};
-      std::vector<RatioKey> keys = ratioKeys(set.samples);
       sel.kept.assign(set.samples.size(), 0);
-      correctRange(set.samples, keys, 0, keys.size(), set.magnitude, set.rootScale, *table, image, sel);
+      const Corrector correct(*table, set.magnitude, set.rootScale);
+      for (size_t i = 0; i < set.samples.size(); ++i) correctOne(set.samples, i, correct, image, sel);
       result.magnitude = set.magnitude;
     } else {
       const double have = static_cast<double>(std::max<size_t>(set.samples.size(), 1));
@@ -345,9 +371,11 @@ CorrectedSet sampleCountCorrected(const MaxPyramid& importance, size_t count, co
       continue;
     }
     result.dropped = sel.dropped;
-    result.samples.reserve(sel.keptCount);
+    size_t kept = 0;  // compact in place, keeping the sampler's (spatially coherent) order
     for (size_t i = 0; i < set.samples.size(); ++i)
-      if (sel.kept[i]) result.samples.push_back(set.samples[i]);
+      if (sel.kept[i]) set.samples[kept++] = set.samples[i];
+    set.samples.resize(kept);
+    result.samples = std::move(set.samples);
     return result;
   }
 }

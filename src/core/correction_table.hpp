@@ -53,6 +53,22 @@ int importanceIndexAtLevel(double threshold, int level, int bins);
 // The corrected position: p + s_k · (L_u · u(d_k) + L_v · u(d_k + 5)).
 Vec2 correctedPosition(const Sample& sample, double magnitude, double rootScale, const CorrectionTable& table);
 
+// correctedPosition for many points of one magnitude, at a fraction of the
+// cost: the thresholds where each level's importance bins start are found
+// once, so a point costs a few comparisons instead of a logarithm.
+class Corrector {
+ public:
+  Corrector(const CorrectionTable& table, double magnitude, double rootScale);
+  Vec2 operator()(const Sample& sample) const;
+
+ private:
+  int binAt(double threshold, int level) const;
+
+  const CorrectionTable& table_;
+  double magnitude_, rootScale_;
+  std::vector<double> binStarts_;  // (n_iv − 1) per level: T where bins 1 .. n_iv − 1 begin
+};
+
 // Plain-text format that states its size and provenance; parse throws UserError on malformed text.
 std::string formatCorrectionTable(const CorrectionTable& table);
 CorrectionTable parseCorrectionTable(std::string_view text);

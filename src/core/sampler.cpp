@@ -137,6 +137,21 @@ SampleSet sampleCount(const MaxPyramid& importance, size_t count, const Sampling
   return set;
 }
 
+namespace {
+
+// φ^{−k} for every level, each from std::pow as before: localFrame runs once
+// per corrected point, and the pow call was most of its cost.
+double inversePhiPower(int level) {
+  static const auto powers = [] {
+    std::array<double, kDeepestLevel + 1> p{};
+    for (int k = 0; k <= kDeepestLevel; ++k) p[static_cast<size_t>(k)] = std::pow(kPhi, -k);
+    return p;
+  }();
+  return powers[static_cast<size_t>(level)];
+}
+
+}  // namespace
+
 LocalFrame localFrame(const Sample& s, double magnitude, double rootScale) {
   LocalFrame f;
   f.threshold = magnitude * s.importance;
@@ -146,7 +161,7 @@ LocalFrame localFrame(const Sample& s, double magnitude, double rootScale) {
   // a -> b keeps the direction, b -> a turns it by 10 (section 6).
   f.dir = (s.birthDir + 10 * (steps / 2)) % 20;
   f.structure = structuralIndex(steps >= 3 ? 0 : static_cast<uint8_t>(s.birthDigits >> (2 * steps)));
-  f.scale = rootScale * std::pow(kPhi, -f.level);
+  f.scale = rootScale * inversePhiPower(f.level);
   return f;
 }
 
