@@ -14,6 +14,7 @@
 #include "cli/compare_command.hpp"
 #include "cli/lights_command.hpp"
 #include "cli/list_command.hpp"
+#include "cli/lut_command.hpp"
 #include "pipeline/stipple_job.hpp"
 #include "util/error.hpp"
 #include "util/units.hpp"
@@ -237,6 +238,7 @@ int runCommandLine(int argc, char** argv) {
   registerLightsCommand(app);
   registerListCommand(app);
   registerCompareCommand(app);
+  registerLutCommand(app);
   try {
     app.parse(argc, argv);
     if (!app.get_subcommands().empty()) return 0;  // a subcommand ran in its callback

@@ -31,17 +31,72 @@ int importanceIndex(double threshold, int bins) {
   return binOf(positionInLevel(threshold, localLevel(threshold)), bins);
 }
 
+int importanceIndexAtLevel(double threshold, int level, int bins) {
+  return binOf(positionInLevel(threshold, level), bins);
+}
+
+int structuralClass(const Sample& sample, const LocalFrame& frame, int digits) {
+  if (digits == kPaperStructuralDigits) return frame.structure;  // kept by the sampler as it descends
+  // Greedy Zeckendorf digits from position 2k down (value < F_{2k+2}, so the
+  // greedy start is valid); the digit at position i weighs F_{i+1}.
+  uint64_t rest = sample.value;
+  int index = 0;
+  const int top = 2 * frame.level;
+  for (int position = top; position > top - digits && position >= 1; --position) {
+    const uint64_t weight = fibonacci(position + 1);
+    if (weight <= rest) {
+      rest -= weight;
+      index += static_cast<int>(fibonacci(position - (top - digits) + 1));
+    }
+  }
+  return index;
+}
+
+int coarserStructuralClass(int index, int digits, int coarserDigits) {
+  // A D-digit index is a Zeckendorf code; its greedy digits are its digits.
+  int coarse = 0;
+  for (int j = digits; j >= 1; --j) {
+    const int weight = static_cast<int>(fibonacci(j + 1));
+    if (weight > index) continue;
+    index -= weight;
+    if (j > digits - coarserDigits) coarse += static_cast<int>(fibonacci(j - (digits - coarserDigits) + 1));
+  }
+  return coarse;
+}
+
 Vec2 correctedPosition(const Sample& sample, double magnitude, double rootScale, const CorrectionTable& table) {
   const LocalFrame frame = localFrame(sample, magnitude, rootScale);
-  const int iv = binOf(positionInLevel(frame.threshold, frame.level), table.importanceBins);
-  const Vec2 offset = table.at(iv, frame.structure);
+  const int iv = importanceIndexAtLevel(frame.threshold, frame.level, table.importanceBins);
+  const Vec2 offset = table.at(iv, structuralClass(sample, frame, table.structuralDigits));
+  return sample.position + frame.scale * (offset.x * direction(frame.dir) + offset.y * direction(frame.dir + 5));
+}
+
+Corrector::Corrector(const CorrectionTable& table, double magnitude, double rootScale)
+    : table_(table), magnitude_(magnitude), rootScale_(rootScale) {
+  const int bins = table.importanceBins;
+  binStarts_.reserve(static_cast<size_t>(kDeepestLevel + 1) * static_cast<size_t>(std::max(bins - 1, 0)));
+  // The inverse of positionInLevel: T = (φ^{2(k + b/n)} − 1) / √5.
+  for (int level = 0; level <= kDeepestLevel; ++level)
+    for (int b = 1; b < bins; ++b)
+      binStarts_.push_back(std::expm1(kLogPhiSquared * (level + static_cast<double>(b) / bins)) / std::sqrt(5.0));
+}
+
+int Corrector::binAt(double threshold, int level) const {
+  const auto first = binStarts_.begin() + static_cast<std::ptrdiff_t>(level) * (table_.importanceBins - 1);
+  return static_cast<int>(std::upper_bound(first, first + (table_.importanceBins - 1), threshold) - first);
+}
+
+Vec2 Corrector::operator()(const Sample& sample) const {
+  const LocalFrame frame = localFrame(sample, magnitude_, rootScale_);
+  const Vec2 offset = table_.at(binAt(frame.threshold, frame.level), structuralClass(sample, frame, table_.structuralDigits));
   return sample.position + frame.scale * (offset.x * direction(frame.dir) + offset.y * direction(frame.dir + 5));
 }
 
 // ---------------------------------------------------------------------------
 // Plain-text format:
 //   stipple-correction-table 1
-//   size <n_iv> 21
+//   size <n_iv> <n_s>             (n_s = 21 for the paper's 6 structural digits;
+//                                  55, 144, 377, ... for 8, 10, 12 digits)
 //   provenance <free text>        (any number of lines)
 //   <i_v> <i_s> <L_u> <L_v>       (n_iv x 21 rows, each pair once)
 //   end
@@ -66,12 +121,12 @@ std::string formatNumber(double v) {
 std::string formatCorrectionTable(const CorrectionTable& table) {
   std::string out;
   out += std::string(kMagic) + " " + std::to_string(kFormatVersion) + "\n";
-  out += "size " + std::to_string(table.importanceBins) + " " + std::to_string(kStructuralIndices) + "\n";
+  out += "size " + std::to_string(table.importanceBins) + " " + std::to_string(table.structuralClasses()) + "\n";
   std::istringstream provenance(table.provenance);
   for (std::string line; std::getline(provenance, line);) out += "provenance " + line + "\n";
   out += "# i_v i_s L_u L_v: offset in the point's frame (u(d_k), u(d_k+5)), in units of s_k\n";
   for (int iv = 0; iv < table.importanceBins; ++iv)
-    for (int is = 0; is < kStructuralIndices; ++is) {
+    for (int is = 0; is < table.structuralClasses(); ++is) {
       const Vec2 o = table.at(iv, is);
       out += std::to_string(iv) + " " + std::to_string(is) + " " + formatNumber(o.x) + " " + formatNumber(o.y) + "\n";
     }
@@ -90,8 +145,10 @@ class TableParser {
     expectSize();
     readProvenanceAndRows();
     for (size_t i = 0; i < seen_.size(); ++i)
-      if (!seen_[i])
-        fail("missing row " + std::to_string(i / kStructuralIndices) + " " + std::to_string(i % kStructuralIndices));
+      if (!seen_[i]) {
+        const size_t classes = static_cast<size_t>(table_.structuralClasses());
+        fail("missing row " + std::to_string(i / classes) + " " + std::to_string(i % classes));
+      }
     return std::move(table_);
   }
 
@@ -133,13 +190,20 @@ class TableParser {
     std::istringstream in(requireLine("'size'"));
     std::string word;
     int bins = 0, structural = 0;
-    if (!(in >> word >> bins >> structural) || word != "size") fail("expected 'size <n_iv> 21'");
+    if (!(in >> word >> bins >> structural) || word != "size") fail("expected 'size <n_iv> <n_s>'");
     if (bins < 1 || bins > kMaxImportanceBins) fail("importance bins out of range: " + std::to_string(bins));
-    if (structural != kStructuralIndices) fail("the structural index has 21 values, not " + std::to_string(structural));
+    table_.structuralDigits = digitsForClassCount(structural);
     requireEnd(in);
     table_.importanceBins = bins;
-    table_.offsets.assign(static_cast<size_t>(bins) * kStructuralIndices, Vec2{});
+    table_.offsets.assign(static_cast<size_t>(bins) * static_cast<size_t>(table_.structuralClasses()), Vec2{});
     seen_.assign(table_.offsets.size(), false);
+  }
+
+  int digitsForClassCount(int classes) const {
+    for (int digits = kMinStructuralDigits; digits <= kMaxStructuralDigits; digits += 2)
+      if (structuralClassCount(digits) == classes) return digits;
+    fail("the structural index has F_{D+2} values for an even D (21, 55, 144, 377, ...), not " +
+         std::to_string(classes));
   }
 
   void readProvenanceAndRows() {
@@ -167,11 +231,11 @@ class TableParser {
     double lu = 0, lv = 0;
     if (!(in >> iv >> is >> lu >> lv)) fail("expected '<i_v> <i_s> <L_u> <L_v>'");
     requireEnd(in);
-    if (iv < 0 || iv >= table_.importanceBins || is < 0 || is >= kStructuralIndices)
+    if (iv < 0 || iv >= table_.importanceBins || is < 0 || is >= table_.structuralClasses())
       fail("index out of range: " + std::to_string(iv) + " " + std::to_string(is));
     if (!std::isfinite(lu) || !std::isfinite(lv) || std::abs(lu) > kLargestOffset || std::abs(lv) > kLargestOffset)
       fail("offset not finite or implausibly large");
-    const size_t index = static_cast<size_t>(iv) * kStructuralIndices + static_cast<size_t>(is);
+    const size_t index = table_.indexOf(iv, is);
     if (seen_[index]) fail("duplicate row " + std::to_string(iv) + " " + std::to_string(is));
     seen_[index] = true;
     table_.offsets[index] = {lu, lv};
@@ -215,10 +279,13 @@ struct RatioKey {
   bool operator<(const RatioKey& o) const { return ratio < o.ratio || (ratio == o.ratio && value < o.value); }
 };
 
+RatioKey ratioKey(const Sample& s, size_t index) {
+  return {static_cast<double>(s.value) / s.importance, s.value, static_cast<uint32_t>(index)};
+}
+
 std::vector<RatioKey> ratioKeys(const std::vector<Sample>& samples) {
   std::vector<RatioKey> keys(samples.size());
-  for (size_t i = 0; i < samples.size(); ++i)
-    keys[i] = {static_cast<double>(samples[i].value) / samples[i].importance, samples[i].value, static_cast<uint32_t>(i)};
+  for (size_t i = 0; i < samples.size(); ++i) keys[i] = ratioKey(samples[i], i);
   return keys;
 }
 
@@ -228,18 +295,15 @@ struct Selection {
   size_t dropped = 0;
 };
 
-// Corrects the candidates named by keys[first, last) in place; keeps the ones inside.
-void correctRange(std::vector<Sample>& candidates, const std::vector<RatioKey>& keys, size_t first, size_t last,
-                  double magnitude, double rootScale, const CorrectionTable& table, Rect image, Selection& sel) {
-  for (size_t k = first; k < last; ++k) {
-    Sample& s = candidates[keys[k].index];
-    s.position = correctedPosition(s, magnitude, rootScale, table);
-    if (image.contains(s.position)) {
-      sel.kept[keys[k].index] = 1;
-      ++sel.keptCount;
-    } else {
-      ++sel.dropped;
-    }
+// Corrects one candidate in place; keeps it if it stays inside.
+void correctOne(std::vector<Sample>& candidates, size_t index, const Corrector& correct, Rect image, Selection& sel) {
+  Sample& s = candidates[index];
+  s.position = correct(s);
+  if (image.contains(s.position)) {
+    sel.kept[index] = 1;
+    ++sel.keptCount;
+  } else {
+    ++sel.dropped;
   }
 }
 
@@ -249,9 +313,14 @@ bool selectCorrected(std::vector<Sample>& candidates, size_t count, double rootS
   std::vector<RatioKey> keys = ratioKeys(candidates);
   const auto nth = keys.begin() + static_cast<std::ptrdiff_t>(count);
   std::nth_element(keys.begin(), nth, keys.end());
-  magnitude = keys[count].ratio;
+  const RatioKey firstRejected = keys[count];
+  magnitude = firstRejected.ratio;
+  const Corrector correct(table, magnitude, rootScale);
   sel.kept.assign(candidates.size(), 0);
-  correctRange(candidates, keys, 0, count, magnitude, rootScale, table, image, sel);
+  // The first N in candidate order, not key order: the candidates are then
+  // read in sequence (key order jumps around memory and cost more than the correction).
+  for (size_t i = 0; i < candidates.size(); ++i)
+    if (ratioKey(candidates[i], i) < firstRejected) correctOne(candidates, i, correct, image, sel);
   size_t next = count;
   while (sel.keptCount < count && next < keys.size()) {
     // Order only as many of the rest as are likely needed (drops are rare).
@@ -259,7 +328,7 @@ bool selectCorrected(std::vector<Sample>& candidates, size_t count, double rootS
     std::partial_sort(keys.begin() + static_cast<std::ptrdiff_t>(next), keys.begin() + static_cast<std::ptrdiff_t>(want),
                       keys.end());
     for (; next < want && sel.keptCount < count; ++next)
-      correctRange(candidates, keys, next, next + 1, magnitude, rootScale, table, image, sel);
+      correctOne(candidates, keys[next].index, correct, image, sel);
   }
   return sel.keptCount == count;
 }
@@ -292,9 +361,9 @@ CorrectedSet sampleCountCorrected(const MaxPyramid& importance, size_t count, co
     } else if (exhausted) {
       // Fewer candidates than asked for: keep all that stay inside.
       sel = {};
-      std::vector<RatioKey> keys = ratioKeys(set.samples);
       sel.kept.assign(set.samples.size(), 0);
-      correctRange(set.samples, keys, 0, keys.size(), set.magnitude, set.rootScale, *table, image, sel);
+      const Corrector correct(*table, set.magnitude, set.rootScale);
+      for (size_t i = 0; i < set.samples.size(); ++i) correctOne(set.samples, i, correct, image, sel);
       result.magnitude = set.magnitude;
     } else {
       const double have = static_cast<double>(std::max<size_t>(set.samples.size(), 1));
@@ -302,9 +371,11 @@ CorrectedSet sampleCountCorrected(const MaxPyramid& importance, size_t count, co
       continue;
     }
     result.dropped = sel.dropped;
-    result.samples.reserve(sel.keptCount);
+    size_t kept = 0;  // compact in place, keeping the sampler's (spatially coherent) order
     for (size_t i = 0; i < set.samples.size(); ++i)
-      if (sel.kept[i]) result.samples.push_back(set.samples[i]);
+      if (sel.kept[i]) set.samples[kept++] = set.samples[i];
+    set.samples.resize(kept);
+    result.samples = std::move(set.samples);
     return result;
   }
 }
