@@ -232,3 +232,28 @@ TEST(CliImportance, SaveImportanceWritesOneFilePerInk) {
 
 }  // namespace
 }  // namespace stipple::testing
+
+namespace stipple::testing {
+namespace {
+
+TEST(CliRelaxation, DefaultTableMovesPointsAndKeepsTheCount) {
+  TempDir dir;
+  const std::string in = quoted(samplePath("camera.png")) + " -n 3000 -o ";
+  ASSERT_EQ(runStipple(in + quoted(dir / "relaxed.csv")).exitCode, 0);
+  ASSERT_EQ(runStipple(in + quoted(dir / "raw.csv") + " --no-lut").exitCode, 0);
+  ASSERT_EQ(runStipple(in + quoted(dir / "eight.csv") + " --lut builtin:8").exitCode, 0);
+  const std::string relaxed = readFile(dir / "relaxed.csv"), raw = readFile(dir / "raw.csv");
+  EXPECT_EQ(lineCount(relaxed), 3001);
+  EXPECT_EQ(lineCount(raw), 3001);
+  EXPECT_EQ(lineCount(readFile(dir / "eight.csv")), 3001);
+  EXPECT_NE(relaxed, raw);
+  EXPECT_NE(relaxed, readFile(dir / "eight.csv"));
+  const RunResult missing = runStipple(in + quoted(dir / "x.csv") + " --lut " + quoted(dir / "none.txt"));
+  EXPECT_NE(missing.exitCode, 0);
+  EXPECT_EQ(lineCount(missing.err), 1) << missing.err;
+  EXPECT_NE(missing.err.find("none.txt"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "x.csv"));
+}
+
+}  // namespace
+}  // namespace stipple::testing

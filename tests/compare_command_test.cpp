@@ -90,8 +90,8 @@ TEST(CompareCommand, UserKernelJoinsTheRun) {
 TEST(CompareCommand, BadRequestsAreOneLineErrors) {
   TempDir dir;
   const std::string input = cameraCrop(dir);
-  for (const std::string& args : {std::string(" --methods nonsense"), std::string(" --methods penrose-table"),
-                                  std::string(" --runs 0")}) {
+  for (const std::string& args : {std::string(" --methods nonsense"), std::string(" --methods penrose,penrose"),
+                                  std::string(" --runs 0"), std::string(" --lut no-such-table.txt")}) {
     const RunResult r = runStipple("compare " + quoted(input) + " -o " + quoted(dir / "out") + args);
     EXPECT_NE(r.exitCode, 0) << args;
     EXPECT_EQ(lineCount(r.err), 1) << args << ": " << r.err;

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <thread>
 
@@ -99,8 +100,7 @@ void addOptions(CLI::App& app, CommandLine& c) {
       ->group("Drawing");
   app.add_flag("--plotter", c.plotter, "Pen-plotter output: marks as paths in a short drawing order")
       ->group("Drawing");
-  auto* lut = app.add_option("--lut", c.lut, "Relaxation table file instead of the built-in one")
-                  ->check(CLI::ExistingFile)
+  auto* lut = app.add_option("--lut", c.lut, "Relaxation table: a file from 'stipple lut build', or builtin:8 / builtin:21")
                   ->group("Points");
   app.add_flag("--no-lut", c.noLut, "Do not relax the points (raw Penrose samples)")->excludes(lut)
       ->group("Points");
@@ -127,8 +127,7 @@ StippleJob jobFrom(const CommandLine& c) {
                                                                                           : ColorMode::Luminance;
   job.points = c.points;
   job.magnitude = c.magnitude;
-  job.lutPath = c.lut;
-  job.correction = !c.noLut;
+  if (c.noLut) job.correction = nullptr;
   job.invert = c.invert;
   job.saveImportancePath = c.saveImportance;
   job.output.style = c.style;
@@ -176,6 +175,8 @@ void reportJob(const std::string& input, const std::string& output, const Stippl
 int runStipple(const CommandLine& c) {
   if (c.inputs.empty()) throw UserError("no input image given (try 'stipple --help')");
   StippleJob job = jobFrom(c);
+  std::optional<CorrectionTable> table;
+  if (!c.lut.empty()) job.correction = &table.emplace(loadCorrectionTable(c.lut));
   const bool batch = c.inputs.size() > 1 || fs::is_directory(c.inputs[0]) || !c.shard.empty() ||
                      (!c.output.empty() && (fs::is_directory(c.output) || c.output.back() == '/'));
   std::vector<BatchItem> items = expandInputs(c.inputs, c.recursive);
@@ -232,13 +233,13 @@ int runStipple(const CommandLine& c) {
 int runCommandLine(int argc, char** argv) {
   CLI::App app{"stipple: blue-noise stippling of images by Penrose-tiling importance sampling\n"
                "(Ostromoukhov, Donohue and Jodoin, SIGGRAPH 2004), drawn to SVG, PDF or PNG."};
-  app.footer(kExamples);
   CommandLine c;
   addOptions(app, c);
   registerLightsCommand(app);
   registerListCommand(app);
   registerCompareCommand(app);
   registerLutCommand(app);
+  app.footer(kExamples);  // after the subcommands, which would inherit it
   try {
     app.parse(argc, argv);
     if (!app.get_subcommands().empty()) return 0;  // a subcommand ran in its callback

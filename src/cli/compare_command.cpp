@@ -1,4 +1,5 @@
 #include "cli/compare_command.hpp"
+#include "cli/lut_command.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -73,12 +74,9 @@ Selection chooseMethods(const CompareOptions& o, CompareSettings& settings, Corr
     if (!names.empty() && std::find(names.begin(), names.end(), settings.userKernel->name) == names.end())
       names.push_back(settings.userKernel->name);
   }
-  if (!o.lutPath.empty()) {
-    table = parseCorrectionTable(readText(o.lutPath));
-    settings.table = &table;
-  } else if (names.empty()) {
-    s.notes.push_back("penrose-table left out: the tool has no built-in correction table yet; give one with --lut FILE");
-  }
+  // penrose-table runs with the table the main command uses, unless --lut names another.
+  table = o.lutPath.empty() ? defaultCorrectionTable() : loadCorrectionTable(o.lutPath);
+  settings.table = &table;
   s.methods = selectMethods(settings, names);
   return s;
 }
@@ -142,7 +140,7 @@ void registerCompareCommand(CLI::App& app) {
   cmd->add_option("--filter", options->filters, "Importance filter NAME[=ARGS], repeatable, as for the main command");
   cmd->add_option("--kernel", options->kernelPath, "One more error diffusion from a JSON kernel file")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--lut", options->lutPath, "Correction table for the penrose-table method")->check(CLI::ExistingFile);
+  cmd->add_option("--lut", options->lutPath, "Correction table for the penrose-table method (default: the built-in one)");
   cmd->add_flag("--serpentine", options->serpentine, "Error diffusion scans rows alternately left and right");
   cmd->add_flag("--lloyd-from-random", options->lloydFromRandom, "Start Lloyd from white noise instead of Penrose");
   cmd->add_flag("--no-tone-curve", options->noToneCurve, "Skip the constant-patch tone reproduction test");

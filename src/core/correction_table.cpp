@@ -336,10 +336,10 @@ bool selectCorrected(std::vector<Sample>& candidates, size_t count, double rootS
 }  // namespace
 
 CorrectedSet sampleCountCorrected(const MaxPyramid& importance, size_t count, const SamplingDomain& domain,
-                                  const CorrectionTable* table) {
+                                  const CorrectionTable* table, unsigned threads) {
   CorrectedSet result;
   if (table == nullptr) {
-    SampleSet plain = sampleCount(importance, count, domain);
+    SampleSet plain = sampleCount(importance, count, domain, threads);
     result.samples = std::move(plain.samples);
     result.magnitude = plain.magnitude;
     return result;
@@ -351,7 +351,7 @@ CorrectedSet sampleCountCorrected(const MaxPyramid& importance, size_t count, co
   const double margin = 1.06 + 5 / std::sqrt(static_cast<double>(count));
   double magnitude = magnitudeForCount(integral, static_cast<double>(count), domain) * margin;
   for (int pass = 0;; ++pass) {
-    SampleSet set = sampleByMagnitude(importance, magnitude, domain);
+    SampleSet set = sampleByMagnitude(importance, magnitude, domain, threads);
     const bool exhausted = set.stats.depthLimitReached || pass >= 63;
     Selection sel;
     double exactMagnitude = set.magnitude;

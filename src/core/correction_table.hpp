@@ -85,6 +85,6 @@ struct CorrectedSet {
 // Exactly `count` corrected points inside the map (fewer only when it cannot
 // give that many); table == nullptr samples without correction.
 CorrectedSet sampleCountCorrected(const MaxPyramid& importance, size_t count, const SamplingDomain& domain,
-                                  const CorrectionTable* table);
+                                  const CorrectionTable* table, unsigned threads = 1);
 
 }  // namespace stipple

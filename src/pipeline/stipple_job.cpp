@@ -15,19 +15,46 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// Every point with value < m · I, each moved by the table; those moved out of
+// the map are dropped and counted.
+std::vector<Sample> samplesAtMagnitude(const MaxPyramid& pyramid, const ImportanceMap& map, const StippleJob& job,
+                                       StippleReport& report) {
+  SampleSet set = sampleByMagnitude(pyramid, *job.magnitude, map.domain, job.samplerThreads);
+  report.magnitude = set.magnitude;
+  if (!job.correction) return std::move(set.samples);
+  const Corrector correct(*job.correction, set.magnitude, set.rootScale);
+  std::vector<Sample> kept;
+  kept.reserve(set.samples.size());
+  for (Sample s : set.samples) {
+    s.position = correct(s);
+    if (s.position.x >= 0 && s.position.y >= 0 && s.position.x < map.width() && s.position.y < map.height())
+      kept.push_back(s);
+  }
+  report.dropped += set.samples.size() - kept.size();
+  return kept;
+}
+
+std::vector<Sample> samplesOfCount(const MaxPyramid& pyramid, const ImportanceMap& map, const StippleJob& job,
+                                   StippleReport& report) {
+  const size_t count = job.points.value_or(kDefaultPoints);
+  CorrectedSet set = sampleCountCorrected(pyramid, count, map.domain, job.correction, job.samplerThreads);
+  report.magnitude = set.magnitude;
+  report.dropped += set.dropped;
+  if (!set.samples.empty() && set.samples.size() < count)  // none at all has its own message
+    report.warnings.push_back("the importance map gives only " + std::to_string(set.samples.size()) +
+                              " points, not " + std::to_string(count));
+  return std::move(set.samples);
+}
+
 Layer sampleLayer(const ImportanceMap& map, const StippleJob& job, StippleReport& report) {
   const MaxPyramid pyramid(map.view());
-  SampleSet set = job.magnitude ? sampleByMagnitude(pyramid, *job.magnitude, map.domain, job.samplerThreads)
-                                : sampleCount(pyramid, job.points.value_or(kDefaultPoints), map.domain, job.samplerThreads);
-  report.magnitude = set.magnitude;
+  const std::vector<Sample> samples = job.magnitude ? samplesAtMagnitude(pyramid, map, job, report)
+                                                    : samplesOfCount(pyramid, map, job, report);
   Layer layer;
   layer.map = &map;
-  layer.points.reserve(set.samples.size());
-  for (const Sample& s : set.samples) layer.points.push_back({s.position, s.importance});
+  layer.points.reserve(samples.size());
+  for (const Sample& s : samples) layer.points.push_back({s.position, s.importance});
   report.points += layer.points.size();
-  if (job.points && set.samples.size() < *job.points)
-    report.warnings.push_back("the importance map gives only " + std::to_string(set.samples.size()) +
-                              " points, not " + std::to_string(*job.points));
   return layer;
 }
 

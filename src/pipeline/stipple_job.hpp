@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/correction_table.hpp"
 #include "io/importance_source.hpp"
 #include "render/drawing.hpp"
 
@@ -15,8 +16,9 @@ struct StippleJob {
   ImportanceOptions importance;
   std::optional<size_t> points;     // exactly this many per layer (default when neither is set)
   std::optional<double> magnitude;  // or: every point with value < m · I
-  std::string lutPath;              // empty: the embedded table
-  bool correction = true;           // --no-lut turns it off
+  // The relaxation table (section 6): the embedded one by default, nullptr for
+  // raw samples (--no-lut). Not owned.
+  const CorrectionTable* correction = &defaultCorrectionTable();
   OutputOptions output;
   std::string saveImportancePath;
   bool invert = false;              // white marks on black
