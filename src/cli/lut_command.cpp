@@ -50,14 +50,16 @@ const CorrectionTable* resolveCorrectionTable(CorrectionTableChoice& choice) {
 
 namespace {
 
-// UserError becomes a CLI11 error: one line on stderr and exit code 1.
+// UserError becomes one line on stderr and exit code 1 (CLI11 prints nothing
+// for a RuntimeError, so the message is written here).
 template <class Action>
 std::function<void()> reportingUserErrors(Action action) {
   return [action] {
     try {
       action();
     } catch (const UserError& e) {
-      throw CLI::RuntimeError(e.what(), 1);
+      std::cerr << "stipple: " << e.what() << "\n";
+      throw CLI::RuntimeError(1);
     }
   };
 }
