@@ -255,9 +255,8 @@ CorrectionTable learnCorrectionTable(const LutLearningSettings& settings, const 
   return table;
 }
 
-}  // namespace stipple
-
-namespace stipple {
+// ---------------------------------------------------------------------------
+// Measures of a table's effect (tests and `stipple lut report`)
 
 double meanDistanceToRelaxed(const Patch& patch, const CorrectionTable* table, const LutLearningSettings& settings) {
   const PatchSamples sampled = samplePatch(patch, table);

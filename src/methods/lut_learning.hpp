@@ -75,9 +75,8 @@ CorrectionTable learnCorrectionTable(const LutLearningSettings& settings, const 
 // The low-pass filter along i_v, ends mirrored.
 CorrectionTable smoothAlongImportance(const CorrectionTable& table, double smoothing);
 
-}  // namespace stipple
-
-namespace stipple {
+// ---------------------------------------------------------------------------
+// Measures of a table's effect (tests and `stipple lut report`)
 
 // How far the points of a fresh patch are from their Lloyd-relaxed positions:
 // mean |relaxed − sampled| / s_k over interior points. The table's purpose is
