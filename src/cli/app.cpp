@@ -44,8 +44,7 @@ struct CommandLine {
   std::string style = "dots";
   std::vector<std::string> styleOptions;
   bool plotter = false;
-  std::string lut;
-  bool noLut = false;
+  CorrectionTableChoice table;
   std::string saveImportance;
   bool recursive = false;
   std::string shard;
@@ -100,10 +99,9 @@ void addOptions(CLI::App& app, CommandLine& c) {
       ->group("Drawing");
   app.add_flag("--plotter", c.plotter, "Pen-plotter output: marks as paths in a short drawing order")
       ->group("Drawing");
-  auto* lut = app.add_option("--lut", c.lut, "Relaxation table: a file from 'stipple lut build', or builtin:8 / builtin:21")
-                  ->group("Points");
-  app.add_flag("--no-lut", c.noLut, "Do not relax the points (raw Penrose samples)")->excludes(lut)
-      ->group("Points");
+  addCorrectionTableOptions(app, c.table);
+  app.get_option("--lut")->group("Points");
+  app.get_option("--no-lut")->group("Points");
   app.add_option("--save-importance", c.saveImportance, "Also write the final importance map (.exr or .png)")
       ->group("Importance");
   app.add_option("-j,--threads", c.threads, "Threads: images at once in batch runs, else bands of one image (default: cores)")
@@ -118,7 +116,7 @@ void addOptions(CLI::App& app, CommandLine& c) {
   app.add_flag("-v,--verbose", c.verbosity, "Report counts and timings per image on stderr");
 }
 
-StippleJob jobFrom(const CommandLine& c) {
+StippleJob jobFrom(CommandLine& c) {
   StippleJob job;
   job.importance.filters = c.filters;
   if (c.gamma) job.importance.filters.push_back("gamma=" + std::to_string(*c.gamma));
@@ -127,7 +125,6 @@ StippleJob jobFrom(const CommandLine& c) {
                                                                                           : ColorMode::Luminance;
   job.points = c.points;
   job.magnitude = c.magnitude;
-  if (c.noLut) job.correction = nullptr;
   job.invert = c.invert;
   job.saveImportancePath = c.saveImportance;
   job.output.style = c.style;
@@ -172,11 +169,10 @@ void reportJob(const std::string& input, const std::string& output, const Stippl
             << r.sampleSeconds * 1e3 << " ms, draw " << r.drawSeconds * 1e3 << " ms\n";
 }
 
-int runStipple(const CommandLine& c) {
+int runStipple(CommandLine& c) {
   if (c.inputs.empty()) throw UserError("no input image given (try 'stipple --help')");
   StippleJob job = jobFrom(c);
-  std::optional<CorrectionTable> table;
-  if (!c.lut.empty()) job.correction = &table.emplace(loadCorrectionTable(c.lut));
+  job.correction = resolveCorrectionTable(c.table);
   const bool batch = c.inputs.size() > 1 || fs::is_directory(c.inputs[0]) || !c.shard.empty() ||
                      (!c.output.empty() && (fs::is_directory(c.output) || c.output.back() == '/'));
   std::vector<BatchItem> items = expandInputs(c.inputs, c.recursive);

@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "cli/lut_command.hpp"
 #include "io/image_input.hpp"
 #include "lights/environment_lights.hpp"
 #include "util/atomic_file.hpp"
@@ -21,7 +22,8 @@ namespace {
 struct LightsCommand {
   std::string input, output = "-", format, preview;
   size_t count = 300;
-  bool noLut = false, verbose = false, quiet = false;
+  CorrectionTableChoice table;
+  bool verbose = false, quiet = false;
   unsigned threads = 1;
 };
 
@@ -96,11 +98,11 @@ void writePreview(const cv::Mat& radiance, const LightsResult& r, const std::str
   file.commit();
 }
 
-void run(const LightsCommand& c) {
+void run(LightsCommand& c) {
   const cv::Mat radiance = readRadiance(c.input, c.quiet);
   LightsOptions options;
   options.count = c.count;
-  options.correction = !c.noLut;
+  options.correction = resolveCorrectionTable(c.table);
   options.threads = c.threads;
   const LightsResult r = environmentLights(radiance, options);
   if (r.lights.empty()) throw UserError(c.input + ": the map is black: no lights");
@@ -124,7 +126,7 @@ void registerLightsCommand(CLI::App& app) {
   sub->add_option("--format", command->format, "json, csv or pbrt (default: from the extension)")
       ->check(CLI::IsMember({"json", "csv", "pbrt"}));
   sub->add_option("--preview", command->preview, "Also write a PNG of the map with the lights marked");
-  sub->add_flag("--no-lut", command->noLut, "Raw Penrose samples, not relaxed by the table");
+  addCorrectionTableOptions(*sub, command->table);
   sub->add_option("-j,--threads", command->threads, "Threads for the sampler");
   sub->add_flag("-v,--verbose", command->verbose, "Report timings on stderr");
   sub->add_flag("-q,--quiet", command->quiet, "Only errors on stderr");

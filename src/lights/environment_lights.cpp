@@ -90,8 +90,7 @@ LightsResult environmentLights(const cv::Mat& radiance, const LightsOptions& opt
   const MaxPyramid pyramid({importance.ptr<float>(0), importance.cols, importance.rows,
                             static_cast<std::ptrdiff_t>(importance.step1())});
   const SamplingDomain domain = SamplingDomain::forImage(importance.cols, importance.rows);
-  const CorrectedSet set = sampleCountCorrected(pyramid, options.count, domain,
-                                                options.correction ? &defaultCorrectionTable() : nullptr, options.threads);
+  const CorrectedSet set = sampleCountCorrected(pyramid, options.count, domain, options.correction, options.threads);
   for (const Sample& s : set.samples)
     result.lights.push_back({latLongDirection(s.position.x, s.position.y, importance.cols, importance.rows),
                              s.position, {0, 0, 0}, 0});

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/correction_table.hpp"
 #include "core/geometry.hpp"
 
 namespace stipple {
@@ -26,7 +27,7 @@ struct EnvironmentLight {
 
 struct LightsOptions {
   size_t count = 300;
-  bool correction = true;   // relax with the embedded lookup table
+  const CorrectionTable* correction = &defaultCorrectionTable();  // relaxation table; nullptr: raw samples
   unsigned threads = 1;
 };
 
