@@ -18,8 +18,12 @@ AtomicFile::AtomicFile(fs::path target) : target_(std::move(target)) {
   const fs::path dir = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
   if (!fs::is_directory(dir)) throw UserError("output folder does not exist: " + dir.string());
   // Keep the extension last: libraries pick the format from it.
-  temporary_ = dir / ("." + target_.stem().string() + ".tmp" + std::to_string(getpid()) + "-" +
-                      std::to_string(counter++) + target_.extension().string());
+  // Built by appending: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string&&.
+  std::string name = ".";
+  name += target_.stem().string();
+  name += ".tmp" + std::to_string(getpid()) + "-" + std::to_string(counter++);
+  name += target_.extension().string();
+  temporary_ = dir / name;
 }
 
 AtomicFile::~AtomicFile() {
