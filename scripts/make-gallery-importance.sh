@@ -21,7 +21,8 @@ panel() {
   for f in "$@"; do args="$args --filter $f"; done
   # shellcheck disable=SC2086  # $args is a list of words on purpose
   "$STIPPLE" -q "$input" -o "$WORK/$name.png" -n 4000 --width 300px $args
-  oiiotool "$WORK/$name.png" --fill:color=1,1,1 300x18+0+0 \
+  # --ch 0,0,0: a grey PNG becomes three channels, so that the red label stays red.
+  oiiotool "$WORK/$name.png" --ch 0,0,0 --chnames R,G,B --fill:color=1,1,1 300x18+0+0 \
     --text:x=4:y=14:size=13:color=0.8,0,0:font=$FONT "$label" -o "$WORK/$name.png"
 }
 
