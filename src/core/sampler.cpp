@@ -143,25 +143,34 @@ SampleSet sampleByMagnitude(const MaxPyramid& importance, double magnitude, cons
   const double expected = expectedCount(importance.sum(), magnitude, domain);
   const int bands = bandCount(importance, expected);
   const int height = importance.base().height;
-  std::vector<std::vector<Sample>> parts(static_cast<size_t>(bands));
   std::vector<SamplingStats> stats(static_cast<size_t>(bands));
-  std::atomic<int> nextBand{0};
-  auto work = [&] {
-    for (int b; (b = nextBand++) < bands;) {
-      const double top = std::floor(static_cast<double>(height) * b / bands);
-      const double bottom = std::floor(static_cast<double>(height) * (b + 1) / bands);
-      auto& out = parts[static_cast<size_t>(b)];
-      out.reserve(static_cast<size_t>(std::min(1e8, 1.1 * expected / bands + 16)));
-      Traversal{importance, magnitude, domain.origin, top, bottom, out, stats[static_cast<size_t>(b)]}.run(root);
-    }
+  auto bandRows = [&](int b) {
+    return std::pair{std::floor(static_cast<double>(height) * b / bands),
+                     std::floor(static_cast<double>(height) * (b + 1) / bands)};
   };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < std::min<unsigned>(threads, static_cast<unsigned>(bands)); ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
-  if (bands == 1) {
-    set.samples = std::move(parts[0]);
+  const unsigned workers = std::min<unsigned>(threads, static_cast<unsigned>(bands));
+  if (workers <= 1) {
+    // One thread: the bands in order, straight into the result (no copy).
+    set.samples.reserve(static_cast<size_t>(std::min(1e8, 1.1 * expected + 16)));
+    for (int b = 0; b < bands; ++b) {
+      const auto [top, bottom] = bandRows(b);
+      Traversal{importance, magnitude, domain.origin, top, bottom, set.samples, stats[static_cast<size_t>(b)]}.run(root);
+    }
   } else {
+    std::vector<std::vector<Sample>> parts(static_cast<size_t>(bands));
+    std::atomic<int> nextBand{0};
+    auto work = [&] {
+      for (int b; (b = nextBand++) < bands;) {
+        const auto [top, bottom] = bandRows(b);
+        auto& out = parts[static_cast<size_t>(b)];
+        out.reserve(static_cast<size_t>(std::min(1e8, 1.1 * expected / bands + 16)));
+        Traversal{importance, magnitude, domain.origin, top, bottom, out, stats[static_cast<size_t>(b)]}.run(root);
+      }
+    };
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < workers; ++t) pool.emplace_back(work);
+    work();
+    for (std::thread& t : pool) t.join();
     size_t total = 0;
     for (const auto& part : parts) total += part.size();
     set.samples.reserve(total);
@@ -180,16 +189,18 @@ namespace {
 // Returns the magnitude of the kept set: the smallest rejected ratio.
 double keepSmallestRatios(std::vector<Sample>& samples, size_t count, double fallbackMagnitude) {
   if (samples.size() <= count) return fallbackMagnitude;
-  std::vector<double> ratios(samples.size());
-  for (size_t i = 0; i < samples.size(); ++i) ratios[i] = static_cast<double>(samples[i].value) / samples[i].importance;
-  std::vector<double> order = ratios;
+  auto ratioOf = [](const Sample& s) { return static_cast<double>(s.value) / s.importance; };
+  std::vector<double> order(samples.size());
+  for (size_t i = 0; i < samples.size(); ++i) order[i] = ratioOf(samples[i]);
   std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(count), order.end());
   const double firstRejected = order[count];
   const size_t below = static_cast<size_t>(
       std::count_if(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(count), [&](double r) { return r < firstRejected; }));
   size_t tiesToKeep = count - below, kept = 0;
   for (size_t i = 0; i < samples.size(); ++i) {
-    const bool keep = ratios[i] < firstRejected || (ratios[i] == firstRejected && tiesToKeep > 0 && tiesToKeep--);
+    // The same division as above, so the same double: no second array needed.
+    const double ratio = ratioOf(samples[i]);
+    const bool keep = ratio < firstRejected || (ratio == firstRejected && tiesToKeep > 0 && tiesToKeep--);
     if (keep) samples[kept++] = samples[i];
   }
   samples.resize(kept);
