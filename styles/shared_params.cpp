@@ -53,21 +53,25 @@ double toneArea(const StyleInput& input, double scale) {
 }
 
 // Coverage C(x) of stipple dots against x = density · dot area, measured by
-// rendering constant patches of Penrose samples (800² px, 5000 and 20000
-// points, averaged; tests/tone_reproduction_test.cpp checks the result). Equal
-// dots of the plain area rule cover C(t) where the darkness is t, less than t
-// once they overlap.
+// rendering constant patches (800² px, 5000 and 20000 points, averaged;
+// printed by ToneCalibration.DISABLED_PrintCoverage*, checked by
+// tests/tone_reproduction_test.cpp). Equal dots of the plain area rule cover
+// C(t) where the darkness is t, less than t once they overlap; how much less
+// depends on the points: raw Penrose samples overlap more than relaxed ones.
 constexpr double kCoverageX[] = {0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2, 1.4, 1.6, 1.8};
-constexpr double kCoverageC[] = {0,     0.0975, 0.1965, 0.2955, 0.394, 0.487, 0.576, 0.653,
-                                 0.719, 0.779,  0.832,  0.878,  0.909, 0.959, 0.991, 0.998};
+constexpr double kCoverageRaw[] = {0,     0.0975, 0.1965, 0.2955, 0.394, 0.487, 0.576, 0.653,
+                                   0.719, 0.779,  0.832,  0.878,  0.909, 0.959, 0.991, 0.998};
+constexpr double kCoverageRelaxed[] = {0,      0.0974, 0.1982, 0.2990, 0.3981, 0.4977, 0.5975, 0.6939,
+                                       0.7790, 0.8585, 0.9183, 0.9550, 0.9765, 0.9919, 0.9957, 0.9971};
 
 // Area factor C⁻¹(t) / t that makes the local coverage t instead of C(t).
-double overlapFactor(double t) {
+double overlapFactor(double t, bool relaxed) {
+  const double* c = relaxed ? kCoverageRelaxed : kCoverageRaw;
   constexpr size_t n = std::size(kCoverageX);
-  if (t <= kCoverageC[1]) return kCoverageX[1] / kCoverageC[1];
+  if (t <= c[1]) return kCoverageX[1] / c[1];
   for (size_t i = 1; i < n; ++i)
-    if (t <= kCoverageC[i]) {
-      const double f = (t - kCoverageC[i - 1]) / (kCoverageC[i] - kCoverageC[i - 1]);
+    if (t <= c[i]) {
+      const double f = (t - c[i - 1]) / (c[i] - c[i - 1]);
       return (kCoverageX[i - 1] + f * (kCoverageX[i] - kCoverageX[i - 1])) / t;
     }
   return kCoverageX[n - 1] / t;
@@ -97,7 +101,7 @@ std::vector<double> markAreas(const StyleInput& input, const StyleOptions& optio
   for (double x : t) meanT += x / static_cast<double>(t.size());
   const bool overlap = options.number("overlap") > 0;
   for (size_t i = 0; i < t.size(); ++i)
-    areas[i] = base * ((1 - m) + (meanT > 0 ? m * t[i] / meanT : m)) * (overlap ? overlapFactor(t[i]) : 1);
+    areas[i] = base * ((1 - m) + (meanT > 0 ? m * t[i] / meanT : m)) * (overlap ? overlapFactor(t[i], input.layer.relaxed) : 1);
   return areas;
 }
 

@@ -8,6 +8,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include "core/correction_table.hpp"
 #include "core/max_pyramid.hpp"
 #include "core/sampler.hpp"
 #include "render/drawing.hpp"
@@ -32,20 +33,23 @@ inline ImportanceMap photoLikeMap(int width, int height) {
   return map;
 }
 
-// Exactly n Penrose samples of the map (fewer if it cannot give them), the map kept by pointer.
-inline Layer sampledLayer(const ImportanceMap& map, size_t n) {
+// Exactly n Penrose samples of the map (fewer if it cannot give them), the map
+// kept by pointer; relaxed by the built-in table (what a user gets by default) or raw.
+inline Layer sampledLayer(const ImportanceMap& map, size_t n, bool relaxed = false) {
   const MaxPyramid pyramid(map.view());
   Layer layer;
   layer.map = &map;
-  for (const Sample& s : sampleCount(pyramid, n, map.domain).samples) layer.points.push_back({s.position, s.importance});
+  layer.relaxed = relaxed;
+  const CorrectedSet set = sampleCountCorrected(pyramid, n, map.domain, relaxed ? &defaultCorrectionTable() : nullptr);
+  for (const Sample& s : set.samples) layer.points.push_back({s.position, s.importance});
   return layer;
 }
 
-inline Drawing drawingOf(const ImportanceMap& map, size_t n) {
+inline Drawing drawingOf(const ImportanceMap& map, size_t n, bool relaxed = false) {
   Drawing d;
   d.width = map.width();
   d.height = map.height();
-  d.layers.push_back(sampledLayer(map, n));
+  d.layers.push_back(sampledLayer(map, n, relaxed));
   return d;
 }
 

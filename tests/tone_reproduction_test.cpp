@@ -15,28 +15,52 @@ double meanDarknessOfPng(const std::string& path) {
 }
 
 // Largest |rendered − g| over g = 0.1 … 0.9 on an 800 × 800 patch (docs/styles.md
-// lists the measured values): 20000 dots are 1–3.5 px in radius, 5000 dots 2–7 px.
-constexpr double kToneTolerance = 0.035;  // measured worst: 0.030
+// lists the measured values): 20000 dots are 1–3.5 px in radius, 5000 dots 2–7 px;
+// points relaxed by the built-in table (the default) and raw (--no-lut).
+constexpr double kRawTolerance = 0.035;      // measured worst: 0.030
+constexpr double kRelaxedTolerance = 0.015;  // measured worst: 0.009
 
-class ToneReproduction : public testing::TestWithParam<size_t> {};
+class ToneReproduction : public testing::TestWithParam<std::tuple<size_t, bool>> {};
 
 TEST_P(ToneReproduction, DefaultDotsFollowTheInputGrey) {
+  const auto [count, relaxed] = GetParam();
   double worst = 0;
   for (int step = 1; step <= 9; ++step) {
     const float g = 0.1f * static_cast<float>(step);
     const ImportanceMap map = fixtures::constantMap(800, 800, g);
-    const Drawing drawing = fixtures::drawingOf(map, GetParam());
+    const Drawing drawing = fixtures::drawingOf(map, count, relaxed);
     const std::string path = fixtures::temporaryPath("tone.png");
     writeDrawing(drawing, path, {});
     const double rendered = meanDarknessOfPng(path);
     worst = std::max(worst, std::abs(rendered - g));
-    EXPECT_NEAR(rendered, g, kToneTolerance) << "grey " << g;
-    std::printf("%zu dots, grey %.1f -> rendered %.4f\n", GetParam(), g, rendered);
+    EXPECT_NEAR(rendered, g, relaxed ? kRelaxedTolerance : kRawTolerance) << "grey " << g;
+    std::printf("%zu %s dots, grey %.1f -> rendered %.4f\n", count, relaxed ? "relaxed" : "raw", g, rendered);
   }
   RecordProperty("largest_tone_error", std::to_string(worst));
 }
 
-INSTANTIATE_TEST_SUITE_P(DotCounts, ToneReproduction, testing::Values(5000, 20000));
+INSTANTIATE_TEST_SUITE_P(DotCounts, ToneReproduction,
+                         testing::Combine(testing::Values(size_t{5000}, size_t{20000}), testing::Bool()));
+
+// How the coverage table of styles/shared_params.cpp is measured: equal dots of
+// the plain area rule (overlap=0) at x = density · dot area, on 800² patches of
+// raw and of relaxed points, 5000 and 20000 dots averaged. Run with
+// --gtest_also_run_disabled_tests --gtest_filter='*PrintCoverage*'.
+TEST(ToneCalibration, DISABLED_PrintCoverageOfDots) {
+  for (bool relaxed : {false, true})
+  for (double x : {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2, 1.4, 1.6, 1.8}) {
+    double coverage = 0;
+    for (size_t n : {5000u, 20000u}) {
+      const ImportanceMap map = fixtures::constantMap(800, 800, static_cast<float>(std::min(x, 1.0)));
+      OutputOptions o;
+      o.styleOptions = {"overlap=0", "size=" + std::to_string(std::max(x, 1.0))};
+      const std::string path = fixtures::temporaryPath("calibration.png");
+      writeDrawing(fixtures::drawingOf(map, n, relaxed), path, o);
+      coverage += meanDarknessOfPng(path) / 2;
+    }
+    std::printf("%s x %.1f coverage %.4f\n", relaxed ? "relaxed" : "raw", x, coverage);
+  }
+}
 
 }  // namespace
 }  // namespace stipple

@@ -52,6 +52,7 @@ Layer sampleLayer(const ImportanceMap& map, const StippleJob& job, StippleReport
                                                     : samplesOfCount(pyramid, map, job, report);
   Layer layer;
   layer.map = &map;
+  layer.relaxed = job.correction != nullptr;
   layer.points.reserve(samples.size());
   for (const Sample& s : samples) layer.points.push_back({s.position, s.importance});
   report.points += layer.points.size();

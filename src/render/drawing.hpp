@@ -17,6 +17,7 @@ struct Stipple {
 struct Layer {
   const ImportanceMap* map = nullptr;  // for styles that look at image structure
   std::vector<Stipple> points;
+  bool relaxed = false;  // moved by the relaxation table: such points overlap less (the tone rule)
 };
 
 struct Drawing {
