@@ -143,7 +143,18 @@ TEST(CompareCommand, PenroseTableRunsWithAGivenTable) {
   EXPECT_EQ(rows[2][0], "penrose-table");
   const size_t marks = column(rows[0], "marks"), psnr = column(rows[0], "psnr_db");
   EXPECT_EQ(rows[1][marks], rows[2][marks]);
-  EXPECT_EQ(rows[1][psnr], rows[2][psnr]) << "a zero table changes no point";
+  EXPECT_FALSE(rows[2][psnr].empty());
+  // A zero table changes no point (the drawings differ: relaxed layers get
+  // their own tone rule), as the main job's CSV shows.
+  auto positions = [](const std::string& csv) {
+    std::string xy;
+    std::istringstream in(csv);
+    for (std::string line; std::getline(in, line);) xy += line.substr(0, line.rfind(',')) + "\n";
+    return xy;
+  };
+  ASSERT_EQ(runStipple(quoted(input) + " -n 500 --lut " + quoted(dir / "zero.lut") + " -o " + quoted(dir / "a.csv")).exitCode, 0);
+  ASSERT_EQ(runStipple(quoted(input) + " -n 500 --no-lut -o " + quoted(dir / "b.csv")).exitCode, 0);
+  EXPECT_EQ(positions(readFile(dir / "a.csv")), positions(readFile(dir / "b.csv")));
 }
 
 }  // namespace

@@ -48,7 +48,9 @@ std::vector<Vec2> cdfPoints(const MethodInput& in, CdfSampler sampler, uint32_t 
   return sampler(InverseCdf(in.darkness), in.points, seed);
 }
 
-MethodOutput stippleOutput(std::vector<Vec2> points) { return {std::move(points), {}}; }
+MethodOutput stippleOutput(std::vector<Vec2> points, bool relaxed = false) {
+  return {std::move(points), {}, relaxed};
+}
 
 std::vector<Vec2> lloydPoints(const MethodInput& in, int iterations, bool fromRandom, uint32_t seed) {
   std::vector<Vec2> points = fromRandom ? cdfPoints(in, whiteNoiseCdfPoints, seed) : penrosePoints(in);
@@ -84,7 +86,7 @@ void addStippling(std::vector<CompareMethod>& methods, const CompareSettings& s)
     const CorrectionTable* table = s.table;
     methods.push_back({kTableName, "Penrose sampling with the corrective-vector lookup table (section 6)",
                        MethodFamily::Stippling, "correction=table bins=" + std::to_string(table->importanceBins),
-                       [table](const MethodInput& in) { return stippleOutput(correctedPenrosePoints(in, *table)); }});
+                       [table](const MethodInput& in) { return stippleOutput(correctedPenrosePoints(in, *table), true); }});
   }
   const char* start = s.lloydFromRandom ? "white-noise" : "penrose";
   for (int k : kLloydIterations)
@@ -92,7 +94,7 @@ void addStippling(std::vector<CompareMethod>& methods, const CompareSettings& s)
                        "weighted Lloyd relaxation (Secord 2002 stippling), " + std::to_string(k) + " iterations",
                        MethodFamily::Stippling, "iterations=" + std::to_string(k) + " start=" + start,
                        [k, random = s.lloydFromRandom, seed = s.seed](const MethodInput& in) {
-                         return stippleOutput(lloydPoints(in, k, random, seed));
+                         return stippleOutput(lloydPoints(in, k, random, seed), true);
                        }});
 }
 

@@ -27,6 +27,7 @@ struct MethodInput {
 struct MethodOutput {
   std::vector<Vec2> points;
   cv::Mat halftone;  // CV_32FC1, 0 or 1; empty for stipples
+  bool relaxed = false;  // relaxed points (table or Lloyd): drawn with the tone rule for relaxed layers
   bool isStipple() const { return halftone.empty(); }
 };
 

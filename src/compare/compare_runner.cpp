@@ -71,6 +71,7 @@ cv::Mat renderedDarkness(const MethodOutput& output, const MethodInput& input) {
   drawing.height = input.darkness.rows;
   Layer& layer = drawing.layers.emplace_back();
   layer.map = &map;
+  layer.relaxed = output.relaxed;
   layer.points.reserve(output.points.size());
   for (const Vec2& p : output.points)
     layer.points.push_back({p, input.darkness.at<float>(static_cast<int>(p.y), static_cast<int>(p.x))});
