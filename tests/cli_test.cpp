@@ -143,11 +143,6 @@ TEST(Cli, BadOptionValuesAreOneLineErrors) {
   EXPECT_TRUE(dir.files().empty());
 }
 
-}  // namespace
-}  // namespace stipple::testing
-
-namespace stipple::testing {
-namespace {
 
 TEST(CliBatch, FoldersShardsAndSkipExisting) {
   TempDir dir;
@@ -191,11 +186,6 @@ TEST(CliBatch, OneBadImageDoesNotStopTheOthers) {
   EXPECT_FALSE(fs::exists(dir / "out/bad.csv"));
 }
 
-}  // namespace
-}  // namespace stipple::testing
-
-namespace stipple::testing {
-namespace {
 
 TEST(CliExtremes, OnePixelImageAndAllWhiteImage) {
   TempDir dir;
@@ -210,11 +200,6 @@ TEST(CliExtremes, OnePixelImageAndAllWhiteImage) {
   EXPECT_EQ(lineCount(white.err), 1);
 }
 
-}  // namespace
-}  // namespace stipple::testing
-
-namespace stipple::testing {
-namespace {
 
 TEST(CliImportance, SaveImportanceWritesOneFilePerInk) {
   TempDir dir;
@@ -230,11 +215,6 @@ TEST(CliImportance, SaveImportanceWritesOneFilePerInk) {
   EXPECT_TRUE(fs::exists(dir / "grey.png"));
 }
 
-}  // namespace
-}  // namespace stipple::testing
-
-namespace stipple::testing {
-namespace {
 
 TEST(CliRelaxation, DefaultTableMovesPointsAndKeepsTheCount) {
   TempDir dir;

@@ -289,3 +289,28 @@ TEST(CorrectionTable, CorrectorAgreesWithCorrectedPosition) {
 
 }  // namespace
 }  // namespace stipple
+
+namespace stipple {
+namespace {
+
+TEST(CorrectionTable, CorrectEveryMovesEachPointAndDropsThoseLeavingTheMap) {
+  const SampleSet set = someSamples();
+  const CorrectionTable& table = defaultCorrectionTable();
+  const CorrectedSet corrected = correctEvery(set, table, 200, 200);
+  std::vector<Vec2> inside;
+  for (const Sample& s : set.samples) {
+    const Vec2 p = correctedPosition(s, set.magnitude, set.rootScale, table);
+    if (p.x >= 0 && p.y >= 0 && p.x < 200 && p.y < 200) inside.push_back(p);
+  }
+  ASSERT_EQ(corrected.samples.size(), inside.size());
+  EXPECT_EQ(corrected.samples.size() + corrected.dropped, set.samples.size());
+  EXPECT_GT(corrected.dropped, 0u) << "border points leave the map";
+  for (size_t i = 0; i < inside.size(); ++i) {
+    EXPECT_NEAR(corrected.samples[i].position.x, inside[i].x, 1e-9);
+    EXPECT_NEAR(corrected.samples[i].position.y, inside[i].y, 1e-9);
+  }
+  EXPECT_EQ(corrected.magnitude, set.magnitude);
+}
+
+}  // namespace
+}  // namespace stipple

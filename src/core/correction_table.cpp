@@ -335,6 +335,22 @@ bool selectCorrected(std::vector<Sample>& candidates, size_t count, double rootS
 
 }  // namespace
 
+CorrectedSet correctEvery(SampleSet set, const CorrectionTable& table, int width, int height) {
+  const Rect image{0, 0, static_cast<double>(width), static_cast<double>(height)};
+  const Corrector correct(table, set.magnitude, set.rootScale);
+  CorrectedSet result;
+  result.magnitude = set.magnitude;
+  size_t kept = 0;
+  for (Sample& s : set.samples) {
+    s.position = correct(s);
+    if (image.contains(s.position)) set.samples[kept++] = s;
+  }
+  result.dropped = set.samples.size() - kept;
+  set.samples.resize(kept);
+  result.samples = std::move(set.samples);
+  return result;
+}
+
 CorrectedSet sampleCountCorrected(const MaxPyramid& importance, size_t count, const SamplingDomain& domain,
                                   const CorrectionTable* table, unsigned threads) {
   CorrectedSet result;

@@ -82,6 +82,11 @@ struct CorrectedSet {
   size_t dropped = 0;           // corrected points that left the image, replaced to keep the count
 };
 
+// Every point of `set` moved by the table at the set's magnitude; those that
+// leave [0,width) x [0,height) are dropped and counted (for `-m`, where no
+// count has to be kept).
+CorrectedSet correctEvery(SampleSet set, const CorrectionTable& table, int width, int height);
+
 // Exactly `count` corrected points inside the map (fewer only when it cannot
 // give that many); table == nullptr samples without correction.
 CorrectedSet sampleCountCorrected(const MaxPyramid& importance, size_t count, const SamplingDomain& domain,

@@ -22,16 +22,9 @@ std::vector<Sample> samplesAtMagnitude(const MaxPyramid& pyramid, const Importan
   SampleSet set = sampleByMagnitude(pyramid, *job.magnitude, map.domain, job.samplerThreads);
   report.magnitude = set.magnitude;
   if (!job.correction) return std::move(set.samples);
-  const Corrector correct(*job.correction, set.magnitude, set.rootScale);
-  std::vector<Sample> kept;
-  kept.reserve(set.samples.size());
-  for (Sample s : set.samples) {
-    s.position = correct(s);
-    if (s.position.x >= 0 && s.position.y >= 0 && s.position.x < map.width() && s.position.y < map.height())
-      kept.push_back(s);
-  }
-  report.dropped += set.samples.size() - kept.size();
-  return kept;
+  CorrectedSet corrected = correctEvery(std::move(set), *job.correction, map.width(), map.height());
+  report.dropped += corrected.dropped;
+  return std::move(corrected.samples);
 }
 
 std::vector<Sample> samplesOfCount(const MaxPyramid& pyramid, const ImportanceMap& map, const StippleJob& job,
