@@ -277,7 +277,7 @@ TEST(CorrectionTable, CorrectorAgreesWithCorrectedPosition) {
     const SampleSet set = someSamples(magnitude);
     for (int bins : {8, 21}) {
       const CorrectionTable& table = *shippedCorrectionTable(bins);
-      const Corrector correct(table, set.magnitude, set.rootScale);
+      Corrector correct(table, set.magnitude, set.rootScale);
       for (const Sample& s : set.samples) {
         const Vec2 a = correct(s), b = correctedPosition(s, set.magnitude, set.rootScale, table);
         EXPECT_NEAR(a.x, b.x, 1e-9);
@@ -292,6 +292,55 @@ TEST(CorrectionTable, CorrectorAgreesWithCorrectedPosition) {
 
 namespace stipple {
 namespace {
+
+// The D top digits of the 2k-digit code from the Zeckendorf digits of the value
+// (the value holds every digit), as structuralClass computed them before the
+// sampler kept 16 digits at birth.
+int structuralClassFromValue(const Sample& sample, const LocalFrame& frame, int digits) {
+  uint64_t rest = sample.value;
+  int index = 0;
+  const int top = 2 * frame.level;
+  for (int position = top; position > top - digits && position >= 1; --position) {
+    const uint64_t weight = fibonacci(position + 1);
+    if (weight <= rest) {
+      rest -= weight;
+      index += static_cast<int>(fibonacci(position - (top - digits) + 1));
+    }
+  }
+  return index;
+}
+
+TEST(CorrectionTable, StructuralClassFromTheBirthDigitsMatchesTheValuesDigits) {
+  for (double magnitude : {300.0, 20000.0, 31000.0, 2e6}) {
+    const SampleSet set = someSamples(magnitude);
+    ASSERT_GT(set.samples.size(), 10u);
+    for (const Sample& s : set.samples) {
+      const LocalFrame f = localFrame(s, set.magnitude, set.rootScale);
+      for (int digits = 6; digits <= kMaxStructuralDigits; digits += 2)
+        ASSERT_EQ(structuralClass(s, f, digits), structuralClassFromValue(s, f, digits)) << digits << " " << s.value;
+    }
+  }
+}
+
+TEST(CorrectionTable, CorrectorAgreesWithCorrectedPositionOnVaryingImportance) {
+  // Thousands of distinct importance values, so the corrector's memory of
+  // recent values collides and is overwritten; and a magnitude below the set's,
+  // so some points sit above T and are clamped to their birth level.
+  std::vector<float> ramp(400 * 300);
+  for (size_t i = 0; i < ramp.size(); ++i) ramp[i] = 0.02f + 0.98f * static_cast<float>(i % 400 * 300 + i / 400) / 120000.0f;
+  const MaxPyramid pyramid(ImportanceView{ramp.data(), 400, 300, 400});
+  const SampleSet set = sampleByMagnitude(pyramid, 200000, SamplingDomain::forImage(400, 300));
+  ASSERT_GT(set.samples.size(), 5000u);
+  for (const CorrectionTable* table : {shippedCorrectionTable(8), shippedCorrectionTable(21)})
+    for (double magnitude : {set.magnitude, 0.7 * set.magnitude}) {
+      Corrector correct(*table, magnitude, set.rootScale);
+      for (const Sample& s : set.samples) {
+        const Vec2 a = correct(s), b = correctedPosition(s, magnitude, set.rootScale, *table);
+        ASSERT_NEAR(a.x, b.x, 1e-9) << s.value << " " << s.importance;
+        ASSERT_NEAR(a.y, b.y, 1e-9);
+      }
+    }
+}
 
 TEST(CorrectionTable, CorrectEveryMovesEachPointAndDropsThoseLeavingTheMap) {
   const SampleSet set = someSamples();

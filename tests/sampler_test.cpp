@@ -113,6 +113,19 @@ TEST(Sampler, PruningIsExactAgainstBruteForce) {
   EXPECT_LT(pruned.stats.trianglesVisited, 4 * pruned.samples.size()) << "visits grow with points emitted";
 }
 
+TEST(Sampler, VisitsLittleMoreThanOneTrianglePerPoint) {
+  // Pruning on t.value + F_{2L+2} (docs/sampler.md) rather than F_{2L+2} alone:
+  // 1.10 to 1.28 triangles per point from 3000 to 3 million points (measured);
+  // the doc's bound visits 1.6 to 3.4.
+  const Map grey(256, 256, 0.5f);
+  const MaxPyramid pyramid(grey.view());
+  const SamplingDomain domain = SamplingDomain::forImage(256, 256);
+  for (double count : {3e3, 1e4, 3e4, 1e5, 3e5, 1e6, 3e6}) {
+    const SampleSet set = sampleByMagnitude(pyramid, magnitudeForCount(pyramid.sum(), count, domain), domain);
+    EXPECT_LT(static_cast<double>(set.stats.trianglesVisited), 1.35 * static_cast<double>(set.samples.size())) << count;
+  }
+}
+
 TEST(Sampler, BandsAndThreadsDoNotChangeTheSet) {
   // About 400 000 points: traversed as four bands of rows.
   const Map image = smoothTestImage(300, 200);
@@ -263,7 +276,7 @@ TEST(Tiling, PointChildMatchesSubdivide) {
     std::array<Tile, 4> children;
     const int n = subdivide(parent, children);
     Tile point;
-    const bool has = pointChild(parent, vertices(parent), point);
+    const bool has = pointChild(parent, point);
     ASSERT_EQ(has, isPointTile(children[static_cast<size_t>(n - 1)].type));
     if (!has) continue;
     const Tile& expected = children[static_cast<size_t>(n - 1)];

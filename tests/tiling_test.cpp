@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 #include <vector>
@@ -54,6 +56,20 @@ TEST(Fibonacci, LocalLevelFromTable) {
       EXPECT_EQ(localLevel(std::nextafter(f, 0.0)), k - 1) << k;
     }
   }
+}
+
+TEST(Fibonacci, LocalLevelByOctaveMatchesTheSearch) {
+  // The octave lookup against the plain search, on every level start and its
+  // neighbours, octave edges, a log-uniform sweep, and the degenerate cases.
+  std::vector<double> thresholds{0.0, -1.0, 0.999, std::nan(""), std::numeric_limits<double>::infinity(), 1e300};
+  for (int k = 0; k <= 46; ++k) {
+    const double f = static_cast<double>(fibonacci(std::min(2 * k, kLargestFibonacciIndex)));
+    for (double t : {f, std::nextafter(f, 0.0), std::nextafter(f, 1e308), f - 1, f + 1}) thresholds.push_back(t);
+  }
+  for (int e = 0; e < 70; ++e)
+    for (double t : {std::ldexp(1.0, e), std::nextafter(std::ldexp(1.0, e), 0.0)}) thresholds.push_back(t);
+  for (double t = 0.5; t < 1e21; t *= 1.0137) thresholds.push_back(t);
+  for (double t : thresholds) EXPECT_EQ(localLevel(t), detail::localLevelBySearch(t)) << t;
 }
 
 TEST(Tiling, DirectionTable) {

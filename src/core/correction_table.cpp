@@ -1,6 +1,7 @@
 #include "core/correction_table.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -14,6 +15,8 @@ namespace stipple {
 namespace {
 
 const double kLogPhiSquared = 2 * std::log(kPhi);
+constexpr int kRecentImportanceBits = 10;
+constexpr size_t kRecentImportanceValues = size_t{1} << kRecentImportanceBits;
 
 // Where T sits inside level `level`, in [0, 1): frac(log_{φ²}(1 + √5·T)) of
 // section 6, measured against the level the frame uses, so that i_v and the
@@ -35,21 +38,16 @@ int importanceIndexAtLevel(double threshold, int level, int bins) {
   return binOf(positionInLevel(threshold, level), bins);
 }
 
-int structuralClass(const Sample& sample, const LocalFrame& frame, int digits) {
-  if (digits == kPaperStructuralDigits) return frame.structure;  // kept by the sampler as it descends
-  // Greedy Zeckendorf digits from position 2k down (value < F_{2k+2}, so the
-  // greedy start is valid); the digit at position i weighs F_{i+1}.
-  uint64_t rest = sample.value;
+int zeckendorfIndex(unsigned code) {
   int index = 0;
-  const int top = 2 * frame.level;
-  for (int position = top; position > top - digits && position >= 1; --position) {
-    const uint64_t weight = fibonacci(position + 1);
-    if (weight <= rest) {
-      rest -= weight;
-      index += static_cast<int>(fibonacci(position - (top - digits) + 1));
-    }
-  }
+  for (int bit = 0; code != 0; ++bit, code >>= 1)
+    if (code & 1u) index += static_cast<int>(fibonacci(bit + 2));
   return index;
+}
+
+int structuralClass(const Sample& sample, const LocalFrame& frame, int digits) {
+  if (digits == kPaperStructuralDigits) return frame.structure;
+  return zeckendorfIndex(topDigitsAtFrame(sample.birthDigits, frame.level - sample.birthLevel, digits));
 }
 
 int coarserStructuralClass(int index, int digits, int coarserDigits) {
@@ -72,24 +70,56 @@ Vec2 correctedPosition(const Sample& sample, double magnitude, double rootScale,
 }
 
 Corrector::Corrector(const CorrectionTable& table, double magnitude, double rootScale)
-    : table_(table), magnitude_(magnitude), rootScale_(rootScale) {
+    : table_(table), offsets_(table.offsets.data()), classes_(table.structuralClasses()), magnitude_(magnitude) {
   const int bins = table.importanceBins;
-  binStarts_.reserve(static_cast<size_t>(kDeepestLevel + 1) * static_cast<size_t>(std::max(bins - 1, 0)));
+  while (startsPerLevel_ < bins) startsPerLevel_ *= 2;  // room for bins − 1 starts, padded by +inf
+  binStarts_.assign(static_cast<size_t>(kDeepestLevel + 1) * static_cast<size_t>(startsPerLevel_),
+                    std::numeric_limits<double>::infinity());
   // The inverse of positionInLevel: T = (φ^{2(k + b/n)} − 1) / √5.
   for (int level = 0; level <= kDeepestLevel; ++level)
     for (int b = 1; b < bins; ++b)
-      binStarts_.push_back(std::expm1(kLogPhiSquared * (level + static_cast<double>(b) / bins)) / std::sqrt(5.0));
+      binStarts_[static_cast<size_t>(level * startsPerLevel_ + b - 1)] =
+          std::expm1(kLogPhiSquared * (level + static_cast<double>(b) / bins)) / std::sqrt(5.0);
+  classOfCode_.resize(size_t{1} << table.structuralDigits);
+  for (unsigned code = 0; code < classOfCode_.size(); ++code) classOfCode_[code] = static_cast<uint16_t>(zeckendorfIndex(code));
+  for (int level = 0; level <= kDeepestLevel; ++level) scales_.push_back(rootScale * inversePhiPower(level));
+  recent_.assign(kRecentImportanceValues, {std::numeric_limits<float>::quiet_NaN(), 0, 0});  // NaN matches nothing
 }
 
 int Corrector::binAt(double threshold, int level) const {
-  const auto first = binStarts_.begin() + static_cast<std::ptrdiff_t>(level) * (table_.importanceBins - 1);
-  return static_cast<int>(std::upper_bound(first, first + (table_.importanceBins - 1), threshold) - first);
+  // The number of bin starts at or below T, by halving a power-of-two range:
+  // a fixed number of steps the compiler turns into conditional moves.
+  const double* starts = binStarts_.data() + static_cast<std::ptrdiff_t>(level) * startsPerLevel_;
+  int passed = 0;
+  for (int half = startsPerLevel_ / 2; half >= 1; half /= 2)
+    if (starts[passed + half - 1] <= threshold) passed += half;
+  return passed;
 }
 
-Vec2 Corrector::operator()(const Sample& sample) const {
-  const LocalFrame frame = localFrame(sample, magnitude_, rootScale_);
-  const Vec2 offset = table_.at(binAt(frame.threshold, frame.level), structuralClass(sample, frame, table_.structuralDigits));
-  return sample.position + frame.scale * (offset.x * direction(frame.dir) + offset.y * direction(frame.dir + 5));
+Corrector::LevelAndBin Corrector::levelAndBin(float importance) {
+  const uint32_t bits = std::bit_cast<uint32_t>(importance);
+  LevelAndBin& slot = recent_[(bits * 2654435761u) >> (32 - kRecentImportanceBits)];
+  if (slot.importance != importance) {
+    const double threshold = magnitude_ * importance;  // as localFrame computes it
+    const int level = localLevel(threshold);
+    slot = {importance, static_cast<int16_t>(level), static_cast<int16_t>(binAt(threshold, level))};
+  }
+  return slot;
+}
+
+Vec2 Corrector::operator()(const Sample& s) {
+  // localFrame's frame, built from cached pieces (a test checks they agree).
+  LevelAndBin frame = levelAndBin(s.importance);
+  if (frame.level < s.birthLevel) {  // only replacement points lie above T
+    frame.level = s.birthLevel;
+    frame.bin = static_cast<int16_t>(binAt(magnitude_ * s.importance, s.birthLevel));
+  }
+  const int steps = frame.level - s.birthLevel;
+  const auto dir = static_cast<size_t>(frameDirection(s.birthDir, steps));
+  const int structure = classOfCode_[topDigitsAtFrame(s.birthDigits, steps, table_.structuralDigits)];
+  const Vec2 offset = offsets_[frame.bin * classes_ + structure];
+  // dir is in 0..19 and the direction table runs twice round: no modulo.
+  return s.position + scales_[static_cast<size_t>(frame.level)] * (offset.x * kDirections[dir] + offset.y * kDirections[dir + 5]);
 }
 
 // ---------------------------------------------------------------------------
@@ -268,7 +298,7 @@ CorrectionTable parseCorrectionTable(std::string_view text) { return TableParser
 // 3. the first N candidates are corrected; those that leave the image are
 //    dropped, and the next candidates in ratio order are corrected with the
 //    same m (their local level clamped to their birth level by localFrame) and
-//    kept if inside, until N are kept.
+//    kept if inside, until N are kept. They come after the others.
 
 namespace {
 
@@ -279,65 +309,97 @@ struct RatioKey {
   bool operator<(const RatioKey& o) const { return ratio < o.ratio || (ratio == o.ratio && value < o.value); }
 };
 
-RatioKey ratioKey(const Sample& s, size_t index) {
-  return {static_cast<double>(s.value) / s.importance, s.value, static_cast<uint32_t>(index)};
-}
+double ratioOf(const Sample& s) { return static_cast<double>(s.value) / s.importance; }
 
-std::vector<RatioKey> ratioKeys(const std::vector<Sample>& samples) {
-  std::vector<RatioKey> keys(samples.size());
-  for (size_t i = 0; i < samples.size(); ++i) keys[i] = ratioKey(samples[i], i);
-  return keys;
-}
-
-struct Selection {
-  std::vector<uint8_t> kept;  // per candidate
-  size_t keptCount = 0;
-  size_t dropped = 0;
+// Keys of the candidates that compete for the last of the N places: those at
+// or above a cut below which every candidate is surely admitted.
+struct Contenders {
+  std::vector<RatioKey> keys;
+  double cut = 0;
+  size_t surelyAdmitted = 0;
 };
 
-// Corrects one candidate in place; keeps it if it stays inside.
-void correctOne(std::vector<Sample>& candidates, size_t index, const Corrector& correct, Rect image, Selection& sel) {
-  Sample& s = candidates[index];
-  s.position = correct(s);
-  if (image.contains(s.position)) {
-    sel.kept[index] = 1;
-    ++sel.keptCount;
-  } else {
-    ++sel.dropped;
+Contenders findContenders(const std::vector<Sample>& candidates, size_t count, double candidateMagnitude) {
+  Contenders c;
+  c.cut = surelyAdmittedRatio(candidates.size(), count, candidateMagnitude);
+  c.keys.reserve(candidates.size() - std::min(candidates.size(), count) + count / 16 + 16);
+  for (size_t i = 0; i < candidates.size(); ++i) {
+    const double r = ratioOf(candidates[i]);
+    if (r < c.cut)
+      ++c.surelyAdmitted;
+    else
+      c.keys.push_back({r, candidates[i].value, static_cast<uint32_t>(i)});
+  }
+  if (c.surelyAdmitted > count) {  // the cut was too high: every candidate contends
+    c = {};
+    for (size_t i = 0; i < candidates.size(); ++i)
+      c.keys.push_back({ratioOf(candidates[i]), candidates[i].value, static_cast<uint32_t>(i)});
+  }
+  return c;
+}
+
+// Corrects the spares in ratio order, appending those that stay inside, until
+// `samples` holds `count`; counts the ones that leave.
+void replaceDropped(std::vector<Sample>& samples, std::vector<Sample>& spares, size_t count, Corrector& correct,
+                    Rect image, size_t& dropped) {
+  std::vector<RatioKey> keys(spares.size());
+  for (size_t i = 0; i < spares.size(); ++i) keys[i] = {ratioOf(spares[i]), spares[i].value, static_cast<uint32_t>(i)};
+  size_t next = 0;
+  while (samples.size() < count && next < keys.size()) {
+    // Order only as many as are likely needed (drops are rare).
+    const size_t want = std::min(keys.size(), next + 2 * (count - samples.size()) + 16);
+    std::partial_sort(keys.begin() + static_cast<std::ptrdiff_t>(next), keys.begin() + static_cast<std::ptrdiff_t>(want),
+                      keys.end());
+    for (; next < want && samples.size() < count; ++next) {
+      Sample s = spares[keys[next].index];
+      s.position = correct(s);
+      if (image.contains(s.position))
+        samples.push_back(s);
+      else
+        ++dropped;
+    }
   }
 }
 
-// Steps 2 and 3 of the rule; false when the candidates ran out before N were kept.
-bool selectCorrected(std::vector<Sample>& candidates, size_t count, double rootScale, const CorrectionTable& table,
-                     Rect image, Selection& sel, double& magnitude) {
-  std::vector<RatioKey> keys = ratioKeys(candidates);
-  const auto nth = keys.begin() + static_cast<std::ptrdiff_t>(count);
-  std::nth_element(keys.begin(), nth, keys.end());
-  const RatioKey firstRejected = keys[count];
-  magnitude = firstRejected.ratio;
-  const Corrector correct(table, magnitude, rootScale);
-  sel.kept.assign(candidates.size(), 0);
-  // The first N in candidate order, not key order: the candidates are then
-  // read in sequence (key order jumps around memory and cost more than the correction).
-  for (size_t i = 0; i < candidates.size(); ++i)
-    if (ratioKey(candidates[i], i) < firstRejected) correctOne(candidates, i, correct, image, sel);
-  size_t next = count;
-  while (sel.keptCount < count && next < keys.size()) {
-    // Order only as many of the rest as are likely needed (drops are rare).
-    const size_t want = std::min(keys.size(), next + 2 * (count - sel.keptCount) + 16);
-    std::partial_sort(keys.begin() + static_cast<std::ptrdiff_t>(next), keys.begin() + static_cast<std::ptrdiff_t>(want),
-                      keys.end());
-    for (; next < want && sel.keptCount < count; ++next)
-      correctOne(candidates, keys[next].index, correct, image, sel);
+// Steps 2 and 3 of the rule in two passes over the candidates (they do not fit
+// in cache: a pass costs more than the arithmetic). The first N are corrected
+// and compacted in place, in candidate order; the others are set aside first,
+// since compaction overwrites them and they may replace dropped points.
+// False when the candidates ran out before N were kept.
+bool keepCorrected(std::vector<Sample>& candidates, size_t count, double candidateMagnitude, double rootScale,
+                   const CorrectionTable& table, Rect image, CorrectedSet& result) {
+  Contenders c = findContenders(candidates, count, candidateMagnitude);
+  const auto nth = c.keys.begin() + static_cast<std::ptrdiff_t>(count - c.surelyAdmitted);
+  std::nth_element(c.keys.begin(), nth, c.keys.end());
+  const RatioKey firstRejected = *nth;
+  result.magnitude = firstRejected.ratio;
+  Corrector correct(table, result.magnitude, rootScale);
+  std::vector<Sample> spares;
+  spares.reserve(c.keys.end() - nth);
+  size_t kept = 0;
+  for (const Sample& candidate : candidates) {
+    Sample s = candidate;
+    const double r = ratioOf(s);  // the same division as findContenders': the same double
+    if (r < c.cut || RatioKey{r, s.value, 0} < firstRejected) {
+      s.position = correct(s);
+      if (image.contains(s.position))
+        candidates[kept++] = s;
+      else
+        ++result.dropped;
+    } else {
+      spares.push_back(s);
+    }
   }
-  return sel.keptCount == count;
+  candidates.resize(kept);
+  replaceDropped(candidates, spares, count, correct, image, result.dropped);
+  return candidates.size() == count;
 }
 
 }  // namespace
 
 CorrectedSet correctEvery(SampleSet set, const CorrectionTable& table, int width, int height) {
   const Rect image{0, 0, static_cast<double>(width), static_cast<double>(height)};
-  const Corrector correct(table, set.magnitude, set.rootScale);
+  Corrector correct(table, set.magnitude, set.rootScale);
   CorrectedSet result;
   result.magnitude = set.magnitude;
   size_t kept = 0;
@@ -353,46 +415,35 @@ CorrectedSet correctEvery(SampleSet set, const CorrectionTable& table, int width
 
 CorrectedSet sampleCountCorrected(const MaxPyramid& importance, size_t count, const SamplingDomain& domain,
                                   const CorrectionTable* table, unsigned threads) {
-  CorrectedSet result;
   if (table == nullptr) {
     SampleSet plain = sampleCount(importance, count, domain, threads);
+    CorrectedSet result;
     result.samples = std::move(plain.samples);
     result.magnitude = plain.magnitude;
     return result;
   }
   const double integral = importance.sum();
-  if (count == 0 || !(integral > 0)) return result;
-  const Rect image{0, 0, static_cast<double>(importance.base().width), static_cast<double>(importance.base().height)};
-  // The margin of sampleCount, plus room for the points that corrections push out.
-  const double margin = 1.06 + 5 / std::sqrt(static_cast<double>(count));
+  if (count == 0 || !(integral > 0)) return {};
+  const int width = importance.base().width, height = importance.base().height;
+  const Rect image{0, 0, static_cast<double>(width), static_cast<double>(height)};
+  // The margin of sampleCount, plus room for the points that corrections push
+  // out: border points, about 1/√N of them.
+  const double margin = 1.03 + 5 / std::sqrt(static_cast<double>(count));
   double magnitude = magnitudeForCount(integral, static_cast<double>(count), domain) * margin;
   for (int pass = 0;; ++pass) {
     SampleSet set = sampleByMagnitude(importance, magnitude, domain, threads);
     const bool exhausted = set.stats.depthLimitReached || pass >= 63;
-    Selection sel;
-    double exactMagnitude = set.magnitude;
-    if (set.samples.size() > count &&
-        (selectCorrected(set.samples, count, set.rootScale, *table, image, sel, exactMagnitude) || exhausted)) {
-      result.magnitude = exactMagnitude;
+    if (set.samples.size() > count) {
+      CorrectedSet result;
+      if (keepCorrected(set.samples, count, set.magnitude, set.rootScale, *table, image, result) || exhausted) {
+        result.samples = std::move(set.samples);
+        return result;
+      }
     } else if (exhausted) {
-      // Fewer candidates than asked for: keep all that stay inside.
-      sel = {};
-      sel.kept.assign(set.samples.size(), 0);
-      const Corrector correct(*table, set.magnitude, set.rootScale);
-      for (size_t i = 0; i < set.samples.size(); ++i) correctOne(set.samples, i, correct, image, sel);
-      result.magnitude = set.magnitude;
-    } else {
-      const double have = static_cast<double>(std::max<size_t>(set.samples.size(), 1));
-      magnitude *= std::clamp(1.2 * static_cast<double>(count + 1) / have, 1.5, 1e6);
-      continue;
+      return correctEvery(std::move(set), *table, width, height);  // fewer candidates than asked for
     }
-    result.dropped = sel.dropped;
-    size_t kept = 0;  // compact in place, keeping the sampler's (spatially coherent) order
-    for (size_t i = 0; i < set.samples.size(); ++i)
-      if (sel.kept[i]) set.samples[kept++] = set.samples[i];
-    set.samples.resize(kept);
-    result.samples = std::move(set.samples);
-    return result;
+    const double have = static_cast<double>(std::max<size_t>(set.samples.size(), 1));
+    magnitude *= std::clamp(1.2 * static_cast<double>(count + 1) / have, 1.5, 1e6);
   }
 }
 

@@ -22,10 +22,12 @@ inline constexpr int kPaperStructuralDigits = 6;
 constexpr int structuralClassCount(int digits) { return static_cast<int>(fibonacci(digits + 2)); }
 inline constexpr int kMinStructuralDigits = 2, kMaxStructuralDigits = 16;
 
-// The D-digit structural index of a sample whose frame is `frame`. The digits
-// come from the Zeckendorf form of its value (unique, so the value holds them all):
-// the 2k-digit code's top digits above the birth level are 00.
+// The D-digit structural index of a sample whose frame is `frame`: the top D
+// digits of its 2k-digit code (00 pairs above the birth level, then the digits
+// the sampler kept at birth) read as a D-digit code.
 int structuralClass(const Sample& sample, const LocalFrame& frame, int digits);
+// A code of digits (bit b weighs F_{b+2}) as a number: Σ d_b · F_{b+2}.
+int zeckendorfIndex(unsigned code);
 
 // The index of the same point with only the `coarserDigits` most significant of
 // its `digits` digits (e.g. 10 -> 6: the paper's i_s).
@@ -55,18 +57,31 @@ Vec2 correctedPosition(const Sample& sample, double magnitude, double rootScale,
 
 // correctedPosition for many points of one magnitude, at a fraction of the
 // cost: the thresholds where each level's importance bins start are found
-// once, so a point costs a few comparisons instead of a logarithm.
+// once, and the level and bin of a point's T = m·I are remembered for recent
+// importance values (maps have runs of equal values: 8-bit sources, flat
+// regions), so most points cost a table lookup. One per thread: it caches.
 class Corrector {
  public:
   Corrector(const CorrectionTable& table, double magnitude, double rootScale);
-  Vec2 operator()(const Sample& sample) const;
+  Vec2 operator()(const Sample& sample);
 
  private:
+  struct LevelAndBin {
+    float importance;
+    int16_t level, bin;  // k(T) and T's bin at that level
+  };
   int binAt(double threshold, int level) const;
+  LevelAndBin levelAndBin(float importance);
 
   const CorrectionTable& table_;
-  double magnitude_, rootScale_;
-  std::vector<double> binStarts_;  // (n_iv − 1) per level: T where bins 1 .. n_iv − 1 begin
+  const Vec2* offsets_;  // table_.offsets, n_iv rows of `classes_`
+  int classes_;
+  double magnitude_;
+  int startsPerLevel_ = 1;             // a power of two >= n_iv
+  std::vector<double> binStarts_;      // per level: T where bins 1 .. n_iv − 1 begin, then +inf
+  std::vector<uint16_t> classOfCode_;  // structural index of every D-digit code
+  std::vector<double> scales_;         // s_k for every level
+  std::vector<LevelAndBin> recent_;    // direct-mapped by the importance's bits
 };
 
 // Plain-text format that states its size and provenance; parse throws UserError on malformed text.

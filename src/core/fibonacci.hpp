@@ -2,6 +2,7 @@
 // Fibonacci numbers and the Fibonacci number system of F-codes
 // (docs/penrose-sampling.md, section 2).
 #include <array>
+#include <bit>
 #include <cstdint>
 #include <string_view>
 
@@ -46,12 +47,32 @@ constexpr uint64_t fcodeValue(std::string_view digits) {
   return value;
 }
 
-// Local level k(T): the largest k with F_{2k} <= T, from the table rather than a
-// logarithm, which drifts at level boundaries (section 5). 0 when T < 1.
-constexpr int localLevel(double threshold) {
+// Local level k(T): the largest k with F_{2k} <= T, 0 when T < 1 (or NaN),
+// from the table rather than a logarithm, which drifts at level boundaries
+// (section 5). Since φ² > 2, an octave [2^e, 2^(e+1)) holds at most one F_{2k}:
+// T's binary exponent gives the level of 2^e, and one comparison the rest.
+// (The corrector asks for it once per point; a search loop cost 4 times more.)
+namespace detail {
+constexpr int localLevelBySearch(double threshold) {
   int k = 0;
   while (k < kDeepestLevel && static_cast<double>(fibonacci(2 * (k + 1))) <= threshold) ++k;
   return k;
+}
+inline constexpr int kOctaves = 64;  // 2^64 > F_90 = F_{2·kDeepestLevel}
+inline constexpr auto kLevelOfOctave = [] {
+  std::array<uint8_t, kOctaves> t{};
+  double power = 1;
+  for (int e = 0; e < kOctaves; ++e, power *= 2) t[static_cast<size_t>(e)] = static_cast<uint8_t>(localLevelBySearch(power));
+  return t;
+}();
+}  // namespace detail
+
+constexpr int localLevel(double threshold) {
+  if (!(threshold >= 1)) return 0;
+  const int octave = static_cast<int>(std::bit_cast<uint64_t>(threshold) >> 52) - 1023;  // T >= 1: positive, normal
+  if (octave >= detail::kOctaves) return kDeepestLevel;
+  const int k = detail::kLevelOfOctave[static_cast<size_t>(octave)];
+  return k + (k < kDeepestLevel && static_cast<double>(fibonacci(2 * k + 2)) <= threshold);
 }
 
 }  // namespace stipple

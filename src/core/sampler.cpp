@@ -14,6 +14,37 @@ namespace {
 
 double rootArea(const SamplingDomain& domain) { return triangleArea(rootTile(domain.referenceSize)); }
 
+// Values a triangle's descendants can take (section 5, tightened): a point
+// born below a level-L triangle t gets t's digits plus a non-zero pair of
+// level L+1 or deeper, so its value is at least t.value + F_{2L+2}; and every
+// descendant but t's own point child (level L+1) is at least t.value + F_{2L+4}.
+// The doc prunes on F_{2L+2} alone; adding t.value (up to another F_{2L+2})
+// prunes the same points, exactly, while visiting fewer triangles.
+// F_{2L+Offset} for every level L, clamped at F_93 (the deepest level never subdivides).
+template <int Offset>
+constexpr std::array<uint64_t, kDeepestLevel + 1> fibonacciByLevel() {
+  std::array<uint64_t, kDeepestLevel + 1> t{};
+  for (int level = 0; level <= kDeepestLevel; ++level)
+    t[static_cast<size_t>(level)] = fibonacci(std::min(2 * level + Offset, kLargestFibonacciIndex));
+  return t;
+}
+
+struct DescendantValues {
+  static constexpr auto kF2L2 = fibonacciByLevel<2>(), kF2L3 = fibonacciByLevel<3>(), kF2L4 = fibonacciByLevel<4>();
+  // Integer sums rounded once to double: rounding is monotone, so a descendant
+  // value v >= bound gives double(v) >= double(bound), and a pruned triangle
+  // never holds a point the emission test double(v) < m·I would accept.
+  static double anyPoint(const Tile& t) { return static_cast<double>(t.value + kF2L2[t.level]); }
+  static double belowPointChild(const Tile& t) { return static_cast<double>(t.value + kF2L4[t.level]); }
+  // The point child's value, known before its position: c and e prepend "10" at
+  // level L+1 (F_{2L+3}), f prepends "01" (F_{2L+2}); d has no point child.
+  static bool pointChildValue(const Tile& t, uint64_t& value) {
+    if (t.type == TileType::D) return false;
+    value = t.value + (t.type == TileType::F ? kF2L2[t.level] : kF2L3[t.level]);
+    return true;
+  }
+};
+
 struct Traversal {
   const MaxPyramid& importance;
   double magnitude;
@@ -29,27 +60,20 @@ struct Traversal {
     TriangleVertices corners() const { return {tile.p1, p2, p3}; }
   };
 
-  // F_{2L+2} as doubles: the smallest value a level-L triangle's points can have.
-  static const std::array<double, kDeepestLevel + 2>& smallestDescendantValue() {
-    static const auto table = [] {
-      std::array<double, kDeepestLevel + 2> t{};
-      for (int level = 0; level <= kDeepestLevel + 1; ++level)
-        t[static_cast<size_t>(level)] = static_cast<double>(fibonacci(std::min(2 * level + 2, kLargestFibonacciIndex)));
-      return t;
-    }();
-    return table;
-  }
-  const std::array<double, kDeepestLevel + 2>& needed = smallestDescendantValue();
-
-  // Section 5: a level-L triangle's descendants all have values >= F_{2L+2},
-  // so it is subdivided iff m · (upper bound of max I over it) >= F_{2L+2}.
-  // A child's bound never exceeds its parent's, so the parent's bound rejects
-  // most deepest-level children before any geometry is computed.
-  bool worthSubdividing(const Tile& t, float parentBound, Pending& pending) const {
-    const double threshold = needed[t.level];
-    if (magnitude * parentBound < threshold) return false;
+  // A triangle child t of a triangle with bound `parentBound`: pruned, or its
+  // point child tested at once (when nothing deeper can pass), or pushed to be
+  // subdivided. A child's bound never exceeds its parent's, so the parent's
+  // bound rejects most deepest-level children before any geometry is computed.
+  bool worthSubdividing(const Tile& t, float parentBound, Pending& pending) {
+    const double parentReach = magnitude * parentBound;
+    if (parentReach < DescendantValues::anyPoint(t)) return false;
     if (t.level >= kDeepestLevel) {
       stats.depthLimitReached = true;
+      return false;
+    }
+    if (parentReach < DescendantValues::belowPointChild(t)) {
+      // The point child at most: its pixel decides, so t's own bound is not needed.
+      testPointChildOnly(t, parentBound);
       return false;
     }
     const TriangleVertices v = vertices(t);
@@ -60,12 +84,26 @@ struct Traversal {
     if (!(y0 < bandBottom && y1 >= bandTop)) return false;
     // Rows are whole: bandBottom - 1 lies in the band's last row.
     const float bound = importance.maxOver(x0, std::max(y0, bandTop), x1, std::min(y1, bandBottom - 1));
-    if (magnitude * bound < threshold) return false;
+    const double reach = magnitude * bound;
+    if (reach < DescendantValues::anyPoint(t)) return false;
+    if (reach < DescendantValues::belowPointChild(t)) {
+      testPointChildOnly(t, bound);
+      return false;
+    }
     pending.tile = t;
     pending.p2 = v.p2;
     pending.p3 = v.p3;
     pending.bound = bound;
     return true;
+  }
+
+  // Only t's point child can pass: its value decides before its position is computed.
+  void testPointChildOnly(const Tile& t, float bound) {
+    uint64_t value = 0;
+    if (!DescendantValues::pointChildValue(t, value) || static_cast<double>(value) >= magnitude * bound) return;
+    ++stats.trianglesVisited;
+    Tile point;
+    if (pointChild(t, point)) emitIfBelowThreshold(point, bound);
   }
 
   void emitIfBelowThreshold(const Tile& point, float parentBound) {
@@ -90,11 +128,6 @@ struct Traversal {
     while (top > 0) {
       const Pending current = stack[--top];
       ++stats.trianglesVisited;
-      if (magnitude * current.bound < needed[current.tile.level + 1u]) {
-        // No child triangle can pass: only the new point matters.
-        if (pointChild(current.tile, current.corners(), children[0])) emitIfBelowThreshold(children[0], current.bound);
-        continue;
-      }
       const int n = subdivide(current.tile, current.corners(), children);
       for (int i = n - 1; i >= 0; --i) {
         if (isPointTile(children[i].type))
@@ -107,6 +140,13 @@ struct Traversal {
 };
 
 }  // namespace
+
+double surelyAdmittedRatio(size_t candidates, size_t count, double magnitude) {
+  if (candidates == 0 || count == 0) return 0;
+  const double n = static_cast<double>(count);
+  // 4 standard deviations of a Poisson count below the expected place, and 1 %.
+  return std::max(0.0, magnitude * n / static_cast<double>(candidates) * (1 - 0.01 - 4 / std::sqrt(n)));
+}
 
 double expectedCount(double importanceIntegral, double magnitude, const SamplingDomain& domain) {
   return magnitude * importanceIntegral / (2 * rootArea(domain));
@@ -187,18 +227,38 @@ namespace {
 // Keeps, in their original order, the `count` samples of smallest value / I
 // (ties at the boundary broken by order, so the result is deterministic).
 // Returns the magnitude of the kept set: the smallest rejected ratio.
-double keepSmallestRatios(std::vector<Sample>& samples, size_t count, double fallbackMagnitude) {
-  if (samples.size() <= count) return fallbackMagnitude;
+// Two passes over the samples and no array of all ratios: the samples do not
+// fit in cache, so each pass over them costs more than the arithmetic.
+double keepSmallestRatios(std::vector<Sample>& samples, size_t count, double candidateMagnitude) {
+  if (samples.size() <= count) return candidateMagnitude;
   auto ratioOf = [](const Sample& s) { return static_cast<double>(s.value) / s.importance; };
-  std::vector<double> order(samples.size());
-  for (size_t i = 0; i < samples.size(); ++i) order[i] = ratioOf(samples[i]);
-  std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(count), order.end());
-  const double firstRejected = order[count];
-  const size_t below = static_cast<size_t>(
-      std::count_if(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(count), [&](double r) { return r < firstRejected; }));
+  // Only the few ratios above the cut compete for the last places.
+  double cut = surelyAdmittedRatio(samples.size(), count, candidateMagnitude);
+  std::vector<double> contenders;
+  contenders.reserve(samples.size() - std::min(samples.size(), count) + count / 16 + 16);
+  size_t surelyKept = 0;
+  for (const Sample& s : samples) {
+    const double r = ratioOf(s);
+    if (r < cut)
+      ++surelyKept;
+    else
+      contenders.push_back(r);
+  }
+  if (surelyKept > count) {  // the cut was too high: every ratio contends
+    cut = 0;
+    surelyKept = 0;
+    contenders.clear();
+    for (const Sample& s : samples) contenders.push_back(ratioOf(s));
+  }
+  // The (count+1)-th smallest of all is the (count - surelyKept + 1)-th of the contenders.
+  const auto place = contenders.begin() + static_cast<std::ptrdiff_t>(count - surelyKept);
+  std::nth_element(contenders.begin(), place, contenders.end());
+  const double firstRejected = *place;
+  const size_t below =
+      surelyKept + static_cast<size_t>(std::count_if(contenders.begin(), place, [&](double r) { return r < firstRejected; }));
   size_t tiesToKeep = count - below, kept = 0;
   for (size_t i = 0; i < samples.size(); ++i) {
-    // The same division as above, so the same double: no second array needed.
+    // The same division as above, so the same double.
     const double ratio = ratioOf(samples[i]);
     const bool keep = ratio < firstRejected || (ratio == firstRejected && tiesToKeep > 0 && tiesToKeep--);
     if (keep) samples[kept++] = samples[i];
@@ -236,28 +296,28 @@ SampleSet sampleCount(const MaxPyramid& importance, size_t count, const Sampling
 namespace {
 
 // φ^{−k} for every level, each from std::pow as before: localFrame runs once
-// per corrected point, and the pow call was most of its cost.
-double inversePhiPower(int level) {
-  static const auto powers = [] {
-    std::array<double, kDeepestLevel + 1> p{};
-    for (int k = 0; k <= kDeepestLevel; ++k) p[static_cast<size_t>(k)] = std::pow(kPhi, -k);
-    return p;
-  }();
-  return powers[static_cast<size_t>(level)];
-}
+// per corrected point, and the pow call was most of its cost. Initialised at
+// start-up rather than on first use, so a lookup needs no guard.
+const std::array<double, kDeepestLevel + 1> kInversePhiPowers = [] {
+  std::array<double, kDeepestLevel + 1> p{};
+  for (int k = 0; k <= kDeepestLevel; ++k) p[static_cast<size_t>(k)] = std::pow(kPhi, -k);
+  return p;
+}();
 
 }  // namespace
+
+double inversePhiPower(int level) { return kInversePhiPowers[static_cast<size_t>(level)]; }
 
 LocalFrame localFrame(const Sample& s, double magnitude, double rootScale) {
   LocalFrame f;
   f.threshold = magnitude * s.importance;
-  // k >= birth level whenever value < T; the max only guards replacements.
+  // k >= birth level whenever value < T (value >= F_{2L}); replacement points
+  // of sampleCountCorrected may lie above T and are clamped to their birth level.
   f.level = std::max<int>(localLevel(f.threshold), s.birthLevel);
   const int steps = f.level - s.birthLevel;
-  // a -> b keeps the direction, b -> a turns it by 10 (section 6).
-  f.dir = (s.birthDir + 10 * (steps / 2)) % 20;
-  f.structure = structuralIndex(steps >= 3 ? 0 : static_cast<uint8_t>(s.birthDigits >> (2 * steps)));
-  f.scale = rootScale * inversePhiPower(f.level);
+  f.dir = frameDirection(s.birthDir, steps);  // a -> b keeps the direction, b -> a turns it by 10
+  f.structure = structuralIndex(static_cast<uint8_t>(topDigitsAtFrame(s.birthDigits, steps, 6)));
+  f.scale = rootScale * kInversePhiPowers[static_cast<size_t>(f.level)];
   return f;
 }
 

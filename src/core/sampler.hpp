@@ -29,8 +29,9 @@ struct Sample {
   float importance = 0;   // I at the position
   uint8_t birthLevel = 0;
   uint8_t birthDir = 0;
-  uint8_t birthDigits = 0;  // last six F-code digits at birth
+  uint16_t birthDigits = 0;  // the last 16 F-code digits at birth, the newest at bit 15
 };
+static_assert(sizeof(Sample) == 32, "the sampler's output is memory-bound: keep a sample at 32 bytes");
 
 struct SamplingStats {
   size_t trianglesVisited = 0;  // triangles subdivided
@@ -58,6 +59,13 @@ SampleSet sampleByMagnitude(const MaxPyramid& importance, double magnitude, cons
 SampleSet sampleCount(const MaxPyramid& importance, size_t count, const SamplingDomain& domain,
                       unsigned threads = 1);
 
+// For choosing the `count` smallest ratios value / I among `candidates` points
+// of magnitude m: a ratio below which a candidate is all but surely among them
+// (sets are nested in m and grow about linearly with it, so the count-th ratio
+// lies near m · count / candidates). Callers check that at most `count` fall
+// below it, and select among all otherwise; it only saves work.
+double surelyAdmittedRatio(size_t candidates, size_t count, double magnitude);
+
 // Expected number of points: m · ∫I dA / (2 · area(root)) (section 5).
 double expectedCount(double importanceIntegral, double magnitude, const SamplingDomain& domain);
 double magnitudeForCount(double importanceIntegral, double count, const SamplingDomain& domain);
@@ -72,5 +80,14 @@ struct LocalFrame {
   double threshold = 0;  // T = m · I(p)
 };
 LocalFrame localFrame(const Sample& sample, double magnitude, double rootScale);
+
+// Pieces of localFrame, for code that builds frames in bulk (Corrector):
+// the direction after `steps` levels of a -> b -> a (a turn of 10 every second
+// step, modulo 20), and φ^{−k}, so that s_k = s0 · inversePhiPower(k).
+constexpr int frameDirection(int birthDir, int steps) {
+  const int dir = birthDir + ((steps >> 1) & 1) * 10;
+  return dir >= 20 ? dir - 20 : dir;
+}
+double inversePhiPower(int level);
 
 }  // namespace stipple

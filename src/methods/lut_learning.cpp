@@ -68,7 +68,7 @@ PatchSamples samplePatch(const Patch& patch, const CorrectionTable* table) {
   out.rootScale = set.rootScale;
   const Rect inside{0, 0, static_cast<double>(patch.size), static_cast<double>(patch.size)};
   const CorrectionTable none;
-  const Corrector correct(table ? *table : none, patch.threshold, set.rootScale);
+  Corrector correct(table ? *table : none, patch.threshold, set.rootScale);
   for (Sample& s : set.samples) {
     if (table) s.position = correct(s);
     if (inside.contains(s.position)) out.samples.push_back(s);
