@@ -12,7 +12,7 @@ namespace {
 
 constexpr int kLabelHeight = 20, kGap = 8;
 
-struct Tile {
+struct SheetPanel {  // one labelled picture of the contact sheet
   cv::Mat darkness;
   std::string label;
 };
@@ -28,7 +28,7 @@ std::string labelFor(const MethodRow& row) {
   return text;
 }
 
-void drawTile(cairo_t* cr, const Tile& tile, double x, double y) {
+void drawPanel(cairo_t* cr, const SheetPanel& tile, double x, double y) {
   const cv::Mat crop = centreCrop(tile.darkness).clone();
   SurfacePtr image = surfaceFromDarkness(crop);
   cairo_set_source_surface(cr, image.get(), x, y);
@@ -48,7 +48,7 @@ void writeRenderings(const std::vector<MethodRow>& rows, const std::string& fold
 }
 
 void writeContactSheet(const cv::Mat& original, const std::vector<MethodRow>& rows, const std::string& path) {
-  std::vector<Tile> tiles{{original, "original"}};
+  std::vector<SheetPanel> tiles{{original, "original"}};
   for (const MethodRow& row : rows) tiles.push_back({row.halftone, labelFor(row)});
   const int columns = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(tiles.size()))));
   const int tileRows = (static_cast<int>(tiles.size()) + columns - 1) / columns;
@@ -60,7 +60,7 @@ void writeContactSheet(const cv::Mat& original, const std::vector<MethodRow>& ro
   cairo_set_font_size(cr.get(), 12);
   for (size_t i = 0; i < tiles.size(); ++i) {
     const int col = static_cast<int>(i) % columns, row = static_cast<int>(i) / columns;
-    drawTile(cr.get(), tiles[i], kGap + col * cellW, kGap + row * cellH);
+    drawPanel(cr.get(), tiles[i], kGap + col * cellW, kGap + row * cellH);
   }
   writeSurfacePng(sheet.get(), path);
 }

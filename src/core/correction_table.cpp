@@ -15,8 +15,6 @@ namespace stipple {
 namespace {
 
 const double kLogPhiSquared = 2 * std::log(kPhi);
-constexpr int kRecentImportanceBits = 10;
-constexpr size_t kRecentImportanceValues = size_t{1} << kRecentImportanceBits;
 
 // Where T sits inside level `level`, in [0, 1): frac(log_{φ²}(1 + √5·T)) of
 // section 6, measured against the level the frame uses, so that i_v and the
@@ -70,7 +68,7 @@ Vec2 correctedPosition(const Sample& sample, double magnitude, double rootScale,
 }
 
 Corrector::Corrector(const CorrectionTable& table, double magnitude, double rootScale)
-    : table_(table), offsets_(table.offsets.data()), classes_(table.structuralClasses()), magnitude_(magnitude) {
+    : table_(table), digits_(table.structuralDigits), magnitude_(magnitude) {
   const int bins = table.importanceBins;
   while (startsPerLevel_ < bins) startsPerLevel_ *= 2;  // room for bins − 1 starts, padded by +inf
   binStarts_.assign(static_cast<size_t>(kDeepestLevel + 1) * static_cast<size_t>(startsPerLevel_),
@@ -80,10 +78,12 @@ Corrector::Corrector(const CorrectionTable& table, double magnitude, double root
     for (int b = 1; b < bins; ++b)
       binStarts_[static_cast<size_t>(level * startsPerLevel_ + b - 1)] =
           std::expm1(kLogPhiSquared * (level + static_cast<double>(b) / bins)) / std::sqrt(5.0);
-  classOfCode_.resize(size_t{1} << table.structuralDigits);
+  classOfCode_.resize(size_t{1} << digits_);
   for (unsigned code = 0; code < classOfCode_.size(); ++code) classOfCode_[code] = static_cast<uint16_t>(zeckendorfIndex(code));
   for (int level = 0; level <= kDeepestLevel; ++level) scales_.push_back(rootScale * inversePhiPower(level));
-  recent_.assign(kRecentImportanceValues, {std::numeric_limits<float>::quiet_NaN(), 0, 0});  // NaN matches nothing
+  // Maps have runs of equal values (8-bit sources, flat regions), so most points
+  // find their frame here. NaN matches nothing.
+  recent_.assign(size_t{1} << kRecentBits, {std::numeric_limits<float>::quiet_NaN(), 0, nullptr, 0});
 }
 
 int Corrector::binAt(double threshold, int level) const {
@@ -96,30 +96,18 @@ int Corrector::binAt(double threshold, int level) const {
   return passed;
 }
 
-Corrector::LevelAndBin Corrector::levelAndBin(float importance) {
-  const uint32_t bits = std::bit_cast<uint32_t>(importance);
-  LevelAndBin& slot = recent_[(bits * 2654435761u) >> (32 - kRecentImportanceBits)];
-  if (slot.importance != importance) {
-    const double threshold = magnitude_ * importance;  // as localFrame computes it
-    const int level = localLevel(threshold);
-    slot = {importance, static_cast<int16_t>(level), static_cast<int16_t>(binAt(threshold, level))};
-  }
-  return slot;
+Corrector::Frame Corrector::frameAtLevel(float importance, int level) const {
+  const double threshold = magnitude_ * importance;  // as localFrame computes it
+  const size_t row = static_cast<size_t>(binAt(threshold, level)) * static_cast<size_t>(table_.structuralClasses());
+  return {importance, level, table_.offsets.data() + row, scales_[static_cast<size_t>(level)]};
 }
 
-Vec2 Corrector::operator()(const Sample& s) {
-  // localFrame's frame, built from cached pieces (a test checks they agree).
-  LevelAndBin frame = levelAndBin(s.importance);
-  if (frame.level < s.birthLevel) {  // only replacement points lie above T
-    frame.level = s.birthLevel;
-    frame.bin = static_cast<int16_t>(binAt(magnitude_ * s.importance, s.birthLevel));
-  }
-  const int steps = frame.level - s.birthLevel;
-  const auto dir = static_cast<size_t>(frameDirection(s.birthDir, steps));
-  const int structure = classOfCode_[topDigitsAtFrame(s.birthDigits, steps, table_.structuralDigits)];
-  const Vec2 offset = offsets_[frame.bin * classes_ + structure];
-  // dir is in 0..19 and the direction table runs twice round: no modulo.
-  return s.position + scales_[static_cast<size_t>(frame.level)] * (offset.x * kDirections[dir] + offset.y * kDirections[dir + 5]);
+Corrector::Frame Corrector::computeFrame(float importance) const {
+  return frameAtLevel(importance, localLevel(magnitude_ * importance));
+}
+
+Corrector::Frame Corrector::clampedFrame(const Sample& sample) const {
+  return frameAtLevel(sample.importance, sample.birthLevel);
 }
 
 // ---------------------------------------------------------------------------

@@ -1,5 +1,7 @@
 #pragma once
 // The lookup table of corrective vectors (docs/penrose-sampling.md, section 6).
+#include <bit>
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -7,6 +9,7 @@
 #include "core/fibonacci.hpp"
 #include "core/geometry.hpp"
 #include "core/sampler.hpp"
+#include "core/tiling.hpp"
 
 namespace stipple {
 
@@ -63,25 +66,50 @@ Vec2 correctedPosition(const Sample& sample, double magnitude, double rootScale,
 class Corrector {
  public:
   Corrector(const CorrectionTable& table, double magnitude, double rootScale);
-  Vec2 operator()(const Sample& sample);
+
+  Vec2 operator()(const Sample& sample) {
+    const Frame& frame = frameOf(sample.importance);
+    if (frame.level < sample.birthLevel) [[unlikely]]  // only replacement points lie above T
+      return moveInFrame(sample, clampedFrame(sample));
+    return moveInFrame(sample, frame);
+  }
 
  private:
-  struct LevelAndBin {
+  // What the frame of a point of T = m·I takes from T alone: k(T), T's row of
+  // the table at that level, and s_k.
+  struct Frame {
     float importance;
-    int16_t level, bin;  // k(T) and T's bin at that level
+    int level;
+    const Vec2* row;
+    double scale;
   };
+  static constexpr int kRecentBits = 10;
+
+  const Frame& frameOf(float importance) {
+    Frame& slot = recent_[(std::bit_cast<uint32_t>(importance) * 2654435761u) >> (32 - kRecentBits)];
+    if (slot.importance != importance) slot = computeFrame(importance);
+    return slot;
+  }
+  Vec2 moveInFrame(const Sample& s, const Frame& frame) const {
+    const int steps = frame.level - s.birthLevel;
+    const auto dir = static_cast<size_t>(frameDirection(s.birthDir, steps));
+    const Vec2 offset = frame.row[classOfCode_[topDigitsAtFrame(s.birthDigits, steps, digits_)]];
+    // dir is in 0..19 and the direction table runs twice round: no modulo.
+    return s.position + frame.scale * (offset.x * kDirections[dir] + offset.y * kDirections[dir + 5]);
+  }
+  Frame computeFrame(float importance) const;
+  Frame clampedFrame(const Sample& sample) const;
+  Frame frameAtLevel(float importance, int level) const;
   int binAt(double threshold, int level) const;
-  LevelAndBin levelAndBin(float importance);
 
   const CorrectionTable& table_;
-  const Vec2* offsets_;  // table_.offsets, n_iv rows of `classes_`
-  int classes_;
+  int digits_;
   double magnitude_;
   int startsPerLevel_ = 1;             // a power of two >= n_iv
   std::vector<double> binStarts_;      // per level: T where bins 1 .. n_iv − 1 begin, then +inf
   std::vector<uint16_t> classOfCode_;  // structural index of every D-digit code
   std::vector<double> scales_;         // s_k for every level
-  std::vector<LevelAndBin> recent_;    // direct-mapped by the importance's bits
+  std::vector<Frame> recent_;          // direct-mapped by the importance's bits
 };
 
 // Plain-text format that states its size and provenance; parse throws UserError on malformed text.
