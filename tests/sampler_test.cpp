@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <map>
+#include <random>
 #include <set>
 #include <string>
 
@@ -111,6 +112,23 @@ TEST(Sampler, PruningIsExactAgainstBruteForce) {
   ASSERT_GT(pruned.samples.size(), 100u);
   EXPECT_EQ(valuesOf(pruned), bruteForceValues(pyramid, 30000, domain));
   EXPECT_LT(pruned.stats.trianglesVisited, 4 * pruned.samples.size()) << "visits grow with points emitted";
+}
+
+TEST(Sampler, PruningIsExactOnHighDynamicRange) {
+  // Six decades of importance, log-uniform, and one pixel a decade above the
+  // rest: points from level 0 to 15, so every pruning bound is used.
+  Map image(16, 12);
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> decades(-3, 3);
+  for (float& v : image.pixels) v = static_cast<float>(std::pow(10.0, decades(random)));
+  image.at(11, 5) = 1e4f;
+  const MaxPyramid pyramid(image.view());
+  const SamplingDomain domain = SamplingDomain::forImage(16, 12);
+  for (double magnitude : {3.0, 30.0, 150.0}) {
+    const SampleSet pruned = sampleByMagnitude(pyramid, magnitude, domain);
+    EXPECT_EQ(valuesOf(pruned), bruteForceValues(pyramid, magnitude, domain)) << magnitude;
+    EXPECT_GE(pruned.stats.deepestLevel, 11) << magnitude;  // 11, 13 and 15 (measured)
+  }
 }
 
 TEST(Sampler, VisitsLittleMoreThanOneTrianglePerPoint) {
