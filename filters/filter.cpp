@@ -204,4 +204,15 @@ std::string filterCatalogueMarkdown() {
   return md.str();
 }
 
+std::string filterCatalogueText() {
+  std::ostringstream text;
+  for (const FilterInfo& f : filterCatalogue()) {
+    text << "  " << f.name << " - " << f.summary << '\n';
+    for (const FilterParam& p : f.params)
+      text << "      " << p.name << ": " << p.help << " [default " << describeDefault(p) << ", " << describeRange(p)
+           << "]\n";
+  }
+  return text.str();
+}
+
 }  // namespace stipple

@@ -97,7 +97,9 @@ void clampValues(cv::Mat& pixels, double lo, double hi);
 // brightness, contrast and levels.
 void mapAffineClipped(cv::Mat& pixels, double scale, double offset);
 
-// The catalogue as the Markdown reference section of docs/filters.md.
+// The catalogue as the Markdown reference section of docs/filters.md, and as
+// the plain text of `stipple list filters`.
 std::string filterCatalogueMarkdown();
+std::string filterCatalogueText();
 
 }  // namespace stipple

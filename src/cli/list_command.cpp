@@ -1,7 +1,6 @@
 #include "cli/list_command.hpp"
 
 #include <iostream>
-#include <sstream>
 
 #include "compare/compare_methods.hpp"
 #include "filters/filter.hpp"
@@ -11,31 +10,9 @@ namespace stipple {
 
 namespace {
 
-std::string number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-std::string describe(const FilterParam& p) {
-  if (!p.choices.empty()) {
-    std::string all;
-    for (const std::string& c : p.choices) all += (all.empty() ? "" : "|") + c;
-    return all + " (default " + p.choices[static_cast<size_t>(p.defaultValue)] + ")";
-  }
-  return "default " + number(p.defaultValue) + ", " + number(p.min) + ".." + number(p.max);
-}
-
-void printParams(const std::vector<FilterParam>& params) {
-  for (const FilterParam& p : params) std::cout << "      " << p.name << ": " << p.help << " [" << describe(p) << "]\n";
-}
-
 void printFilters() {
   std::cout << "Filters (--filter NAME, NAME=VALUE or NAME=KEY:VALUE,KEY:VALUE; applied in the order given):\n";
-  for (const FilterInfo& f : filterCatalogue()) {
-    std::cout << "  " << f.name << " - " << f.summary << '\n';
-    printParams(f.params);
-  }
+  std::cout << filterCatalogueText();
 }
 
 void printStyles() {
