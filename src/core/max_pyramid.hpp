@@ -16,8 +16,13 @@ class MaxPyramid {
 
   // Importance of the pixel containing p; 0 outside the image.
   float valueAt(Vec2 p) const {
-    if (!(p.x >= 0 && p.y >= 0 && p.x < base_.width && p.y < base_.height)) return 0;
-    return base_.at(static_cast<int>(p.x), static_cast<int>(p.y));
+    const float* pixel = pixelAt(p);
+    return pixel ? *pixel : 0.0f;
+  }
+  // The pixel containing p, or nullptr outside the image.
+  const float* pixelAt(Vec2 p) const {
+    if (!(p.x >= 0 && p.y >= 0 && p.x < base_.width && p.y < base_.height)) return nullptr;
+    return base_.data + static_cast<std::ptrdiff_t>(p.y) * base_.stride + static_cast<std::ptrdiff_t>(p.x);
   }
 
   // An upper bound of the importance over the pixels meeting [x0,x1]x[y0,y1],

@@ -106,17 +106,47 @@ struct Traversal {
     if (pointChild(t, point)) emitIfBelowThreshold(point, bound);
   }
 
+  // A point whose pixel is on its way to the cache: sparse points miss the
+  // cache on every pixel, so each waits in a short queue, its pixel
+  // prefetched, while the traversal goes on (first in, first out, so the
+  // output order is unchanged).
+  struct WaitingPoint {
+    Vec2 position;
+    const float* pixel;
+    uint64_t value;
+    uint8_t level, dir;
+    uint16_t digits;
+  };
+  static constexpr size_t kQueue = 16;
+  std::array<WaitingPoint, kQueue> queue{};
+  size_t queued = 0;  // points ever queued; those decided are queued - min(queued, kQueue)
+
   void emitIfBelowThreshold(const Tile& point, float parentBound) {
     if (static_cast<double>(point.value) >= magnitude * parentBound) return;  // no pixel lookup needed
     const Vec2 p = point.p1 - origin;
     if (!(p.y >= bandTop && p.y < bandBottom)) return;
-    const float value = importance.valueAt(p);
+    const float* pixel = importance.pixelAt(p);
+    if (pixel == nullptr) return;  // outside the map: importance 0
+    __builtin_prefetch(pixel);
+    WaitingPoint& slot = queue[queued % kQueue];
+    if (queued >= kQueue) decide(slot);
+    slot = {p, pixel, point.value, point.level, point.dir, point.recentDigits};
+    ++queued;
+  }
+
+  void decide(const WaitingPoint& w) {
+    const float value = *w.pixel;
     // Strict <, so that zero importance never emits (the 2004 prototype used >=
     // on integer importance).
-    if (static_cast<double>(point.value) < magnitude * value) {
-      out.push_back({p, point.value, value, point.level, point.dir, point.recentDigits});
-      stats.deepestLevel = std::max<int>(stats.deepestLevel, point.level);
+    if (static_cast<double>(w.value) < magnitude * value) {
+      out.push_back({w.position, w.value, value, w.level, w.dir, w.digits});
+      stats.deepestLevel = std::max<int>(stats.deepestLevel, w.level);
     }
+  }
+
+  void decideTheRest() {
+    for (size_t i = queued - std::min(queued, kQueue); i < queued; ++i) decide(queue[i % kQueue]);
+    queued = 0;
   }
 
   void run(const Tile& root) {
@@ -136,6 +166,7 @@ struct Traversal {
           ++top;
       }
     }
+    decideTheRest();
   }
 };
 
