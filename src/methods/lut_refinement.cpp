@@ -1,0 +1,201 @@
+#include "methods/lut_refinement.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <sstream>
+#include <thread>
+
+#include "core/metrics.hpp"
+#include "core/tiling.hpp"
+#include "methods/lut_learning.hpp"
+
+namespace stipple {
+
+std::string SeparationSettings::describe() const {
+  std::ostringstream out;
+  out << "separation-rounds=" << rounds << " separation-patches=" << patchesPerBin << " separation-patch-points="
+      << patchPoints << " separation-target=" << target << " separation-anchor=" << anchor
+      << " separation-step=" << step;
+  return out.str();
+}
+
+namespace {
+
+// A point of a training patch as the table sees it: its corrected position is
+// raw + L.x · du + L.y · dv with L = offsets[entry] (du, dv: the frame's axes
+// times s_k, so the position is linear in the entry).
+struct TrainingPoint {
+  Vec2 raw, du, dv;
+  size_t entry = 0;
+};
+
+struct TrainingPatch {
+  std::vector<TrainingPoint> points;
+  double size = 0;
+  double spacing = 0;  // d_hex of the patch's density
+};
+
+TrainingPatch trainingPatch(const Patch& patch, const CorrectionTable& table) {
+  const PatchSamples sampled = samplePatch(patch, nullptr);
+  TrainingPatch out;
+  out.size = patch.size;
+  out.spacing = hexagonalSpacing(static_cast<double>(sampled.samples.size()) / (out.size * out.size));
+  for (const Sample& s : sampled.samples) {
+    const LocalFrame frame = localFrame(s, patch.threshold, sampled.rootScale);
+    // The same lookup as correctedPosition (and Corrector, which a test ties to it).
+    const int iv = importanceIndexAtLevel(frame.threshold, frame.level, table.importanceBins);
+    out.points.push_back({s.position, frame.scale * direction(frame.dir), frame.scale * direction(frame.dir + 5),
+                          table.indexOf(iv, structuralClass(s, frame, table.structuralDigits))});
+  }
+  return out;
+}
+
+std::vector<TrainingPatch> trainingPatches(const CorrectionTable& table, const SeparationSettings& settings) {
+  std::vector<TrainingPatch> patches;
+  const int perBin = settings.patchesPerBin, bins = table.importanceBins;
+  for (int bin = 0; bin < bins; ++bin)
+    for (int j = 0; j < perBin; ++j) {
+      const double position = (bin + (j + 0.5) / perBin) / bins;
+      patches.push_back(trainingPatch(constantPatch(settings.patchPoints, position, kSeparationVariantBase + bin * perBin + j), table));
+    }
+  return patches;
+}
+
+std::vector<Vec2> correctedPositions(const TrainingPatch& patch, const CorrectionTable& table) {
+  std::vector<Vec2> out;
+  out.reserve(patch.points.size());
+  for (const TrainingPoint& p : patch.points) {
+    const Vec2 o = table.offsets[p.entry];
+    out.push_back(p.raw + o.x * p.du + o.y * p.dv);
+  }
+  return out;
+}
+
+// Pairs closer than `radius`, each once (i < j), from a bucket grid of that cell size.
+template <class Visit>
+void forEachClosePair(const std::vector<Vec2>& points, double extent, double radius, Visit visit) {
+  const int cells = std::max(1, static_cast<int>(std::ceil(extent / radius)));
+  auto cellOf = [&](double x) { return std::clamp(static_cast<int>(std::floor(x / radius)), 0, cells - 1); };
+  std::vector<std::vector<size_t>> grid(static_cast<size_t>(cells) * static_cast<size_t>(cells));
+  for (size_t i = 0; i < points.size(); ++i)
+    grid[static_cast<size_t>(cellOf(points[i].y) * cells + cellOf(points[i].x))].push_back(i);
+  for (size_t i = 0; i < points.size(); ++i) {
+    const int cx = cellOf(points[i].x), cy = cellOf(points[i].y);
+    for (int y = std::max(0, cy - 1); y <= std::min(cells - 1, cy + 1); ++y)
+      for (int x = std::max(0, cx - 1); x <= std::min(cells - 1, cx + 1); ++x)
+        for (size_t j : grid[static_cast<size_t>(y * cells + x)]) {
+          if (j <= i) continue;
+          const Vec2 d = points[i] - points[j];
+          if (dot(d, d) < radius * radius) visit(i, j, d);
+        }
+  }
+}
+
+// One patch's share of the objective and of its gradient with respect to the entries.
+struct PatchGradient {
+  std::vector<Vec2> gradient;  // per table entry
+  double penalty = 0;
+  size_t closePairs = 0;
+  NearestNeighbourStats rho;
+};
+
+PatchGradient patchGradient(const TrainingPatch& patch, const CorrectionTable& table, double target) {
+  PatchGradient out;
+  out.gradient.assign(table.offsets.size(), Vec2{});
+  const std::vector<Vec2> positions = correctedPositions(patch, table);
+  // d/dp_i of (target − ρ)² with ρ = |p_i − p_j| / d_hex, taken back to L through du, dv.
+  auto pushApart = [&](size_t i, Vec2 towardI, double weight) {
+    const TrainingPoint& p = patch.points[i];
+    Vec2& g = out.gradient[p.entry];
+    g = g + Vec2{-weight * dot(towardI, p.du), -weight * dot(towardI, p.dv)};
+  };
+  forEachClosePair(positions, patch.size, target * patch.spacing, [&](size_t i, size_t j, Vec2 d) {
+    const double distance = std::max(length(d), 1e-9 * patch.spacing);
+    const double shortfall = target - distance / patch.spacing;
+    out.penalty += shortfall * shortfall;
+    ++out.closePairs;
+    const Vec2 unit = (1 / distance) * d;
+    const double weight = 2 * shortfall / patch.spacing;
+    pushApart(i, unit, weight);
+    pushApart(j, -1 * unit, weight);
+  });
+  out.rho = nearestNeighbourRho(positions, Rect{0, 0, patch.size, patch.size});
+  return out;
+}
+
+// Every patch's gradient, in parallel; the slots keep the patch order, so the
+// sum (and the result) does not depend on the thread count.
+std::vector<PatchGradient> allGradients(const std::vector<TrainingPatch>& patches, const CorrectionTable& table,
+                                        const SeparationSettings& settings) {
+  std::vector<PatchGradient> out(patches.size());
+  std::atomic<size_t> next{0};
+  auto worker = [&] {
+    for (size_t k = next++; k < patches.size(); k = next++) out[k] = patchGradient(patches[k], table, settings.target);
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::max(1, settings.threads); ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  return out;
+}
+
+std::vector<double> pointsPerEntry(const std::vector<TrainingPatch>& patches, size_t entries) {
+  std::vector<double> count(entries, 0);
+  for (const TrainingPatch& patch : patches)
+    for (const TrainingPoint& p : patch.points) ++count[p.entry];
+  return count;
+}
+
+double meanChange(const CorrectionTable& a, const CorrectionTable& b) {
+  double sum = 0;
+  for (size_t i = 0; i < a.offsets.size(); ++i) sum += length(a.offsets[i] - b.offsets[i]);
+  return a.offsets.empty() ? 0 : sum / static_cast<double>(a.offsets.size());
+}
+
+SeparationRound summarise(int round, const std::vector<PatchGradient>& gradients, size_t points) {
+  SeparationRound r;
+  r.round = round;
+  r.rhoMin = 1e9;
+  size_t measured = 0;
+  for (const PatchGradient& g : gradients) {
+    r.penalty += g.penalty;
+    r.closePairs += g.closePairs;
+    r.rhoMin = std::min(r.rhoMin, g.rho.rhoMin);
+    r.rhoAvg += g.rho.rhoAvg * static_cast<double>(g.rho.measured);
+    measured += g.rho.measured;
+  }
+  r.penalty /= static_cast<double>(std::max<size_t>(points, 1));
+  r.rhoAvg /= static_cast<double>(std::max<size_t>(measured, 1));
+  return r;
+}
+
+}  // namespace
+
+CorrectionTable refineSeparation(const CorrectionTable& start, const SeparationSettings& settings,
+                                 const std::function<void(const SeparationRound&)>& log) {
+  const std::vector<TrainingPatch> patches = trainingPatches(start, settings);
+  const std::vector<double> count = pointsPerEntry(patches, start.offsets.size());
+  size_t points = 0;
+  for (double c : count) points += static_cast<size_t>(c);
+  CorrectionTable table = start;
+  for (int round = 0; round <= settings.rounds; ++round) {
+    const std::vector<PatchGradient> gradients = allGradients(patches, table, settings);
+    SeparationRound report = summarise(round, gradients, points);
+    report.meanChange = meanChange(table, start);
+    if (log) log(report);
+    if (round == settings.rounds) break;  // the last pass only measures
+    for (size_t e = 0; e < table.offsets.size(); ++e) {
+      if (count[e] == 0) continue;  // a class no training point has: nothing to learn from
+      Vec2 g{};
+      for (const PatchGradient& pg : gradients) g = g + pg.gradient[e];
+      // Averaged over the class's points, so a rare class moves as a common one would.
+      const Vec2 step = (1 / count[e]) * g + 2 * settings.anchor * (table.offsets[e] - start.offsets[e]);
+      table.offsets[e] = table.offsets[e] - settings.step * step;
+    }
+  }
+  table.provenance = start.provenance + "; refined for separation: " + settings.describe();
+  return table;
+}
+
+}  // namespace stipple

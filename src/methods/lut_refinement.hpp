@@ -1,0 +1,44 @@
+#pragma once
+// Separation refinement of a learnt correction table: the Lloyd means leave
+// systematic close pairs (a class mean cannot serve every neighbour a class
+// has), so the entries of the classes in close pairs are adjusted to push those
+// pairs apart, on training patches, while staying near their Lloyd means.
+// The result is still a plain table: one lookup per point at run time.
+#include <functional>
+#include <string>
+
+#include "core/correction_table.hpp"
+
+namespace stipple {
+
+struct SeparationSettings {
+  int rounds = 100;            // gradient steps
+  int patchesPerBin = 6;       // training patches per importance bin, T spread over the bin
+  double patchPoints = 8000;   // points in one patch (about)
+  double target = 0.78;        // pairs with ρ below it are pushed apart
+  double anchor = 0.5;         // weight of |L − L_start|², which keeps ρ_avg of the Lloyd means
+  double step = 0.5;           // gradient step (entries move in tile scales)
+  int threads = 2;             // patches are independent within a step
+
+  std::string describe() const;  // one line, for the table's provenance
+};
+
+// One gradient step, measured on the training patches before the step.
+struct SeparationRound {
+  int round = 0;
+  double penalty = 0;      // mean over points of Σ_pairs max(0, target − ρ)²
+  size_t closePairs = 0;   // pairs with ρ < target
+  double rhoMin = 0;       // over the patches' interior points (3 spacings from the border)
+  double rhoAvg = 0;
+  double meanChange = 0;   // mean |L − L_start| over all entries, tile scales
+};
+
+// Places in the tiling that neither learning, `stipple lut report` nor the tests use.
+inline constexpr int kSeparationVariantBase = 5000011;
+
+// `rounds` gradient steps on Σ max(0, target − ρ_ij)² + anchor · |L − L_start|²
+// (each class's gradient averaged over its points); deterministic, whatever `threads`.
+CorrectionTable refineSeparation(const CorrectionTable& start, const SeparationSettings& settings,
+                                 const std::function<void(const SeparationRound&)>& log = {});
+
+}  // namespace stipple

@@ -1,0 +1,93 @@
+// The separation refinement of a learnt table (src/methods/lut_refinement.hpp):
+// it pushes close pairs apart on its training patches, the result carries over
+// to places in the tiling it never saw, it is deterministic, and it stays a
+// table of the input's size.
+#include "methods/lut_refinement.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "core/default_correction_table.hpp"
+#include "core/metrics.hpp"
+#include "methods/lut_learning.hpp"
+
+namespace stipple {
+namespace {
+
+SeparationSettings smallSettings() {
+  SeparationSettings s;
+  s.rounds = 40;
+  s.patchesPerBin = 1;
+  s.patchPoints = 3000;
+  s.target = 0.92;
+  s.anchor = 0.002;
+  return s;
+}
+
+// Starts from the shipped paper-size table: its Lloyd means leave close pairs.
+const CorrectionTable& startTable() { return *shippedCorrectionTable(8); }
+
+TEST(LutRefinement, RaisesRhoMinOnItsTrainingPatchesAndLogsEveryRound) {
+  std::vector<SeparationRound> rounds;
+  const CorrectionTable refined = refineSeparation(startTable(), smallSettings(), [&](const SeparationRound& r) { rounds.push_back(r); });
+  ASSERT_EQ(rounds.size(), 41u);  // before each step, and after the last
+  EXPECT_EQ(rounds.front().meanChange, 0);
+  EXPECT_GT(rounds.back().meanChange, 0);
+  EXPECT_LT(rounds.back().penalty, 0.5 * rounds.front().penalty);
+  EXPECT_GT(rounds.back().rhoMin, rounds.front().rhoMin + 0.05);
+  EXPECT_GT(rounds.back().rhoAvg, rounds.front().rhoAvg);
+  EXPECT_EQ(refined.importanceBins, startTable().importanceBins);
+  EXPECT_EQ(refined.structuralDigits, startTable().structuralDigits);
+  EXPECT_NE(refined.provenance.find("separation-rounds=40"), std::string::npos);
+}
+
+NearestNeighbourStats freshPatchRho(const CorrectionTable& table, double positionInLevel, int variant) {
+  const Patch patch = constantPatch(6000, positionInLevel, variant);
+  std::vector<Vec2> points;
+  for (const Sample& s : samplePatch(patch, &table).samples) points.push_back(s.position);
+  return nearestNeighbourRho(points, Rect{0, 0, static_cast<double>(patch.size), static_cast<double>(patch.size)});
+}
+
+// Not fitting the training patches: on places in the tiling it never used,
+// the smallest ρ rises too (summed over three patches, T spread over the level).
+TEST(LutRefinement, RaisesRhoMinOnFreshPatches) {
+  const CorrectionTable refined = refineSeparation(startTable(), smallSettings());
+  double before = 0, after = 0;
+  for (int j = 0; j < 3; ++j) {
+    before += freshPatchRho(startTable(), (j + 0.5) / 3, 6000007 + 13 * j).rhoMin;
+    after += freshPatchRho(refined, (j + 0.5) / 3, 6000007 + 13 * j).rhoMin;
+  }
+  EXPECT_GT(after, before + 0.1) << after / 3 << " vs " << before / 3;
+}
+
+TEST(LutRefinement, IsDeterministicWhateverTheThreads) {
+  SeparationSettings s = smallSettings();
+  s.rounds = 5;
+  s.threads = 1;
+  const CorrectionTable a = refineSeparation(startTable(), s);
+  s.threads = 2;
+  const CorrectionTable b = refineSeparation(startTable(), s);
+  EXPECT_EQ(formatCorrectionTable(a), formatCorrectionTable(b));
+  EXPECT_NE(formatCorrectionTable(a), formatCorrectionTable(startTable()));
+}
+
+void expectSameEntries(const CorrectionTable& a, const CorrectionTable& b) {
+  ASSERT_EQ(a.offsets.size(), b.offsets.size());
+  for (size_t i = 0; i < a.offsets.size(); ++i) {
+    EXPECT_EQ(a.offsets[i].x, b.offsets[i].x);
+    EXPECT_EQ(a.offsets[i].y, b.offsets[i].y);
+  }
+}
+
+TEST(LutRefinement, NoRoundsOrNoStepLeavesTheEntries) {
+  SeparationSettings s = smallSettings();
+  s.rounds = 0;
+  expectSameEntries(refineSeparation(startTable(), s), startTable());
+  s.rounds = 3;
+  s.step = 0;
+  expectSameEntries(refineSeparation(startTable(), s), startTable());
+}
+
+}  // namespace
+}  // namespace stipple
