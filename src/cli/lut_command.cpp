@@ -1,5 +1,6 @@
 #include "cli/lut_command.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -240,6 +241,27 @@ void printRow(const std::string& name, size_t count, const NearestNeighbourStats
   std::cout << line;
 }
 
+// Worst and mean over a table's counts: the targets hold at every density.
+struct RhoSummary {
+  double worstMin = 1e9, worstAvg = 1e9, sumMin = 0, sumAvg = 0;
+  int counts = 0;
+
+  void add(const NearestNeighbourStats& rho) {
+    worstMin = std::min(worstMin, rho.rhoMin);
+    worstAvg = std::min(worstAvg, rho.rhoAvg);
+    sumMin += rho.rhoMin;
+    sumAvg += rho.rhoAvg;
+    ++counts;
+  }
+
+  void print(const std::string& name) const {
+    char line[256];
+    std::snprintf(line, sizeof line, "%-30s over %d counts: rho_min worst %.4f mean %.4f, rho_avg worst %.4f mean %.4f\n",
+                  name.c_str(), counts, worstMin, sumMin / counts, worstAvg, sumAvg / counts);
+    std::cout << line;
+  }
+};
+
 void appendSpectrum(std::string& csv, const std::string& name, size_t count, const std::vector<Vec2>& points, int size) {
   const RadialSpectrum s = constantImportanceSpectrum(points, size);
   for (size_t r = 0; r < s.frequency.size(); ++r)
@@ -274,12 +296,16 @@ void runReport(const ReportOptions& options) {
   std::cout << "constant importance, " << options.size << " x " << options.size
             << ", border points (3 spacings) excluded\n";
   std::cout << "table                          count   rho_min  rho_avg  dropped\n";
-  for (const NamedTable& t : tables)
+  std::vector<RhoSummary> summaries(tables.size());
+  for (size_t k = 0; k < tables.size(); ++k)
     for (size_t count : options.counts) {
-      const ConstantImportanceQuality q = measureConstantImportance(options.size, count, t.table);
-      printRow(t.name, count, q.rho, q.dropped);
-      if (!options.spectrumCsv.empty()) appendSpectrum(csv, t.name, count, q.points, options.size);
+      const ConstantImportanceQuality q = measureConstantImportance(options.size, count, tables[k].table);
+      printRow(tables[k].name, count, q.rho, q.dropped);
+      summaries[k].add(q.rho);
+      if (!options.spectrumCsv.empty()) appendSpectrum(csv, tables[k].name, count, q.points, options.size);
     }
+  std::cout << "\n";
+  for (size_t k = 0; k < tables.size(); ++k) summaries[k].print(tables[k].name);
   if (options.lloydIterations > 0) printLloydRows(options, tables, csv);
   if (!options.spectrumCsv.empty()) writeFileAtomically(options.spectrumCsv, csv);
   printRelaxationCheck(tables, options.patches);
