@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "core/default_correction_table.hpp"
+#include "random_points.hpp"
 
 namespace stipple {
 namespace {
@@ -113,6 +114,19 @@ TEST(LutLearning, EvenATinyLearningRunHelps) {
   const LutLearningSettings settings;
   const Patch fresh = constantPatch(2500, 0.5, 3000017);
   EXPECT_LT(meanDistanceToRelaxed(fresh, &learnt, settings), 0.9 * meanDistanceToRelaxed(fresh, nullptr, settings));
+}
+
+// 1 for a hexagonal lattice (the border's clipped cells aside), about 2 for
+// white noise (a Poisson cell's mean second moment is 1/(πλ²), 1.98 times the hexagon's).
+TEST(LutLearning, CvtEnergyIsOneForTheHexagonalLatticeAndTwoForWhiteNoise) {
+  const int size = 400;
+  const double spacing = 4;
+  std::vector<Vec2> lattice;
+  for (int row = 0; (row + 0.5) * spacing * std::sqrt(3.0) / 2 < size; ++row)
+    for (int col = 0; (col + 0.25 + 0.5 * (row % 2)) * spacing < size; ++col)
+      lattice.push_back({(col + 0.25 + 0.5 * (row % 2)) * spacing, (row + 0.5) * spacing * std::sqrt(3.0) / 2});
+  EXPECT_NEAR(normalisedCvtEnergy(lattice, size), 1.0, 0.03);
+  EXPECT_NEAR(normalisedCvtEnergy(whiteNoise(lattice.size(), Rect{0, 0, static_cast<double>(size), static_cast<double>(size)}, 7), size), 1.98, 0.1);
 }
 
 }  // namespace

@@ -175,6 +175,7 @@ void addRefine(CLI::App& lut) {
   refine->add_option("--target", s.target, "Pairs with rho below this are pushed apart")->check(CLI::Range(0.1, 1.2))->capture_default_str();
   refine->add_option("--anchor", s.anchor, "Weight keeping entries near the input's")->check(CLI::Range(0.0, 1e6))->capture_default_str();
   refine->add_option("--step", s.step, "Gradient step")->check(CLI::Range(0.0, 100.0))->capture_default_str();
+  refine->add_option("--ramp-levels", s.rampLevels, "Every other training patch a ramp over this many levels (0: none)")->check(CLI::Range(0.0, 4.0))->capture_default_str();
   refine->add_option("--threads", s.threads, "Threads (the result does not depend on it)")->check(CLI::Range(1, 64))->capture_default_str();
   refine->callback(reportingUserErrors([options] { runRefine(*options); }));
 }
@@ -235,9 +236,10 @@ void printRelaxationCheck(const std::vector<NamedTable>& tables, int patches) {
   }
 }
 
-void printRow(const std::string& name, size_t count, const NearestNeighbourStats& rho, size_t dropped) {
+void printRow(const std::string& name, size_t count, const NearestNeighbourStats& rho, double cvt, size_t dropped) {
   char line[256];
-  std::snprintf(line, sizeof line, "%-30s %6zu   %.4f   %.4f   %zu\n", name.c_str(), count, rho.rhoMin, rho.rhoAvg, dropped);
+  std::snprintf(line, sizeof line, "%-30s %6zu   %.4f   %.4f   %.4f   %zu\n", name.c_str(), count, rho.rhoMin, rho.rhoAvg,
+                cvt, dropped);
   std::cout << line;
 }
 
@@ -278,7 +280,7 @@ void printLloydRows(const ReportOptions& options, const std::vector<NamedTable>&
     for (size_t count : options.counts) {
       ConstantImportanceQuality q = measureConstantImportance(options.size, count, t.table);
       LloydRelaxation(domain).relax(q.points, options.lloydIterations);
-      printRow(name, count, nearestNeighbourRho(q.points, domain), 0);
+      printRow(name, count, nearestNeighbourRho(q.points, domain), normalisedCvtEnergy(q.points, options.size), 0);
       if (!options.spectrumCsv.empty()) appendSpectrum(csv, name, count, q.points, options.size);
     }
   }
@@ -294,13 +296,13 @@ void runReport(const ReportOptions& options) {
 
   std::string csv = "table,count,nu,power,anisotropy_db\n";
   std::cout << "constant importance, " << options.size << " x " << options.size
-            << ", border points (3 spacings) excluded\n";
-  std::cout << "table                          count   rho_min  rho_avg  dropped\n";
+            << ", border points (3 spacings) excluded from rho; cvt: CVT energy / the hexagonal lattice's (holes raise it)\n";
+  std::cout << "table                          count   rho_min  rho_avg  cvt      dropped\n";
   std::vector<RhoSummary> summaries(tables.size());
   for (size_t k = 0; k < tables.size(); ++k)
     for (size_t count : options.counts) {
       const ConstantImportanceQuality q = measureConstantImportance(options.size, count, tables[k].table);
-      printRow(tables[k].name, count, q.rho, q.dropped);
+      printRow(tables[k].name, count, q.rho, normalisedCvtEnergy(q.points, options.size), q.dropped);
       summaries[k].add(q.rho);
       if (!options.spectrumCsv.empty()) appendSpectrum(csv, tables[k].name, count, q.points, options.size);
     }

@@ -283,6 +283,14 @@ ConstantImportanceQuality measureConstantImportance(int size, size_t count, cons
   return q;
 }
 
+double normalisedCvtEnergy(const std::vector<Vec2>& points, int size) {
+  const double area = static_cast<double>(size) * size;
+  // The regular hexagon's second moment about its centre is 5 / (18√3) · area².
+  const double hexagonal = 5 / (18 * std::sqrt(3.0));
+  const double energy = LloydRelaxation(Rect{0, 0, static_cast<double>(size), static_cast<double>(size)}).energy(points);
+  return energy * static_cast<double>(points.size()) / (area * area) / hexagonal;
+}
+
 RadialSpectrum constantImportanceSpectrum(const std::vector<Vec2>& points, int size) {
   const double margin = 0.025 * size, crop = (size - 2 * margin) / 3;
   std::vector<std::vector<Vec2>> crops;

@@ -92,6 +92,12 @@ struct ConstantImportanceQuality {
 };
 ConstantImportanceQuality measureConstantImportance(int size, size_t count, const CorrectionTable* table);
 
+// The CVT energy Σ ∫_cell |x − p_i|² dA of points in the square [0, size)²,
+// made dimensionless (× N / area²) and divided by the hexagonal lattice's
+// 5 / (18√3): 1 for the lattice, larger for holes and clusters alike. ρ only
+// sees close pairs; this sees the holes too.
+double normalisedCvtEnergy(const std::vector<Vec2>& points, int size);
+
 // Radial spectrum of a constant-importance set, averaged over a 3 x 3 grid of
 // square crops away from the border, up to ν = 3.
 RadialSpectrum constantImportanceSpectrum(const std::vector<Vec2>& points, int size);

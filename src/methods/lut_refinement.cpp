@@ -16,7 +16,7 @@ std::string SeparationSettings::describe() const {
   std::ostringstream out;
   out << "separation-rounds=" << rounds << " separation-patches=" << patchesPerBin << " separation-patch-points="
       << patchPoints << " separation-target=" << target << " separation-anchor=" << anchor
-      << " separation-step=" << step;
+      << " separation-step=" << step << " separation-ramp-levels=" << rampLevels;
   return out.str();
 }
 
@@ -28,36 +28,66 @@ namespace {
 struct TrainingPoint {
   Vec2 raw, du, dv;
   size_t entry = 0;
+  double spacing = 0;  // d_hex of the local density at the raw position
 };
 
 struct TrainingPatch {
   std::vector<TrainingPoint> points;
+  std::vector<double> density;  // local density per point, for ρ
   double size = 0;
-  double spacing = 0;  // d_hex of the patch's density
+  double largestSpacing = 0;
 };
+
+// Importance falling by φ^(−2·levels) across the patch along `angle`: there
+// neighbours sit in different bins and levels, as on real images, where a
+// table tuned on constant patches alone made worse pictures (docs/relaxation.md).
+Patch rampPatch(double points, double positionInLevel, int variant, double levels, double angle) {
+  Patch patch = constantPatch(points, positionInLevel, variant);
+  const Vec2 along{std::cos(angle), std::sin(angle)};
+  const double half = 0.5 * patch.size, reach = half * (std::abs(along.x) + std::abs(along.y));
+  for (int y = 0; y < patch.size; ++y)
+    for (int x = 0; x < patch.size; ++x) {
+      const double t = (dot(Vec2{x + 0.5 - half, y + 0.5 - half}, along) + reach) / (2 * reach);
+      patch.pixels[static_cast<size_t>(y) * static_cast<size_t>(patch.size) + static_cast<size_t>(x)] =
+          static_cast<float>(std::pow(kPhi, -2 * levels * t));
+    }
+  return patch;
+}
 
 TrainingPatch trainingPatch(const Patch& patch, const CorrectionTable& table) {
   const PatchSamples sampled = samplePatch(patch, nullptr);
   TrainingPatch out;
   out.size = patch.size;
-  out.spacing = hexagonalSpacing(static_cast<double>(sampled.samples.size()) / (out.size * out.size));
-  for (const Sample& s : sampled.samples) {
+  std::vector<Vec2> raw;
+  for (const Sample& s : sampled.samples) raw.push_back(s.position);
+  out.density = densityFromImportance(raw, ImportanceView{patch.pixels.data(), patch.size, patch.size, patch.size});
+  for (size_t i = 0; i < raw.size(); ++i) {
+    const Sample& s = sampled.samples[i];
     const LocalFrame frame = localFrame(s, patch.threshold, sampled.rootScale);
     // The same lookup as correctedPosition (and Corrector, which a test ties to it).
     const int iv = importanceIndexAtLevel(frame.threshold, frame.level, table.importanceBins);
+    const double spacing = hexagonalSpacing(out.density[i]);
+    out.largestSpacing = std::max(out.largestSpacing, spacing);
     out.points.push_back({s.position, frame.scale * direction(frame.dir), frame.scale * direction(frame.dir + 5),
-                          table.indexOf(iv, structuralClass(s, frame, table.structuralDigits))});
+                          table.indexOf(iv, structuralClass(s, frame, table.structuralDigits)), spacing});
   }
   return out;
 }
 
+// Per bin, T spread over the bin; every other patch a ramp (when rampLevels > 0)
+// in a direction turned by the golden angle each time.
 std::vector<TrainingPatch> trainingPatches(const CorrectionTable& table, const SeparationSettings& settings) {
   std::vector<TrainingPatch> patches;
   const int perBin = settings.patchesPerBin, bins = table.importanceBins;
   for (int bin = 0; bin < bins; ++bin)
     for (int j = 0; j < perBin; ++j) {
       const double position = (bin + (j + 0.5) / perBin) / bins;
-      patches.push_back(trainingPatch(constantPatch(settings.patchPoints, position, kSeparationVariantBase + bin * perBin + j), table));
+      const int variant = kSeparationVariantBase + bin * perBin + j;
+      const bool ramp = settings.rampLevels > 0 && j % 2 == 1;
+      const double angle = 2.399963229728653 * (bin * perBin + j);
+      patches.push_back(trainingPatch(ramp ? rampPatch(settings.patchPoints, position, variant, settings.rampLevels, angle)
+                                           : constantPatch(settings.patchPoints, position, variant),
+                                      table));
     }
   return patches;
 }
@@ -110,17 +140,19 @@ PatchGradient patchGradient(const TrainingPatch& patch, const CorrectionTable& t
     Vec2& g = out.gradient[p.entry];
     g = g + Vec2{-weight * dot(towardI, p.du), -weight * dot(towardI, p.dv)};
   };
-  forEachClosePair(positions, patch.size, target * patch.spacing, [&](size_t i, size_t j, Vec2 d) {
-    const double distance = std::max(length(d), 1e-9 * patch.spacing);
-    const double shortfall = target - distance / patch.spacing;
+  forEachClosePair(positions, patch.size, target * patch.largestSpacing, [&](size_t i, size_t j, Vec2 d) {
+    const double spacing = 0.5 * (patch.points[i].spacing + patch.points[j].spacing);
+    const double distance = std::max(length(d), 1e-9 * spacing);
+    const double shortfall = target - distance / spacing;
+    if (shortfall <= 0) return;
     out.penalty += shortfall * shortfall;
     ++out.closePairs;
     const Vec2 unit = (1 / distance) * d;
-    const double weight = 2 * shortfall / patch.spacing;
+    const double weight = 2 * shortfall / spacing;
     pushApart(i, unit, weight);
     pushApart(j, -1 * unit, weight);
   });
-  out.rho = nearestNeighbourRho(positions, Rect{0, 0, patch.size, patch.size});
+  out.rho = nearestNeighbourRho(positions, Rect{0, 0, patch.size, patch.size}, patch.density);
   return out;
 }
 

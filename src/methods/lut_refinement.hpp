@@ -11,13 +11,21 @@
 
 namespace stipple {
 
+// The defaults are the shipped table's recipe (docs/relaxation.md, section 3.1).
 struct SeparationSettings {
-  int rounds = 100;            // gradient steps
-  int patchesPerBin = 6;       // training patches per importance bin, T spread over the bin
+  int rounds = 600;            // gradient steps
+  int patchesPerBin = 8;       // training patches per importance bin, T spread over the bin
   double patchPoints = 8000;   // points in one patch (about)
-  double target = 0.78;        // pairs with ρ below it are pushed apart
-  double anchor = 0.5;         // weight of |L − L_start|², which keeps ρ_avg of the Lloyd means
+  // Pairs with ρ below it are pushed apart. Well above the ρ_min wanted (0.70):
+  // a soft repulsion of every near pair raises ρ_avg too, where only the
+  // closest pairs (0.78) left ρ_avg at the Lloyd means' level.
+  double target = 0.92;
+  double anchor = 0.002;       // weight of |L − L_start|²: keeps rarely pushed entries at their Lloyd means
   double step = 0.5;           // gradient step (entries move in tile scales)
+  // Every other training patch a ramp of importance over this many levels
+  // (0: constant patches only). Real images vary; a table tuned on constant
+  // patches only made the picture worse (docs/relaxation.md, section 3.1).
+  double rampLevels = 1;
   int threads = 2;             // patches are independent within a step
 
   std::string describe() const;  // one line, for the table's provenance
