@@ -258,15 +258,16 @@ TEST(CorrectionTable, CorrectedSetIsTheSamplersSetMoved) {
 
 // The issue asks, on 800 x 800 grey at 20k, 26k, 33k, 41k points (covering the
 // importance indices), for ρ_avg ≥ 0.90 and ρ_min ≥ 0.70 with the shipped table.
-// The shipped 21 x 144 table reaches ρ_avg 0.88–0.91 and ρ_min 0.59–0.66
-// (docs/relaxation.md): short of that target. This test holds what it does reach,
-// so that a regression shows, and that it is better than no table everywhere.
+// The shipped 21 x 144 table (Lloyd means, then `stipple lut refine`) reaches
+// ρ_avg 0.920–0.927 everywhere and ρ_min 0.683–0.844 (docs/relaxation.md): ρ_min
+// short of 0.70 at 20k. This test holds what it does reach, so that a
+// regression shows, and that it is better than no table everywhere.
 TEST(CorrectionTable, ShippedTableQualityOnConstantImportance) {
   for (size_t count : {20000, 26000, 33000, 41000}) {
     const ConstantImportanceQuality with = measureConstantImportance(800, count, &defaultCorrectionTable());
     const ConstantImportanceQuality without = measureConstantImportance(800, count, nullptr);
-    EXPECT_GE(with.rho.rhoAvg, 0.875) << count;
-    EXPECT_GE(with.rho.rhoMin, 0.58) << count;
+    EXPECT_GE(with.rho.rhoAvg, 0.915) << count;
+    EXPECT_GE(with.rho.rhoMin, 0.67) << count;
     EXPECT_GT(with.rho.rhoAvg, without.rho.rhoAvg + 0.03) << count;
     EXPECT_GT(with.rho.measured, count * 8 / 10);
   }

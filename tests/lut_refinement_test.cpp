@@ -22,6 +22,9 @@ SeparationSettings smallSettings() {
   s.patchPoints = 3000;
   s.target = 0.92;
   s.anchor = 0.002;
+  s.rampLevels = 0;
+  s.cvtWeight = 0;
+  s.floorWeight = 0;
   return s;
 }
 
@@ -70,6 +73,45 @@ TEST(LutRefinement, IsDeterministicWhateverTheThreads) {
   const CorrectionTable b = refineSeparation(startTable(), s);
   EXPECT_EQ(formatCorrectionTable(a), formatCorrectionTable(b));
   EXPECT_NE(formatCorrectionTable(a), formatCorrectionTable(startTable()));
+}
+
+double freshPatchCvt(const CorrectionTable& table) {
+  double sum = 0;
+  for (int j = 0; j < 3; ++j) {
+    const Patch patch = constantPatch(6000, (j + 0.5) / 3, 6000007 + 13 * j);
+    std::vector<Vec2> points;
+    for (const Sample& s : samplePatch(patch, &table).samples) points.push_back(s.position);
+    sum += normalisedCvtEnergy(points, patch.size);
+  }
+  return sum / 3;
+}
+
+// Pushing pairs apart alone opens holes; the CVT term pulls points toward their
+// centroids and so lowers the CVT energy on fresh patches, and keeps ρ_min up.
+TEST(LutRefinement, CvtTermLowersTheCvtEnergy) {
+  SeparationSettings s = smallSettings();
+  s.target = 0.95;
+  s.rounds = 80;
+  s.patchesPerBin = 2;
+  const CorrectionTable repelled = refineSeparation(startTable(), s);
+  s.cvtWeight = 1;
+  const CorrectionTable balanced = refineSeparation(startTable(), s);
+  EXPECT_LT(freshPatchCvt(balanced), freshPatchCvt(repelled) - 0.003)
+      << freshPatchCvt(balanced) << " vs " << freshPatchCvt(repelled) << ", start " << freshPatchCvt(startTable());
+  EXPECT_GT(freshPatchRho(balanced, 0.5, 6000007).rhoMin, freshPatchRho(startTable(), 0.5, 6000007).rhoMin);
+}
+
+// Ramps and the floor term are part of the objective (deterministic too).
+TEST(LutRefinement, RampsAndFloorChangeTheResult) {
+  SeparationSettings s = smallSettings();
+  s.rounds = 5;
+  const std::string plain = formatCorrectionTable(refineSeparation(startTable(), s));
+  s.rampLevels = 2;
+  const std::string ramps = formatCorrectionTable(refineSeparation(startTable(), s));
+  EXPECT_NE(ramps, plain);
+  EXPECT_EQ(ramps, formatCorrectionTable(refineSeparation(startTable(), s)));
+  s.floorWeight = 10;
+  EXPECT_NE(formatCorrectionTable(refineSeparation(startTable(), s)), ramps);
 }
 
 void expectSameEntries(const CorrectionTable& a, const CorrectionTable& b) {

@@ -173,9 +173,13 @@ void addRefine(CLI::App& lut) {
   refine->add_option("--patches", s.patchesPerBin, "Training patches per bin")->check(CLI::Range(1, 64))->capture_default_str();
   refine->add_option("--patch-points", s.patchPoints, "Points per patch (about)")->check(CLI::Range(200.0, 1e6))->capture_default_str();
   refine->add_option("--target", s.target, "Pairs with rho below this are pushed apart")->check(CLI::Range(0.1, 1.2))->capture_default_str();
+  refine->add_option("--floor", s.floor, "Pairs with rho below this pay --floor-weight times more")->check(CLI::Range(0.1, 1.2))->capture_default_str();
+  refine->add_option("--floor-weight", s.floorWeight, "Extra weight of the pairs below --floor")->check(CLI::Range(0.0, 1e6))->capture_default_str();
   refine->add_option("--anchor", s.anchor, "Weight keeping entries near the input's")->check(CLI::Range(0.0, 1e6))->capture_default_str();
   refine->add_option("--step", s.step, "Gradient step")->check(CLI::Range(0.0, 100.0))->capture_default_str();
   refine->add_option("--ramp-levels", s.rampLevels, "Every other training patch a ramp over this many levels (0: none)")->check(CLI::Range(0.0, 4.0))->capture_default_str();
+  refine->add_option("--cvt", s.cvtWeight, "Weight pulling points toward their Voronoi centroids (closes holes)")->check(CLI::Range(0.0, 1e6))->capture_default_str();
+  refine->add_option("--centroid-interval", s.centroidInterval, "Rounds between Voronoi centroid refreshes")->check(CLI::Range(1, 100000))->capture_default_str();
   refine->add_option("--threads", s.threads, "Threads (the result does not depend on it)")->check(CLI::Range(1, 64))->capture_default_str();
   refine->callback(reportingUserErrors([options] { runRefine(*options); }));
 }

@@ -6,8 +6,8 @@ namespace stipple {
 
 namespace {
 
-// Written by `stipple lut build --embed` (see docs/relaxation.md for the exact commands);
-// the same text is in data/correction_table_*.txt.
+// Written by `stipple lut build --embed` and `stipple lut refine --embed` (see
+// docs/relaxation.md for the exact commands); the same text is in data/correction_table_*.txt.
 constexpr std::string_view kPaperSizeTable =
 #include "core/default_correction_table_8x21.inc"
     ;

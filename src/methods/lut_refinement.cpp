@@ -8,6 +8,7 @@
 
 #include "core/metrics.hpp"
 #include "core/tiling.hpp"
+#include "methods/lloyd.hpp"
 #include "methods/lut_learning.hpp"
 
 namespace stipple {
@@ -16,7 +17,9 @@ std::string SeparationSettings::describe() const {
   std::ostringstream out;
   out << "separation-rounds=" << rounds << " separation-patches=" << patchesPerBin << " separation-patch-points="
       << patchPoints << " separation-target=" << target << " separation-anchor=" << anchor
-      << " separation-step=" << step << " separation-ramp-levels=" << rampLevels;
+      << " separation-step=" << step << " separation-floor=" << floor << " separation-floor-weight=" << floorWeight
+      << " separation-ramp-levels=" << rampLevels << " separation-cvt=" << cvtWeight
+      << " separation-centroid-interval=" << centroidInterval;
   return out.str();
 }
 
@@ -33,10 +36,18 @@ struct TrainingPoint {
 
 struct TrainingPatch {
   std::vector<TrainingPoint> points;
-  std::vector<double> density;  // local density per point, for ρ
+  std::vector<double> density;   // local density per point, for ρ
+  std::vector<uint8_t> interior; // far enough from the border for its Voronoi cell to be right
+  std::vector<float> pixels;     // the importance, the density of the Voronoi cells' moments
+  bool constant = true;
   double size = 0;
   double largestSpacing = 0;
+  std::vector<Vec2> centroids;   // of the Voronoi cells, refreshed every few rounds
 };
+
+// Points nearer the patch border than this many spacings have no neighbours
+// on one side: their cells, and so their centroids, are not those of the tiling.
+constexpr double kCentroidBorder = 2.5;
 
 // Importance falling by φ^(−2·levels) across the patch along `angle`: there
 // neighbours sit in different bins and levels, as on real images, where a
@@ -61,6 +72,8 @@ TrainingPatch trainingPatch(const Patch& patch, const CorrectionTable& table) {
   std::vector<Vec2> raw;
   for (const Sample& s : sampled.samples) raw.push_back(s.position);
   out.density = densityFromImportance(raw, ImportanceView{patch.pixels.data(), patch.size, patch.size, patch.size});
+  out.pixels = patch.pixels;
+  out.constant = std::all_of(patch.pixels.begin(), patch.pixels.end(), [&](float v) { return v == patch.pixels[0]; });
   for (size_t i = 0; i < raw.size(); ++i) {
     const Sample& s = sampled.samples[i];
     const LocalFrame frame = localFrame(s, patch.threshold, sampled.rootScale);
@@ -68,6 +81,8 @@ TrainingPatch trainingPatch(const Patch& patch, const CorrectionTable& table) {
     const int iv = importanceIndexAtLevel(frame.threshold, frame.level, table.importanceBins);
     const double spacing = hexagonalSpacing(out.density[i]);
     out.largestSpacing = std::max(out.largestSpacing, spacing);
+    const double border = std::min({s.position.x, s.position.y, out.size - s.position.x, out.size - s.position.y});
+    out.interior.push_back(border >= kCentroidBorder * spacing);
     out.points.push_back({s.position, frame.scale * direction(frame.dir), frame.scale * direction(frame.dir + 5),
                           table.indexOf(iv, structuralClass(s, frame, table.structuralDigits)), spacing});
   }
@@ -122,6 +137,21 @@ void forEachClosePair(const std::vector<Vec2>& points, double extent, double rad
   }
 }
 
+// The centroids of the Voronoi cells of the corrected points (one Lloyd step):
+// the CVT energy's gradient is 2 m_i (p_i − c_i), so pulling a point toward its
+// centroid closes holes that pushing pairs apart would open.
+void refreshCentroids(TrainingPatch& patch, const CorrectionTable& table) {
+  patch.centroids = correctedPositions(patch, table);
+  // A corrected border point may leave the patch; its centroid is not used (not
+  // interior), but the diagram needs every point inside.
+  const double inside = std::nextafter(patch.size, 0.0);
+  for (Vec2& p : patch.centroids) p = {std::clamp(p.x, 0.0, inside), std::clamp(p.y, 0.0, inside)};
+  const ImportanceView density{patch.pixels.data(), static_cast<int>(patch.size), static_cast<int>(patch.size),
+                               static_cast<std::ptrdiff_t>(patch.size)};
+  const LloydRelaxation lloyd = patch.constant ? LloydRelaxation(Rect{0, 0, patch.size, patch.size}) : LloydRelaxation(density);
+  lloyd.step(patch.centroids);
+}
+
 // One patch's share of the objective and of its gradient with respect to the entries.
 struct PatchGradient {
   std::vector<Vec2> gradient;  // per table entry
@@ -130,7 +160,8 @@ struct PatchGradient {
   NearestNeighbourStats rho;
 };
 
-PatchGradient patchGradient(const TrainingPatch& patch, const CorrectionTable& table, double target) {
+PatchGradient patchGradient(const TrainingPatch& patch, const CorrectionTable& table, const SeparationSettings& settings) {
+  const double target = settings.target;
   PatchGradient out;
   out.gradient.assign(table.offsets.size(), Vec2{});
   const std::vector<Vec2> positions = correctedPositions(patch, table);
@@ -143,27 +174,41 @@ PatchGradient patchGradient(const TrainingPatch& patch, const CorrectionTable& t
   forEachClosePair(positions, patch.size, target * patch.largestSpacing, [&](size_t i, size_t j, Vec2 d) {
     const double spacing = 0.5 * (patch.points[i].spacing + patch.points[j].spacing);
     const double distance = std::max(length(d), 1e-9 * spacing);
-    const double shortfall = target - distance / spacing;
+    const double rho = distance / spacing;
+    const double shortfall = target - rho;
     if (shortfall <= 0) return;
-    out.penalty += shortfall * shortfall;
+    // The steep floor term: the closest pairs, which ρ_min counts, weigh more.
+    const double belowFloor = std::max(0.0, settings.floor - rho);
+    out.penalty += shortfall * shortfall + settings.floorWeight * belowFloor * belowFloor;
     ++out.closePairs;
     const Vec2 unit = (1 / distance) * d;
-    const double weight = 2 * shortfall / spacing;
+    const double weight = 2 * (shortfall + settings.floorWeight * belowFloor) / spacing;
     pushApart(i, unit, weight);
     pushApart(j, -1 * unit, weight);
   });
+  // μ |p_i − c_i|² / d_hex² toward the (fixed, refreshed) centroids.
+  for (size_t i = 0; settings.cvtWeight > 0 && i < positions.size(); ++i) {
+    if (!patch.interior[i]) continue;
+    const double spacing = patch.points[i].spacing;
+    const Vec2 away = positions[i] - patch.centroids[i];
+    out.penalty += settings.cvtWeight * dot(away, away) / (spacing * spacing);
+    pushApart(i, away, -2 * settings.cvtWeight / (spacing * spacing));
+  }
   out.rho = nearestNeighbourRho(positions, Rect{0, 0, patch.size, patch.size}, patch.density);
   return out;
 }
 
 // Every patch's gradient, in parallel; the slots keep the patch order, so the
 // sum (and the result) does not depend on the thread count.
-std::vector<PatchGradient> allGradients(const std::vector<TrainingPatch>& patches, const CorrectionTable& table,
-                                        const SeparationSettings& settings) {
+std::vector<PatchGradient> allGradients(std::vector<TrainingPatch>& patches, const CorrectionTable& table,
+                                        const SeparationSettings& settings, bool refresh) {
   std::vector<PatchGradient> out(patches.size());
   std::atomic<size_t> next{0};
   auto worker = [&] {
-    for (size_t k = next++; k < patches.size(); k = next++) out[k] = patchGradient(patches[k], table, settings.target);
+    for (size_t k = next++; k < patches.size(); k = next++) {
+      if (refresh) refreshCentroids(patches[k], table);
+      out[k] = patchGradient(patches[k], table, settings);
+    }
   };
   std::vector<std::thread> pool;
   for (int t = 1; t < std::max(1, settings.threads); ++t) pool.emplace_back(worker);
@@ -206,13 +251,14 @@ SeparationRound summarise(int round, const std::vector<PatchGradient>& gradients
 
 CorrectionTable refineSeparation(const CorrectionTable& start, const SeparationSettings& settings,
                                  const std::function<void(const SeparationRound&)>& log) {
-  const std::vector<TrainingPatch> patches = trainingPatches(start, settings);
+  std::vector<TrainingPatch> patches = trainingPatches(start, settings);
   const std::vector<double> count = pointsPerEntry(patches, start.offsets.size());
   size_t points = 0;
   for (double c : count) points += static_cast<size_t>(c);
   CorrectionTable table = start;
   for (int round = 0; round <= settings.rounds; ++round) {
-    const std::vector<PatchGradient> gradients = allGradients(patches, table, settings);
+    const bool refresh = settings.cvtWeight > 0 && round % settings.centroidInterval == 0;
+    const std::vector<PatchGradient> gradients = allGradients(patches, table, settings, refresh);
     SeparationRound report = summarise(round, gradients, points);
     report.meanChange = meanChange(table, start);
     if (log) log(report);

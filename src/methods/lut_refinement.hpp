@@ -19,13 +19,22 @@ struct SeparationSettings {
   // Pairs with ρ below it are pushed apart. Well above the ρ_min wanted (0.70):
   // a soft repulsion of every near pair raises ρ_avg too, where only the
   // closest pairs (0.78) left ρ_avg at the Lloyd means' level.
-  double target = 0.92;
+  double target = 0.95;
+  // Pairs below `floor` pay floorWeight · (floor − ρ)² more (0: off; 10 made
+  // the steps diverge).
+  double floor = 0.8;
+  double floorWeight = 2;
   double anchor = 0.002;       // weight of |L − L_start|²: keeps rarely pushed entries at their Lloyd means
   double step = 0.5;           // gradient step (entries move in tile scales)
   // Every other training patch a ramp of importance over this many levels
   // (0: constant patches only). Real images vary; a table tuned on constant
   // patches only made the picture worse (docs/relaxation.md, section 3.1).
-  double rampLevels = 1;
+  double rampLevels = 2;
+  // Weight of Σ |p_i − c_i|² / d_hex² toward the Voronoi centroids c_i (the CVT
+  // energy's gradient, which sees holes; ρ does not), c_i refreshed every
+  // `centroidInterval` rounds (a Voronoi diagram per patch is the costly part).
+  double cvtWeight = 1;
+  int centroidInterval = 10;
   int threads = 2;             // patches are independent within a step
 
   std::string describe() const;  // one line, for the table's provenance
@@ -34,7 +43,7 @@ struct SeparationSettings {
 // One gradient step, measured on the training patches before the step.
 struct SeparationRound {
   int round = 0;
-  double penalty = 0;      // mean over points of Σ_pairs max(0, target − ρ)²
+  double penalty = 0;      // mean over points of Σ_pairs max(0, target − ρ)² (+ the CVT term)
   size_t closePairs = 0;   // pairs with ρ < target
   double rhoMin = 0;       // over the patches' interior points (3 spacings from the border)
   double rhoAvg = 0;
