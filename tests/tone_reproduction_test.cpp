@@ -18,7 +18,7 @@ double meanDarknessOfPng(const std::string& path) {
 // lists the measured values): 20000 dots are 1–3.5 px in radius, 5000 dots 2–7 px;
 // points relaxed by the built-in table (the default) and raw (--no-lut).
 constexpr double kRawTolerance = 0.035;      // measured worst: 0.030
-constexpr double kRelaxedTolerance = 0.015;  // measured worst: 0.009
+constexpr double kRelaxedTolerance = 0.015;  // measured worst: 0.007
 
 class ToneReproduction : public testing::TestWithParam<std::tuple<size_t, bool>> {};
 
