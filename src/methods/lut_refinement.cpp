@@ -165,11 +165,11 @@ PatchGradient patchGradient(const TrainingPatch& patch, const CorrectionTable& t
   PatchGradient out;
   out.gradient.assign(table.offsets.size(), Vec2{});
   const std::vector<Vec2> positions = correctedPositions(patch, table);
-  // d/dp_i of (target − ρ)² with ρ = |p_i − p_j| / d_hex, taken back to L through du, dv.
-  auto pushApart = [&](size_t i, Vec2 towardI, double weight) {
+  // Adds weight · (−∂/∂p_i) along `along`, taken back to point i's entry through du, dv.
+  auto addGradient = [&](size_t i, Vec2 along, double weight) {
     const TrainingPoint& p = patch.points[i];
     Vec2& g = out.gradient[p.entry];
-    g = g + Vec2{-weight * dot(towardI, p.du), -weight * dot(towardI, p.dv)};
+    g = g + Vec2{-weight * dot(along, p.du), -weight * dot(along, p.dv)};
   };
   forEachClosePair(positions, patch.size, target * patch.largestSpacing, [&](size_t i, size_t j, Vec2 d) {
     const double spacing = 0.5 * (patch.points[i].spacing + patch.points[j].spacing);
@@ -181,10 +181,11 @@ PatchGradient patchGradient(const TrainingPatch& patch, const CorrectionTable& t
     const double belowFloor = std::max(0.0, settings.floor - rho);
     out.penalty += shortfall * shortfall + settings.floorWeight * belowFloor * belowFloor;
     ++out.closePairs;
+    // d/dp_i of (target − ρ)² with ρ = |p_i − p_j| / d_hex: −2 (target − ρ) / d_hex along p_i − p_j.
     const Vec2 unit = (1 / distance) * d;
     const double weight = 2 * (shortfall + settings.floorWeight * belowFloor) / spacing;
-    pushApart(i, unit, weight);
-    pushApart(j, -1 * unit, weight);
+    addGradient(i, unit, weight);
+    addGradient(j, -1 * unit, weight);
   });
   // μ |p_i − c_i|² / d_hex² toward the (fixed, refreshed) centroids.
   for (size_t i = 0; settings.cvtWeight > 0 && i < positions.size(); ++i) {
@@ -192,7 +193,7 @@ PatchGradient patchGradient(const TrainingPatch& patch, const CorrectionTable& t
     const double spacing = patch.points[i].spacing;
     const Vec2 away = positions[i] - patch.centroids[i];
     out.penalty += settings.cvtWeight * dot(away, away) / (spacing * spacing);
-    pushApart(i, away, -2 * settings.cvtWeight / (spacing * spacing));
+    addGradient(i, away, -2 * settings.cvtWeight / (spacing * spacing));
   }
   out.rho = nearestNeighbourRho(positions, Rect{0, 0, patch.size, patch.size}, patch.density);
   return out;
@@ -247,6 +248,19 @@ SeparationRound summarise(int round, const std::vector<PatchGradient>& gradients
   return r;
 }
 
+// One gradient step on every entry that training points use.
+void applyStep(const std::vector<PatchGradient>& gradients, const std::vector<double>& count,
+               const CorrectionTable& start, const SeparationSettings& settings, CorrectionTable& table) {
+  for (size_t e = 0; e < table.offsets.size(); ++e) {
+    if (count[e] == 0) continue;  // a class no training point has: nothing to learn from
+    Vec2 g{};
+    for (const PatchGradient& pg : gradients) g = g + pg.gradient[e];
+    // Averaged over the class's points, so a rare class moves as a common one would.
+    const Vec2 step = (1 / count[e]) * g + 2 * settings.anchor * (table.offsets[e] - start.offsets[e]);
+    table.offsets[e] = table.offsets[e] - settings.step * step;
+  }
+}
+
 }  // namespace
 
 CorrectionTable refineSeparation(const CorrectionTable& start, const SeparationSettings& settings,
@@ -263,14 +277,7 @@ CorrectionTable refineSeparation(const CorrectionTable& start, const SeparationS
     report.meanChange = meanChange(table, start);
     if (log) log(report);
     if (round == settings.rounds) break;  // the last pass only measures
-    for (size_t e = 0; e < table.offsets.size(); ++e) {
-      if (count[e] == 0) continue;  // a class no training point has: nothing to learn from
-      Vec2 g{};
-      for (const PatchGradient& pg : gradients) g = g + pg.gradient[e];
-      // Averaged over the class's points, so a rare class moves as a common one would.
-      const Vec2 step = (1 / count[e]) * g + 2 * settings.anchor * (table.offsets[e] - start.offsets[e]);
-      table.offsets[e] = table.offsets[e] - settings.step * step;
-    }
+    applyStep(gradients, count, start, settings, table);
   }
   table.provenance = start.provenance + "; refined for separation: " + settings.describe();
   return table;

@@ -53,8 +53,10 @@ struct SeparationRound {
 // Places in the tiling that neither learning, `stipple lut report` nor the tests use.
 inline constexpr int kSeparationVariantBase = 5000011;
 
-// `rounds` gradient steps on Σ max(0, target − ρ_ij)² + anchor · |L − L_start|²
-// (each class's gradient averaged over its points); deterministic, whatever `threads`.
+// `rounds` gradient steps on Σ_pairs [max(0, target − ρ_ij)² + floorWeight ·
+// max(0, floor − ρ_ij)²] + cvtWeight · Σ_i |p_i − c_i|² / d_hex² + anchor ·
+// |L − L_start|² (each class's gradient averaged over its points);
+// deterministic, whatever `threads`.
 CorrectionTable refineSeparation(const CorrectionTable& start, const SeparationSettings& settings,
                                  const std::function<void(const SeparationRound&)>& log = {});
 
