@@ -233,9 +233,16 @@ SampleSet sampleByMagnitude(const MaxPyramid& importance, double magnitude, cons
     auto work = [&] {
       for (int b; (b = nextBand++) < bands;) {
         const auto [top, bottom] = bandRows(b);
-        auto& out = parts[static_cast<size_t>(b)];
+        // The output and the counters on this thread's own stack while it runs:
+        // neighbouring elements of parts and stats share cache lines, and
+        // writing them from two threads (on every point and every triangle)
+        // made two threads slower than one.
+        std::vector<Sample> out;
         out.reserve(static_cast<size_t>(std::min(1e8, 1.1 * expected / bands + 16)));
-        Traversal{importance, magnitude, domain.origin, top, bottom, out, stats[static_cast<size_t>(b)]}.run(root);
+        SamplingStats bandStats;
+        Traversal{importance, magnitude, domain.origin, top, bottom, out, bandStats}.run(root);
+        parts[static_cast<size_t>(b)] = std::move(out);
+        stats[static_cast<size_t>(b)] = bandStats;
       }
     };
     std::vector<std::thread> pool;
