@@ -61,8 +61,8 @@ double toneArea(const StyleInput& input, double scale) {
 constexpr double kCoverageX[] = {0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2, 1.4, 1.6, 1.8};
 constexpr double kCoverageRaw[] = {0,     0.0975, 0.1965, 0.2955, 0.394, 0.487, 0.576, 0.653,
                                    0.719, 0.779,  0.832,  0.878,  0.909, 0.959, 0.991, 0.998};
-constexpr double kCoverageRelaxed[] = {0,      0.0974, 0.1982, 0.2990, 0.3982, 0.4985, 0.5995, 0.6980,
-                                       0.7870, 0.8652, 0.9215, 0.9565, 0.9768, 0.9920, 0.9960, 0.9973};
+constexpr double kCoverageRelaxed[] = {0,      0.0974, 0.1982, 0.2989, 0.3981, 0.4984, 0.5994, 0.6981,
+                                       0.7871, 0.8651, 0.9212, 0.9560, 0.9762, 0.9916, 0.9960, 0.9973};
 
 // Area factor C⁻¹(t) / t that makes the local coverage t instead of C(t).
 double overlapFactor(double t, bool relaxed) {

@@ -267,7 +267,7 @@ TEST(CorrectionTable, ShippedTableQualityOnConstantImportance) {
     const ConstantImportanceQuality with = measureConstantImportance(800, count, &defaultCorrectionTable());
     const ConstantImportanceQuality without = measureConstantImportance(800, count, nullptr);
     EXPECT_GE(with.rho.rhoAvg, 0.915) << count;
-    EXPECT_GE(with.rho.rhoMin, 0.67) << count;
+    EXPECT_GE(with.rho.rhoMin, 0.69) << count;  // measured 0.700 at 20 000, the lowest
     EXPECT_GT(with.rho.rhoAvg, without.rho.rhoAvg + 0.03) << count;
     EXPECT_GT(with.rho.measured, count * 8 / 10);
   }
