@@ -295,10 +295,13 @@ TEST(Tiling, PointChildMatchesSubdivide) {
     const int n = subdivide(parent, children);
     Tile point;
     const bool has = pointChild(parent, point);
+    uint64_t valueBeforeGeometry = 0;
     ASSERT_EQ(has, isPointTile(children[static_cast<size_t>(n - 1)].type));
+    ASSERT_EQ(pointChildValue(parent, valueBeforeGeometry), has);
     if (!has) continue;
     const Tile& expected = children[static_cast<size_t>(n - 1)];
     EXPECT_EQ(point.value, expected.value);
+    EXPECT_EQ(valueBeforeGeometry, expected.value);
     EXPECT_EQ(point.dir, expected.dir);
     EXPECT_EQ(point.recentDigits, expected.recentDigits);
     EXPECT_DOUBLE_EQ(point.p1.x, expected.p1.x);

@@ -14,12 +14,6 @@ namespace {
 
 double rootArea(const SamplingDomain& domain) { return triangleArea(rootTile(domain.referenceSize)); }
 
-// Values a triangle's descendants can take (section 5, tightened): a point
-// born below a level-L triangle t gets t's digits plus a non-zero pair of
-// level L+1 or deeper, so its value is at least t.value + F_{2L+2}; and every
-// descendant but t's own point child (level L+1) is at least t.value + F_{2L+4}.
-// The doc prunes on F_{2L+2} alone; adding t.value (up to another F_{2L+2})
-// prunes the same points, exactly, while visiting fewer triangles.
 // F_{2L+Offset} for every level L, clamped at F_93 (the deepest level never subdivides).
 template <int Offset>
 constexpr std::array<uint64_t, kDeepestLevel + 1> fibonacciByLevel() {
@@ -29,20 +23,19 @@ constexpr std::array<uint64_t, kDeepestLevel + 1> fibonacciByLevel() {
   return t;
 }
 
+// Values a triangle's descendants can take (section 5, tightened): a point
+// born below a level-L triangle t gets t's digits plus a non-zero pair of
+// level L+1 or deeper, so its value is at least t.value + F_{2L+2}; and every
+// descendant but t's own point child (level L+1) is at least t.value + F_{2L+4}.
+// The doc prunes on F_{2L+2} alone; adding t.value (up to another F_{2L+2})
+// prunes the same points, exactly, while visiting fewer triangles.
 struct DescendantValues {
-  static constexpr auto kF2L2 = fibonacciByLevel<2>(), kF2L3 = fibonacciByLevel<3>(), kF2L4 = fibonacciByLevel<4>();
+  static constexpr auto kF2L2 = fibonacciByLevel<2>(), kF2L4 = fibonacciByLevel<4>();
   // Integer sums rounded once to double: rounding is monotone, so a descendant
   // value v >= bound gives double(v) >= double(bound), and a pruned triangle
   // never holds a point the emission test double(v) < m·I would accept.
   static double anyPoint(const Tile& t) { return static_cast<double>(t.value + kF2L2[t.level]); }
   static double belowPointChild(const Tile& t) { return static_cast<double>(t.value + kF2L4[t.level]); }
-  // The point child's value, known before its position: c and e prepend "10" at
-  // level L+1 (F_{2L+3}), f prepends "01" (F_{2L+2}); d has no point child.
-  static bool pointChildValue(const Tile& t, uint64_t& value) {
-    if (t.type == TileType::D) return false;
-    value = t.value + (t.type == TileType::F ? kF2L2[t.level] : kF2L3[t.level]);
-    return true;
-  }
 };
 
 struct Traversal {
@@ -100,7 +93,7 @@ struct Traversal {
   // Only t's point child can pass: its value decides before its position is computed.
   void testPointChildOnly(const Tile& t, float bound) {
     uint64_t value = 0;
-    if (!DescendantValues::pointChildValue(t, value) || static_cast<double>(value) >= magnitude * bound) return;
+    if (!pointChildValue(t, value) || static_cast<double>(value) >= magnitude * bound) return;
     ++stats.trianglesVisited;
     Tile point;
     if (pointChild(t, point)) emitIfBelowThreshold(point, bound);

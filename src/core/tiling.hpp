@@ -108,6 +108,26 @@ inline int subdivide(const Tile& parent, const TriangleVertices& v, std::array<T
   }
 }
 
+// The digit pair a triangle's point child prepends (section 4: c and e "10",
+// f "01"); false for d tiles, which have no point child.
+constexpr bool pointChildDigits(TileType parent, DigitPair& digits) {
+  switch (parent) {
+    case TileType::C:
+    case TileType::E: digits = DigitPair::TenHigh; return true;
+    case TileType::F: digits = DigitPair::OneLow; return true;
+    default: return false;
+  }
+}
+
+// The point child's value, known before its position: the sampler tests it
+// against the threshold before computing any geometry.
+inline bool pointChildValue(const Tile& parent, uint64_t& value) {
+  DigitPair digits{};
+  if (!pointChildDigits(parent.type, digits)) return false;
+  value = parent.value + digitPairValue(digits, parent.level + 1);
+  return true;
+}
+
 // Only the point child of a triangle (what subdivide puts last), for
 // triangles whose triangle children would be pruned anyway; false for d tiles,
 // which have none. It depends on the parent's vertex p3 alone.
