@@ -298,6 +298,7 @@ struct RatioKey {
 };
 
 double ratioOf(const Sample& s) { return static_cast<double>(s.value) / s.importance; }
+RatioKey ratioKey(const Sample& s, size_t index) { return {ratioOf(s), s.value, static_cast<uint32_t>(index)}; }
 
 // Keys of the candidates that compete for the last of the N places: those at
 // or above a cut below which every candidate is surely admitted.
@@ -308,22 +309,22 @@ struct Contenders {
 };
 
 Contenders findContenders(const std::vector<Sample>& candidates, size_t count, double candidateMagnitude) {
-  Contenders c;
-  c.cut = surelyAdmittedRatio(candidates.size(), count, candidateMagnitude);
-  c.keys.reserve(candidates.size() - std::min(candidates.size(), count) + count / 16 + 16);
-  for (size_t i = 0; i < candidates.size(); ++i) {
-    const double r = ratioOf(candidates[i]);
-    if (r < c.cut)
-      ++c.surelyAdmitted;
-    else
-      c.keys.push_back({r, candidates[i].value, static_cast<uint32_t>(i)});
-  }
-  if (c.surelyAdmitted > count) {  // the cut was too high: every candidate contends
-    c = {};
-    for (size_t i = 0; i < candidates.size(); ++i)
-      c.keys.push_back({ratioOf(candidates[i]), candidates[i].value, static_cast<uint32_t>(i)});
-  }
-  return c;
+  auto above = [&](double cut) {
+    Contenders c;
+    c.cut = cut;
+    c.keys.reserve(candidates.size() - std::min(candidates.size(), count) + count / 16 + 16);
+    for (size_t i = 0; i < candidates.size(); ++i) {
+      const RatioKey key = ratioKey(candidates[i], i);
+      if (key.ratio < cut)
+        ++c.surelyAdmitted;
+      else
+        c.keys.push_back(key);
+    }
+    return c;
+  };
+  Contenders c = above(surelyAdmittedRatio(candidates.size(), count, candidateMagnitude));
+  // The cut was too high: every candidate contends (no ratio is below 0).
+  return c.surelyAdmitted > count ? above(0) : c;
 }
 
 // Corrects the spares in ratio order, appending those that stay inside, until
@@ -331,7 +332,7 @@ Contenders findContenders(const std::vector<Sample>& candidates, size_t count, d
 void replaceDropped(std::vector<Sample>& samples, std::vector<Sample>& spares, size_t count, Corrector& correct,
                     Rect image, size_t& dropped) {
   std::vector<RatioKey> keys(spares.size());
-  for (size_t i = 0; i < spares.size(); ++i) keys[i] = {ratioOf(spares[i]), spares[i].value, static_cast<uint32_t>(i)};
+  for (size_t i = 0; i < spares.size(); ++i) keys[i] = ratioKey(spares[i], i);
   size_t next = 0;
   while (samples.size() < count && next < keys.size()) {
     // Order only as many as are likely needed (drops are rare).
