@@ -143,6 +143,38 @@ TEST(Cli, BadOptionValuesAreOneLineErrors) {
   EXPECT_TRUE(dir.files().empty());
 }
 
+TEST(Cli, BadDrawingOptionsAreOneLineErrorsAndWriteNothing) {
+  TempDir dir;
+  for (const std::string ext : {"svg", "pdf", "png"}) {
+    const std::string in = quoted(samplePath("camera.png")) + " -n 300 -o " + quoted(dir / ("o." + ext)) + " ";
+    expectOneLineErrorNaming(runStipple(in + "--style crayons"), "crayons");
+    expectOneLineErrorNaming(runStipple(in + "--style ellipses --style-opt aspect=0.2"), "aspect");
+    expectOneLineErrorNaming(runStipple(in + "--style dots --style-opt radius=big"), "radius");
+    expectOneLineErrorNaming(runStipple(in + "--style glyph --style-opt svg=" + quoted(dir / "missing.svg")),
+                             "missing.svg");
+    expectOneLineErrorNaming(runStipple(in + "--width 0mm"), "0mm");
+    expectOneLineErrorNaming(runStipple(in + "--height -3cm"), "-3cm");
+    expectOneLineErrorNaming(runStipple(in + "--page A9"), "A9");
+    expectOneLineErrorNaming(runStipple(in + "--page 210x297yards"), "yards");
+    expectOneLineErrorNaming(runStipple(in + "--margin -1mm"), "-1mm");
+    expectOneLineErrorNaming(runStipple(in + "--page A5 --margin 80mm"), "margin");
+    expectOneLineErrorNaming(runStipple(in + "--page A4 --width 200mm"), "does not fit");
+  }
+  const std::string big = quoted(samplePath("camera.png")) + " -n 300 -o " + quoted(dir / "big.png");
+  expectOneLineErrorNaming(runStipple(big + " --page 841x1189mm --dpi 2400"), "too large");  // A0 at 2400 dpi
+  expectOneLineErrorNaming(runStipple(big + " --width 1000mm --dpi 1200"), "too large");
+  EXPECT_TRUE(dir.files().empty());
+}
+
+TEST(Cli, PageSizeAsPopplerReadsIt) {
+  TempDir dir;
+  const RunResult r = runStipple(quoted(samplePath("camera.png")) + " -n 1000 --page A4-landscape --margin 15mm -o " +
+                                 quoted(dir / "print.pdf"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const RunResult info = runCommand("pdfinfo " + quoted(dir / "print.pdf"));
+  EXPECT_NE(info.out.find("841.89 x 595.276 pts (A4)"), std::string::npos) << info.out;
+}
+
 
 TEST(CliBatch, FoldersShardsAndSkipExisting) {
   TempDir dir;

@@ -15,7 +15,7 @@ std::vector<std::string> lines(const std::string& path) {
   return out;
 }
 
-TEST(CsvOutput, RowPerMarkInPixelsOrMillimetres) {
+TEST(CsvOutput, RowPerMarkInPixelsOrMillimetresOnTheSheet) {
   const ImportanceMap map = fixtures::photoLikeMap(100, 50);
   const Drawing drawing = fixtures::drawingOf(map, 300);
   const std::string path = fixtures::temporaryPath("marks.csv");
@@ -30,6 +30,10 @@ TEST(CsvOutput, RowPerMarkInPixelsOrMillimetres) {
   rows = lines(path);
   EXPECT_EQ(rows[0], "x_mm,y_mm,radius_mm");
   EXPECT_NEAR(std::stod(rows[1]), 2 * x, 1e-3);
+  o.page = PageSizeMm{300, 300};  // the drawing 200 x 100 mm, 50 mm from the sheet's left edge
+  writeDrawing(drawing, path, o);
+  rows = lines(path);
+  EXPECT_NEAR(std::stod(rows[1]), 50 + 2 * x, 1e-3);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <string>
 
 #include <OpenImageIO/imageio.h>
+#include <opencv2/imgproc.hpp>
 
 #include "core/correction_table.hpp"
 #include "core/max_pyramid.hpp"
@@ -51,6 +52,27 @@ inline Drawing drawingOf(const ImportanceMap& map, size_t n, bool relaxed = fals
   d.height = map.height();
   d.layers.push_back(sampledLayer(map, n, relaxed));
   return d;
+}
+
+// Four dots of radius 10 touching the map's corners: with style option
+// radius=10 their ink spans exactly the map's rectangle, so its place on a
+// page can be measured.
+inline Drawing cornerDots(const ImportanceMap& map) {
+  Drawing d;
+  d.width = map.width();
+  d.height = map.height();
+  Layer& layer = d.layers.emplace_back();
+  layer.map = &map;
+  const double right = d.width - 10.0, bottom = d.height - 10.0;
+  for (const Vec2 p : {Vec2{10, 10}, Vec2{right, 10}, Vec2{10, bottom}, Vec2{right, bottom}})
+    layer.points.push_back({p, 1});
+  return d;
+}
+
+// The bounding box of the pixels darker than half grey.
+inline cv::Rect inkBox(const cv::Mat& darkness) {
+  cv::Mat ink = darkness > 0.5f;
+  return cv::boundingRect(ink);
 }
 
 // A rendered image as darkness (1 − mean of R, G, B), CV_32FC1; empty if unreadable.

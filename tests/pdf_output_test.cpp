@@ -1,11 +1,14 @@
-// PDF pages have the asked physical size: MediaBox in points = mm / 25.4 · 72.
+// PDF pages have the asked physical size: MediaBox in points = mm / 25.4 · 72;
+// on a --page the drawing sits centred inside the margins, as poppler shows it.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <regex>
 #include <sstream>
 
 #include "tests/drawing_fixtures.hpp"
+#include "util/error.hpp"
 
 namespace stipple {
 namespace {
@@ -66,6 +69,65 @@ TEST(PdfOutput, PageSizeFromHeightOrBothOrTheDpi) {
   box = pageOf(drawing, dpi);
   EXPECT_NEAR(box.width, 400, 0.01);
   EXPECT_NEAR(box.height, 300, 0.01);
+}
+
+// The first page as poppler's pdftoppm rasterises it at `dpi`, as darkness:
+// a reader other than the Cairo code that wrote it.
+cv::Mat popplerPage(const std::string& pdf, int dpi) {
+  const std::string prefix = fixtures::temporaryPath("poppler");
+  const std::string command = "pdftoppm -r " + std::to_string(dpi) + " -gray -png -singlefile '" + pdf + "' '" +
+                              prefix + "'";
+  EXPECT_EQ(std::system(command.c_str()), 0) << command;
+  return fixtures::readDarkness(prefix + ".png");
+}
+
+TEST(PdfOutput, A4PageWithTheDrawingFittedInsideTheMarginsAndCentred) {
+  const ImportanceMap map = fixtures::constantMap(400, 300, 0.5f);
+  OutputOptions a4;
+  a4.page = PageSizeMm{210, 297};  // default margin 10 mm: a 190 x 142.5 mm drawing
+  a4.styleOptions = {"radius=10"};
+  const std::string path = fixtures::temporaryPath("a4.pdf");
+  writeDrawing(fixtures::cornerDots(map), path, a4);
+  const MediaBox box = mediaBoxOf(fileText(path));
+  EXPECT_NEAR(box.width, 595.276, 0.001);
+  EXPECT_NEAR(box.height, 841.89, 0.001);
+  constexpr int kDpi = 100;
+  const cv::Mat page = popplerPage(path, kDpi);
+  EXPECT_NEAR(page.cols, 826.8, 1);  // 210 x 297 mm at 100 dpi (poppler rounds up)
+  EXPECT_NEAR(page.rows, 1169.3, 1);
+  const cv::Rect ink = fixtures::inkBox(page);
+  const double pxPerMm = kDpi / 25.4;
+  EXPECT_NEAR(ink.x, 10 * pxPerMm, 1.5);
+  EXPECT_NEAR(ink.width, 190 * pxPerMm, 2);
+  EXPECT_NEAR(ink.y, (297 - 142.5) / 2 * pxPerMm, 1.5);
+  EXPECT_NEAR(ink.height, 142.5 * pxPerMm, 2);
+}
+
+TEST(PdfOutput, WidthSizesTheDrawingOnThePageAndMustFit) {
+  const ImportanceMap map = fixtures::constantMap(400, 300, 0.5f);
+  OutputOptions o;
+  o.page = PageSizeMm{297, 210};  // A4 landscape
+  o.marginMm = 20;
+  o.widthMm = 100;
+  o.styleOptions = {"radius=10"};
+  const std::string path = fixtures::temporaryPath("width-on-page.pdf");
+  writeDrawing(fixtures::cornerDots(map), path, o);
+  EXPECT_NEAR(mediaBoxOf(fileText(path)).width, 297 * kPointsPerMm, 0.001);
+  const cv::Rect ink = fixtures::inkBox(popplerPage(path, 100));
+  const double pxPerMm = 100 / 25.4;
+  EXPECT_NEAR(ink.x, (297 - 100) / 2.0 * pxPerMm, 1.5);
+  EXPECT_NEAR(ink.width, 100 * pxPerMm, 2);
+  EXPECT_NEAR(ink.y, (210 - 75) / 2.0 * pxPerMm, 1.5);
+  // Inside the margins: 257 x 170 mm.
+  const std::string tooLarge = fixtures::temporaryPath("too-large.pdf");
+  o.widthMm = 258;
+  EXPECT_THROW(writeDrawing(fixtures::cornerDots(map), tooLarge, o), UserError);
+  o.widthMm.reset();
+  o.heightMm = 170.1;
+  EXPECT_THROW(writeDrawing(fixtures::cornerDots(map), tooLarge, o), UserError);
+  EXPECT_FALSE(std::filesystem::exists(tooLarge));
+  o.heightMm = 170;  // fits exactly
+  EXPECT_NO_THROW(writeDrawing(fixtures::cornerDots(map), tooLarge, o));
 }
 
 }  // namespace

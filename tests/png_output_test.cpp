@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "tests/drawing_fixtures.hpp"
+#include "util/error.hpp"
 
 namespace stipple {
 namespace {
@@ -40,6 +41,46 @@ TEST_F(PngOutput, SizeIsPhysicalWidthTimesDpi) {
   o.heightMm = 25.4;  // 1 in high at 192 dpi
   writeDrawing(drawing, path, o);
   EXPECT_EQ(pngSize(path), cv::Size(256, 192));
+}
+
+TEST_F(PngOutput, PageAtTheDpiWithTheDrawingCentredInsideTheMargins) {
+  const ImportanceMap square = fixtures::constantMap(300, 300, 0.5f);
+  OutputOptions o;
+  o.page = parsePageSize("A5", 96);  // 148 x 210 mm
+  o.marginMm = 4;                    // a 140 x 140 mm drawing, 35 mm from the top
+  o.dpi = 127;                       // 5 px per mm
+  o.styleOptions = {"radius=10"};
+  writeDrawing(fixtures::cornerDots(square), path, o);
+  ASSERT_EQ(pngSize(path), cv::Size(740, 1050));
+  const cv::Rect ink = fixtures::inkBox(fixtures::readDarkness(path));
+  EXPECT_NEAR(ink.x, 4 * 5, 1);
+  EXPECT_NEAR(ink.width, 140 * 5, 1);
+  EXPECT_NEAR(ink.y, 35 * 5, 1);
+  EXPECT_NEAR(ink.height, 140 * 5, 1);
+}
+
+TEST_F(PngOutput, MarginsWithoutAPageAddToTheDrawing) {
+  OutputOptions o;
+  o.widthMm = 50.8;  // 2 in, at 100 dpi 200 px; the margins add 2 x 0.5 in
+  o.marginMm = 12.7;
+  o.dpi = 100;
+  writeDrawing(drawing, path, o);
+  EXPECT_EQ(pngSize(path), cv::Size(300, 250));
+}
+
+TEST_F(PngOutput, HugeImagesAreRefusedBeforeAnythingIsWritten) {
+  OutputOptions o;
+  o.widthMm = 1000;
+  o.dpi = 1200;  // 47244 px: wider than a Cairo surface
+  EXPECT_THROW(writeDrawing(drawing, path, o), UserError);
+  o.dpi = 600;   // 23622 x 17717: under 32767 a side, but 418 million pixels
+  try {
+    writeDrawing(drawing, path, o);
+    ADD_FAILURE() << "accepted";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("too large"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(path));
 }
 
 TEST_F(PngOutput, AntialiasedAndKeepsTheDarkness) {

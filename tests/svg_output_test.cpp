@@ -6,6 +6,7 @@
 
 #include <pugixml.hpp>
 #include <regex>
+#include <sstream>
 
 #include "tests/drawing_fixtures.hpp"
 
@@ -76,6 +77,43 @@ TEST_F(SvgOutput, PhysicalSizeInMillimetresAndViewBoxInMapPixels) {
   EXPECT_STREQ(svg.attribute("viewBox").as_string(), "0 0 300 200");
 }
 
+// The view box maps user units (map pixels) onto the sheet: where the map's
+// corners land on it, in mm.
+struct Placement {
+  double left, top, width, height;
+};
+
+Placement mapOnSheet(const pugi::xml_node& svg, int mapWidth, int mapHeight) {
+  std::istringstream box(svg.attribute("viewBox").as_string());
+  double x, y, w, h;
+  box >> x >> y >> w >> h;
+  const double sheetW = std::stod(svg.attribute("width").as_string());
+  const double sheetH = std::stod(svg.attribute("height").as_string());
+  EXPECT_NEAR(w / h, sheetW / sheetH, 1e-4) << "no letterboxing by preserveAspectRatio";
+  const double mmPerUnit = sheetW / w;
+  return {-x * mmPerUnit, -y * mmPerUnit, mapWidth * mmPerUnit, mapHeight * mmPerUnit};
+}
+
+TEST_F(SvgOutput, PageInMillimetresWithTheDrawingCentredInsideTheMargins) {
+  OutputOptions o;
+  o.page = parsePageSize("A4", 96);
+  const pugi::xml_document doc = writeAndParse(drawing, o, "a4.svg");
+  const pugi::xml_node svg = doc.child("svg");
+  EXPECT_STREQ(svg.attribute("width").as_string(), "210mm");
+  EXPECT_STREQ(svg.attribute("height").as_string(), "297mm");
+  const Placement p = mapOnSheet(svg, 300, 200);
+  EXPECT_NEAR(p.left, 10, 0.01);  // default margin
+  EXPECT_NEAR(p.width, 190, 0.01);
+  EXPECT_NEAR(p.top, (297 - 190.0 * 200 / 300) / 2, 0.01);
+  o.page = parsePageSize("A4-landscape", 96);
+  o.marginMm = 0;
+  o.heightMm = 150;
+  const Placement q = mapOnSheet(writeAndParse(drawing, o, "a4l.svg").child("svg"), 300, 200);
+  EXPECT_NEAR(q.width, 225, 0.01);
+  EXPECT_NEAR(q.left, (297 - 225) / 2.0, 0.01);
+  EXPECT_NEAR(q.top, 30, 0.01);
+}
+
 TEST_F(SvgOutput, ColourLayersBlendAndInvertDrawsLightOnBlack) {
   ImportanceMap cyan = map, magenta = map;
   cyan.name = "cyan & co", cyan.inkRgb[0] = 0, cyan.inkRgb[1] = 1, cyan.inkRgb[2] = 1;
@@ -115,6 +153,21 @@ TEST_F(SvgOutput, PlotterPathsAreStrokedOutlinesOnePerMark) {
   ASSERT_TRUE(doc.load_file(path.c_str()));
   for (const pugi::xpath_node& p : doc.select_nodes("//path"))  // two points, no closing
     ASSERT_TRUE(std::regex_match(p.node().attribute("d").as_string(), std::regex(R"(M[-0-9.]+,[-0-9.]+L[-0-9.]+,[-0-9.]+)")));
+}
+
+// The pen starts and ends at the sheet's top-left corner, margins included.
+TEST_F(SvgOutput, PlotterTravelIsFromTheSheetsCornerInMillimetres) {
+  const ImportanceMap square = fixtures::constantMap(100, 100, 0.5f);
+  Drawing one;
+  one.width = one.height = 100;
+  one.layers.push_back({&square, {{{50, 50}, 1}}});
+  OutputOptions o;
+  o.plotter = true;
+  o.page = PageSizeMm{200, 300};  // the 180 mm drawing's centre is the sheet's: (100, 150) mm
+  o.styleOptions = {"pendots=tick"};
+  const DrawingReport report = writeDrawing(one, fixtures::temporaryPath("one.svg"), o);
+  ASSERT_TRUE(report.plotter);
+  EXPECT_NEAR(report.plotter->travelAfterMm, 2 * std::hypot(100, 150), 1);
 }
 
 // Draws the SVG's circles with Cairo, independently of the back ends.

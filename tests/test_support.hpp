@@ -52,17 +52,21 @@ inline std::string readFile(const std::string& path) {
   return s.str();
 }
 
-// Runs the built stipple binary with `args` (a shell-quoted string).
-inline RunResult runStipple(const std::string& args) {
+// Runs a shell command line, capturing its output and errors.
+inline RunResult runCommand(const std::string& commandLine) {
   TempDir capture;
-  const std::string command = std::string("'") + STIPPLE_EXE + "' " + args + " >'" + (capture / "out") + "' 2>'" +
-                              (capture / "err") + "' </dev/null";
+  const std::string command = commandLine + " >'" + (capture / "out") + "' 2>'" + (capture / "err") + "' </dev/null";
   const int status = std::system(command.c_str());
   RunResult r;
   r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.out = readFile(capture / "out");
   r.err = readFile(capture / "err");
   return r;
+}
+
+// Runs the built stipple binary with `args` (a shell-quoted string).
+inline RunResult runStipple(const std::string& args) {
+  return runCommand(std::string("'") + STIPPLE_EXE + "' " + args);
 }
 
 // A path as one shell word. (Built by appending: GCC 12 warns falsely on "'" + s.)

@@ -39,7 +39,7 @@ struct CommandLine {
   bool invert = false;
   std::optional<double> gamma;
   std::string colorMode = "luminance";
-  std::string width, height;
+  std::string width, height, page, margin;
   double dpi = 96;
   std::string style = "dots";
   std::vector<std::string> styleOptions;
@@ -55,6 +55,7 @@ const char* kExamples = R"(
 Examples:
   stipple photo.png -o out.svg                 20000 dots, drawn at 96 dpi
   stipple photo.jpg -n 5000 -o out.pdf --width 200mm
+  stipple photo.jpg -o a4.pdf --page A4        fitted and centred inside 10 mm margins
   stipple scan.tif --gamma 1.8 --filter unsharp=2 -o out.png --dpi 300
   stipple photos/*.jpg -o prints/ --format pdf -j 2
   stipple photo.png -o points.csv              x,y,radius of every dot
@@ -86,9 +87,16 @@ void addOptions(CLI::App& app, CommandLine& c) {
   app.add_option("--color", c.colorMode, "luminance, rgb (cyan/magenta/yellow layers) or cmyk")
       ->check(CLI::IsMember({"luminance", "rgb", "cmyk"}))
       ->group("Importance");
-  app.add_option("--width", c.width, "Output width with a unit: 200mm, 8in, 600px (height follows the image)")
+  app.add_option("--width", c.width, "Drawing width with a unit: 200mm, 8in, 600px (height follows the image)")
       ->group("Output");
-  app.add_option("--height", c.height, "Output height with a unit (width follows the image unless given)")
+  app.add_option("--height", c.height, "Drawing height with a unit (width follows the image unless given)")
+      ->group("Output");
+  app.add_option("--page", c.page, "Sheet size: A2..A6, letter, legal, tabloid, NAME-landscape, or WxH with a unit "
+                                   "(210x297mm); the drawing is fitted inside the margins and centred, or sized by "
+                                   "--width/--height, which must then fit")
+      ->group("Output");
+  app.add_option("--margin", c.margin, "Blank border with a unit (default 10mm with --page, else 0; without --page "
+                                       "the sheet is the drawing plus the margins)")
       ->group("Output");
   app.add_option("--dpi", c.dpi, "Resolution: PNG pixels per inch, and the size of a pixel of the input")
       ->check(CLI::PositiveNumber)
@@ -133,6 +141,8 @@ StippleJob jobFrom(CommandLine& c) {
   job.output.plotter = c.plotter;
   if (!c.width.empty()) job.output.widthMm = parseLengthMm(c.width, c.dpi);
   if (!c.height.empty()) job.output.heightMm = parseLengthMm(c.height, c.dpi);
+  if (!c.page.empty()) job.output.page = parsePageSize(c.page, c.dpi);
+  if (!c.margin.empty()) job.output.marginMm = parseNonNegativeLengthMm(c.margin, c.dpi);
   return job;
 }
 

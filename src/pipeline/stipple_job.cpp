@@ -64,6 +64,7 @@ void saveImportanceMaps(const std::vector<ImportanceMap>& maps, const std::strin
 
 StippleReport runStippleJob(const std::string& input, const std::string& output, const StippleJob& job) {
   if (!isSupportedOutput(output)) throw UserError(output + ": unknown output format (use .svg, .pdf, .png or .csv)");
+  checkStyle(job.output);  // before the image is loaded and sampled
   StippleReport report;
   auto start = std::chrono::steady_clock::now();
   ImportanceReport loaded;

@@ -200,9 +200,12 @@ void writePng(const Scene& scene, const std::string& path, double dpi) {
   const int w = std::max(1, static_cast<int>(std::lround(scene.page.widthMm / 25.4 * dpi)));
   const int h = std::max(1, static_cast<int>(std::lround(scene.page.heightMm / 25.4 * dpi)));
   constexpr int kCairoLimit = 32767;  // pixels per side of a Cairo image surface
-  if (w > kCairoLimit || h > kCairoLimit)
+  // 2^28 pixels: 1 GiB of surface plus the copy handed to the PNG writer.
+  constexpr double kMaxPixels = 268435456;
+  if (w > kCairoLimit || h > kCairoLimit || static_cast<double>(w) * h > kMaxPixels)
     throw UserError(path + ": a PNG of " + std::to_string(w) + " x " + std::to_string(h) +
-                    " pixels is too large (at most 32767 a side): lower --dpi or the size");
+                    " pixels is too large (at most 32767 a side and 268 million in all): lower --dpi or the "
+                    "size, or write PDF or SVG");
   cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
   check(cairo_surface_status(surface), path);
   cairo_t* cr = cairo_create(surface);

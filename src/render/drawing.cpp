@@ -57,15 +57,6 @@ const OutputFormat* formatFor(const std::string& path) {
   return nullptr;
 }
 
-Page pageFor(const Drawing& d, const OutputOptions& o) {
-  Page page{d.width, d.height};
-  const double aspect = static_cast<double>(d.height) / d.width;
-  page.physical = o.widthMm || o.heightMm;
-  page.widthMm = o.widthMm ? *o.widthMm : o.heightMm ? *o.heightMm / aspect : d.width / o.dpi * 25.4;
-  page.heightMm = o.heightMm ? *o.heightMm : page.widthMm * aspect;
-  return page;
-}
-
 int hexDigit(char c) {
   if (c >= '0' && c <= '9') return c - '0';
   c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -98,12 +89,12 @@ void applyInk(MarkLayer& out, const Layer& layer, const StyleOptions& options, s
 }
 
 Scene styledScene(const Drawing& d, const OutputOptions& o) {
-  if (d.width <= 0 || d.height <= 0) throw UserError("cannot draw an empty image");
+  const Page page = pageFor(d.width, d.height, o);
   const ResolvedStyle resolved = resolveStyle(o.style, o.styleOptions);
   const StyleOptions options(resolved.info->name, resolved.info->params, resolved.keyValues);
   const std::unique_ptr<Style> style = resolved.info->make(options);
   Scene scene;
-  scene.page = pageFor(d, o);
+  scene.page = page;
   scene.invert = d.invert;
   const int calibrationRounds = static_cast<int>(options.number("calibrate"));
   for (const Layer& layer : d.layers) {
@@ -136,6 +127,13 @@ PlotterReport addPenPaths(Scene& scene, double seconds) {
 }  // namespace
 
 bool isSupportedOutput(const std::string& path) { return formatFor(path) != nullptr; }
+
+void checkStyle(const OutputOptions& o) {
+  const ResolvedStyle resolved = resolveStyle(o.style, o.styleOptions);
+  const StyleOptions options(resolved.info->name, resolved.info->params, resolved.keyValues);
+  resolved.info->make(options);  // a glyph style reads its SVG or font here
+  if (!options.text("ink").empty()) parseInk(options.text("ink"));
+}
 
 DrawingReport writeDrawing(const Drawing& d, const std::string& path, const OutputOptions& o) {
   const OutputFormat* format = formatFor(path);

@@ -6,6 +6,7 @@
 
 #include "core/geometry.hpp"
 #include "io/importance_map.hpp"
+#include "util/units.hpp"
 
 namespace stipple {
 
@@ -31,17 +32,26 @@ struct Drawing {
 // so every style can draw a dithered image too.
 Layer rasterLayer(const cv::Mat& dots, const ImportanceMap* map);
 
-// Physical size and format of the output; unset sizes follow the map's pixels at `dpi`.
+// Physical size and format of the output. The drawing keeps the map's aspect:
+// widthMm and/or heightMm size it (both: fitted into that box); without them
+// it fills the page inside the margins, or, without a page, is the map's
+// pixels at `dpi`. With a page, a drawing that does not fit inside the
+// margins is an error; without one, the sheet is the drawing plus the margins.
+// The drawing is centred on the sheet.
 struct OutputOptions {
   std::string style = "dots";
   std::vector<std::string> styleOptions;  // "key=value", checked by the style: unknown keys are errors
   std::optional<double> widthMm, heightMm;
+  std::optional<PageSizeMm> page;    // the sheet (--page)
+  std::optional<double> marginMm;    // blank border; default kDefaultMarginMm with a page, else 0
   double dpi = 96;
   bool plotter = false;  // pen-plotter paths in a travel-optimised order (SVG)
   double plotterSeconds = 4;  // time limit of the tour improvement
 };
 
-// Pen-up travel of the plotter order, from the home corner (0, 0) and back,
+inline constexpr double kDefaultMarginMm = 10;
+
+// Pen-up travel of the plotter order, from the sheet's top-left corner and back,
 // before (the sampler's order) and after optimisation.
 struct PlotterReport {
   size_t marks = 0;
@@ -67,6 +77,10 @@ DrawingReport writeDrawing(const Drawing& drawing, const std::string& path, cons
 // count as black; layers overlap multiplicatively, as inks on paper. For
 // comparisons of methods and for tests.
 cv::Mat drawingDarkness(const Drawing& drawing, const OutputOptions& options);
+
+// Throws UserError for an unknown style or preset, a bad style option or ink,
+// or a glyph file that cannot be read: checks to run before long work.
+void checkStyle(const OutputOptions& options);
 
 // The output formats writeDrawing accepts, for early checks of -o.
 bool isSupportedOutput(const std::string& path);

@@ -37,16 +37,16 @@ PenMark penMark(const MarkLayer& layer, const Mark& mark, const Scene& scene) {
 
 double distance(Vec2 a, Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
-double travel(const std::vector<PenMark>& marks) {
+double travel(const std::vector<PenMark>& marks, Vec2 home) {
   double length = 0;
-  Vec2 here{0, 0};
+  Vec2 here = home;
   for (const PenMark& m : marks) length += distance(here, m.start()), here = m.end();
-  return length + distance(here, {0, 0});
+  return length + distance(here, home);
 }
 
 // An open path may be drawn either way: start it at the end nearer the pen.
-void orientOpenPaths(std::vector<PenMark>& marks) {
-  Vec2 here{0, 0};
+void orientOpenPaths(std::vector<PenMark>& marks, Vec2 home) {
+  Vec2 here = home;
   for (PenMark& m : marks) {
     if (!m.closed && distance(here, m.end()) < distance(here, m.start()))
       for (Polyline& p : m.paths) std::reverse(p.begin(), p.end());
@@ -67,13 +67,14 @@ PenOrder penPathsInPlotterOrder(const MarkLayer& layer, const Scene& scene, doub
     centres.push_back(m.center);
   }
   PenOrder result;
-  result.travelBefore = travel(marks);
-  const TourResult tour = plotterOrder(centres, {0, 0}, {timeLimitSeconds});
+  const Vec2 home = scene.page.homePixels();
+  result.travelBefore = travel(marks, home);
+  const TourResult tour = plotterOrder(centres, home, {timeLimitSeconds});
   std::vector<PenMark> ordered;
   ordered.reserve(marks.size());
   for (size_t i : tour.order) ordered.push_back(std::move(marks[i]));
-  orientOpenPaths(ordered);
-  result.travelAfter = travel(ordered);
+  orientOpenPaths(ordered, home);
+  result.travelAfter = travel(ordered, home);
   for (PenMark& m : ordered)
     for (Polyline& p : m.paths) {
       result.layer.paths.push_back(std::move(p));

@@ -11,16 +11,24 @@
 
 namespace stipple {
 
+// Where the drawing sits on the sheet: a map pixel is mmPerPixel() mm, and
+// the map's corner is offsetMm() from the sheet's top-left corner.
 struct Page {
   int width = 0, height = 0;  // map pixels: the coordinate frame of the marks
-  double widthMm = 0, heightMm = 0;
-  bool physical = false;  // a size was asked for (else: map pixels at the dpi)
-  // The drawing keeps its aspect: fitted into the page and centred.
-  double mmPerPixel() const { return std::min(widthMm / width, heightMm / height); }
-  Vec2 offsetMm() const { return {(widthMm - width * mmPerPixel()) / 2, (heightMm - height * mmPerPixel()) / 2}; }
+  double widthMm = 0, heightMm = 0;  // the sheet
+  double scaleMm = 0;                // mm per map pixel
+  Vec2 originMm;                     // the map's corner on the sheet
+  bool physical = false;  // a size, page or margin was asked for (else: map pixels at the dpi)
+  double mmPerPixel() const { return scaleMm; }
+  Vec2 offsetMm() const { return originMm; }
+  // The sheet's top-left corner, where a plotter's pen starts, in map pixels.
+  Vec2 homePixels() const { return {-originMm.x / scaleMm, -originMm.y / scaleMm}; }
   double widthPt() const { return widthMm / 25.4 * 72; }
   double heightPt() const { return heightMm / 25.4 * 72; }
 };
+
+// The layout of a width x height map on the sheet the options ask for. Throws UserError.
+Page pageFor(int width, int height, const OutputOptions& options);
 
 struct RGB {
   double r = 0, g = 0, b = 0;

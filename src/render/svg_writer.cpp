@@ -166,11 +166,20 @@ std::string svgText(const Scene& scene) {
       << "xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\"";
   svg << " width=\"";
   svg.num(page.widthMm, 3) << "mm\" height=\"";
-  svg.num(page.heightMm, 3) << "mm\" viewBox=\"0 0 " << std::to_string(page.width) << " "
-                             << std::to_string(page.height) << "\">\n";
-  if (scene.invert && !scene.plotter)  // a pen cannot paint the paper: plot on black paper
-    svg << "<rect width=\"" << std::to_string(page.width) << "\" height=\"" << std::to_string(page.height)
-        << "\" fill=\"#000000\"/>\n";
+  svg.num(page.heightMm, 3) << "mm\"";
+  // User units stay map pixels; the view box spans the whole sheet, margins included.
+  const Vec2 corner = page.homePixels();
+  const double sheetWidth = page.widthMm / page.mmPerPixel(), sheetHeight = page.heightMm / page.mmPerPixel();
+  svg << " viewBox=\"";
+  svg.num(corner.x, 3) << " ";
+  svg.num(corner.y, 3) << " ";
+  svg.num(sheetWidth, 3) << " ";
+  svg.num(sheetHeight, 3) << "\">\n";
+  if (scene.invert && !scene.plotter) {  // a pen cannot paint the paper: plot on black paper
+    svg << "<rect";
+    svg.attr("x", corner.x, 3).attr("y", corner.y, 3).attr("width", sheetWidth, 3).attr("height", sheetHeight, 3);
+    svg << " fill=\"#000000\"/>\n";
+  }
   for (const MarkLayer& layer : scene.layers)
     if (!scene.plotter && layer.shape == MarkShape::Glyph && layer.glyph) {
       glyphSymbol(svg, *layer.glyph);

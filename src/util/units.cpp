@@ -1,17 +1,24 @@
 #include "util/units.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <map>
+#include <utility>
 
 #include "util/error.hpp"
 
 namespace stipple {
 
-double parseLengthMm(const std::string& text, double dpi) {
+namespace {
+
+double lengthMm(const std::string& text, double dpi, bool allowZero) {
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);
-  if (end == text.c_str() || !std::isfinite(value) || value <= 0)
-    throw UserError("bad length '" + text + "': want a positive number with a unit, e.g. 200mm");
+  if (end == text.c_str() || !std::isfinite(value) || value < 0 || (value == 0 && !allowZero))
+    throw UserError("bad length '" + text + "': want a " + (allowZero ? "non-negative" : "positive") +
+                    " number with a unit, e.g. 200mm");
   const std::string unit(end);
   if (unit.empty() || unit == "mm") return value;
   if (unit == "cm") return value * 10;
@@ -19,6 +26,63 @@ double parseLengthMm(const std::string& text, double dpi) {
   if (unit == "pt") return value * 25.4 / 72;
   if (unit == "px") return value * 25.4 / dpi;
   throw UserError("bad length '" + text + "': unknown unit '" + unit + "' (use mm, cm, in, pt or px)");
+}
+
+std::string lowercase(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+// Portrait sizes, millimetres (ISO 216; ANSI in inches × 25.4).
+const std::map<std::string, PageSizeMm>& namedPages() {
+  static const std::map<std::string, PageSizeMm> pages = {
+      {"a2", {420, 594}},       {"a3", {297, 420}},       {"a4", {210, 297}},         {"a5", {148, 210}},
+      {"a6", {105, 148}},       {"letter", {215.9, 279.4}}, {"legal", {215.9, 355.6}}, {"tabloid", {279.4, 431.8}}};
+  return pages;
+}
+
+// "210x297mm": the separator is the x before a digit (so "800pxx600px" splits
+// after "800px"); a side without a unit takes the other side's.
+PageSizeMm customPage(const std::string& text, double dpi) {
+  size_t at = std::string::npos;
+  for (size_t i = 1; i + 1 < text.size() && at == std::string::npos; ++i)
+    if (text[i] == 'x' && (std::isdigit(static_cast<unsigned char>(text[i + 1])) || text[i + 1] == '.')) at = i;
+  if (at == std::string::npos) return {};
+  std::string across = text.substr(0, at), down = text.substr(at + 1);
+  const auto unitAt = [](const std::string& side) { return side.find_first_not_of("0123456789."); };
+  if (unitAt(across) == std::string::npos && unitAt(down) != std::string::npos) across += down.substr(unitAt(down));
+  if (unitAt(down) == std::string::npos && unitAt(across) != std::string::npos) down += across.substr(unitAt(across));
+  return {lengthMm(across, dpi, false), lengthMm(down, dpi, false)};
+}
+
+}  // namespace
+
+double parseLengthMm(const std::string& text, double dpi) { return lengthMm(text, dpi, false); }
+
+double parseNonNegativeLengthMm(const std::string& text, double dpi) { return lengthMm(text, dpi, true); }
+
+PageSizeMm parsePageSize(const std::string& text, double dpi) {
+  std::string name = lowercase(text);
+  if (const size_t times = name.find("\u00d7"); times != std::string::npos) name.replace(times, 2, "x");  // 210×297mm
+  const std::string suffix = "-landscape";
+  const bool landscape = name.size() > suffix.size() && name.ends_with(suffix);
+  if (landscape) name.resize(name.size() - suffix.size());
+  const std::string problem = "bad page size '" + text + "'";
+  PageSizeMm page;
+  if (const auto it = namedPages().find(name); it != namedPages().end()) {
+    page = it->second;
+  } else {
+    try {
+      page = customPage(name, dpi);
+    } catch (const UserError& e) {
+      throw UserError(problem + ": " + e.what());
+    }
+  }
+  if (page.width <= 0)
+    throw UserError(problem + ": want A2..A6, letter, legal, tabloid (optionally -landscape) or WxH with a unit, "
+                    "e.g. 210x297mm");
+  if (landscape && page.width < page.height) std::swap(page.width, page.height);
+  return page;
 }
 
 }  // namespace stipple

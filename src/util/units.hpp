@@ -4,7 +4,20 @@
 namespace stipple {
 
 // A physical length such as "200mm", "20cm", "8.5in", "612pt" or "96px" (at
-// `dpi`), in millimetres. A bare number is millimetres. Throws UserError.
+// `dpi`), in millimetres. A bare number is millimetres. Throws UserError
+// unless the length is positive.
 double parseLengthMm(const std::string& text, double dpi);
+
+// As parseLengthMm, but 0 is allowed (a margin).
+double parseNonNegativeLengthMm(const std::string& text, double dpi);
+
+struct PageSizeMm {
+  double width = 0, height = 0;
+};
+
+// A sheet: a name (A2..A6, letter, legal, tabloid; any case) or WxH with
+// units ("210x297mm", "8.5inx11in", "800x600px"); a "-landscape" suffix puts
+// the long side across. Throws UserError.
+PageSizeMm parsePageSize(const std::string& text, double dpi);
 
 }  // namespace stipple
