@@ -87,11 +87,39 @@ TEST(CompareCommand, UserKernelJoinsTheRun) {
   EXPECT_TRUE(fs::exists(fs::path(dir / "out") / "two-tap.png"));
 }
 
+// --style draws each method's output as marks: a raster halftone one per ink pixel.
+TEST(CompareCommand, StyleDrawsEveryMethodsOutputAsMarks) {
+  TempDir dir;
+  const std::string input = cameraCrop(dir);
+  const std::string common = "compare " + quoted(input) + " -o " + quoted(dir / "report") +
+                             " --methods floyd-steinberg,bayer-8,penrose --runs 1 --no-tone-curve -q --style ellipses";
+  const RunResult r = runStipple(common + " --style-opt aspect=3 --style-format svg");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto rows = csvRows(readFile(dir / "report/results.csv"));
+  ASSERT_EQ(rows.size(), 4u);
+  for (size_t i = 1; i < rows.size(); ++i) {
+    const std::string svg = readFile(dir / ("report/ellipses/" + rows[i][0] + ".svg"));
+    size_t ellipses = 0;
+    for (size_t at = svg.find("<ellipse"); at != std::string::npos; at = svg.find("<ellipse", at + 1)) ++ellipses;
+    EXPECT_EQ(std::to_string(ellipses), rows[i][column(rows[0], "marks")]) << rows[i][0];
+    EXPECT_GT(ellipses, 1000u) << rows[i][0];
+  }
+  const RunResult png = runStipple(common + " --style-zoom 3");
+  ASSERT_EQ(png.exitCode, 0) << png.err;
+  auto in = OIIO::ImageInput::open(dir / "report/ellipses/floyd-steinberg.png");
+  ASSERT_TRUE(in);
+  EXPECT_EQ(in->spec().width, 3 * 160);
+  EXPECT_EQ(in->spec().height, 3 * 120);
+}
+
 TEST(CompareCommand, BadRequestsAreOneLineErrors) {
   TempDir dir;
   const std::string input = cameraCrop(dir);
   for (const std::string& args : {std::string(" --methods nonsense"), std::string(" --methods penrose,penrose"),
-                                  std::string(" --runs 0"), std::string(" --lut no-such-table.txt")}) {
+                                  std::string(" --runs 0"), std::string(" --lut no-such-table.txt"),
+                                  std::string(" --style crayons"), std::string(" --style dots --style-opt radios=1"),
+                                  std::string(" --style dots --style-format gif"),
+                                  std::string(" --style glyph --style-opt svg=missing.svg")}) {
     const RunResult r = runStipple("compare " + quoted(input) + " -o " + quoted(dir / "out") + args);
     EXPECT_NE(r.exitCode, 0) << args;
     EXPECT_EQ(lineCount(r.err), 1) << args << ": " << r.err;

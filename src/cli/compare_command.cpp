@@ -11,6 +11,7 @@
 #include "compare/compare_images.hpp"
 #include "compare/compare_report.hpp"
 #include "compare/error_plot.hpp"
+#include "compare/styled_renderings.hpp"
 #include "io/importance_source.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
@@ -29,6 +30,7 @@ struct CompareOptions {
   size_t points = 0;
   std::string kernelPath, lutPath;
   bool serpentine = false, lloydFromRandom = false, noToneCurve = false, quiet = false;
+  StyledRenderings styled;
 };
 
 std::string readText(const std::string& path) {
@@ -99,10 +101,12 @@ void writeReport(const CompareOptions& o, const MethodInput& input, const std::v
   writeErrorPlot(rows, plot, (dir / "error-vs-time.png").string());
   writeRenderings(rows, o.output);
   writeContactSheet(input.darkness, rows, (dir / "side-by-side.png").string());
+  writeStyledRenderings(rows, input, o.styled, o.output);
 }
 
 void runCompare(const CompareOptions& o) {
   if (o.output.empty()) throw UserError("compare needs an output folder: -o FOLDER");
+  checkStyledRenderings(o.styled);
   CompareSettings settings;
   CorrectionTable table;
   const Selection selection = chooseMethods(o, settings, table);
@@ -144,6 +148,14 @@ void registerCompareCommand(CLI::App& app) {
   cmd->add_flag("--serpentine", options->serpentine, "Error diffusion scans rows alternately left and right");
   cmd->add_flag("--lloyd-from-random", options->lloydFromRandom, "Start Lloyd from white noise instead of Penrose");
   cmd->add_flag("--no-tone-curve", options->noToneCurve, "Skip the constant-patch tone reproduction test");
+  cmd->add_option("--style", options->styled.style, "Also draw every method's output in this drawing style (a name "
+                                                    "or preset FILE.txt, see 'stipple list'): <folder>/<style>/"
+                                                    "<method>.png, a raster halftone as one mark per ink pixel");
+  cmd->add_option("--style-opt", options->styled.styleOptions, "Option KEY=VALUE of --style, repeatable");
+  cmd->add_option("--style-format", options->styled.format, "Format of the styled drawings")
+      ->check(CLI::IsMember({"png", "svg", "pdf"}));
+  cmd->add_option("--style-zoom", options->styled.zoom, "Output pixels per input pixel of the styled drawings")
+      ->check(CLI::Range(1, 16));
   cmd->add_flag("-q,--quiet", options->quiet, "No progress on stderr");
   cmd->callback([options] { runCompare(*options); });
 }

@@ -37,9 +37,10 @@ MethodOutput timedRuns(const CompareMethod& method, const MethodInput& input, in
 }
 
 MethodRow rowFor(const CompareMethod& method, const MethodInput& input, const RunSettings& settings) {
-  MethodRow row{method.name, familyName(method.family), method.parameters, 0, 0, {}, {}, {}, {}};
+  MethodRow row{method.name, familyName(method.family), method.parameters, 0, 0, {}, {}, {}, {}, {}};
   if (method.prepare) method.prepare();
-  const MethodOutput output = timedRuns(method, input, settings.runs, row.seconds);
+  row.output = timedRuns(method, input, settings.runs, row.seconds);
+  const MethodOutput& output = row.output;
   row.halftone = renderedDarkness(output, input);
   row.marks = output.isStipple() ? output.points.size() : static_cast<size_t>(cv::countNonZero(output.halftone));
   if (output.isStipple()) row.dotRadius = coverageMatchedRadius(integralOf(input.darkness), output.points.size());
@@ -59,6 +60,23 @@ size_t stipplePointCount(const cv::Mat& darkness, size_t requested) {
   return static_cast<size_t>(std::lround(integralOf(darkness) / dotArea));
 }
 
+Drawing methodDrawing(const MethodOutput& output, const ImportanceMap& map) {
+  Drawing drawing;
+  drawing.width = map.width();
+  drawing.height = map.height();
+  if (!output.isStipple()) {
+    drawing.layers.push_back(rasterLayer(output.halftone > 0.5f, &map));
+    return drawing;
+  }
+  Layer& layer = drawing.layers.emplace_back();
+  layer.map = &map;
+  layer.relaxed = output.relaxed;
+  layer.points.reserve(output.points.size());
+  for (const Vec2& p : output.points)
+    layer.points.push_back({p, map.values.at<float>(static_cast<int>(p.y), static_cast<int>(p.x))});
+  return drawing;
+}
+
 // Stipples are drawn by the tool's own default style (dots whose size follows
 // the tone rule of docs/styles.md), so that the comparison sees what a user gets.
 cv::Mat renderedDarkness(const MethodOutput& output, const MethodInput& input) {
@@ -66,16 +84,7 @@ cv::Mat renderedDarkness(const MethodOutput& output, const MethodInput& input) {
   ImportanceMap map;
   map.values = input.darkness;
   map.domain = input.domain;
-  Drawing drawing;
-  drawing.width = input.darkness.cols;
-  drawing.height = input.darkness.rows;
-  Layer& layer = drawing.layers.emplace_back();
-  layer.map = &map;
-  layer.relaxed = output.relaxed;
-  layer.points.reserve(output.points.size());
-  for (const Vec2& p : output.points)
-    layer.points.push_back({p, input.darkness.at<float>(static_cast<int>(p.y), static_cast<int>(p.x))});
-  return drawingDarkness(drawing, {});
+  return drawingDarkness(methodDrawing(output, map), {});
 }
 
 double toneCurveDeviation(const CompareMethod& method, double dotRadius) {

@@ -9,6 +9,7 @@
 
 #include "compare/compare_methods.hpp"
 #include "compare/image_error.hpp"
+#include "render/drawing.hpp"
 
 namespace stipple {
 
@@ -35,10 +36,16 @@ struct MethodRow {
   // max |mean darkness − g| over constant patches g = 0, 0.1, … 1; empty when not measured
   std::optional<double> toneCurveDeviation;
   cv::Mat halftone;         // the rendering as darkness, at the input's resolution
+  MethodOutput output;      // what the method produced (points or binary raster), for styled drawings
 };
 
 // The stippling methods' dot count for a map, per RunSettings::points.
 size_t stipplePointCount(const cv::Mat& darkness, size_t requested);
+
+// A method's output as a drawing of `map` (whose values are the input's
+// darkness): a stipple's points, or a raster halftone's ink pixels as points
+// at their centres (rasterLayer), so that every style can draw either.
+Drawing methodDrawing(const MethodOutput& output, const ImportanceMap& map);
 
 // The output of one method as a darkness image at the input's resolution.
 cv::Mat renderedDarkness(const MethodOutput& output, const MethodInput& input);

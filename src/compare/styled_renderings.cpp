@@ -1,0 +1,50 @@
+#include "compare/styled_renderings.hpp"
+
+#include <filesystem>
+
+#include "util/error.hpp"
+
+namespace stipple {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kInputDpi = 96;
+
+// The input's pixels at 96 dpi, drawn `zoom` output pixels each.
+OutputOptions drawingOptions(const StyledRenderings& styled, int width, int height) {
+  OutputOptions o;
+  o.style = styled.style;
+  o.styleOptions = styled.styleOptions;
+  o.widthMm = width / kInputDpi * 25.4;
+  o.heightMm = height / kInputDpi * 25.4;
+  o.dpi = kInputDpi * styled.zoom;
+  return o;
+}
+
+}  // namespace
+
+void checkStyledRenderings(const StyledRenderings& styled) {
+  if (styled.style.empty()) return;
+  if (styled.format != "png" && styled.format != "svg" && styled.format != "pdf")
+    throw UserError("--style-format " + styled.format + ": want png, svg or pdf");
+  checkStyle(drawingOptions(styled, 1, 1));
+}
+
+void writeStyledRenderings(const std::vector<MethodRow>& rows, const MethodInput& input,
+                           const StyledRenderings& styled, const std::string& folder) {
+  if (styled.style.empty()) return;
+  const fs::path dir = fs::path(folder) / fs::path(styled.style).stem();
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (!fs::is_directory(dir)) throw UserError("cannot create output folder " + dir.string());
+  ImportanceMap map;
+  map.values = input.darkness;
+  map.domain = input.domain;
+  const OutputOptions options = drawingOptions(styled, input.darkness.cols, input.darkness.rows);
+  for (const MethodRow& row : rows)
+    writeDrawing(methodDrawing(row.output, map), (dir / (row.name + "." + styled.format)).string(), options);
+}
+
+}  // namespace stipple
