@@ -8,6 +8,7 @@
 #include <regex>
 #include <sstream>
 
+#include "styles/style.hpp"
 #include "tests/drawing_fixtures.hpp"
 
 namespace stipple {
@@ -153,6 +154,41 @@ TEST_F(SvgOutput, PlotterPathsAreStrokedOutlinesOnePerMark) {
   ASSERT_TRUE(doc.load_file(path.c_str()));
   for (const pugi::xpath_node& p : doc.select_nodes("//path"))  // two points, no closing
     ASSERT_TRUE(std::regex_match(p.node().attribute("d").as_string(), std::regex(R"(M[-0-9.]+,[-0-9.]+L[-0-9.]+,[-0-9.]+)")));
+}
+
+// Marks carry no paint of their own: it is set once on their layer.
+void expectBareMarks(const pugi::xml_node& layer, const std::string& what) {
+  for (const pugi::xml_node& mark : layer.children())
+    for (const char* paint : {"fill", "stroke", "stroke-width", "style", "class"})
+      ASSERT_TRUE(mark.attribute(paint).empty()) << what << ": " << mark.name() << " has " << paint;
+}
+
+// What vpype, Inkscape and an AxiDraw need: every style as stroked paths with
+// no fill, one Inkscape layer per ink, one path per mark.
+TEST_F(SvgOutput, EveryStyleAndInkPlotsAsStrokedPathsInItsLayer) {
+  ImportanceMap cyan = map, magenta = map;
+  cyan.name = "cyan", magenta.name = "magenta";
+  Drawing colour = drawing;
+  colour.layers = {fixtures::sampledLayer(cyan, 400), fixtures::sampledLayer(magenta, 300)};
+  for (const StyleInfo& info : styleCatalogue()) {
+    OutputOptions o = withStyle(info.name);
+    expectBareMarks(writeAndParse(drawing, o, "bare.svg").child("svg").child("g"), info.name);
+    o.plotter = true;
+    const pugi::xml_document doc = writeAndParse(colour, o, "plot-" + info.name + ".svg");
+    const pugi::xpath_node_set layers = doc.select_nodes("/svg/g[@inkscape:groupmode='layer']");
+    ASSERT_EQ(layers.size(), 2u) << info.name;
+    for (size_t i = 0; i < 2; ++i) {
+      const pugi::xml_node layer = layers[i].node();
+      EXPECT_STREQ(layer.attribute("inkscape:label").as_string(), i == 0 ? "cyan" : "magenta");
+      EXPECT_STREQ(layer.attribute("fill").as_string(), "none") << info.name;
+      EXPECT_GT(layer.attribute("stroke-width").as_double(), 0) << info.name;
+      size_t paths = 0;
+      for (const pugi::xml_node& mark : layer.children()) paths += std::string(mark.name()) == "path";
+      EXPECT_EQ(paths, colour.layers[i].points.size()) << info.name;
+      EXPECT_EQ(count(layer, "*"), paths) << info.name << ": only paths";
+      expectBareMarks(layer, info.name + " plotter");
+    }
+  }
 }
 
 // The pen starts and ends at the sheet's top-left corner, margins included.

@@ -14,7 +14,7 @@ double meanDarknessOfPng(const std::string& path) {
   return cv::mean(darkness)[0];
 }
 
-// Largest |rendered − g| over g = 0.1 … 0.9 on an 800 × 800 patch (docs/styles.md
+// Largest |rendered − g| over g = 0, 0.1 … 1 on an 800 × 800 patch (docs/styles.md
 // lists the measured values): 20000 dots are 1–3.5 px in radius, 5000 dots 2–7 px;
 // points relaxed by the built-in table (the default) and raw (--no-lut).
 constexpr double kRawTolerance = 0.035;      // measured worst: 0.030
@@ -25,7 +25,7 @@ class ToneReproduction : public testing::TestWithParam<std::tuple<size_t, bool>>
 TEST_P(ToneReproduction, DefaultDotsFollowTheInputGrey) {
   const auto [count, relaxed] = GetParam();
   double worst = 0;
-  for (int step = 1; step <= 9; ++step) {
+  for (int step = 0; step <= 10; ++step) {
     const float g = 0.1f * static_cast<float>(step);
     const ImportanceMap map = fixtures::constantMap(800, 800, g);
     const Drawing drawing = fixtures::drawingOf(map, count, relaxed);
