@@ -71,6 +71,17 @@ TEST(PdfOutput, PageSizeFromHeightOrBothOrTheDpi) {
   EXPECT_NEAR(box.height, 300, 0.01);
 }
 
+TEST(PdfOutput, PagesBeyondThePdfLimitAreRefused) {
+  const ImportanceMap map = fixtures::photoLikeMap(400, 300);
+  OutputOptions o;
+  o.widthMm = 5080;  // 200 in: the largest page PDF readers must accept
+  EXPECT_NEAR(pageOf(fixtures::drawingOf(map, 100), o).width, 14400, 0.01);
+  o.widthMm = 5100;
+  const std::string path = fixtures::temporaryPath("huge.pdf");
+  EXPECT_THROW(writeDrawing(fixtures::drawingOf(map, 100), path, o), UserError);
+  EXPECT_FALSE(std::filesystem::exists(path));
+}
+
 // The first page as poppler's pdftoppm rasterises it at `dpi`, as darkness:
 // a reader other than the Cairo code that wrote it.
 cv::Mat popplerPage(const std::string& pdf, int dpi) {

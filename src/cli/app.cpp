@@ -101,7 +101,9 @@ void addOptions(CLI::App& app, CommandLine& c) {
   app.add_option("--dpi", c.dpi, "Resolution: PNG pixels per inch, and the size of a pixel of the input")
       ->check(CLI::PositiveNumber)
       ->group("Output");
-  app.add_option("--style", c.style, "Drawing style (see 'stipple list')")
+  app.add_option("--style", c.style, "Drawing style NAME (dots, squares, ellipses, strokes, glyph; see 'stipple list "
+                                     "styles'), or a preset FILE.txt of style= and key=value lines (copy one from "
+                                     "styles/presets/)")
       ->group("Drawing");
   app.add_option("--style-opt", c.styleOptions, "Style option KEY=VALUE, repeatable")
       ->group("Drawing");

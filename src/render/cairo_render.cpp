@@ -185,6 +185,12 @@ cv::Mat coverageOf(const MarkLayer& layer, int width, int height) {
 }
 
 void writePdf(const Scene& scene, const std::string& path) {
+  // PDF 1.7 Annex C: page sides of at most 14400 units (200 in), beyond which readers clip or refuse.
+  constexpr double kMaxPagePt = 14400;
+  if (scene.page.widthPt() > kMaxPagePt + 1e-6 || scene.page.heightPt() > kMaxPagePt + 1e-6)
+    throw UserError(path + ": a PDF page of " + std::to_string(std::lround(scene.page.widthMm)) + " x " +
+                    std::to_string(std::lround(scene.page.heightMm)) +
+                    " mm is too large (at most 5080 mm, 200 in, a side): lower the size, or write SVG");
   cairo_surface_t* surface = cairo_pdf_surface_create(path.c_str(), scene.page.widthPt(), scene.page.heightPt());
   cairo_t* cr = cairo_create(surface);
   placeOnPage(cr, scene.page, 72 / 25.4);
