@@ -1,13 +1,16 @@
 // The plotter tour: a permutation, and short compared with tours computed here
 // independently (the exact optimum on a few points, exhaustive 2-opt + Or-opt
-// on 200).
+// on 200) and with a lower bound of any tour on a full stipple.
 #include "render/plotter_order.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <numeric>
+#include <opencv2/flann.hpp>
 #include <random>
+
+#include "tests/drawing_fixtures.hpp"
 
 namespace stipple {
 namespace {
@@ -99,6 +102,36 @@ TEST(PlotterOrder, WithinAQuarterOfExhaustiveLocalSearchOn200Points) {
     EXPECT_TRUE(tour.converged);
     EXPECT_LE(tourLength(p, tour.order, {0, 0}), 1.25 * referenceLength(p, {0, 0})) << "seed " << seed;
   }
+}
+
+// A lower bound of every closed tour: each point's two tour edges are at
+// least as long as its nearest and second-nearest neighbours (exact k-d tree
+// search), so the tour is at least half the sum of those distances.
+double neighbourBound(const std::vector<Vec2>& p) {
+  cv::Mat features(static_cast<int>(p.size()), 2, CV_32F);
+  for (size_t i = 0; i < p.size(); ++i)
+    features.at<float>(static_cast<int>(i), 0) = static_cast<float>(p[i].x),
+    features.at<float>(static_cast<int>(i), 1) = static_cast<float>(p[i].y);
+  cv::flann::Index index(features, cv::flann::KDTreeIndexParams(1));
+  cv::Mat indices, squared;
+  index.knnSearch(features, indices, squared, 3, cv::flann::SearchParams(-1));  // itself and two neighbours
+  double bound = 0;
+  for (int i = 0; i < squared.rows; ++i) bound += (std::sqrt(squared.at<float>(i, 1)) + std::sqrt(squared.at<float>(i, 2))) / 2;
+  return bound;
+}
+
+// On what a user draws, 20000 relaxed Penrose points of a photo-like map: the
+// tour measured 1.054 times the lower bound; the nearest-neighbour tour alone
+// (without 2-opt and Or-opt) 1.246, which this bound rejects.
+TEST(PlotterOrder, Within15PercentOfALowerBoundOnAFullStipple) {
+  const ImportanceMap map = fixtures::photoLikeMap(1200, 900);
+  std::vector<Vec2> p;
+  for (const Stipple& s : fixtures::sampledLayer(map, 20000, true).points) p.push_back(s.position);
+  const Vec2 home{0, 0};
+  const double found = tourLength(p, plotterOrder(p, home).order, home);
+  const double bound = neighbourBound(p);
+  std::printf("tour %.0f px, lower bound %.0f px: ratio %.3f\n", found, bound, found / bound);
+  EXPECT_LE(found, 1.15 * bound);
 }
 
 TEST(PlotterOrder, FarShorterThanARandomOrder) {
