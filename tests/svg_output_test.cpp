@@ -6,7 +6,9 @@
 
 #include <pugixml.hpp>
 #include <regex>
+#include <sstream>
 
+#include "styles/style.hpp"
 #include "tests/drawing_fixtures.hpp"
 
 namespace stipple {
@@ -76,6 +78,43 @@ TEST_F(SvgOutput, PhysicalSizeInMillimetresAndViewBoxInMapPixels) {
   EXPECT_STREQ(svg.attribute("viewBox").as_string(), "0 0 300 200");
 }
 
+// The view box maps user units (map pixels) onto the sheet: where the map's
+// corners land on it, in mm.
+struct Placement {
+  double left, top, width, height;
+};
+
+Placement mapOnSheet(const pugi::xml_node& svg, int mapWidth, int mapHeight) {
+  std::istringstream box(svg.attribute("viewBox").as_string());
+  double x, y, w, h;
+  box >> x >> y >> w >> h;
+  const double sheetW = std::stod(svg.attribute("width").as_string());
+  const double sheetH = std::stod(svg.attribute("height").as_string());
+  EXPECT_NEAR(w / h, sheetW / sheetH, 1e-4) << "no letterboxing by preserveAspectRatio";
+  const double mmPerUnit = sheetW / w;
+  return {-x * mmPerUnit, -y * mmPerUnit, mapWidth * mmPerUnit, mapHeight * mmPerUnit};
+}
+
+TEST_F(SvgOutput, PageInMillimetresWithTheDrawingCentredInsideTheMargins) {
+  OutputOptions o;
+  o.page = parsePageSize("A4", 96);
+  const pugi::xml_document doc = writeAndParse(drawing, o, "a4.svg");
+  const pugi::xml_node svg = doc.child("svg");
+  EXPECT_STREQ(svg.attribute("width").as_string(), "210mm");
+  EXPECT_STREQ(svg.attribute("height").as_string(), "297mm");
+  const Placement p = mapOnSheet(svg, 300, 200);
+  EXPECT_NEAR(p.left, 10, 0.01);  // default margin
+  EXPECT_NEAR(p.width, 190, 0.01);
+  EXPECT_NEAR(p.top, (297 - 190.0 * 200 / 300) / 2, 0.01);
+  o.page = parsePageSize("A4-landscape", 96);
+  o.marginMm = 0;
+  o.heightMm = 150;
+  const Placement q = mapOnSheet(writeAndParse(drawing, o, "a4l.svg").child("svg"), 300, 200);
+  EXPECT_NEAR(q.width, 225, 0.01);
+  EXPECT_NEAR(q.left, (297 - 225) / 2.0, 0.01);
+  EXPECT_NEAR(q.top, 30, 0.01);
+}
+
 TEST_F(SvgOutput, ColourLayersBlendAndInvertDrawsLightOnBlack) {
   ImportanceMap cyan = map, magenta = map;
   cyan.name = "cyan & co", cyan.inkRgb[0] = 0, cyan.inkRgb[1] = 1, cyan.inkRgb[2] = 1;
@@ -115,6 +154,56 @@ TEST_F(SvgOutput, PlotterPathsAreStrokedOutlinesOnePerMark) {
   ASSERT_TRUE(doc.load_file(path.c_str()));
   for (const pugi::xpath_node& p : doc.select_nodes("//path"))  // two points, no closing
     ASSERT_TRUE(std::regex_match(p.node().attribute("d").as_string(), std::regex(R"(M[-0-9.]+,[-0-9.]+L[-0-9.]+,[-0-9.]+)")));
+}
+
+// Marks carry no paint of their own: it is set once on their layer.
+void expectBareMarks(const pugi::xml_node& layer, const std::string& what) {
+  for (const pugi::xml_node& mark : layer.children())
+    for (const char* paint : {"fill", "stroke", "stroke-width", "style", "class"})
+      ASSERT_TRUE(mark.attribute(paint).empty()) << what << ": " << mark.name() << " has " << paint;
+}
+
+// What vpype, Inkscape and an AxiDraw need: every style as stroked paths with
+// no fill, one Inkscape layer per ink, one path per mark.
+TEST_F(SvgOutput, EveryStyleAndInkPlotsAsStrokedPathsInItsLayer) {
+  ImportanceMap cyan = map, magenta = map;
+  cyan.name = "cyan", magenta.name = "magenta";
+  Drawing colour = drawing;
+  colour.layers = {fixtures::sampledLayer(cyan, 400), fixtures::sampledLayer(magenta, 300)};
+  for (const StyleInfo& info : styleCatalogue()) {
+    OutputOptions o = withStyle(info.name);
+    expectBareMarks(writeAndParse(drawing, o, "bare.svg").child("svg").child("g"), info.name);
+    o.plotter = true;
+    const pugi::xml_document doc = writeAndParse(colour, o, "plot-" + info.name + ".svg");
+    const pugi::xpath_node_set layers = doc.select_nodes("/svg/g[@inkscape:groupmode='layer']");
+    ASSERT_EQ(layers.size(), 2u) << info.name;
+    for (size_t i = 0; i < 2; ++i) {
+      const pugi::xml_node layer = layers[i].node();
+      EXPECT_STREQ(layer.attribute("inkscape:label").as_string(), i == 0 ? "cyan" : "magenta");
+      EXPECT_STREQ(layer.attribute("fill").as_string(), "none") << info.name;
+      EXPECT_GT(layer.attribute("stroke-width").as_double(), 0) << info.name;
+      size_t paths = 0;
+      for (const pugi::xml_node& mark : layer.children()) paths += std::string(mark.name()) == "path";
+      EXPECT_EQ(paths, colour.layers[i].points.size()) << info.name;
+      EXPECT_EQ(count(layer, "*"), paths) << info.name << ": only paths";
+      expectBareMarks(layer, info.name + " plotter");
+    }
+  }
+}
+
+// The pen starts and ends at the sheet's top-left corner, margins included.
+TEST_F(SvgOutput, PlotterTravelIsFromTheSheetsCornerInMillimetres) {
+  const ImportanceMap square = fixtures::constantMap(100, 100, 0.5f);
+  Drawing one;
+  one.width = one.height = 100;
+  one.layers.push_back({&square, {{{50, 50}, 1}}});
+  OutputOptions o;
+  o.plotter = true;
+  o.page = PageSizeMm{200, 300};  // the 180 mm drawing's centre is the sheet's: (100, 150) mm
+  o.styleOptions = {"pendots=tick"};
+  const DrawingReport report = writeDrawing(one, fixtures::temporaryPath("one.svg"), o);
+  ASSERT_TRUE(report.plotter);
+  EXPECT_NEAR(report.plotter->travelAfterMm, 2 * std::hypot(100, 150), 1);
 }
 
 // Draws the SVG's circles with Cairo, independently of the back ends.

@@ -185,6 +185,12 @@ cv::Mat coverageOf(const MarkLayer& layer, int width, int height) {
 }
 
 void writePdf(const Scene& scene, const std::string& path) {
+  // PDF 1.7 Annex C: page sides of at most 14400 units (200 in), beyond which readers clip or refuse.
+  constexpr double kMaxPagePt = 14400;
+  if (scene.page.widthPt() > kMaxPagePt + 1e-6 || scene.page.heightPt() > kMaxPagePt + 1e-6)
+    throw UserError(path + ": a PDF page of " + std::to_string(std::lround(scene.page.widthMm)) + " x " +
+                    std::to_string(std::lround(scene.page.heightMm)) +
+                    " mm is too large (at most 5080 mm, 200 in, a side): lower the size, or write SVG");
   cairo_surface_t* surface = cairo_pdf_surface_create(path.c_str(), scene.page.widthPt(), scene.page.heightPt());
   cairo_t* cr = cairo_create(surface);
   placeOnPage(cr, scene.page, 72 / 25.4);
@@ -200,9 +206,12 @@ void writePng(const Scene& scene, const std::string& path, double dpi) {
   const int w = std::max(1, static_cast<int>(std::lround(scene.page.widthMm / 25.4 * dpi)));
   const int h = std::max(1, static_cast<int>(std::lround(scene.page.heightMm / 25.4 * dpi)));
   constexpr int kCairoLimit = 32767;  // pixels per side of a Cairo image surface
-  if (w > kCairoLimit || h > kCairoLimit)
+  // 2^28 pixels: 1 GiB of surface plus the copy handed to the PNG writer.
+  constexpr double kMaxPixels = 268435456;
+  if (w > kCairoLimit || h > kCairoLimit || static_cast<double>(w) * h > kMaxPixels)
     throw UserError(path + ": a PNG of " + std::to_string(w) + " x " + std::to_string(h) +
-                    " pixels is too large (at most 32767 a side): lower --dpi or the size");
+                    " pixels is too large (at most 32767 a side and 268 million in all): lower --dpi or the "
+                    "size, or write PDF or SVG");
   cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
   check(cairo_surface_status(surface), path);
   cairo_t* cr = cairo_create(surface);
