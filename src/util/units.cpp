@@ -63,7 +63,7 @@ double parseNonNegativeLengthMm(const std::string& text, double dpi) { return le
 
 PageSizeMm parsePageSize(const std::string& text, double dpi) {
   std::string name = lowercase(text);
-  if (const size_t times = name.find("\u00d7"); times != std::string::npos) name.replace(times, 2, "x");  // 210×297mm
+  if (const size_t times = name.find("\u00d7"); times != std::string::npos) name.replace(times, 2, 1, 'x');  // 210×297mm (the char form: GCC 12 warns falsely on the other)
   const std::string suffix = "-landscape";
   const bool landscape = name.size() > suffix.size() && name.ends_with(suffix);
   if (landscape) name.resize(name.size() - suffix.size());
