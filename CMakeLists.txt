@@ -57,10 +57,11 @@ target_link_libraries(stipple PRIVATE stipple_adapters)
 
 enable_testing()
 find_package(GTest REQUIRED)
+find_package(ZLIB REQUIRED)  # the palette PNG test writes its chunks itself
 include(GoogleTest)
 file(GLOB STIPPLE_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
 add_executable(stipple_tests ${STIPPLE_TEST_SOURCES})
-target_link_libraries(stipple_tests PRIVATE stipple_adapters GTest::gtest_main GTest::gmock)
+target_link_libraries(stipple_tests PRIVATE stipple_adapters GTest::gtest_main GTest::gmock ZLIB::ZLIB)
 target_compile_definitions(stipple_tests PRIVATE
   STIPPLE_EXE="$<TARGET_FILE:stipple>" STIPPLE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_dependencies(stipple_tests stipple)

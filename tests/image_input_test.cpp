@@ -2,9 +2,11 @@
 #include "io/image_input.hpp"
 
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <limits>
 
 #include "tests/filter_test_support.hpp"
@@ -74,59 +76,229 @@ TEST(ImageInput, FloatFilesAreTakenAsLinear) {
 TEST(ImageInput, BadFloatsAreCountedLocatedAndReplacedByTheRule) {
   TempDir dir;
   const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
-  writeImage(dir.file("bad.exr"), 3, 2, 1, OIIO::TypeDesc::FLOAT, {0.5f, nan, 4.0f, -2.0f, inf, nan});
+  writeImage(dir.file("bad.exr"), 4, 2, 1, OIIO::TypeDesc::FLOAT, {0.5f, nan, 4.0f, -inf, -2.0f, inf, nan, 0.25f});
   const LinearImage image = readLinearImage(dir.file("bad.exr"));
   EXPECT_FLOAT_EQ(image.pixels.at<float>(0, 1), 0.0f);  // NaN -> 0
   EXPECT_FLOAT_EQ(image.pixels.at<float>(1, 1), 4.0f);  // +Inf -> largest finite
   EXPECT_FLOAT_EQ(image.pixels.at<float>(1, 0), 0.0f);  // negative -> 0
+  EXPECT_FLOAT_EQ(image.pixels.at<float>(0, 3), 0.0f);  // -Inf -> 0
   EXPECT_FLOAT_EQ(image.pixels.at<float>(0, 2), 4.0f);
-  ASSERT_EQ(image.warnings.size(), 3u);
-  EXPECT_NE(image.warnings[0].find("2 NaN values (first at x=1, y=0)"), std::string::npos) << image.warnings[0];
-  EXPECT_NE(image.warnings[1].find("1 +Inf values (first at x=1, y=1)"), std::string::npos) << image.warnings[1];
-  EXPECT_NE(image.warnings[2].find("1 negative values (first at x=0, y=1)"), std::string::npos) << image.warnings[2];
-  for (const std::string& w : image.warnings) EXPECT_EQ(w.find('\n'), std::string::npos);
+  EXPECT_FLOAT_EQ(image.pixels.at<float>(1, 3), 0.25f);
+  ASSERT_EQ(image.warnings.size(), 1u) << "one line per file";
+  const std::string& w = image.warnings[0];
+  EXPECT_EQ(w.find('\n'), std::string::npos);
+  EXPECT_NE(w.find("2 NaN (first at x=1, y=0) set to 0"), std::string::npos) << w;
+  EXPECT_NE(w.find("1 +Inf (first at x=1, y=1) set to 4, the largest finite value"), std::string::npos) << w;
+  EXPECT_NE(w.find("1 -Inf (first at x=3, y=0) set to 0"), std::string::npos) << w;
+  EXPECT_NE(w.find("1 negative (first at x=0, y=1) set to 0"), std::string::npos) << w;
+}
+
+// "The largest finite value" is one value over all colour channels (a repaired pixel
+// stays neutral), not the largest of its own channel; alpha +Inf is full coverage.
+TEST(ImageInput, InfinityTakesTheLargestValueOverAllColourChannels) {
+  TempDir dir;
+  const float inf = std::numeric_limits<float>::infinity();
+  writeImage(dir.file("rgb.exr"), 2, 1, 3, OIIO::TypeDesc::FLOAT, {inf, 0.5f, 0.5f, 0.25f, 6.0f, 0.5f});
+  const cv::Vec3f repaired = readLinearImage(dir.file("rgb.exr")).pixels.at<cv::Vec3f>(0, 0);
+  EXPECT_FLOAT_EQ(repaired[0], 6.0f);  // the red channel's own largest would be 0.25
+  EXPECT_FLOAT_EQ(repaired[1], 0.5f);
+  auto out = OIIO::ImageOutput::create(dir.file("a.exr"));
+  OIIO::ImageSpec spec(2, 1, 2, OIIO::TypeDesc::FLOAT);
+  spec.channelnames = {"Y", "A"};
+  spec.alpha_channel = 1;
+  const float pixels[4] = {0.5f, inf, 0.5f, 0.5f};  // associated alpha, as OpenEXR defines it
+  ASSERT_TRUE(out->open(dir.file("a.exr"), spec) && out->write_image(OIIO::TypeDesc::FLOAT, pixels) && out->close());
+  const LinearImage alpha = readLinearImage(dir.file("a.exr"));
+  EXPECT_FLOAT_EQ(alpha.pixels.at<float>(0, 0), 0.5f);  // opaque: no white mixed in
+  EXPECT_FLOAT_EQ(alpha.pixels.at<float>(0, 1), 1.0f);  // 0.5 + (1 - 0.5)
+}
+
+TEST(ImageInput, IntegerFilesTaggedLinearOrGammaAreDecodedSo) {
+  TempDir dir;
+  const auto write = [&](const std::string& name, const std::string& colorSpace, float gamma) {
+    auto out = OIIO::ImageOutput::create(dir.file(name));
+    OIIO::ImageSpec spec(1, 1, 1, OIIO::TypeDesc::UINT16);
+    spec.attribute("oiio:ColorSpace", colorSpace);
+    if (gamma > 0) spec.attribute("oiio:Gamma", gamma);
+    const float v = 0.5f;
+    EXPECT_TRUE(out->open(dir.file(name), spec) && out->write_image(OIIO::TypeDesc::FLOAT, &v) && out->close());
+    return dir.file(name);
+  };
+  const float half = 32768 / 65535.0f;
+  // A PNG gAMA chunk of 1.0, as OpenImageIO writes and reports it ("linear", oiio:Gamma 1).
+  const LinearImage linear = readLinearImage(write("linear.png", "linear", 0));
+  EXPECT_EQ(linear.decoding, "linear");
+  EXPECT_FLOAT_EQ(linear.pixels.at<float>(0, 0), half);
+  EXPECT_EQ(readLinearImage(write("upper.png", "Linear", 0)).decoding, "linear");
+  EXPECT_EQ(readLinearImage(write("scene.png", "scene_linear", 0)).decoding, "linear");
+  const LinearImage gamma = readLinearImage(write("gamma.png", "Gamma2.2", 2.2f));
+  EXPECT_EQ(gamma.decoding, "gamma 2.2");
+  EXPECT_NEAR(gamma.pixels.at<float>(0, 0), std::pow(half, 2.2f), 1e-6f);
+  const LinearImage srgb = readLinearImage(write("srgb.png", "sRGB", 0));
+  EXPECT_EQ(srgb.decoding, "sRGB");
+  EXPECT_NEAR(srgb.pixels.at<float>(0, 0), srgbToLinear(half), 1e-6f);
 }
 
 // File pixels (x, y) of a 3x2 image hold x + 10 y; each EXIF orientation puts them
-// where a viewer shows them.
-TEST(ImageInput, OrientationIsApplied) {
+// where a viewer shows them (the tables are the EXIF definitions, written out).
+TEST(ImageInput, EveryOrientationIsApplied) {
+  const std::vector<std::vector<std::vector<float>>> shown{
+      {{0, 1, 2}, {10, 11, 12}},     // 1: as stored
+      {{2, 1, 0}, {12, 11, 10}},     // 2: mirrored left-right
+      {{12, 11, 10}, {2, 1, 0}},     // 3: rotated 180
+      {{10, 11, 12}, {0, 1, 2}},     // 4: mirrored top-bottom
+      {{0, 10}, {1, 11}, {2, 12}},   // 5: transposed
+      {{10, 0}, {11, 1}, {12, 2}},   // 6: rotated 90 clockwise
+      {{12, 2}, {11, 1}, {10, 0}},   // 7: transversed
+      {{2, 12}, {1, 11}, {0, 10}}};  // 8: rotated 90 counter-clockwise
   TempDir dir;
-  const std::vector<float> v{0, 1, 2, 10, 11, 12};
-  const auto read = [&](int orientation) {
-    const std::string path = dir.file("o" + std::to_string(orientation) + ".tif");
-    writeImage(path, 3, 2, 1, OIIO::TypeDesc::FLOAT, v, {{"Orientation", orientation}});
-    return readLinearImage(path).pixels;
+  for (const OIIO::TypeDesc type : {OIIO::TypeDesc::FLOAT, OIIO::TypeDesc::UINT8}) {
+    const float scale = type == OIIO::TypeDesc::FLOAT ? 1.0f : 1 / 255.0f;
+    const std::vector<float> v{0, scale, 2 * scale, 10 * scale, 11 * scale, 12 * scale};
+    for (int orientation = 1; orientation <= 8; ++orientation) {
+      const std::string path = dir.file(std::to_string(orientation) + ".tif");
+      writeImage(path, 3, 2, 1, type, v, {{"Orientation", orientation}});
+      const LinearImage image = readLinearImage(path);
+      EXPECT_EQ(image.orientation, orientation);
+      const auto& expected = shown[orientation - 1];
+      ASSERT_EQ(image.pixels.rows, static_cast<int>(expected.size())) << orientation;
+      ASSERT_EQ(image.pixels.cols, static_cast<int>(expected[0].size())) << orientation;
+      for (int y = 0; y < image.pixels.rows; ++y)
+        for (int x = 0; x < image.pixels.cols; ++x) {
+          const float stored = expected[y][x] * scale;
+          const float want = type == OIIO::TypeDesc::FLOAT ? stored : srgbToLinear(stored);
+          EXPECT_NEAR(image.pixels.at<float>(y, x), want, 1e-6f) << "orientation " << orientation << " at " << x << ","
+                                                                  << y;
+        }
+    }
+  }
+}
+
+// Files taller than one 64-row strip: each strip lands where the orientation shows
+// it, and a repaired +Inf pixel too (it is composed after the last strip).
+TEST(ImageInput, OrientationPlacesEveryStripOfATallImage) {
+  TempDir dir;
+  const int w = 5, h = 150;
+  std::vector<float> v(w * h);
+  for (int i = 0; i < w * h; ++i) v[i] = static_cast<float>(i % 251) / 251;
+  v[137 * w + 3] = std::numeric_limits<float>::infinity();
+  writeImage(dir.file("o1.exr"), w, h, 1, OIIO::TypeDesc::FLOAT, v, {{"Orientation", 1}});
+  const cv::Mat upright = readLinearImage(dir.file("o1.exr")).pixels;
+  EXPECT_FLOAT_EQ(upright.at<float>(137, 3), 250.0f / 251);
+  for (int orientation = 2; orientation <= 8; ++orientation) {
+    const std::string path = dir.file(std::to_string(orientation) + ".exr");
+    writeImage(path, w, h, 1, OIIO::TypeDesc::FLOAT, v, {{"Orientation", orientation}});
+    EXPECT_EQ(cv::norm(readLinearImage(path).pixels, orientedForDisplay(upright, orientation), cv::NORM_INF), 0)
+        << orientation;
+  }
+}
+
+// Extra channels are neither colour nor alpha: an EXR depth channel of 0.25 must not
+// make the picture a quarter opaque.
+TEST(ImageInput, ExtraChannelsAreNotTakenForAlpha) {
+  TempDir dir;
+  auto out = OIIO::ImageOutput::create(dir.file("z.exr"));
+  OIIO::ImageSpec spec(1, 1, 4, OIIO::TypeDesc::FLOAT);
+  spec.channelnames = {"R", "G", "B", "Z"};
+  spec.alpha_channel = -1;
+  spec.z_channel = 3;
+  const float pixel[4] = {0.2f, 0.2f, 0.2f, 0.25f};
+  ASSERT_TRUE(out->open(dir.file("z.exr"), spec) && out->write_image(OIIO::TypeDesc::FLOAT, pixel) && out->close());
+  EXPECT_FLOAT_EQ(readLinearImage(dir.file("z.exr")).pixels.at<cv::Vec3f>(0, 0)[0], 0.2f);
+}
+
+// OpenImageIO's GIF reader reports alpha as channel 4 of 4; reading "channel 4" took
+// the next pixel's red for alpha.
+TEST(ImageInput, GifIsReadWithItsAlpha) {
+  TempDir dir;
+  writeImage(dir.file("g.gif"), 3, 1, 3, OIIO::TypeDesc::UINT8, {0, 0, 0, 1, 1, 1, 0, 0, 0});
+  const LinearImage image = readLinearImage(dir.file("g.gif"));
+  ASSERT_EQ(image.pixels.channels(), 3);
+  EXPECT_FLOAT_EQ(image.pixels.at<cv::Vec3f>(0, 0)[0], 0.0f);
+  EXPECT_FLOAT_EQ(image.pixels.at<cv::Vec3f>(0, 1)[0], 1.0f);
+  EXPECT_FLOAT_EQ(image.pixels.at<cv::Vec3f>(0, 2)[0], 0.0f);
+}
+
+// A palette PNG, built chunk by chunk (OpenImageIO writes none): 8-bit indices into
+// `palette` (RGB triples), with `alpha` per entry (a tRNS chunk) when not empty.
+std::string palettePng(const std::vector<uint8_t>& indices, const std::vector<uint8_t>& palette,
+                       const std::vector<uint8_t>& alpha) {
+  std::string png("\x89PNG\r\n\x1a\n", 8);
+  const auto chunk = [&](const char* type, const std::vector<uint8_t>& data) {
+    const auto be32 = [&](uint32_t v) { for (int s = 24; s >= 0; s -= 8) png += static_cast<char>(v >> s & 0xff); };
+    be32(static_cast<uint32_t>(data.size()));
+    std::vector<uint8_t> body(type, type + 4);
+    body.insert(body.end(), data.begin(), data.end());
+    png.append(body.begin(), body.end());
+    be32(static_cast<uint32_t>(crc32(0, body.data(), static_cast<uInt>(body.size()))));
   };
-  const cv::Mat normal = read(1), rotated = read(6), mirrored = read(2), rotated180 = read(3), ccw = read(8);
-  EXPECT_EQ(normal.cols, 3);
-  ASSERT_EQ(rotated.cols, 2);
-  ASSERT_EQ(rotated.rows, 3);
-  // Orientation 6: the file's left column is the displayed top row, its bottom row is the left.
-  EXPECT_FLOAT_EQ(rotated.at<float>(0, 0), 10);
-  EXPECT_FLOAT_EQ(rotated.at<float>(0, 1), 0);
-  EXPECT_FLOAT_EQ(rotated.at<float>(2, 1), 2);
-  EXPECT_FLOAT_EQ(mirrored.at<float>(0, 0), 2);
-  EXPECT_FLOAT_EQ(rotated180.at<float>(0, 0), 12);
-  EXPECT_FLOAT_EQ(ccw.at<float>(0, 0), 2);
-  EXPECT_FLOAT_EQ(ccw.at<float>(2, 1), 10);
+  const uint8_t width = static_cast<uint8_t>(indices.size());
+  chunk("IHDR", {0, 0, 0, width, 0, 0, 0, 1, 8, 3, 0, 0, 0});  // one row, 8-bit, colour type 3 (palette)
+  chunk("PLTE", palette);
+  if (!alpha.empty()) chunk("tRNS", alpha);
+  std::vector<uint8_t> row{0};  // filter type 0
+  row.insert(row.end(), indices.begin(), indices.end());
+  std::vector<uint8_t> packed(compressBound(static_cast<uLong>(row.size())));
+  uLongf size = static_cast<uLongf>(packed.size());
+  compress(packed.data(), &size, row.data(), static_cast<uLong>(row.size()));
+  packed.resize(size);
+  chunk("IDAT", packed);
+  chunk("IEND", {});
+  return png;
 }
 
-TEST(ImageInput, PaletteFilesAreExpanded) {
-  const std::string path = "/usr/lib/python3/dist-packages/skimage/data/palette_color.png";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "no skimage data";
-  const LinearImage image = readLinearImage(path);
-  EXPECT_GT(image.pixels.cols, 0);
-  double lo = 0, hi = 0;
-  cv::minMaxLoc(image.pixels.reshape(1), &lo, &hi);
-  EXPECT_GE(lo, 0.0);
-  EXPECT_LE(hi, 1.0);
-}
-
-TEST(ImageInput, MissingAndUnreadableFilesAreUserErrors) {
+TEST(ImageInput, PaletteFilesAreExpandedAndDecoded) {
   TempDir dir;
-  EXPECT_THROW(readLinearImage(dir.file("missing.png")), UserError);
+  // black, red, mid grey, white; index 3 (white) twice.
+  const std::vector<uint8_t> palette{0, 0, 0, 255, 0, 0, 128, 128, 128, 255, 255, 255};
+  std::ofstream(dir.file("p.png"), std::ios::binary) << palettePng({0, 1, 2, 3}, palette, {});
+  const LinearImage image = readLinearImage(dir.file("p.png"));
+  ASSERT_EQ(image.pixels.cols, 4);
+  ASSERT_EQ(image.pixels.channels(), 3);
+  EXPECT_EQ(image.pixels.at<cv::Vec3f>(0, 0), cv::Vec3f(0, 0, 0));
+  EXPECT_EQ(image.pixels.at<cv::Vec3f>(0, 1), cv::Vec3f(1, 0, 0));
+  EXPECT_NEAR(image.pixels.at<cv::Vec3f>(0, 2)[1], srgbToLinear(128 / 255.0f), 1e-6f);
+  EXPECT_EQ(image.pixels.at<cv::Vec3f>(0, 3), cv::Vec3f(1, 1, 1));
+  // Entry 0 (black) fully transparent through tRNS: paper, so white.
+  std::ofstream(dir.file("t.png"), std::ios::binary) << palettePng({0, 1}, palette, {0, 255});
+  const LinearImage transparent = readLinearImage(dir.file("t.png"));
+  EXPECT_EQ(transparent.pixels.at<cv::Vec3f>(0, 0), cv::Vec3f(1, 1, 1));
+  EXPECT_EQ(transparent.pixels.at<cv::Vec3f>(0, 1), cv::Vec3f(1, 0, 0));
+}
+
+// The message names the file and the problem (tested for one line in cli_test).
+void expectUserError(const std::string& path, const std::string& problem) {
+  try {
+    readLinearImage(path);
+    ADD_FAILURE() << path << ": no error";
+  } catch (const UserError& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.rfind(path + ": ", 0), 0u) << message;
+    EXPECT_NE(message.find(problem), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
+}
+
+TEST(ImageInput, MissingEmptyTruncatedAndNonImageFilesAreUserErrors) {
+  TempDir dir;
+  expectUserError(dir.file("missing.png"), "no such file");
   std::ofstream(dir.file("junk.png")) << "not an image";
-  EXPECT_THROW(readLinearImage(dir.file("junk.png")), UserError);
+  expectUserError(dir.file("junk.png"), "not a readable image");
+  std::ofstream(dir.file("empty.png")).flush();
+  expectUserError(dir.file("empty.png"), "empty file");
+  std::filesystem::create_directory(dir.file("folder.png"));
+  expectUserError(dir.file("folder.png"), "folder");
+  // Noise does not compress: cutting off the last quarter cuts the pixel data.
+  std::vector<float> noise(96 * 96 * 3);
+  cv::Mat(1, static_cast<int>(noise.size()), CV_32F, noise.data()) = testing::randomMap(static_cast<int>(noise.size()), 1);
+  for (const std::string name : {"noise.png", "noise.jpg"}) {
+    writeImage(dir.file(name), 96, 96, 3, OIIO::TypeDesc::UINT8, noise);
+    std::ifstream in(dir.file(name), std::ios::binary);
+    const std::string whole((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ofstream(dir.file("cut-" + name), std::ios::binary) << whole.substr(0, whole.size() * 3 / 4);
+    // OpenImageIO's JPEG reader decodes while opening; its own words name the problem.
+    expectUserError(dir.file("cut-" + name), name == "noise.png" ? "truncated or corrupt" : "Premature end of JPEG file");
+  }
 }
 
 }  // namespace

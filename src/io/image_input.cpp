@@ -1,9 +1,11 @@
 #include "io/image_input.hpp"
 
 #include <OpenImageIO/imageio.h>
+#include <OpenImageIO/strutil.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <limits>
@@ -18,6 +20,8 @@ float srgbToLinear(float v) {
 
 namespace {
 
+using OIIO::Strutil::iequals;
+
 std::string firstLine(std::string s) {
   const auto nl = s.find('\n');
   return nl == std::string::npos ? s : s.substr(0, nl);
@@ -30,40 +34,61 @@ bool isFloatFormat(const OIIO::TypeDesc& t) {
 
 // Which channels hold colour and alpha, and how alpha is stored.
 struct Layout {
-  int channels = 0;        // in the file
+  int channels = 0;        // read from the file: 0 .. channels-1 (colour, up to alpha)
   int colour = 1;          // 1 (grey) or 3 (RGB): channels 0..colour-1
   int alpha = -1;          // channel index, -1 for none
   bool associated = false; // colour already multiplied by alpha (EXR)
 };
 
+// OpenImageIO's alpha index when it names a real channel after the colour (its GIF
+// reader says 4 for a 4-channel image), else a channel called A or Alpha. Other extra
+// channels (Z, ...) are never taken for alpha, and are not read.
+int alphaChannel(const OIIO::ImageSpec& spec, int colour) {
+  if (spec.alpha_channel >= colour && spec.alpha_channel < spec.nchannels) return spec.alpha_channel;
+  for (int c = colour; c < spec.nchannels; ++c) {
+    const std::string name(spec.channel_name(c));
+    if (iequals(name, "A") || iequals(name, "Alpha") || OIIO::Strutil::iends_with(name, ".A")) return c;
+  }
+  return -1;
+}
+
 Layout layoutOf(const OIIO::ImageSpec& spec) {
   Layout l;
-  l.channels = spec.nchannels;
   l.colour = spec.nchannels >= 3 ? 3 : 1;
-  l.alpha = spec.alpha_channel;
-  if (l.alpha < 0 && (spec.nchannels == 2 || spec.nchannels == 4)) l.alpha = spec.nchannels - 1;
-  if (l.alpha >= 0 && l.alpha < l.colour) l.alpha = -1;  // an "alpha" among R, G, B: not trustworthy
+  l.alpha = alphaChannel(spec, l.colour);
+  l.channels = std::max(l.colour, l.alpha + 1);
   l.associated = spec.get_int_attribute("oiio:UnassociatedAlpha", 0) == 0;
   return l;
+}
+
+// Colour-space names that mean "the numbers are linear light" (OpenImageIO's, OCIO's).
+bool namesLinear(const std::string& cs) {
+  for (const char* name : {"linear", "scene_linear", "lin_srgb", "lin_rec709", "srgb_linear", "Linear Rec.709 (sRGB)",
+                           "ACEScg", "ACES2065-1"})
+    if (iequals(cs, name)) return true;
+  return false;
 }
 
 // The transfer function to undo for integer files.
 std::function<float(float)> decoderFor(const OIIO::ImageSpec& spec, std::string& description) {
   const std::string cs = spec.get_string_attribute("oiio:ColorSpace");
-  if (cs == "Linear" || cs == "linear" || cs == "scene_linear" || cs == "lin_srgb") {
+  // "Gamma2.2" (a PNG gAMA chunk; older OpenImageIO: "GammaCorrected2.2") with oiio:Gamma = 2.2.
+  float gamma = OIIO::Strutil::istarts_with(cs, "gamma") ? spec.get_float_attribute("oiio:Gamma", 0.0f) : 0.0f;
+  if (gamma <= 0 && OIIO::Strutil::istarts_with(cs, "gamma"))
+    gamma = std::strtof(cs.c_str() + cs.find_first_of("0123456789"), nullptr);
+  if (namesLinear(cs) || std::abs(gamma - 1) < 1e-3f) {
     description = "linear";
     return [](float v) { return v; };
   }
-  const float gamma = spec.get_float_attribute("oiio:Gamma", 0.0f);
-  if (cs.rfind("Gamma", 0) == 0 && gamma > 0) {
-    description = "gamma " + std::to_string(gamma);
+  if (gamma > 0) {
+    description = "gamma " + OIIO::Strutil::fmt::format("{:g}", gamma);
     return [gamma](float v) { return std::pow(v, gamma); };
   }
   description = "sRGB";
   return srgbToLinear;
 }
 
-// One output row from one row of linear samples (all file channels):
+// One output row from one row of linear samples (the read channels):
 // alpha composited over white, then kept as colour or reduced to luminance.
 void composeRow(const float* in, float* out, int width, const Layout& l, const ReadOptions& options) {
   for (int x = 0; x < width; ++x, in += l.channels) {
@@ -85,79 +110,173 @@ int outputChannels(const Layout& l, const ReadOptions& options) {
   return l.colour == 3 && !options.luminanceWeights ? 3 : 1;
 }
 
-// Integer files are read in strips and decoded through a table, so the only
-// full-size buffer is the output (no raw copy, no float colour copy when reducing).
-template <typename Raw>
-void readIntegerStrips(OIIO::ImageInput& in, const Layout& l, const std::function<float(float)>& decode,
-                       const ReadOptions& options, cv::Mat& out, const std::string& path) {
-  const OIIO::ImageSpec& spec = in.spec();
-  constexpr int kLevels = std::numeric_limits<Raw>::max() + 1;
-  std::vector<float> decoded(kLevels);
-  for (int i = 0; i < kLevels; ++i) decoded[i] = decode(static_cast<float>(i) / (kLevels - 1));
-  const OIIO::TypeDesc type = sizeof(Raw) == 1 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16;
-  constexpr int kStrip = 64;
-  std::vector<Raw> raw(static_cast<size_t>(kStrip) * spec.width * l.channels);
-  std::vector<float> row(static_cast<size_t>(spec.width) * l.channels);
-  for (int y0 = 0; y0 < spec.height; y0 += kStrip) {
-    const int y1 = std::min(spec.height, y0 + kStrip);
-    if (!in.read_scanlines(0, 0, spec.y + y0, spec.y + y1, 0, 0, l.channels, type, raw.data()))
-      throw UserError(path + ": cannot decode image (" + firstLine(in.geterror()) + ")");
-    for (int y = y0; y < y1; ++y) {
-      const Raw* src = raw.data() + static_cast<size_t>(y - y0) * spec.width * l.channels;
-      for (size_t i = 0; i < row.size(); ++i) row[i] = decoded[src[i]];
-      if (l.alpha >= 0)  // alpha is coverage, never sRGB-encoded
-        for (size_t i = l.alpha; i < row.size(); i += l.channels) row[i] = static_cast<float>(src[i]) / (kLevels - 1);
-      composeRow(row.data(), out.ptr<float>(y), spec.width, l, options);
-    }
+// Where file pixel (x, y) and the strip of file rows [y0, y1) are shown, for EXIF
+// orientation 1-8 (the file is `w` x `h`).
+cv::Point displayedPixel(int x, int y, int w, int h, int orientation) {
+  switch (orientation) {
+    case 2: return {w - 1 - x, y};
+    case 3: return {w - 1 - x, h - 1 - y};
+    case 4: return {x, h - 1 - y};
+    case 5: return {y, x};
+    case 6: return {h - 1 - y, x};
+    case 7: return {h - 1 - y, w - 1 - x};
+    case 8: return {y, w - 1 - x};
+    default: return {x, y};
   }
 }
 
-// Bad values in float files, by kind: how many, and where the first one is.
+cv::Rect displayedStrip(int y0, int y1, int w, int h, int orientation) {
+  const cv::Point a = displayedPixel(0, y0, w, h, orientation), b = displayedPixel(w - 1, y1 - 1, w, h, orientation);
+  return {cv::Point(std::min(a.x, b.x), std::min(a.y, b.y)), cv::Point(std::max(a.x, b.x) + 1, std::max(a.y, b.y) + 1)};
+}
+
+// Bad values in float files, by kind: how many, and where the first one is (file pixels).
 struct BadValues {
+  const char* kind;
   size_t count = 0;
   int x = -1, y = -1;
-  void note(size_t index, int width, int channels) {
-    if (count++ == 0) x = static_cast<int>(index / channels % width), y = static_cast<int>(index / channels / width);
+  void note(int px, int py) {
+    if (count++ == 0) x = px, y = py;
   }
-  std::string where() const { return "first at x=" + std::to_string(x) + ", y=" + std::to_string(y); }
+  std::string describe(const std::string& replacement) const {
+    return std::to_string(count) + " " + kind + " (first at x=" + std::to_string(x) + ", y=" + std::to_string(y) +
+           ") set to " + replacement;
+  }
 };
 
-void repairFloats(cv::Mat& samples, int width, int channels, const std::string& path,
-                  std::vector<std::string>& warnings) {
-  float* p = samples.ptr<float>(0);
-  const size_t n = samples.total() * samples.channels();
+// Float samples of the stated rule: NaN -> 0, negative and -Inf -> 0, +Inf -> the
+// largest finite colour value of the image, known only at the end: pixels with a +Inf
+// colour sample wait in `pending` (file position and samples) until then.
+struct FloatRepair {
+  BadValues nan{"NaN"}, positiveInf{"+Inf"}, negativeInf{"-Inf"}, negative{"negative"};
   float largest = 0;
-  for (size_t i = 0; i < n; ++i)
-    if (std::isfinite(p[i])) largest = std::max(largest, p[i]);
-  BadValues nan, inf, negative;
-  for (size_t i = 0; i < n; ++i) {
-    if (std::isnan(p[i])) nan.note(i, width, channels), p[i] = 0;
-    else if (p[i] == std::numeric_limits<float>::infinity()) inf.note(i, width, channels), p[i] = largest;
-    else if (p[i] < 0) negative.note(i, width, channels), p[i] = 0;
-  }
-  if (nan.count) warnings.push_back(path + ": " + std::to_string(nan.count) + " NaN values (" + nan.where() + ") set to 0");
-  if (inf.count)
-    warnings.push_back(path + ": " + std::to_string(inf.count) + " +Inf values (" + inf.where() +
-                       ") clamped to the largest finite value " + std::to_string(largest));
-  if (negative.count)
-    warnings.push_back(path + ": " + std::to_string(negative.count) + " negative values (" + negative.where() +
-                       ") set to 0");
-}
+  std::vector<cv::Point> pendingAt;
+  std::vector<float> pending;
 
-void readFloats(OIIO::ImageInput& in, const Layout& l, const ReadOptions& options, LinearImage& image,
-                const std::string& path) {
-  const OIIO::ImageSpec& spec = in.spec();
-  cv::Mat samples(spec.height, spec.width, CV_32FC(l.channels));
-  if (!in.read_image(0, 0, 0, l.channels, OIIO::TypeDesc::FLOAT, samples.ptr<float>(0)))
-    throw UserError(path + ": cannot decode image (" + firstLine(in.geterror()) + ")");
-  repairFloats(samples, spec.width, l.channels, path, image.warnings);
-  for (int y = 0; y < spec.height; ++y) composeRow(samples.ptr<float>(y), image.pixels.ptr<float>(y), spec.width, l, options);
-}
+  // One file row in place; true when the row holds a +Inf colour sample.
+  bool row(float* s, int width, int y, const Layout& l) {
+    bool deferred = false;
+    for (int x = 0; x < width; ++x, s += l.channels) {
+      bool infinite = false;
+      for (int k = 0; k < l.channels; ++k) {
+        float& v = s[k];
+        if (std::isnan(v)) nan.note(x, y), v = 0;
+        else if (v == HUGE_VALF) positiveInf.note(x, y), infinite |= k != l.alpha, v = k == l.alpha ? 1.0f : v;
+        else if (v == -HUGE_VALF) negativeInf.note(x, y), v = 0;
+        else if (v < 0) negative.note(x, y), v = 0;
+        else if (k != l.alpha) largest = std::max(largest, v);
+      }
+      if (infinite) pendingAt.push_back({x, y}), pending.insert(pending.end(), s, s + l.channels);
+      deferred |= infinite;
+    }
+    return deferred;
+  }
+
+  std::string report(const std::string& path) const {
+    std::string text;
+    const auto add = [&](const BadValues& b, const std::string& replacement) {
+      if (b.count) text += (text.empty() ? "" : "; ") + b.describe(replacement);
+    };
+    add(nan, "0");
+    add(positiveInf, OIIO::Strutil::fmt::format("{:g}, the largest finite value", largest));
+    add(negativeInf, "0");
+    add(negative, "0");
+    return text.empty() ? text : path + ": bad float values: " + text;
+  }
+};
+
+// The file read in strips of 64 rows: integer samples decoded through a table, float
+// samples repaired, then composed and placed where the orientation shows them. The
+// only full-size buffer is the output (no raw copy, no colour copy when reducing, no
+// rotated copy).
+class StripReader {
+ public:
+  StripReader(OIIO::ImageInput& in, const Layout& l, const ReadOptions& options, int orientation,
+              const std::string& path)
+      : in_(in), spec_(in.spec()), l_(l), options_(options), orientation_(orientation), path_(path) {}
+
+  template <typename Raw>
+  void readInteger(const std::function<float(float)>& decode, cv::Mat& out) {
+    constexpr int kLevels = std::numeric_limits<Raw>::max() + 1;
+    std::vector<float> decoded(kLevels);
+    for (int i = 0; i < kLevels; ++i) decoded[i] = decode(static_cast<float>(i) / (kLevels - 1));
+    const OIIO::TypeDesc type = sizeof(Raw) == 1 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16;
+    std::vector<Raw> raw(static_cast<size_t>(kStrip) * rowSamples());
+    std::vector<float> row(rowSamples());
+    forEachStrip(out, [&](int y0, int y1, cv::Mat& composed) {
+      readStrip(y0, y1, type, raw.data());
+      for (int y = y0; y < y1; ++y) {
+        const Raw* src = raw.data() + (y - y0) * rowSamples();
+        for (size_t i = 0; i < row.size(); ++i) row[i] = decoded[src[i]];
+        if (l_.alpha >= 0)  // alpha is coverage, never sRGB-encoded
+          for (size_t i = l_.alpha; i < row.size(); i += l_.channels) row[i] = static_cast<float>(src[i]) / (kLevels - 1);
+        composeRow(row.data(), composed.ptr<float>(y - y0), spec_.width, l_, options_);
+      }
+    });
+  }
+
+  void readFloat(cv::Mat& out, std::vector<std::string>& warnings) {
+    FloatRepair repair;
+    std::vector<float> raw(static_cast<size_t>(kStrip) * rowSamples());
+    forEachStrip(out, [&](int y0, int y1, cv::Mat& composed) {
+      readStrip(y0, y1, OIIO::TypeDesc::FLOAT, raw.data());
+      for (int y = y0; y < y1; ++y) {
+        float* row = raw.data() + (y - y0) * rowSamples();
+        repair.row(row, spec_.width, y, l_);
+        composeRow(row, composed.ptr<float>(y - y0), spec_.width, l_, options_);
+      }
+    });
+    for (size_t i = 0; i < repair.pendingAt.size(); ++i) {
+      float* s = repair.pending.data() + i * l_.channels;
+      for (int k = 0; k < l_.channels; ++k)
+        if (s[k] == HUGE_VALF) s[k] = repair.largest;
+      const cv::Point at = displayedPixel(repair.pendingAt[i].x, repair.pendingAt[i].y, spec_.width, spec_.height,
+                                          orientation_);
+      composeRow(s, out.ptr<float>(at.y) + static_cast<size_t>(at.x) * out.channels(), 1, l_, options_);
+    }
+    if (const std::string line = repair.report(path_); !line.empty()) warnings.push_back(line);
+  }
+
+ private:
+  static constexpr int kStrip = 64;
+  size_t rowSamples() const { return static_cast<size_t>(spec_.width) * l_.channels; }
+
+  void readStrip(int y0, int y1, OIIO::TypeDesc type, void* data) {
+    // Some readers (a truncated JPEG) return true and only record the error.
+    if (!in_.read_scanlines(0, 0, spec_.y + y0, spec_.y + y1, 0, 0, l_.channels, type, data) || in_.has_error())
+      throw UserError(path_ + ": cannot decode image, truncated or corrupt (" + firstLine(in_.geterror()) + ")");
+  }
+
+  // compose(y0, y1, rows): fill `rows` (file order) from file rows [y0, y1).
+  template <typename Compose>
+  void forEachStrip(cv::Mat& out, Compose compose) {
+    cv::Mat strip;
+    for (int y0 = 0; y0 < spec_.height; y0 += kStrip) {
+      const int y1 = std::min(spec_.height, y0 + kStrip);
+      if (orientation_ == 1) {
+        cv::Mat rows = out.rowRange(y0, y1);
+        compose(y0, y1, rows);
+        continue;
+      }
+      strip.create(y1 - y0, spec_.width, out.type());
+      compose(y0, y1, strip);
+      orientedForDisplay(strip, orientation_).copyTo(out(displayedStrip(y0, y1, spec_.width, spec_.height, orientation_)));
+    }
+  }
+
+  OIIO::ImageInput& in_;
+  const OIIO::ImageSpec& spec_;
+  const Layout& l_;
+  const ReadOptions& options_;
+  int orientation_;
+  const std::string& path_;
+};
 
 void checkReadable(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw UserError(path + ": no such file");
   if (std::filesystem::is_directory(path, ec)) throw UserError(path + ": is a folder, not an image");
+  if (std::filesystem::file_size(path, ec) == 0 && !ec) throw UserError(path + ": empty file (0 bytes), not an image");
 }
 
 }  // namespace
@@ -190,20 +309,23 @@ LinearImage readLinearImage(const std::string& path, const ReadOptions& options)
   image.bitsPerSample = static_cast<int>(spec.format.size() * 8);
   image.colorSpace = spec.get_string_attribute("oiio:ColorSpace");
   image.orientation = spec.get_int_attribute("Orientation", 1);
-  image.pixels.create(spec.height, spec.width, CV_32FC(outputChannels(layout, options)));
+  if (image.orientation < 1 || image.orientation > 8) image.orientation = 1;
+  const bool sideways = image.orientation >= 5;
+  image.pixels.create(sideways ? spec.width : spec.height, sideways ? spec.height : spec.width,
+                      CV_32FC(outputChannels(layout, options)));
+  StripReader reader(*in, layout, options, image.orientation, path);
   if (image.floatingPoint) {
     image.decoding = "linear";
-    readFloats(*in, layout, options, image, path);
+    reader.readFloat(image.pixels, image.warnings);
     cv::minMaxLoc(image.pixels.reshape(1), nullptr, &image.peak);
   } else {
     const auto decode = decoderFor(spec, image.decoding);
     if (spec.format.basetype == OIIO::TypeDesc::UINT8 || spec.format.basetype == OIIO::TypeDesc::INT8)
-      readIntegerStrips<uint8_t>(*in, layout, decode, options, image.pixels, path);
+      reader.readInteger<uint8_t>(decode, image.pixels);
     else
-      readIntegerStrips<uint16_t>(*in, layout, decode, options, image.pixels, path);
+      reader.readInteger<uint16_t>(decode, image.pixels);
     image.peak = 1;
   }
-  image.pixels = orientedForDisplay(image.pixels, image.orientation);
   return image;
 }
 

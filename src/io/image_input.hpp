@@ -4,11 +4,15 @@
 //
 // Decoding rules (docs/filters.md, "Input"):
 // - 8/16-bit files: sRGB transfer decoded, unless the file declares linear data
-//   ("oiio:ColorSpace" = Linear) or a plain gamma ("oiio:Gamma").
-// - float/half files: taken as linear; NaN -> 0, +Inf -> the largest finite value,
-//   negative and -Inf -> 0, each kind reported once (count, first location).
+//   ("oiio:ColorSpace" linear, scene_linear, lin_srgb, ...; any case) or a plain
+//   gamma ("Gamma2.2" with "oiio:Gamma", as OpenImageIO reports a PNG gAMA chunk).
+// - float/half files: taken as linear; NaN -> 0, +Inf -> the largest finite colour
+//   value of the image, negative and -Inf -> 0, all kinds reported in one line
+//   (count and first location of each).
 // - alpha: composited over white in linear light (transparent = paper, no dots).
-// - the "Orientation" attribute (EXIF 1-8) is applied, so row 0 is the top as seen.
+//   Channels past RGB other than alpha (Z, ...) are not read.
+// - the "Orientation" attribute (EXIF 1-8) is applied while reading, so row 0 is
+//   the top as seen, without a rotated copy.
 #include <opencv2/core.hpp>
 
 #include <array>
@@ -32,7 +36,7 @@ struct LinearImage {
   std::string decoding;         // what was done: "sRGB", "linear", "gamma 2.2"
   int orientation = 1;          // EXIF orientation found in the file (already applied)
   double peak = 0;              // largest linear value after repair (> 1: high dynamic range)
-  std::vector<std::string> warnings;  // bad float values found and how they were replaced
+  std::vector<std::string> warnings;  // bad float values found and how they were replaced (one line)
 };
 
 // Throws UserError naming the file when it is missing or not a readable image.
