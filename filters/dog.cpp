@@ -9,10 +9,10 @@ namespace {
 // |G_sigma * I - G_(ratio sigma) * I| * gain: a band-pass edge map (line-like stipples).
 void applyDog(FilterImage& image, const FilterArgs& args) {
   const double sigma = args.number("sigma"), wide = sigma * args.number("ratio");
-  cv::Mat narrow, broad;
-  cv::GaussianBlur(image.pixels, narrow, cv::Size(0, 0), sigma, sigma, cv::BORDER_REFLECT);
+  cv::Mat broad;  // the one extra full-size buffer: the narrow blur is done in place
   cv::GaussianBlur(image.pixels, broad, cv::Size(0, 0), wide, wide, cv::BORDER_REFLECT);
-  cv::absdiff(narrow, broad, image.pixels);
+  cv::GaussianBlur(image.pixels, image.pixels, cv::Size(0, 0), sigma, sigma, cv::BORDER_REFLECT);
+  cv::absdiff(image.pixels, broad, image.pixels);
   image.pixels *= args.number("gain");
 }
 

@@ -7,6 +7,8 @@
 #include <atomic>
 #include <cmath>
 
+#include "util/error.hpp"
+
 namespace stipple {
 
 namespace {
@@ -29,7 +31,12 @@ void toneMapWithOpenCv(cv::Mat& light, const FilterArgs& args) {
   // OpenCV's own operators log a deprecation warning about their internal
   // multi-channel arithmetic; it is not about our input, so keep stderr clean.
   const auto level = cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_ERROR);
-  openCvOperator(args)->process(bgr, mapped);
+  try {
+    openCvOperator(args)->process(bgr, mapped);
+  } catch (const cv::Exception& e) {
+    cv::utils::logging::setLogLevel(level);
+    throw UserError("filter tonemap=" + args.choice("op") + ": OpenCV failed (" + e.err + ")");
+  }
   cv::utils::logging::setLogLevel(level);
   cv::patchNaNs(mapped, 0);  // the operators take logarithms; a black pixel must not poison the map
   cv::cvtColor(mapped, light, light.channels() == 1 ? cv::COLOR_BGR2GRAY : cv::COLOR_BGR2RGB);
@@ -37,8 +44,8 @@ void toneMapWithOpenCv(cv::Mat& light, const FilterArgs& args) {
 
 // Each channel c -> log(1 + c) / log(1 + max): the brightest value becomes white.
 void toneMapLog(cv::Mat& light, double peak) {
-  cv::Mat shifted = light + cv::Scalar::all(1.0);
-  cv::log(shifted, light);
+  cv::add(light, cv::Scalar::all(1.0), light);
+  cv::log(light, light);
   light *= 1.0 / std::log1p(peak);
 }
 
@@ -47,6 +54,14 @@ void applyTonemap(FilterImage& image, const FilterArgs& args) {
   double peak = 0;
   cv::minMaxLoc(image.pixels.reshape(1), nullptr, &peak);
   if (!(peak > 0)) return;  // all black: nothing to compress, and the operators would divide by 0
+  cv::Scalar mean, deviation;
+  cv::meanStdDev(image.pixels, mean, deviation);
+  if (deviation == cv::Scalar::all(0)) {
+    // Flat light has no range to compress: scaled so the brightest value is white, as
+    // every operator does (Mantiuk's fails on zero contrast, Reinhard's divides 0 by 0).
+    image.pixels *= 1.0 / peak;
+    return;
+  }
   if (args.choice("op") == "log")
     toneMapLog(image.pixels, peak);
   else

@@ -4,9 +4,7 @@
 namespace stipple {
 // Light: HDR tone mapping (OpenCV Reinhard, Drago, Mantiuk; plain log).
 FilterInfo tonemapFilter();
-}  // namespace stipple
 
-namespace stipple {
 // How often tone mapping has run in this process: lets tests prove that an
 // 8-bit image never passes through HDR code.
 long toneMappingRuns();

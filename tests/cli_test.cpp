@@ -216,6 +216,55 @@ TEST(CliImportance, SaveImportanceWritesOneFilePerInk) {
 }
 
 
+TEST(CliImportance, SaveImportanceWithAnotherExtensionIsRefusedBeforeAnyWork) {
+  TempDir dir;
+  writeImage(dir / "grey.png", 8, 8, 1, std::vector<float>(64, 0.5f));
+  const RunResult r = runStipple(quoted(dir / "grey.png") + " -n 10 --save-importance " + quoted(dir / "map.tif") +
+                                 " -o " + quoted(dir / "out.svg"));
+  expectOneLineErrorNaming(r, "map.tif");
+  EXPECT_EQ(dir.files(), std::vector<std::string>{"grey.png"});
+  const RunResult batch = runStipple(quoted(dir / "grey.png") + " " + quoted(dir / "grey.png") +
+                                     " --save-importance " + quoted(dir / "map.exr") + " -o " + quoted(dir / "out/"));
+  expectOneLineErrorNaming(batch, "--save-importance");
+}
+
+// Broken files of every kind: one line naming the file, a non-zero exit, no output,
+// the input untouched.
+TEST(CliImportance, BrokenInputsAreOneLineErrors) {
+  TempDir dir;
+  std::vector<float> noise(128 * 128);
+  for (size_t i = 0; i < noise.size(); ++i) noise[i] = static_cast<float>((i * 2654435761u) % 1000) / 1000;
+  writeImage(dir / "noise.png", 128, 128, 1, noise);
+  const std::string whole = readFile(dir / "noise.png");
+  {
+    std::ofstream(dir / "cut.png", std::ios::binary) << whole.substr(0, whole.size() * 3 / 4);
+    std::ofstream(dir / "header.png", std::ios::binary) << whole.substr(0, 40);
+    std::ofstream(dir / "empty.jpg").flush();
+  }
+  for (const std::string name : {"cut.png", "header.png", "empty.jpg"}) {
+    const std::string before = readFile(dir / name);
+    const RunResult r = runStipple(quoted(dir / name) + " -o " + quoted(dir / "out.svg"));
+    expectOneLineErrorNaming(r, name);  // libpng's own "libpng error:" lines are not passed on
+    EXPECT_FALSE(fs::exists(dir / "out.svg")) << name;
+    EXPECT_EQ(readFile(dir / name), before) << name;
+  }
+  EXPECT_EQ(dir.files().size(), 4u) << "no temporary files left behind";
+}
+
+// Zero points is a result, not a failure: exit 0, one warning, a valid empty drawing.
+TEST(CliImportance, ZeroImportanceGivesAnEmptyDrawingAndExitZero) {
+  TempDir dir;
+  writeImage(dir / "white.png", 20, 10, 1, std::vector<float>(200, 1.0f));
+  const RunResult csv = runStipple(quoted(dir / "white.png") + " -o " + quoted(dir / "white.csv"));
+  EXPECT_EQ(csv.exitCode, 0);
+  EXPECT_EQ(csv.err, "stipple: warning: " + (dir / "white.png") + ": importance is zero everywhere: no points\n");
+  EXPECT_TRUE(parseCsv(readFile(dir / "white.csv")).empty());
+  const RunResult magnitude = runStipple(quoted(dir / "white.png") + " -m 5 --color cmyk -o " + quoted(dir / "white.svg"));
+  EXPECT_EQ(magnitude.exitCode, 0) << magnitude.err;
+  EXPECT_EQ(lineCount(magnitude.err), 1) << magnitude.err;
+  EXPECT_NE(readFile(dir / "white.svg").find("</svg>"), std::string::npos);
+}
+
 TEST(CliRelaxation, DefaultTableMovesPointsAndKeepsTheCount) {
   TempDir dir;
   const std::string in = quoted(samplePath("camera.png")) + " -n 3000 -o ";

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <opencv2/imgproc.hpp>
+#include <opencv2/photo.hpp>
+
 #include "tests/filter_test_support.hpp"
 
 namespace stipple {
@@ -48,6 +51,16 @@ TEST_P(EveryOperator, LeavesBlackBlackAndWorksOnGrey) {
   EXPECT_GT(testing::at(mapped, 4, 4), testing::at(mapped, 0, 0));
 }
 
+// Flat light has no range: the brightest value becomes white (OpenCV's Mantiuk
+// operator asserts on zero contrast; Reinhard's divides 0 by 0).
+TEST_P(EveryOperator, MapsFlatLightToWhiteScaledByItsBrightest) {
+  const FilterImage grey = testing::filtered(std::string("tonemap=") + GetParam(), testing::constant(6, 4, 5.0f));
+  EXPECT_EQ(cv::norm(grey.pixels - 1.0, cv::NORM_INF), 0);
+  const FilterImage colour =
+      testing::filtered(std::string("tonemap=") + GetParam(), cv::Mat(4, 6, CV_32FC3, cv::Scalar(8, 4, 2)));
+  EXPECT_EQ(colour.pixels.at<cv::Vec3f>(3, 5), cv::Vec3f(1, 0.5f, 0.25f));
+}
+
 INSTANTIATE_TEST_SUITE_P(Tonemap, EveryOperator, ::testing::Values("reinhard", "drago", "mantiuk", "log"));
 
 TEST(TonemapFilter, LogMapsThePeakToWhite) {
@@ -56,6 +69,28 @@ TEST(TonemapFilter, LogMapsThePeakToWhite) {
   const FilterImage mapped = testing::filtered("tonemap=log", grey);
   EXPECT_NEAR(testing::at(mapped, 1, 0), 1.0f, 1e-6f);
   EXPECT_NEAR(testing::at(mapped, 0, 0), 0.0f, 1e-6f);
+}
+
+// Each choice runs its own OpenCV operator with the parameters given (gamma 1):
+// the filter's output is the operator's, channel order and all.
+TEST(TonemapFilter, RunsTheNamedOpenCvOperator) {
+  const cv::Mat light = hdrScene();
+  cv::Mat bgr, expected;
+  cv::cvtColor(light, bgr, cv::COLOR_RGB2BGR);
+  const std::vector<std::pair<std::string, cv::Ptr<cv::Tonemap>>> cases{
+      {"tonemap=reinhard", cv::createTonemapReinhard(1.0f, 0.0f, 1.0f, 0.0f)},
+      {"tonemap=op:reinhard,intensity:-1,light_adapt:0.5", cv::createTonemapReinhard(1.0f, -1.0f, 0.5f, 0.0f)},
+      {"tonemap=drago", cv::createTonemapDrago(1.0f, 1.0f, 0.85f)},
+      {"tonemap=op:drago,bias:0.7", cv::createTonemapDrago(1.0f, 1.0f, 0.7f)},
+      {"tonemap=mantiuk", cv::createTonemapMantiuk(1.0f, 0.7f, 1.0f)},
+      {"tonemap=op:mantiuk,scale:0.8,saturation:1.2", cv::createTonemapMantiuk(1.0f, 0.8f, 1.2f)}};
+  for (const auto& [spec, op] : cases) {
+    op->process(bgr, expected);
+    cv::cvtColor(expected, expected, cv::COLOR_BGR2RGB);
+    cv::patchNaNs(expected, 0);
+    cv::Mat clipped = cv::min(cv::max(expected, 0.0), 1.0);
+    EXPECT_LT(cv::norm(testing::filtered(spec, light.clone()).pixels, clipped, cv::NORM_INF), 1e-6) << spec;
+  }
 }
 
 TEST(TonemapFilter, CountsItsRuns) {

@@ -89,7 +89,15 @@ INSTANTIATE_TEST_SUITE_P(Importance, EveryFormat,
                                            Format{"ramp.hdr", OIIO::TypeDesc::FLOAT, false, 8e-3f},
                                            Format{"ramp.bmp", OIIO::TypeDesc::UINT8, true, 4e-3f},
                                            Format{"ramp.jpg", OIIO::TypeDesc::UINT8, true, 3e-2f},
-                                           Format{"half.exr", OIIO::TypeDesc::HALF, false, 1e-3f}),
+                                           Format{"half.exr", OIIO::TypeDesc::HALF, false, 1e-3f},
+                                           Format{"ramp16.png", OIIO::TypeDesc::UINT16, true, 1e-4f},
+                                           Format{"float.tif", OIIO::TypeDesc::FLOAT, false, 1e-6f},
+                                           // "whatever else the installed OpenImageIO reads"
+                                           Format{"ramp.gif", OIIO::TypeDesc::UINT8, true, 4e-3f},
+                                           Format{"ramp.tga", OIIO::TypeDesc::UINT8, true, 4e-3f},
+                                           Format{"ramp.ppm", OIIO::TypeDesc::UINT8, true, 4e-3f},
+                                           Format{"ramp.webp", OIIO::TypeDesc::UINT8, true, 3e-2f},
+                                           Format{"ramp.sgi", OIIO::TypeDesc::UINT8, true, 4e-3f}),
                          [](const auto& p) {
                            const std::string file = p.param.file;
                            return file.substr(0, file.find('.')) + "_" + file.substr(file.find('.') + 1);
@@ -127,6 +135,21 @@ TEST(HdrRule, NoneGivesExactlyTheClampedDarkness) {
   for (int y = 0; y < values.rows; ++y)
     for (int x = 0; x < values.cols; ++x)
       EXPECT_FLOAT_EQ(values.at<float>(y, x), 1 - std::clamp(light.pixels.at<float>(y, x), 0.0f, 1.0f));
+}
+
+// 1 - (0.2126 R + 0.7152 G + 0.0722 B), clamped: worked out by hand for each pixel.
+TEST(HdrRule, NoneGivesExactlyOneMinusLinearLuminance) {
+  TempDir dir;
+  writeImage(dir.file("c.exr"), 4, 1, 3, OIIO::TypeDesc::FLOAT,
+             {0.2f, 0.5f, 0.9f, 1, 0, 0, 0, 0, 1, 3000, 2, 5});
+  ImportanceReport report;
+  const cv::Mat values = load(dir.file("c.exr"), {"none"}, ColorMode::Luminance, &report)[0].values;
+  EXPECT_TRUE(report.highDynamicRange);
+  EXPECT_TRUE(report.warnings.empty()) << "none: no automatic tone mapping";
+  EXPECT_NEAR(values.at<float>(0, 0), 1 - 0.4651f, 1e-6f);
+  EXPECT_NEAR(values.at<float>(0, 1), 1 - 0.2126f, 1e-6f);
+  EXPECT_NEAR(values.at<float>(0, 2), 1 - 0.0722f, 1e-6f);
+  EXPECT_EQ(values.at<float>(0, 3), 0.0f);  // brighter than white: no dots
 }
 
 TEST(HdrRule, NoneCombinesWithOtherFilters) {
@@ -226,14 +249,80 @@ TEST(ZeroImportance, AWhiteImageGivesAZeroMapNotACrash) {
   writeImage(dir.file("w.png"), 8, 8, 1, OIIO::TypeDesc::UINT8, std::vector<float>(64, 1.0f));
   const std::vector<ImportanceMap> maps = load(dir.file("w.png"), {"blur=2", "unsharp=1", "gamma=2", "dog"});
   EXPECT_EQ(cv::countNonZero(maps[0].values), 0);
-  saveImportance(maps[0], dir.file("zero.png"));  // scaled by the peak: must not divide by zero
+  saveImportance(maps[0], dir.file("zero.png"));
   EXPECT_EQ(cv::norm(readLinearImage(dir.file("zero.png")).pixels, cv::NORM_INF), 0);
+  saveImportance(maps[0], dir.file("zero.exr"));
+  EXPECT_EQ(cv::norm(readLinearImage(dir.file("zero.exr")).pixels, cv::NORM_INF), 0);
   const std::string command = std::string(STIPPLE_EXE) + " " + dir.file("w.png") + " -o " + dir.file("w.csv") +
                               " 2> " + dir.file("err.txt");
   std::system(command.c_str());
   std::ifstream err(dir.file("err.txt"));
   const std::string message((std::istreambuf_iterator<char>(err)), {});
   EXPECT_NE(message.find("importance is zero everywhere"), std::string::npos) << message;
+}
+
+ImportanceMap knownMap(std::vector<float> values, int width) {
+  ImportanceMap map;
+  map.values = cv::Mat(static_cast<int>(values.size()) / width, width, CV_32FC1, values.data()).clone();
+  map.domain = SamplingDomain::forImage(map.width(), map.height());
+  return map;
+}
+
+// The file read back as OpenImageIO gives it (floats, no decoding of ours).
+cv::Mat readBack(const std::string& path, std::string* description = nullptr) {
+  auto in = OIIO::ImageInput::open(path);
+  EXPECT_TRUE(in) << OIIO::geterror();
+  if (!in) return {};
+  const OIIO::ImageSpec& spec = in->spec();
+  cv::Mat values(spec.height, spec.width, CV_32FC1);
+  EXPECT_EQ(spec.nchannels, 1);
+  EXPECT_TRUE(in->read_image(0, 0, 0, 1, OIIO::TypeDesc::FLOAT, values.data));
+  if (description) *description = spec.get_string_attribute("ImageDescription");
+  return values;
+}
+
+TEST(SaveImportance, ExrKeepsTheFloatsExactly) {
+  TempDir dir;
+  const ImportanceMap map = knownMap({0.0f, 0.123456789f, 0.5f, 1.0f, 2.75f, 1e-7f}, 3);
+  saveImportance(map, dir.file("m.exr"));
+  EXPECT_EQ(cv::norm(readBack(dir.file("m.exr")), map.values, cv::NORM_INF), 0);
+}
+
+// 16-bit linear: every value within half a step of 1/65535, and tagged linear so that
+// stipple (and viewers) read it back as those numbers.
+TEST(SaveImportance, PngIsSixteenBitLinear) {
+  TempDir dir;
+  const ImportanceMap map = knownMap({0.0f, 0.123456789f, 0.5f, 1.0f, 0.75f, 1e-3f}, 3);
+  saveImportance(map, dir.file("m.png"));
+  std::string description;
+  EXPECT_LE(cv::norm(readBack(dir.file("m.png"), &description), map.values, cv::NORM_INF), 0.5 / 65535 + 1e-7);
+  EXPECT_EQ(description, "stipple importance map: value = importance * 1");
+  const LinearImage again = readLinearImage(dir.file("m.png"));
+  EXPECT_EQ(again.decoding, "linear");
+  EXPECT_EQ(again.bitsPerSample, 16);
+}
+
+TEST(SaveImportance, PngScalesAMapAboveOneAndSaysBy) {
+  TempDir dir;
+  const ImportanceMap map = knownMap({0.0f, 1.0f, 4.0f, 2.0f}, 2);
+  saveImportance(map, dir.file("m.png"));
+  std::string description;
+  const cv::Mat saved = readBack(dir.file("m.png"), &description);
+  EXPECT_LE(cv::norm(saved, map.values / 4, cv::NORM_INF), 0.5 / 65535 + 1e-7);
+  EXPECT_EQ(description, "stipple importance map: value = importance * 0.25");
+  EXPECT_EQ(map.values.at<float>(1, 0), 4.0f) << "the map itself, which is then sampled, stays as it was";
+}
+
+TEST(SaveImportance, OtherExtensionsAreRefusedAndNothingIsLeft) {
+  TempDir dir;
+  const ImportanceMap map = knownMap({0.5f}, 1);
+  for (const std::string name : {"m.tif", "m.jpg", "m", "m.exr.txt"}) {
+    EXPECT_THROW(saveImportance(map, dir.file(name)), UserError) << name;
+    EXPECT_THROW(importanceFileType(dir.file(name)), UserError) << name;
+  }
+  EXPECT_EQ(importanceFileType(dir.file("M.EXR")), ImportanceFileType::Exr);
+  EXPECT_EQ(importanceFileType(dir.file("m.Png")), ImportanceFileType::Png);
+  EXPECT_TRUE(std::filesystem::is_empty(dir.file("")));
 }
 
 // A crop through the chain samples exactly the full image's points inside it,

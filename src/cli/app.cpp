@@ -26,6 +26,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// Errors are one line; a library's message (OpenCV's ends in a newline) is cut there.
+std::string firstLine(const std::string& message) { return message.substr(0, message.find('\n')); }
+
 struct CommandLine {
   std::vector<std::string> inputs;
   std::string output;
@@ -140,6 +143,8 @@ StippleJob jobFrom(CommandLine& c) {
 std::vector<std::string> outputPaths(const CommandLine& c, const std::vector<BatchItem>& items, bool batch) {
   if (!batch) return {c.output.empty() ? fs::path(items[0].input).stem().string() + "." + c.format : c.output};
   if (c.output == "-") throw UserError("-o - takes one input, not " + std::to_string(items.size()));
+  if (!c.saveImportance.empty())  // every image would overwrite the one file
+    throw UserError("--save-importance takes one input, not " + std::to_string(items.size()));
   const fs::path dir = c.output.empty() ? fs::path(".") : fs::path(c.output);
   std::vector<std::string> paths;
   for (const BatchItem& item : items) {
@@ -203,7 +208,7 @@ int runStipple(CommandLine& c) {
         } catch (const std::exception& e) {
           ++failed;
           std::lock_guard lock(stderrLock);
-          std::cerr << (progress ? "\r" : "") << "stipple: " << e.what() << '\n';
+          std::cerr << (progress ? "\r" : "") << "stipple: " << firstLine(e.what()) << '\n';
         }
       }
       ++done;
@@ -245,7 +250,7 @@ int runCommandLine(int argc, char** argv) {
     std::cerr << "stipple: " << e.what() << " (see 'stipple --help')\n";
     return e.get_exit_code();
   } catch (const std::exception& e) {
-    std::cerr << "stipple: " << e.what() << '\n';
+    std::cerr << "stipple: " << firstLine(e.what()) << '\n';
     return 1;
   }
 }

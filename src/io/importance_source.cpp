@@ -1,9 +1,11 @@
 #include "io/importance_source.hpp"
 
 #include <OpenImageIO/imageio.h>
+#include <OpenImageIO/strutil.h>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <optional>
 
 #include "filters/filter.hpp"
@@ -15,6 +17,8 @@
 namespace stipple {
 
 namespace {
+
+std::string firstLine(const std::string& s) { return s.substr(0, s.find('\n')); }
 
 // The --filter chain split at the point where light becomes darkness.
 struct ChainPlan {
@@ -170,21 +174,37 @@ std::vector<ImportanceMap> loadImportance(const std::string& path, const Importa
   return maps;
 }
 
+ImportanceFileType importanceFileType(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (OIIO::Strutil::iequals(ext, ".exr")) return ImportanceFileType::Exr;
+  if (OIIO::Strutil::iequals(ext, ".png")) return ImportanceFileType::Png;
+  throw UserError(path + ": --save-importance writes .exr or .png, not '" + ext + "'");
+}
+
 void saveImportance(const ImportanceMap& map, const std::string& path) {
+  const bool exr = importanceFileType(path) == ImportanceFileType::Exr;
   AtomicFile file(path);
-  auto out = OIIO::ImageOutput::create(path);
+  auto out = OIIO::ImageOutput::create(exr ? "openexr" : "png");  // the format importanceFileType chose
   if (!out) throw UserError(path + ": cannot write an image of this type");
-  const bool exr = path.size() >= 4 && path.substr(path.size() - 4) == ".exr";
   OIIO::ImageSpec spec(map.width(), map.height(), 1, exr ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT16);
+  spec.channelnames = {"Y"};
+  // PNG: 16-bit linear (a gAMA chunk of 1.0), value = importance * scale, scale 1
+  // unless the map goes above 1 (unsharp overshoot), then 1 / its peak, stated in
+  // the file's description.
+  spec.attribute("oiio:ColorSpace", "linear");
   cv::Mat pixels = map.values.isContinuous() ? map.values : map.values.clone();
   if (!exr) {
     double peak = 0;
     cv::minMaxLoc(map.values, nullptr, &peak);
-    pixels = map.values / std::max(peak, 1e-30);  // PNG keeps the shape, scaled to [0, 1]; a zero map stays 0
+    // A new buffer: assigning the expression to `pixels` would write through into the
+    // map it shares data with, which is then sampled.
+    if (peak > 1) pixels = cv::Mat(map.values / peak);
+    spec.attribute("ImageDescription", OIIO::Strutil::fmt::format("stipple importance map: value = importance * {:g}",
+                                                                  peak > 1 ? 1 / peak : 1.0));
   }
   if (!out->open(file.temporaryPath().string(), spec) ||
       !out->write_image(OIIO::TypeDesc::FLOAT, pixels.ptr<float>(0)) || !out->close())
-    throw UserError(path + ": cannot write (" + out->geterror() + ")");
+    throw UserError(path + ": cannot write (" + firstLine(out->geterror()) + ")");
   file.commit();
 }
 

@@ -32,7 +32,15 @@ struct ImportanceReport {
 std::vector<ImportanceMap> loadImportance(const std::string& path, const ImportanceOptions& options,
                                           ImportanceReport* report = nullptr);
 
-// Writes a map so users can see what will be sampled (.exr keeps floats, .png is 16-bit).
+enum class ImportanceFileType { Exr, Png };
+
+// The type --save-importance writes for `path` (by extension, any case); UserError
+// for any other extension, so a run can refuse it before reading the image.
+ImportanceFileType importanceFileType(const std::string& path);
+
+// Writes a map so users can see what will be sampled, atomically: .exr keeps the
+// floats exactly; .png is 16-bit linear (gAMA 1.0), the importance itself unless
+// it exceeds 1, then scaled by 1 / peak (the factor is in the file's ImageDescription).
 void saveImportance(const ImportanceMap& map, const std::string& path);
 
 }  // namespace stipple

@@ -64,6 +64,7 @@ void saveImportanceMaps(const std::vector<ImportanceMap>& maps, const std::strin
 
 StippleReport runStippleJob(const std::string& input, const std::string& output, const StippleJob& job) {
   if (!isSupportedOutput(output)) throw UserError(output + ": unknown output format (use .svg, .pdf, .png or .csv)");
+  if (!job.saveImportancePath.empty()) importanceFileType(job.saveImportancePath);  // refused before any work
   StippleReport report;
   auto start = std::chrono::steady_clock::now();
   ImportanceReport loaded;
