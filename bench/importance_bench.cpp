@@ -1,4 +1,5 @@
 // Loading plus filtering of a 12-megapixel 8-bit photo (issue 4: well under a second).
+// Run: build/stipple_bench --benchmark_filter=Importance
 // The photo is skimage's "astronaut" upscaled to 4000x3000 and written once to /tmp.
 #include <OpenImageIO/imageio.h>
 #include <benchmark/benchmark.h>
@@ -38,7 +39,7 @@ std::string twelveMegapixelPhoto(const std::string& extension) {
   return path;
 }
 
-void loadAndFilter(benchmark::State& state, const std::string& extension, std::vector<std::string> filters,
+void ImportanceLoadAndFilter(benchmark::State& state, const std::string& extension, std::vector<std::string> filters,
                    ColorMode mode) {
   const std::string path = twelveMegapixelPhoto(extension);
   if (path.empty()) {
@@ -54,15 +55,15 @@ void configure(benchmark::internal::Benchmark* b) {
   b->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3)->Repetitions(5)->ReportAggregatesOnly(true);
 }
 
-BENCHMARK_CAPTURE(loadAndFilter, jpeg_no_filters, std::string("jpg"), {}, ColorMode::Luminance)->Apply(configure);
-BENCHMARK_CAPTURE(loadAndFilter, jpeg_gamma_unsharp, std::string("jpg"),
+BENCHMARK_CAPTURE(ImportanceLoadAndFilter, jpeg_no_filters, std::string("jpg"), {}, ColorMode::Luminance)->Apply(configure);
+BENCHMARK_CAPTURE(ImportanceLoadAndFilter, jpeg_gamma_unsharp, std::string("jpg"),
                   std::vector<std::string>{"gamma=1.8", "unsharp=2"}, ColorMode::Luminance)
     ->Apply(configure);
-BENCHMARK_CAPTURE(loadAndFilter, jpeg_crop_then_blur, std::string("jpg"),
+BENCHMARK_CAPTURE(ImportanceLoadAndFilter, jpeg_crop_then_blur, std::string("jpg"),
                   std::vector<std::string>{"crop=x:1000,y:750,width:2000,height:1500", "blur=2"}, ColorMode::Luminance)
     ->Apply(configure);
-BENCHMARK_CAPTURE(loadAndFilter, jpeg_rgb_inks, std::string("jpg"), {}, ColorMode::Rgb)->Apply(configure);
-BENCHMARK_CAPTURE(loadAndFilter, png_no_filters, std::string("png"), {}, ColorMode::Luminance)->Apply(configure);
+BENCHMARK_CAPTURE(ImportanceLoadAndFilter, jpeg_rgb_inks, std::string("jpg"), {}, ColorMode::Rgb)->Apply(configure);
+BENCHMARK_CAPTURE(ImportanceLoadAndFilter, png_no_filters, std::string("png"), {}, ColorMode::Luminance)->Apply(configure);
 
 }  // namespace
 }  // namespace stipple

@@ -19,5 +19,14 @@ TEST(DogFilter, PeaksAtTheEdgeAndVanishesFarFromIt) {
   EXPECT_LT(testing::at(edges, 57, 1), 1e-4f);
 }
 
+// At a unit impulse the two Gaussians peak at 1/(2 pi s^2): the centre is
+// gain * (1/(2 pi sigma^2) - 1/(2 pi (ratio sigma)^2)) = (1 - 1/4) / (8 pi) here.
+TEST(DogFilter, AnImpulseGivesTheDifferenceOfTheGaussianPeaks) {
+  cv::Mat impulse = testing::constant(61, 61, 0.0f);
+  impulse.at<float>(30, 30) = 1;
+  const FilterImage edges = testing::filtered("dog=sigma:2,ratio:2,gain:1", impulse);
+  EXPECT_NEAR(testing::at(edges, 30, 30), 0.75 / (8 * CV_PI), 0.0298 * 0.02);
+}
+
 }  // namespace
 }  // namespace stipple

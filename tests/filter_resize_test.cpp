@@ -30,5 +30,13 @@ TEST(ResizeFilter, RefusesAnAbsurdSize) {
   EXPECT_THROW(testing::filtered("resize=width:100000", testing::randomMap(40, 30)), UserError);
 }
 
+TEST(ResizeFilter, HalvingAveragesEachTwoByTwoBlock) {
+  const cv::Mat original = testing::randomMap(8, 6);
+  const FilterImage image = testing::filtered("resize=0.5", original.clone());
+  const float block = (original.at<float>(2, 4) + original.at<float>(2, 5) + original.at<float>(3, 4) +
+                       original.at<float>(3, 5)) / 4;
+  EXPECT_NEAR(testing::at(image, 2, 1), block, 1e-6f);
+}
+
 }  // namespace
 }  // namespace stipple

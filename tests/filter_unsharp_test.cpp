@@ -20,5 +20,13 @@ TEST(UnsharpFilter, OvershootsOnTheDarkSideOfAnEdgeAndNeverGoesNegative) {
   EXPECT_GE(lowest, 0.0);
 }
 
+// Step 0.2 | 0.8 between x = 19 and 20: the blur at x = 20 is 0.2 + 0.6 Phi(0.5 / sigma),
+// so unsharp gives 0.8 + amount (0.8 - blur) = 0.8 + 2 (0.6 - 0.6 Phi(0.25)) = 1.28155.
+TEST(UnsharpFilter, MatchesTheFormulaAtAStepEdge) {
+  const FilterImage sharp = testing::filtered("unsharp=sigma:2,amount:2", testing::stepEdge(40, 4, 0.2f, 0.8f));
+  EXPECT_NEAR(testing::at(sharp, 20, 1), 1.28155f, 0.005f);
+  EXPECT_EQ(testing::at(sharp, 19, 1), 0.0f);  // its mirror image, 0.2 - 0.48155, clipped at 0
+}
+
 }  // namespace
 }  // namespace stipple

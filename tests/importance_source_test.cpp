@@ -179,6 +179,14 @@ TEST(HdrRule, EightBitFilesNeverReachToneMapping) {
   load(dir.file("w.png"), {}, ColorMode::Rgb);
   EXPECT_EQ(toneMappingRuns(), before);
   EXPECT_EQ(report.steps, (std::vector<std::string>{"read 8-bit integer, decoded sRGB", "gamma=2", "blur=1"}));
+  // Nor 16-bit files, nor float files within [0, 1]; an HDR file does, which shows the counter counts.
+  writeImage(dir.file("w.tif"), 2, 2, 1, OIIO::TypeDesc::UINT16, std::vector<float>(4, 1.0f));
+  writeImage(dir.file("w.exr"), 2, 2, 1, OIIO::TypeDesc::FLOAT, {0.0f, 0.5f, 1.0f, 1.0f});
+  load(dir.file("w.tif"));
+  load(dir.file("w.exr"));
+  EXPECT_EQ(toneMappingRuns(), before);
+  load(writeHdrScene(dir, "sun.exr"));
+  EXPECT_EQ(toneMappingRuns(), before + 1);
 }
 
 TEST(Orientation, TheMapAndItsDomainAreThePictureAsShown) {
