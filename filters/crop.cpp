@@ -6,25 +6,25 @@
 
 namespace stipple {
 
-namespace {
-
-cv::Rect cropRect(const cv::Mat& pixels, const FilterArgs& args) {
+cv::Rect cropRectangle(cv::Size pixels, const FilterArgs& args) {
   const int x = args.integer("x"), y = args.integer("y");
-  if (x >= pixels.cols || y >= pixels.rows)
+  if (x >= pixels.width || y >= pixels.height)
     throw UserError("filter crop: corner " + std::to_string(x) + "," + std::to_string(y) + " is outside the " +
-                    std::to_string(pixels.cols) + "x" + std::to_string(pixels.rows) + " image");
-  const int width = args.given("width") ? args.integer("width") : pixels.cols - x;
-  const int height = args.given("height") ? args.integer("height") : pixels.rows - y;
-  if (x + width > pixels.cols || y + height > pixels.rows)
+                    std::to_string(pixels.width) + "x" + std::to_string(pixels.height) + " image");
+  const int width = args.given("width") ? args.integer("width") : pixels.width - x;
+  const int height = args.given("height") ? args.integer("height") : pixels.height - y;
+  if (x + width > pixels.width || y + height > pixels.height)
     throw UserError("filter crop: " + std::to_string(width) + "x" + std::to_string(height) + " at " +
                     std::to_string(x) + "," + std::to_string(y) + " does not fit the " +
-                    std::to_string(pixels.cols) + "x" + std::to_string(pixels.rows) + " image");
+                    std::to_string(pixels.width) + "x" + std::to_string(pixels.height) + " image");
   return {x, y, width, height};
 }
 
+namespace {
+
 // A view, not a copy: later filters work on the crop only.
 void applyCrop(FilterImage& image, const FilterArgs& args) {
-  const cv::Rect r = cropRect(image.pixels, args);
+  const cv::Rect r = cropRectangle(image.pixels.size(), args);
   image.pixels = image.pixels(r);
   image.domain.origin = image.domain.origin + Vec2{static_cast<double>(r.x), static_cast<double>(r.y)};
 }

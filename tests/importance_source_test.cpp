@@ -333,6 +333,39 @@ TEST(SaveImportance, OtherExtensionsAreRefusedAndNothingIsLeft) {
   EXPECT_TRUE(std::filesystem::is_empty(dir.file("")));
 }
 
+// A crop first in the chain is done by the reader (no full-size buffer); it must give
+// what the crop filter gives later in the chain ("luminance" first: a no-op on grey),
+// in every orientation, for integer files and float files without the HDR default.
+TEST(Chain, ALeadingCropReadDirectlyEqualsTheCropFilter) {
+  TempDir dir;
+  std::vector<float> noise(70 * 150);
+  cv::Mat(150, 70, CV_32FC1, noise.data()) = testing::randomMap(70, 150, 3);
+  const std::string crop = "crop=x:7,y:20,width:40,height:45";
+  for (int orientation = 1; orientation <= 8; ++orientation) {
+    for (const OIIO::TypeDesc type : {OIIO::TypeDesc::UINT8, OIIO::TypeDesc::FLOAT}) {
+      const std::string path = dir.file(std::to_string(orientation) + (type == OIIO::TypeDesc::FLOAT ? ".exr" : ".tif"));
+      writeImage(path, 70, 150, 1, type, noise, {{"Orientation", orientation}});
+      ImportanceReport direct, filtered;
+      const ImportanceMap a = load(path, {"none", crop}, ColorMode::Luminance, &direct)[0];
+      const ImportanceMap b = load(path, {"none", "luminance", crop}, ColorMode::Luminance, &filtered)[0];
+      EXPECT_EQ(direct.steps.back(), crop + " (while reading)");
+      EXPECT_EQ(filtered.steps.back(), crop);
+      ASSERT_EQ(a.values.size(), b.values.size()) << path;
+      EXPECT_EQ(cv::norm(a.values, b.values, cv::NORM_INF), 0) << path;
+      EXPECT_EQ(a.domain.origin.x, b.domain.origin.x);
+      EXPECT_EQ(a.domain.origin.y, b.domain.origin.y);
+      EXPECT_EQ(a.domain.referenceSize, 150);
+      EXPECT_EQ(direct.sourceWidth, filtered.sourceWidth);
+    }
+  }
+  try {
+    load(dir.file("1.tif"), {"crop=x:70"});
+    FAIL() << "no error";
+  } catch (const UserError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(dir.file("1.tif") + ": filter crop:", 0), 0u) << e.what();
+  }
+}
+
 // A crop through the chain samples exactly the full image's points inside it,
 // also after a resize has scaled the domain.
 struct CropCase {

@@ -125,9 +125,16 @@ cv::Point displayedPixel(int x, int y, int w, int h, int orientation) {
   }
 }
 
-cv::Rect displayedStrip(int y0, int y1, int w, int h, int orientation) {
-  const cv::Point a = displayedPixel(0, y0, w, h, orientation), b = displayedPixel(w - 1, y1 - 1, w, h, orientation);
+// The displayed rectangle of a file rectangle, and the inverse.
+cv::Rect displayedRect(const cv::Rect& r, int w, int h, int orientation) {
+  const cv::Point a = displayedPixel(r.x, r.y, w, h, orientation);
+  const cv::Point b = displayedPixel(r.x + r.width - 1, r.y + r.height - 1, w, h, orientation);
   return {cv::Point(std::min(a.x, b.x), std::min(a.y, b.y)), cv::Point(std::max(a.x, b.x) + 1, std::max(a.y, b.y) + 1)};
+}
+
+cv::Rect fileRect(const cv::Rect& shown, cv::Size displayed, int orientation) {
+  const int inverse = orientation == 6 ? 8 : orientation == 8 ? 6 : orientation;  // the others undo themselves
+  return displayedRect(shown, displayed.width, displayed.height, inverse);
 }
 
 // Bad values in float files, by kind: how many, and where the first one is (file pixels).
@@ -153,10 +160,9 @@ struct FloatRepair {
   std::vector<cv::Point> pendingAt;
   std::vector<float> pending;
 
-  // One file row in place; true when the row holds a +Inf colour sample.
-  bool row(float* s, int width, int y, const Layout& l) {
-    bool deferred = false;
-    for (int x = 0; x < width; ++x, s += l.channels) {
+  // `width` pixels of file row y from column x0, in place.
+  void row(float* s, int x0, int width, int y, const Layout& l) {
+    for (int x = x0; x < x0 + width; ++x, s += l.channels) {
       bool infinite = false;
       for (int k = 0; k < l.channels; ++k) {
         float& v = s[k];
@@ -167,9 +173,7 @@ struct FloatRepair {
         else if (k != l.alpha) largest = std::max(largest, v);
       }
       if (infinite) pendingAt.push_back({x, y}), pending.insert(pending.end(), s, s + l.channels);
-      deferred |= infinite;
     }
-    return deferred;
   }
 
   std::string report(const std::string& path) const {
@@ -186,14 +190,19 @@ struct FloatRepair {
 };
 
 // The file read in strips of 64 rows: integer samples decoded through a table, float
-// samples repaired, then composed and placed where the orientation shows them. The
-// only full-size buffer is the output (no raw copy, no colour copy when reducing, no
-// rotated copy).
+// samples repaired, then composed and placed where the orientation shows them. Only
+// `file` (the file pixels of the region shown) is read, and the only full-size buffer
+// is the output (no raw copy, no colour copy when reducing, no rotated copy).
 class StripReader {
  public:
   StripReader(OIIO::ImageInput& in, const Layout& l, const ReadOptions& options, int orientation,
-              const std::string& path)
-      : in_(in), spec_(in.spec()), l_(l), options_(options), orientation_(orientation), path_(path) {}
+              const cv::Rect& shown, const std::string& path)
+      : in_(in), spec_(in.spec()), l_(l), options_(options), orientation_(orientation), shown_(shown),
+        file_(fileRect(shown, displayedSize(), orientation)), path_(path) {}
+
+  cv::Size displayedSize() const {
+    return orientation_ >= 5 ? cv::Size(spec_.height, spec_.width) : cv::Size(spec_.width, spec_.height);
+  }
 
   template <typename Raw>
   void readInteger(const std::function<float(float)>& decode, cv::Mat& out) {
@@ -202,15 +211,15 @@ class StripReader {
     for (int i = 0; i < kLevels; ++i) decoded[i] = decode(static_cast<float>(i) / (kLevels - 1));
     const OIIO::TypeDesc type = sizeof(Raw) == 1 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16;
     std::vector<Raw> raw(static_cast<size_t>(kStrip) * rowSamples());
-    std::vector<float> row(rowSamples());
+    std::vector<float> row(static_cast<size_t>(file_.width) * l_.channels);
     forEachStrip(out, [&](int y0, int y1, cv::Mat& composed) {
       readStrip(y0, y1, type, raw.data());
       for (int y = y0; y < y1; ++y) {
-        const Raw* src = raw.data() + (y - y0) * rowSamples();
+        const Raw* src = raw.data() + (y - y0) * rowSamples() + static_cast<size_t>(file_.x) * l_.channels;
         for (size_t i = 0; i < row.size(); ++i) row[i] = decoded[src[i]];
         if (l_.alpha >= 0)  // alpha is coverage, never sRGB-encoded
           for (size_t i = l_.alpha; i < row.size(); i += l_.channels) row[i] = static_cast<float>(src[i]) / (kLevels - 1);
-        composeRow(row.data(), composed.ptr<float>(y - y0), spec_.width, l_, options_);
+        composeRow(row.data(), composed.ptr<float>(y - y0), file_.width, l_, options_);
       }
     });
   }
@@ -221,9 +230,9 @@ class StripReader {
     forEachStrip(out, [&](int y0, int y1, cv::Mat& composed) {
       readStrip(y0, y1, OIIO::TypeDesc::FLOAT, raw.data());
       for (int y = y0; y < y1; ++y) {
-        float* row = raw.data() + (y - y0) * rowSamples();
-        repair.row(row, spec_.width, y, l_);
-        composeRow(row, composed.ptr<float>(y - y0), spec_.width, l_, options_);
+        float* row = raw.data() + (y - y0) * rowSamples() + static_cast<size_t>(file_.x) * l_.channels;
+        repair.row(row, file_.x, file_.width, y, l_);
+        composeRow(row, composed.ptr<float>(y - y0), file_.width, l_, options_);
       }
     });
     for (size_t i = 0; i < repair.pendingAt.size(); ++i) {
@@ -231,7 +240,7 @@ class StripReader {
       for (int k = 0; k < l_.channels; ++k)
         if (s[k] == HUGE_VALF) s[k] = repair.largest;
       const cv::Point at = displayedPixel(repair.pendingAt[i].x, repair.pendingAt[i].y, spec_.width, spec_.height,
-                                          orientation_);
+                                          orientation_) - shown_.tl();
       composeRow(s, out.ptr<float>(at.y) + static_cast<size_t>(at.x) * out.channels(), 1, l_, options_);
     }
     if (const std::string line = repair.report(path_); !line.empty()) warnings.push_back(line);
@@ -247,20 +256,21 @@ class StripReader {
       throw UserError(path_ + ": cannot decode image, truncated or corrupt (" + firstLine(in_.geterror()) + ")");
   }
 
-  // compose(y0, y1, rows): fill `rows` (file order) from file rows [y0, y1).
+  // compose(y0, y1, rows): fill `rows` (file order, the region's columns) from file rows [y0, y1).
   template <typename Compose>
   void forEachStrip(cv::Mat& out, Compose compose) {
     cv::Mat strip;
-    for (int y0 = 0; y0 < spec_.height; y0 += kStrip) {
-      const int y1 = std::min(spec_.height, y0 + kStrip);
+    for (int y0 = file_.y; y0 < file_.y + file_.height; y0 += kStrip) {
+      const int y1 = std::min(file_.y + file_.height, y0 + kStrip);
       if (orientation_ == 1) {
-        cv::Mat rows = out.rowRange(y0, y1);
+        cv::Mat rows = out.rowRange(y0 - file_.y, y1 - file_.y);
         compose(y0, y1, rows);
         continue;
       }
-      strip.create(y1 - y0, spec_.width, out.type());
+      strip.create(y1 - y0, file_.width, out.type());
       compose(y0, y1, strip);
-      orientedForDisplay(strip, orientation_).copyTo(out(displayedStrip(y0, y1, spec_.width, spec_.height, orientation_)));
+      const cv::Rect shown = displayedRect({file_.x, y0, file_.width, y1 - y0}, spec_.width, spec_.height, orientation_);
+      orientedForDisplay(strip, orientation_).copyTo(out(shown - shown_.tl()));
     }
   }
 
@@ -269,6 +279,8 @@ class StripReader {
   const Layout& l_;
   const ReadOptions& options_;
   int orientation_;
+  cv::Rect shown_;  // of the displayed picture
+  cv::Rect file_;   // the same pixels in the file
   const std::string& path_;
 };
 
@@ -311,9 +323,11 @@ LinearImage readLinearImage(const std::string& path, const ReadOptions& options)
   image.orientation = spec.get_int_attribute("Orientation", 1);
   if (image.orientation < 1 || image.orientation > 8) image.orientation = 1;
   const bool sideways = image.orientation >= 5;
-  image.pixels.create(sideways ? spec.width : spec.height, sideways ? spec.height : spec.width,
-                      CV_32FC(outputChannels(layout, options)));
-  StripReader reader(*in, layout, options, image.orientation, path);
+  image.displayedSize = sideways ? cv::Size(spec.height, spec.width) : cv::Size(spec.width, spec.height);
+  image.region = options.region ? options.region(image.displayedSize, image.floatingPoint)
+                                : cv::Rect({0, 0}, image.displayedSize);
+  image.pixels.create(image.region.size(), CV_32FC(outputChannels(layout, options)));
+  StripReader reader(*in, layout, options, image.orientation, image.region, path);
   if (image.floatingPoint) {
     image.decoding = "linear";
     reader.readFloat(image.pixels, image.warnings);

@@ -16,6 +16,7 @@
 #include <opencv2/core.hpp>
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,10 +27,16 @@ struct ReadOptions {
   // Set: reduce colour to one channel with these weights while reading, so that
   // no full-size colour copy is ever made (luminance mode without tone mapping).
   std::optional<std::array<float, 3>> luminanceWeights;
+  // Set: only this rectangle of the picture as displayed (given its displayed size and
+  // whether the file stores floats; may throw UserError) is read, repaired, reported
+  // and stored: a leading crop without a full-size buffer.
+  std::function<cv::Rect(cv::Size, bool floatingPoint)> region;
 };
 
 struct LinearImage {
   cv::Mat pixels;               // CV_32FC1 (grey or reduced) or CV_32FC3 (RGB), linear light, top row first
+  cv::Size displayedSize;       // of the whole picture, orientation applied
+  cv::Rect region;              // what `pixels` holds of it (all of it unless ReadOptions::region)
   bool floatingPoint = false;   // the file stores floats (taken as linear, maybe HDR)
   int bitsPerSample = 0;        // as stored: 8, 16, 32 (half: 16)
   std::string colorSpace;       // as the file declares it ("sRGB", "Linear", ...)

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "filters/crop.hpp"
 #include "filters/filter.hpp"
 #include "filters/luminance.hpp"
 #include "io/image_input.hpp"
@@ -54,10 +55,25 @@ ChainPlan planChain(const std::vector<std::string>& specs) {
   return plan;
 }
 
+bool startsWithCrop(const ChainPlan& plan) { return !plan.light.empty() && plan.light.front().info->name == "crop"; }
+
 // Luminance mode reduces colour while reading unless tone mapping needs the colour.
-ReadOptions readOptionsFor(const ChainPlan& plan, ColorMode mode) {
+// A leading crop is read directly, unless the file may be HDR and get the automatic
+// tone mapping, which comes first and sees the whole picture.
+ReadOptions readOptionsFor(const ChainPlan& plan, ColorMode mode, const std::string& path) {
   ReadOptions options;
   if (mode == ColorMode::Luminance && !plan.needsColour) options.luminanceWeights = plan.weights.value_or(kRec709Weights);
+  if (startsWithCrop(plan)) {
+    const bool mayGetDefault = !plan.defaultsOff && !plan.namesToneMapping;
+    options.region = [&plan, mayGetDefault, path](cv::Size size, bool floatingPoint) {
+      if (floatingPoint && mayGetDefault) return cv::Rect({0, 0}, size);
+      try {
+        return cropRectangle(size, plan.light.front().args);
+      } catch (const UserError& e) {
+        throw UserError(path + ": " + e.what());  // as runSteps says it
+      }
+    };
+  }
   return options;
 }
 
@@ -150,17 +166,22 @@ std::vector<ImportanceMap> loadImportance(const std::string& path, const Importa
   ImportanceReport local;
   ImportanceReport& r = report ? *report : local;
   ChainPlan plan = planChain(options.filters);  // bad specs fail before the file is read
-  LinearImage image = readLinearImage(path, readOptionsFor(plan, options.colorMode));
-  r.sourceWidth = image.pixels.cols;
-  r.sourceHeight = image.pixels.rows;
+  LinearImage image = readLinearImage(path, readOptionsFor(plan, options.colorMode, path));
+  r.sourceWidth = image.displayedSize.width;
+  r.sourceHeight = image.displayedSize.height;
   r.highDynamicRange = image.floatingPoint && image.peak > 1;
   r.warnings.insert(r.warnings.end(), image.warnings.begin(), image.warnings.end());
   r.steps.push_back("read " + std::to_string(image.bitsPerSample) + "-bit " +
                     (image.floatingPoint ? "float" : "integer") + ", decoded " + image.decoding);
   addAutomaticToneMapping(plan, image, path, r);
 
-  FilterImage light{image.pixels, SamplingDomain::forImage(image.pixels.cols, image.pixels.rows)};
+  FilterImage light{image.pixels, SamplingDomain::forImage(image.displayedSize.width, image.displayedSize.height)};
   image.pixels.release();
+  if (image.region.size() != image.displayedSize) {  // the leading crop, done by the reader
+    light.domain.origin = light.domain.origin + Vec2{static_cast<double>(image.region.x), static_cast<double>(image.region.y)};
+    r.steps.push_back(plan.light.front().spec + " (while reading)");
+    plan.light.erase(plan.light.begin());
+  }
   runSteps(plan.light, light, path, &r.steps);
   std::vector<ImportanceMap> maps = darknessMaps(light, options.colorMode);
   light.pixels.release();
