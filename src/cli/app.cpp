@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <mutex>
@@ -170,7 +171,8 @@ void checkOutputs(const std::vector<BatchItem>& items, const std::vector<std::st
 void reportJob(const std::string& input, const std::string& output, const StippleReport& r, int verbosity) {
   if (verbosity <= 0) return;
   std::cerr << input << " -> " << output << ": " << r.points << " points (magnitude " << r.magnitude << ", "
-            << r.dropped << " dropped by relaxation); load " << r.loadSeconds * 1e3 << " ms, sample "
+            << r.dropped << " dropped by relaxation); load " << r.loadSeconds * 1e3 << " ms (peak memory "
+            << std::lround(r.loadPeakMegabytes) << " MB), sample "
             << r.sampleSeconds * 1e3 << " ms, draw " << r.drawSeconds * 1e3 << " ms\n";
 }
 

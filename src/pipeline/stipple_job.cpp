@@ -1,5 +1,7 @@
 #include "pipeline/stipple_job.hpp"
 
+#include <sys/resource.h>
+
 #include <chrono>
 #include <filesystem>
 
@@ -72,6 +74,8 @@ StippleReport runStippleJob(const std::string& input, const std::string& output,
   report.warnings = loaded.warnings;
   if (!job.saveImportancePath.empty()) saveImportanceMaps(maps, job.saveImportancePath);
   report.loadSeconds = secondsSince(start);
+  rusage usage{};
+  if (getrusage(RUSAGE_SELF, &usage) == 0) report.loadPeakMegabytes = usage.ru_maxrss / 1024.0;
 
   start = std::chrono::steady_clock::now();
   Drawing drawing;
