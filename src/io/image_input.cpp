@@ -110,8 +110,7 @@ int outputChannels(const Layout& l, const ReadOptions& options) {
   return l.colour == 3 && !options.luminanceWeights ? 3 : 1;
 }
 
-// Where file pixel (x, y) and the strip of file rows [y0, y1) are shown, for EXIF
-// orientation 1-8 (the file is `w` x `h`).
+// Where file pixel (x, y) is shown, for EXIF orientation 1-8 (the file is `w` x `h`).
 cv::Point displayedPixel(int x, int y, int w, int h, int orientation) {
   switch (orientation) {
     case 2: return {w - 1 - x, y};
