@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <mutex>
@@ -25,6 +26,9 @@ namespace stipple {
 namespace fs = std::filesystem;
 
 namespace {
+
+// Errors are one line; a library's message (OpenCV's ends in a newline) is cut there.
+std::string firstLine(const std::string& message) { return message.substr(0, message.find('\n')); }
 
 struct CommandLine {
   std::vector<std::string> inputs;
@@ -152,6 +156,8 @@ StippleJob jobFrom(CommandLine& c) {
 std::vector<std::string> outputPaths(const CommandLine& c, const std::vector<BatchItem>& items, bool batch) {
   if (!batch) return {c.output.empty() ? fs::path(items[0].input).stem().string() + "." + c.format : c.output};
   if (c.output == "-") throw UserError("-o - takes one input, not " + std::to_string(items.size()));
+  if (!c.saveImportance.empty())  // every image would overwrite the one file
+    throw UserError("--save-importance takes one input, not " + std::to_string(items.size()));
   const fs::path dir = c.output.empty() ? fs::path(".") : fs::path(c.output);
   std::vector<std::string> paths;
   for (const BatchItem& item : items) {
@@ -177,7 +183,8 @@ void checkOutputs(const std::vector<BatchItem>& items, const std::vector<std::st
 void reportJob(const std::string& input, const std::string& output, const StippleReport& r, int verbosity) {
   if (verbosity <= 0) return;
   std::cerr << input << " -> " << output << ": " << r.points << " points (magnitude " << r.magnitude << ", "
-            << r.dropped << " dropped by relaxation); load " << r.loadSeconds * 1e3 << " ms, sample "
+            << r.dropped << " dropped by relaxation); load " << r.loadSeconds * 1e3 << " ms (peak memory "
+            << std::lround(r.loadPeakMegabytes) << " MB), sample "
             << r.sampleSeconds * 1e3 << " ms, draw " << r.drawSeconds * 1e3 << " ms\n";
 }
 
@@ -215,7 +222,7 @@ int runStipple(CommandLine& c) {
         } catch (const std::exception& e) {
           ++failed;
           std::lock_guard lock(stderrLock);
-          std::cerr << (progress ? "\r" : "") << "stipple: " << e.what() << '\n';
+          std::cerr << (progress ? "\r" : "") << "stipple: " << firstLine(e.what()) << '\n';
         }
       }
       ++done;
@@ -257,7 +264,7 @@ int runCommandLine(int argc, char** argv) {
     std::cerr << "stipple: " << e.what() << " (see 'stipple --help')\n";
     return e.get_exit_code();
   } catch (const std::exception& e) {
-    std::cerr << "stipple: " << e.what() << '\n';
+    std::cerr << "stipple: " << firstLine(e.what()) << '\n';
     return 1;
   }
 }

@@ -1,11 +1,14 @@
 #include "io/importance_source.hpp"
 
 #include <OpenImageIO/imageio.h>
+#include <OpenImageIO/strutil.h>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <optional>
 
+#include "filters/crop.hpp"
 #include "filters/filter.hpp"
 #include "filters/luminance.hpp"
 #include "io/image_input.hpp"
@@ -15,6 +18,8 @@
 namespace stipple {
 
 namespace {
+
+std::string firstLine(const std::string& s) { return s.substr(0, s.find('\n')); }
 
 // The --filter chain split at the point where light becomes darkness.
 struct ChainPlan {
@@ -50,10 +55,25 @@ ChainPlan planChain(const std::vector<std::string>& specs) {
   return plan;
 }
 
+bool startsWithCrop(const ChainPlan& plan) { return !plan.light.empty() && plan.light.front().info->name == "crop"; }
+
 // Luminance mode reduces colour while reading unless tone mapping needs the colour.
-ReadOptions readOptionsFor(const ChainPlan& plan, ColorMode mode) {
+// A leading crop is read directly, unless the file may be HDR and get the automatic
+// tone mapping, which comes first and sees the whole picture.
+ReadOptions readOptionsFor(const ChainPlan& plan, ColorMode mode, const std::string& path) {
   ReadOptions options;
   if (mode == ColorMode::Luminance && !plan.needsColour) options.luminanceWeights = plan.weights.value_or(kRec709Weights);
+  if (startsWithCrop(plan)) {
+    const bool mayGetDefault = !plan.defaultsOff && !plan.namesToneMapping;
+    options.region = [&plan, mayGetDefault, path](cv::Size size, bool floatingPoint) {
+      if (floatingPoint && mayGetDefault) return cv::Rect({0, 0}, size);
+      try {
+        return cropRectangle(size, plan.light.front().args);
+      } catch (const UserError& e) {
+        throw UserError(path + ": " + e.what());  // as runSteps says it
+      }
+    };
+  }
   return options;
 }
 
@@ -146,17 +166,22 @@ std::vector<ImportanceMap> loadImportance(const std::string& path, const Importa
   ImportanceReport local;
   ImportanceReport& r = report ? *report : local;
   ChainPlan plan = planChain(options.filters);  // bad specs fail before the file is read
-  LinearImage image = readLinearImage(path, readOptionsFor(plan, options.colorMode));
-  r.sourceWidth = image.pixels.cols;
-  r.sourceHeight = image.pixels.rows;
+  LinearImage image = readLinearImage(path, readOptionsFor(plan, options.colorMode, path));
+  r.sourceWidth = image.displayedSize.width;
+  r.sourceHeight = image.displayedSize.height;
   r.highDynamicRange = image.floatingPoint && image.peak > 1;
   r.warnings.insert(r.warnings.end(), image.warnings.begin(), image.warnings.end());
   r.steps.push_back("read " + std::to_string(image.bitsPerSample) + "-bit " +
                     (image.floatingPoint ? "float" : "integer") + ", decoded " + image.decoding);
   addAutomaticToneMapping(plan, image, path, r);
 
-  FilterImage light{image.pixels, SamplingDomain::forImage(image.pixels.cols, image.pixels.rows)};
+  FilterImage light{image.pixels, SamplingDomain::forImage(image.displayedSize.width, image.displayedSize.height)};
   image.pixels.release();
+  if (image.region.size() != image.displayedSize) {  // the leading crop, done by the reader
+    light.domain.origin = light.domain.origin + Vec2{static_cast<double>(image.region.x), static_cast<double>(image.region.y)};
+    r.steps.push_back(plan.light.front().spec + " (while reading)");
+    plan.light.erase(plan.light.begin());
+  }
   runSteps(plan.light, light, path, &r.steps);
   std::vector<ImportanceMap> maps = darknessMaps(light, options.colorMode);
   light.pixels.release();
@@ -170,21 +195,37 @@ std::vector<ImportanceMap> loadImportance(const std::string& path, const Importa
   return maps;
 }
 
+ImportanceFileType importanceFileType(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (OIIO::Strutil::iequals(ext, ".exr")) return ImportanceFileType::Exr;
+  if (OIIO::Strutil::iequals(ext, ".png")) return ImportanceFileType::Png;
+  throw UserError(path + ": --save-importance writes .exr or .png, not '" + ext + "'");
+}
+
 void saveImportance(const ImportanceMap& map, const std::string& path) {
+  const bool exr = importanceFileType(path) == ImportanceFileType::Exr;
   AtomicFile file(path);
-  auto out = OIIO::ImageOutput::create(path);
+  auto out = OIIO::ImageOutput::create(exr ? "openexr" : "png");  // the format importanceFileType chose
   if (!out) throw UserError(path + ": cannot write an image of this type");
-  const bool exr = path.size() >= 4 && path.substr(path.size() - 4) == ".exr";
   OIIO::ImageSpec spec(map.width(), map.height(), 1, exr ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT16);
+  spec.channelnames = {"Y"};
+  // PNG: 16-bit linear (a gAMA chunk of 1.0), value = importance * scale, scale 1
+  // unless the map goes above 1 (unsharp overshoot), then 1 / its peak, stated in
+  // the file's description.
+  spec.attribute("oiio:ColorSpace", "linear");
   cv::Mat pixels = map.values.isContinuous() ? map.values : map.values.clone();
   if (!exr) {
     double peak = 0;
     cv::minMaxLoc(map.values, nullptr, &peak);
-    pixels = map.values / std::max(peak, 1e-30);  // PNG keeps the shape, scaled to [0, 1]; a zero map stays 0
+    // A new buffer: assigning the expression to `pixels` would write through into the
+    // map it shares data with, which is then sampled.
+    if (peak > 1) pixels = cv::Mat(map.values / peak);
+    spec.attribute("ImageDescription", OIIO::Strutil::fmt::format("stipple importance map: value = importance * {:g}",
+                                                                  peak > 1 ? 1 / peak : 1.0));
   }
   if (!out->open(file.temporaryPath().string(), spec) ||
       !out->write_image(OIIO::TypeDesc::FLOAT, pixels.ptr<float>(0)) || !out->close())
-    throw UserError(path + ": cannot write (" + out->geterror() + ")");
+    throw UserError(path + ": cannot write (" + firstLine(out->geterror()) + ")");
   file.commit();
 }
 

@@ -1,5 +1,7 @@
 #include "pipeline/stipple_job.hpp"
 
+#include <sys/resource.h>
+
 #include <chrono>
 #include <filesystem>
 
@@ -65,6 +67,7 @@ void saveImportanceMaps(const std::vector<ImportanceMap>& maps, const std::strin
 StippleReport runStippleJob(const std::string& input, const std::string& output, const StippleJob& job) {
   if (!isSupportedOutput(output)) throw UserError(output + ": unknown output format (use .svg, .pdf, .png or .csv)");
   checkStyle(job.output);  // before the image is loaded and sampled
+  if (!job.saveImportancePath.empty()) importanceFileType(job.saveImportancePath);  // refused before any work
   StippleReport report;
   auto start = std::chrono::steady_clock::now();
   ImportanceReport loaded;
@@ -72,6 +75,8 @@ StippleReport runStippleJob(const std::string& input, const std::string& output,
   report.warnings = loaded.warnings;
   if (!job.saveImportancePath.empty()) saveImportanceMaps(maps, job.saveImportancePath);
   report.loadSeconds = secondsSince(start);
+  rusage usage{};
+  if (getrusage(RUSAGE_SELF, &usage) == 0) report.loadPeakMegabytes = usage.ru_maxrss / 1024.0;
 
   start = std::chrono::steady_clock::now();
   Drawing drawing;
