@@ -46,7 +46,9 @@ void ImportanceLoadAndFilter(benchmark::State& state, const std::string& extensi
     state.SkipWithError("cannot make the 12 MP photo");
     return;
   }
-  const ImportanceOptions options{std::move(filters), mode};
+  ImportanceOptions options;
+  options.filters = std::move(filters);
+  options.colorMode = mode;
   for (auto _ : state) benchmark::DoNotOptimize(loadImportance(path, options));
   state.counters["megapixels"] = kWidth * kHeight / 1e6;
 }

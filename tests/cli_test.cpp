@@ -140,6 +140,7 @@ TEST(Cli, BadOptionValuesAreOneLineErrors) {
   expectOneLineErrorNaming(runStipple(in + "--width 20parsecs"), "parsecs");
   expectOneLineErrorNaming(runStipple(in + "-n -5"), "points");
   expectOneLineErrorNaming(runStipple(in + "--frobnicate"), "frobnicate");
+  expectOneLineErrorNaming(runStipple(in + "--input-transfer rec709"), "rec709");
   EXPECT_TRUE(dir.files().empty());
 }
 
@@ -314,6 +315,20 @@ TEST(CliRelaxation, DefaultTableMovesPointsAndKeepsTheCount) {
   EXPECT_EQ(lineCount(missing.err), 1) << missing.err;
   EXPECT_NE(missing.err.find("none.txt"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir / "x.csv"));
+}
+
+// -v says what the importance went through, so a user can see that nothing else ran.
+TEST(Cli, VerboseListsTheImportanceStepsThatRan) {
+  TempDir dir;
+  const std::string in = quoted(samplePath("camera.png")) + " -n 500 -o " + quoted(dir / "o.svg");
+  const RunResult plain = runStipple(in + " -v --filter blur=1");
+  ASSERT_EQ(plain.exitCode, 0) << plain.err;
+  EXPECT_NE(plain.err.find("importance: read 8-bit integer, decoded sRGB, then blur=1\n"), std::string::npos)
+      << plain.err;
+  const RunResult linear = runStipple(in + " -v --input-transfer linear --invert");
+  EXPECT_NE(linear.err.find("importance: read 8-bit integer, decoded linear, then invert\n"), std::string::npos)
+      << linear.err;
+  EXPECT_EQ(runStipple(in + " --filter blur=1").err, "");  // quiet unless asked
 }
 
 }  // namespace

@@ -139,6 +139,45 @@ TEST(ImageInput, IntegerFilesTaggedLinearOrGammaAreDecodedSo) {
   EXPECT_NEAR(srgb.pixels.at<float>(0, 0), srgbToLinear(half), 1e-6f);
 }
 
+// A TIFF cannot say it is linear (OpenImageIO 2.4 reports no colour space for it):
+// the user's --input-transfer overrules the sRGB default, and a file's own tag too.
+TEST(ImageInput, TheUsersTransferOverrulesTheFile) {
+  TempDir dir;
+  const float v = 30000 / 65535.0f;
+  writeImage(dir.file("scan.tif"), 1, 1, 1, OIIO::TypeDesc::UINT16, {v});
+  const auto read = [&](const std::string& path, const std::string& transfer) {
+    ReadOptions options;
+    options.transfer = parseInputTransfer(transfer);
+    return readLinearImage(path, options);
+  };
+  EXPECT_NEAR(read(dir.file("scan.tif"), "auto").pixels.at<float>(0, 0), srgbToLinear(v), 1e-6f);
+  const LinearImage linear = read(dir.file("scan.tif"), "linear");
+  EXPECT_EQ(linear.decoding, "linear");
+  EXPECT_FLOAT_EQ(linear.pixels.at<float>(0, 0), v);
+  EXPECT_NEAR(read(dir.file("scan.tif"), "1.8").pixels.at<float>(0, 0), std::pow(v, 1.8f), 1e-6f);
+  // A PNG tagged linear, read as sRGB because the user says its tag is wrong.
+  auto out = OIIO::ImageOutput::create(dir.file("tagged.png"));
+  OIIO::ImageSpec spec(1, 1, 1, OIIO::TypeDesc::UINT16);
+  spec.attribute("oiio:ColorSpace", "linear");
+  ASSERT_TRUE(out->open(dir.file("tagged.png"), spec) && out->write_image(OIIO::TypeDesc::FLOAT, &v) && out->close());
+  EXPECT_FLOAT_EQ(read(dir.file("tagged.png"), "auto").pixels.at<float>(0, 0), 30000 / 65535.0f);
+  EXPECT_NEAR(read(dir.file("tagged.png"), "SRGB").pixels.at<float>(0, 0), srgbToLinear(v), 1e-6f);
+  // Float files are linear light whatever is asked.
+  writeImage(dir.file("f.exr"), 1, 1, 1, OIIO::TypeDesc::FLOAT, {0.5f});
+  EXPECT_FLOAT_EQ(read(dir.file("f.exr"), "srgb").pixels.at<float>(0, 0), 0.5f);
+}
+
+TEST(ImageInput, ABadTransferIsAUserErrorNamingIt) {
+  for (const char* bad : {"", "rgb", "0", "-2.2", "2.2x", "11", "nan"}) {
+    try {
+      parseInputTransfer(bad);
+      ADD_FAILURE() << "accepted '" << bad << "'";
+    } catch (const UserError& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("'") + bad + "'"), std::string::npos) << e.what();
+    }
+  }
+}
+
 // File pixels (x, y) of a 3x2 image hold x + 10 y; each EXIF orientation puts them
 // where a viewer shows them (the tables are the EXIF definitions, written out).
 TEST(ImageInput, EveryOrientationIsApplied) {

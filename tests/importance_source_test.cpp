@@ -38,7 +38,10 @@ void expectDarkness(const cv::Mat& values, const std::vector<float>& linear, flo
 
 std::vector<ImportanceMap> load(const std::string& path, std::vector<std::string> filters = {},
                                 ColorMode mode = ColorMode::Luminance, ImportanceReport* report = nullptr) {
-  return loadImportance(path, ImportanceOptions{std::move(filters), mode}, report);
+  ImportanceOptions options;
+  options.filters = std::move(filters);
+  options.colorMode = mode;
+  return loadImportance(path, options, report);
 }
 
 struct Format {
@@ -150,6 +153,21 @@ TEST(HdrRule, NoneGivesExactlyOneMinusLinearLuminance) {
   EXPECT_NEAR(values.at<float>(0, 1), 1 - 0.2126f, 1e-6f);
   EXPECT_NEAR(values.at<float>(0, 2), 1 - 0.0722f, 1e-6f);
   EXPECT_EQ(values.at<float>(0, 3), 0.0f);  // brighter than white: no dots
+}
+
+TEST(InputTransfer, ALinearScanGivesOneMinusItsNumbers) {
+  TempDir dir;
+  writeImage(dir.file("scan.tif"), 2, 1, 1, OIIO::TypeDesc::UINT16, {0.25f, 0.75f});
+  ImportanceOptions options;
+  options.filters = {"none"};
+  options.transfer = parseInputTransfer("linear");
+  ImportanceReport report;
+  const cv::Mat values = loadImportance(dir.file("scan.tif"), options, &report)[0].values;
+  EXPECT_NEAR(values.at<float>(0, 0), 0.75f, 1e-4f);
+  EXPECT_NEAR(values.at<float>(0, 1), 0.25f, 1e-4f);
+  EXPECT_NE(report.steps[0].find("decoded linear"), std::string::npos) << report.steps[0];
+  // Without it the same file is sRGB: much darker midtones, so more importance.
+  EXPECT_GT(load(dir.file("scan.tif"), {"none"})[0].values.at<float>(0, 0), 0.9f);
 }
 
 TEST(HdrRule, NoneCombinesWithOtherFilters) {

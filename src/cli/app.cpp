@@ -43,6 +43,7 @@ struct CommandLine {
   bool invert = false;
   std::optional<double> gamma;
   std::string colorMode = "luminance";
+  std::string inputTransfer = "auto";
   std::string width, height, page, margin;
   double dpi = 96;
   std::string style = "dots";
@@ -91,6 +92,10 @@ void addOptions(CLI::App& app, CommandLine& c) {
   app.add_option("--color", c.colorMode, "luminance, rgb (cyan/magenta/yellow layers) or cmyk")
       ->check(CLI::IsMember({"luminance", "rgb", "cmyk"}))
       ->group("Importance");
+  app.add_option("--input-transfer", c.inputTransfer,
+                 "What 8/16-bit files encode: auto (the file's own tag, else sRGB), srgb, linear, or a gamma "
+                 "such as 2.2; for linear scans in TIFF, which cannot say so (float files are always linear)")
+      ->group("Importance");
   app.add_option("--width", c.width, "Drawing width with a unit: 200mm, 8in, 600px (height follows the image)")
       ->group("Output");
   app.add_option("--height", c.height, "Drawing height with a unit (width follows the image unless given)")
@@ -137,6 +142,7 @@ StippleJob jobFrom(CommandLine& c) {
   if (c.invert) job.importance.filters.push_back("invert");
   job.importance.colorMode = c.colorMode == "rgb" ? ColorMode::Rgb : c.colorMode == "cmyk" ? ColorMode::Cmyk
                                                                                           : ColorMode::Luminance;
+  job.importance.transfer = parseInputTransfer(c.inputTransfer);
   job.points = c.points;
   job.magnitude = c.magnitude;
   job.invert = c.invert;
@@ -186,6 +192,10 @@ void reportJob(const std::string& input, const std::string& output, const Stippl
             << r.dropped << " dropped by relaxation); load " << r.loadSeconds * 1e3 << " ms (peak memory "
             << std::lround(r.loadPeakMegabytes) << " MB), sample "
             << r.sampleSeconds * 1e3 << " ms, draw " << r.drawSeconds * 1e3 << " ms\n";
+  if (r.importanceSteps.empty()) return;
+  std::cerr << "  importance:";  // what ran, so a user sees that nothing else did
+  for (size_t i = 0; i < r.importanceSteps.size(); ++i) std::cerr << (i ? ", then " : " ") << r.importanceSteps[i];
+  std::cerr << "\n";
 }
 
 int runStipple(CommandLine& c) {

@@ -69,14 +69,24 @@ bool namesLinear(const std::string& cs) {
   return false;
 }
 
-// The transfer function to undo for integer files.
-std::function<float(float)> decoderFor(const OIIO::ImageSpec& spec, std::string& description) {
+// The transfer the file declares: "Gamma2.2" (a PNG gAMA chunk; older OpenImageIO:
+// "GammaCorrected2.2") with oiio:Gamma = 2.2, a linear name, or else sRGB.
+InputTransfer declaredTransfer(const OIIO::ImageSpec& spec) {
   const std::string cs = spec.get_string_attribute("oiio:ColorSpace");
-  // "Gamma2.2" (a PNG gAMA chunk; older OpenImageIO: "GammaCorrected2.2") with oiio:Gamma = 2.2.
   float gamma = OIIO::Strutil::istarts_with(cs, "gamma") ? spec.get_float_attribute("oiio:Gamma", 0.0f) : 0.0f;
-  if (gamma <= 0 && OIIO::Strutil::istarts_with(cs, "gamma"))
+  if (gamma <= 0 && OIIO::Strutil::istarts_with(cs, "gamma") && cs.find_first_of("0123456789") != std::string::npos)
     gamma = std::strtof(cs.c_str() + cs.find_first_of("0123456789"), nullptr);
-  if (namesLinear(cs) || std::abs(gamma - 1) < 1e-3f) {
+  if (namesLinear(cs)) return {InputTransfer::Kind::Linear};
+  if (gamma > 0) return {InputTransfer::Kind::Gamma, gamma};
+  return {InputTransfer::Kind::Srgb};
+}
+
+// The transfer function to undo for integer files: the user's, else the file's.
+std::function<float(float)> decoderFor(const OIIO::ImageSpec& spec, const InputTransfer& asked,
+                                       std::string& description) {
+  const InputTransfer t = asked.kind == InputTransfer::Kind::Auto ? declaredTransfer(spec) : asked;
+  const float gamma = t.kind == InputTransfer::Kind::Gamma ? t.gamma : 0.0f;
+  if (t.kind == InputTransfer::Kind::Linear || std::abs(gamma - 1) < 1e-3f) {
     description = "linear";
     return [](float v) { return v; };
   }
@@ -292,6 +302,17 @@ void checkReadable(const std::string& path) {
 
 }  // namespace
 
+InputTransfer parseInputTransfer(const std::string& text) {
+  if (iequals(text, "auto")) return {InputTransfer::Kind::Auto};
+  if (iequals(text, "srgb")) return {InputTransfer::Kind::Srgb};
+  if (iequals(text, "linear")) return {InputTransfer::Kind::Linear};
+  char* end = nullptr;
+  const float gamma = std::strtof(text.c_str(), &end);
+  if (!text.empty() && end == text.c_str() + text.size() && std::isfinite(gamma) && gamma >= 0.1f && gamma <= 10)
+    return {InputTransfer::Kind::Gamma, gamma};
+  throw UserError("bad input transfer '" + text + "': want auto, srgb, linear or a gamma between 0.1 and 10 (e.g. 2.2)");
+}
+
 cv::Mat orientedForDisplay(const cv::Mat& pixels, int orientation) {
   cv::Mat out;
   switch (orientation) {
@@ -332,7 +353,7 @@ LinearImage readLinearImage(const std::string& path, const ReadOptions& options)
     reader.readFloat(image.pixels, image.warnings);
     cv::minMaxLoc(image.pixels.reshape(1), nullptr, &image.peak);
   } else {
-    const auto decode = decoderFor(spec, image.decoding);
+    const auto decode = decoderFor(spec, options.transfer, image.decoding);
     if (spec.format.basetype == OIIO::TypeDesc::UINT8 || spec.format.basetype == OIIO::TypeDesc::INT8)
       reader.readInteger<uint8_t>(decode, image.pixels);
     else

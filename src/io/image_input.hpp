@@ -23,7 +23,19 @@
 
 namespace stipple {
 
+// What the numbers of an 8/16-bit file encode. Auto: what the file declares
+// (oiio:ColorSpace), sRGB when it declares nothing. The others overrule the file, for
+// files that cannot say (OpenImageIO 2.4 reports no colour space for TIFF).
+struct InputTransfer {
+  enum class Kind { Auto, Srgb, Linear, Gamma } kind = Kind::Auto;
+  float gamma = 0;  // Kind::Gamma: linear = encoded^gamma
+};
+
+// "auto", "srgb", "linear", or a gamma such as "2.2". Throws UserError.
+InputTransfer parseInputTransfer(const std::string& text);
+
 struct ReadOptions {
+  InputTransfer transfer;  // integer files only: float files are linear light
   // Set: reduce colour to one channel with these weights while reading, so that
   // no full-size colour copy is ever made (luminance mode without tone mapping).
   std::optional<std::array<float, 3>> luminanceWeights;

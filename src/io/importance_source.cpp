@@ -60,8 +60,10 @@ bool startsWithCrop(const ChainPlan& plan) { return !plan.light.empty() && plan.
 // Luminance mode reduces colour while reading unless tone mapping needs the colour.
 // A leading crop is read directly, unless the file may be HDR and get the automatic
 // tone mapping, which comes first and sees the whole picture.
-ReadOptions readOptionsFor(const ChainPlan& plan, ColorMode mode, const std::string& path) {
+ReadOptions readOptionsFor(const ChainPlan& plan, const ImportanceOptions& asked, const std::string& path) {
   ReadOptions options;
+  options.transfer = asked.transfer;
+  const ColorMode mode = asked.colorMode;
   if (mode == ColorMode::Luminance && !plan.needsColour) options.luminanceWeights = plan.weights.value_or(kRec709Weights);
   if (startsWithCrop(plan)) {
     const bool mayGetDefault = !plan.defaultsOff && !plan.namesToneMapping;
@@ -166,7 +168,7 @@ std::vector<ImportanceMap> loadImportance(const std::string& path, const Importa
   ImportanceReport local;
   ImportanceReport& r = report ? *report : local;
   ChainPlan plan = planChain(options.filters);  // bad specs fail before the file is read
-  LinearImage image = readLinearImage(path, readOptionsFor(plan, options.colorMode, path));
+  LinearImage image = readLinearImage(path, readOptionsFor(plan, options, path));
   r.sourceWidth = image.displayedSize.width;
   r.sourceHeight = image.displayedSize.height;
   r.highDynamicRange = image.floatingPoint && image.peak > 1;

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "io/image_input.hpp"
 #include "io/importance_map.hpp"
 
 namespace stipple {
@@ -15,6 +16,7 @@ struct ImportanceOptions {
   // {"none"} turns every default step off: importance = 1 - linear luminance exactly.
   std::vector<std::string> filters;
   ColorMode colorMode = ColorMode::Luminance;
+  InputTransfer transfer;  // what 8/16-bit files encode (--input-transfer)
 };
 
 struct ImportanceReport {

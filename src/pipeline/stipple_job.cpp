@@ -73,6 +73,7 @@ StippleReport runStippleJob(const std::string& input, const std::string& output,
   ImportanceReport loaded;
   const std::vector<ImportanceMap> maps = loadImportance(input, job.importance, &loaded);
   report.warnings = loaded.warnings;
+  report.importanceSteps = loaded.steps;
   if (!job.saveImportancePath.empty()) saveImportanceMaps(maps, job.saveImportancePath);
   report.loadSeconds = secondsSince(start);
   rusage usage{};

@@ -34,6 +34,7 @@ struct StippleReport {
   double loadSeconds = 0, sampleSeconds = 0, drawSeconds = 0;
   double loadPeakMegabytes = 0;  // the process's peak resident memory once the map is loaded and filtered
   std::vector<std::string> warnings;
+  std::vector<std::string> importanceSteps;  // the decoding, then each filter run, in order
   std::vector<std::string> notes;  // reported unless --quiet (e.g. the plotter's pen-up travel)
 };
 
