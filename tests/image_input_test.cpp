@@ -139,6 +139,31 @@ TEST(ImageInput, IntegerFilesTaggedLinearOrGammaAreDecodedSo) {
   EXPECT_NEAR(srgb.pixels.at<float>(0, 0), srgbToLinear(half), 1e-6f);
 }
 
+// A CMYK TIFF without an InkSet tag (as OpenImageIO writes one) comes as four raw
+// inks; the fourth is black ink, not alpha, and the inks become RGB before decoding.
+TEST(ImageInput, RawCmykTiffInksAreTurnedIntoRgb) {
+  TempDir dir;
+  {  // OpenImageIO writes CMYK TIFF with 8 bits whatever it is asked
+    const OIIO::TypeDesc type = OIIO::TypeDesc::UINT8;
+    const std::string path = dir.file("cmyk.tif");
+    auto out = OIIO::ImageOutput::create(path);
+    OIIO::ImageSpec spec(3, 1, 4, type);
+    spec.attribute("tiff:ColorSpace", "CMYK");
+    const std::vector<float> inks{1, 0, 0, 0,  0, 0, 0, 0.5f,  0, 0, 0, 0};  // cyan, half black, paper
+    ASSERT_TRUE(out->open(path, spec) && out->write_image(OIIO::TypeDesc::FLOAT, inks.data()) && out->close());
+    const LinearImage image = readLinearImage(path);
+    ASSERT_EQ(image.pixels.channels(), 3);
+    const float halfBlack = srgbToLinear(0.5f);  // up to one code value off: OpenImageIO rounds 0.5 * max
+    const float codeValue = 0.0025f;
+    const auto at = [&](int x, int c) { return image.pixels.at<cv::Vec3f>(0, x)[c]; };
+    EXPECT_FLOAT_EQ(at(0, 0), 0.0f) << "cyan ink takes the red";
+    EXPECT_FLOAT_EQ(at(0, 1), 1.0f);
+    EXPECT_FLOAT_EQ(at(0, 2), 1.0f);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(at(1, c), halfBlack, codeValue) << "black ink is not alpha";
+    for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(at(2, c), 1.0f) << "no ink is white paper";
+  }
+}
+
 // A TIFF cannot say it is linear (OpenImageIO 2.4 reports no colour space for it):
 // the user's --input-transfer overrules the sRGB default, and a file's own tag too.
 TEST(ImageInput, TheUsersTransferOverrulesTheFile) {

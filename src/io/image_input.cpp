@@ -38,7 +38,21 @@ struct Layout {
   int colour = 1;          // 1 (grey) or 3 (RGB): channels 0..colour-1
   int alpha = -1;          // channel index, -1 for none
   bool associated = false; // colour already multiplied by alpha (EXR)
+  bool inks = false;       // channels 0-3 are C, M, Y, K: turned into RGB before decoding
 };
+
+// The layout of a row once inks are RGB: colour 0-2, then alpha.
+Layout rgbRowLayout(const Layout& l) {
+  if (!l.inks) return l;
+  return {l.alpha >= 0 ? 4 : 3, 3, l.alpha >= 0 ? 3 : -1, l.associated, false};
+}
+
+// OpenImageIO turns a CMYK TIFF into RGB only when its InkSet tag says CMYK; without the
+// tag (which TIFF defaults to CMYK) it gives the four inks as they are ("ink0".."ink3").
+bool holdsRawInks(const OIIO::ImageSpec& spec) {
+  return spec.get_int_attribute("tiff:PhotometricInterpretation", 0) == 5 && spec.nchannels >= 4 &&
+         !iequals(spec.channel_name(0), "R");
+}
 
 // OpenImageIO's alpha index when it names a real channel after the colour (its GIF
 // reader says 4 for a 4-channel image), else a channel called A or Alpha. Other extra
@@ -54,9 +68,10 @@ int alphaChannel(const OIIO::ImageSpec& spec, int colour) {
 
 Layout layoutOf(const OIIO::ImageSpec& spec) {
   Layout l;
+  l.inks = holdsRawInks(spec);
   l.colour = spec.nchannels >= 3 ? 3 : 1;
-  l.alpha = alphaChannel(spec, l.colour);
-  l.channels = std::max(l.colour, l.alpha + 1);
+  l.alpha = alphaChannel(spec, l.inks ? 4 : l.colour);
+  l.channels = std::max(l.inks ? 4 : l.colour, l.alpha + 1);
   l.associated = spec.get_int_attribute("oiio:UnassociatedAlpha", 0) == 0;
   return l;
 }
@@ -220,17 +235,34 @@ class StripReader {
     for (int i = 0; i < kLevels; ++i) decoded[i] = decode(static_cast<float>(i) / (kLevels - 1));
     const OIIO::TypeDesc type = sizeof(Raw) == 1 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16;
     std::vector<Raw> raw(static_cast<size_t>(kStrip) * rowSamples());
-    std::vector<float> row(static_cast<size_t>(file_.width) * l_.channels);
+    const Layout rowLayout = rgbRowLayout(l_);
+    std::vector<float> row(static_cast<size_t>(file_.width) * rowLayout.channels);
     forEachStrip(out, [&](int y0, int y1, cv::Mat& composed) {
       readStrip(y0, y1, type, raw.data());
       for (int y = y0; y < y1; ++y) {
         const Raw* src = raw.data() + (y - y0) * rowSamples() + static_cast<size_t>(file_.x) * l_.channels;
-        for (size_t i = 0; i < row.size(); ++i) row[i] = decoded[src[i]];
-        if (l_.alpha >= 0)  // alpha is coverage, never sRGB-encoded
-          for (size_t i = l_.alpha; i < row.size(); i += l_.channels) row[i] = static_cast<float>(src[i]) / (kLevels - 1);
-        composeRow(row.data(), composed.ptr<float>(y - y0), file_.width, l_, options_);
+        if (l_.inks) {
+          inksToRgb(src, row.data(), decoded);
+        } else {
+          for (size_t i = 0; i < row.size(); ++i) row[i] = decoded[src[i]];
+          if (l_.alpha >= 0)  // alpha is coverage, never sRGB-encoded
+            for (size_t i = l_.alpha; i < row.size(); i += l_.channels) row[i] = static_cast<float>(src[i]) / (kLevels - 1);
+        }
+        composeRow(row.data(), composed.ptr<float>(y - y0), file_.width, rowLayout, options_);
       }
     });
+  }
+
+  // The plain conversion OpenImageIO itself makes for CMYK: R = (1 - C)(1 - K), ...,
+  // taken as encoded values (device RGB) and decoded through the same table.
+  template <typename Raw>
+  void inksToRgb(const Raw* src, float* row, const std::vector<float>& decoded) const {
+    constexpr uint64_t kMax = std::numeric_limits<Raw>::max();
+    for (int x = 0; x < file_.width; ++x, src += l_.channels) {
+      const uint64_t white = kMax - src[3];
+      for (int c = 0; c < 3; ++c) *row++ = decoded[((kMax - src[c]) * white + kMax / 2) / kMax];
+      if (l_.alpha >= 0) *row++ = static_cast<float>(src[l_.alpha]) / kMax;
+    }
   }
 
   void readFloat(cv::Mat& out, std::vector<std::string>& warnings) {
@@ -349,6 +381,7 @@ LinearImage readLinearImage(const std::string& path, const ReadOptions& options)
   image.pixels.create(image.region.size(), CV_32FC(outputChannels(layout, options)));
   StripReader reader(*in, layout, options, image.orientation, image.region, path);
   if (image.floatingPoint) {
+    if (layout.inks) throw UserError(path + ": float CMYK is not supported (convert it to RGB)");
     image.decoding = "linear";
     reader.readFloat(image.pixels, image.warnings);
     cv::minMaxLoc(image.pixels.reshape(1), nullptr, &image.peak);
