@@ -27,9 +27,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Errors are one line; a library's message (OpenCV's ends in a newline) is cut there.
-std::string firstLine(const std::string& message) { return message.substr(0, message.find('\n')); }
-
 struct CommandLine {
   std::vector<std::string> inputs;
   std::string output;

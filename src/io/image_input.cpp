@@ -22,11 +22,6 @@ namespace {
 
 using OIIO::Strutil::iequals;
 
-std::string firstLine(std::string s) {
-  const auto nl = s.find('\n');
-  return nl == std::string::npos ? s : s.substr(0, nl);
-}
-
 bool isFloatFormat(const OIIO::TypeDesc& t) {
   return t.basetype == OIIO::TypeDesc::FLOAT || t.basetype == OIIO::TypeDesc::HALF ||
          t.basetype == OIIO::TypeDesc::DOUBLE;
@@ -161,6 +156,11 @@ cv::Rect fileRect(const cv::Rect& shown, cv::Size displayed, int orientation) {
   return displayedRect(shown, displayed.width, displayed.height, inverse);
 }
 
+// The picture's size as shown: orientations 5-8 turn it on its side.
+cv::Size displayedSizeOf(const OIIO::ImageSpec& spec, int orientation) {
+  return orientation >= 5 ? cv::Size(spec.height, spec.width) : cv::Size(spec.width, spec.height);
+}
+
 // Bad values in float files, by kind: how many, and where the first one is (file pixels).
 struct BadValues {
   const char* kind;
@@ -222,11 +222,7 @@ class StripReader {
   StripReader(OIIO::ImageInput& in, const Layout& l, const ReadOptions& options, int orientation,
               const cv::Rect& shown, const std::string& path)
       : in_(in), spec_(in.spec()), l_(l), options_(options), orientation_(orientation), shown_(shown),
-        file_(fileRect(shown, displayedSize(), orientation)), path_(path) {}
-
-  cv::Size displayedSize() const {
-    return orientation_ >= 5 ? cv::Size(spec_.height, spec_.width) : cv::Size(spec_.width, spec_.height);
-  }
+        file_(fileRect(shown, displayedSizeOf(spec_, orientation), orientation)), path_(path) {}
 
   template <typename Raw>
   void readInteger(const std::function<float(float)>& decode, cv::Mat& out) {
@@ -370,18 +366,17 @@ LinearImage readLinearImage(const std::string& path, const ReadOptions& options)
   const Layout layout = layoutOf(spec);
   LinearImage image;
   image.floatingPoint = isFloatFormat(spec.format);
+  if (image.floatingPoint && layout.inks) throw UserError(path + ": float CMYK is not supported (convert it to RGB)");
   image.bitsPerSample = static_cast<int>(spec.format.size() * 8);
   image.colorSpace = spec.get_string_attribute("oiio:ColorSpace");
   image.orientation = spec.get_int_attribute("Orientation", 1);
   if (image.orientation < 1 || image.orientation > 8) image.orientation = 1;
-  const bool sideways = image.orientation >= 5;
-  image.displayedSize = sideways ? cv::Size(spec.height, spec.width) : cv::Size(spec.width, spec.height);
+  image.displayedSize = displayedSizeOf(spec, image.orientation);
   image.region = options.region ? options.region(image.displayedSize, image.floatingPoint)
                                 : cv::Rect({0, 0}, image.displayedSize);
   image.pixels.create(image.region.size(), CV_32FC(outputChannels(layout, options)));
   StripReader reader(*in, layout, options, image.orientation, image.region, path);
   if (image.floatingPoint) {
-    if (layout.inks) throw UserError(path + ": float CMYK is not supported (convert it to RGB)");
     image.decoding = "linear";
     reader.readFloat(image.pixels, image.warnings);
     cv::minMaxLoc(image.pixels.reshape(1), nullptr, &image.peak);

@@ -19,8 +19,6 @@ namespace stipple {
 
 namespace {
 
-std::string firstLine(const std::string& s) { return s.substr(0, s.find('\n')); }
-
 // The --filter chain split at the point where light becomes darkness.
 struct ChainPlan {
   std::vector<FilterStep> light, importance;

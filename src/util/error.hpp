@@ -10,4 +10,8 @@ struct UserError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A library's message cut to its first line (OpenCV's and libpng's run over several),
+// so that errors stay one line.
+inline std::string firstLine(const std::string& message) { return message.substr(0, message.find('\n')); }
+
 }  // namespace stipple
