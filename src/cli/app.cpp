@@ -10,6 +10,7 @@
 #include <mutex>
 #include <optional>
 #include <set>
+#include <sstream>
 #include <thread>
 
 #include "cli/batch.hpp"
@@ -47,6 +48,8 @@ struct CommandLine {
   std::vector<std::string> styleOptions;
   bool plotter = false;
   CorrectionTableChoice table;
+  int relax = kDefaultRelaxIterations;
+  double relaxStep = kDefaultRelaxStep;
   std::string saveImportance;
   bool recursive = false;
   std::string shard;
@@ -65,6 +68,12 @@ Examples:
   stipple lights sky.exr -n 300 -o lights.json the paper's environment-map case study
   stipple lut build -o table.txt               learn the relaxation table
 )";
+
+std::string reportStep(double step) {
+  std::ostringstream text;
+  text << step;
+  return text.str();
+}
 
 void addOptions(CLI::App& app, CommandLine& c) {
   app.add_option("inputs", c.inputs, "Images to stipple (PNG, JPEG, TIFF, EXR, HDR, ...), or folders of them");
@@ -118,6 +127,16 @@ void addOptions(CLI::App& app, CommandLine& c) {
   addCorrectionTableOptions(app, c.table);
   app.get_option("--lut")->group("Points");
   app.get_option("--no-lut")->group("Points");
+  app.add_option("--relax", c.relax, "Iterations of fast weighted Lloyd relaxation after the table, stopping early "
+                                     "once the points stop moving; 0 = none (default " +
+                                         std::to_string(kDefaultRelaxIterations) + ")")
+      ->check(CLI::Range(0, 1000))
+      ->group("Points");
+  app.add_option("--relax-step", c.relaxStep, "Step factor W of the relaxation, p += W * (centroid - p): 1 = plain "
+                                              "Lloyd, up to 1.9 over-relaxes (default " +
+                                                  reportStep(kDefaultRelaxStep) + ")")
+      ->check(CLI::Range(1.0, 1.9))
+      ->group("Points");
   app.add_option("--save-importance", c.saveImportance, "Also write the final importance map (.exr or .png)")
       ->group("Importance");
   app.add_option("-j,--threads", c.threads, "Threads: images at once in batch runs, else bands of one image (default: cores)")
@@ -142,6 +161,8 @@ StippleJob jobFrom(CommandLine& c) {
   job.importance.transfer = parseInputTransfer(c.inputTransfer);
   job.points = c.points;
   job.magnitude = c.magnitude;
+  job.relaxIterations = c.relax;
+  job.relaxStep = c.relaxStep;
   job.invert = c.invert;
   job.saveImportancePath = c.saveImportance;
   job.output.style = c.style;
@@ -188,7 +209,8 @@ void reportJob(const std::string& input, const std::string& output, const Stippl
   std::cerr << input << " -> " << output << ": " << r.points << " points (magnitude " << r.magnitude << ", "
             << r.dropped << " dropped by relaxation); load " << r.loadSeconds * 1e3 << " ms (peak memory "
             << std::lround(r.loadPeakMegabytes) << " MB), sample "
-            << r.sampleSeconds * 1e3 << " ms, draw " << r.drawSeconds * 1e3 << " ms\n";
+            << r.sampleSeconds * 1e3 << " ms (relax " << r.relaxSeconds * 1e3 << " ms, " << r.relaxIterationsRun
+            << " iterations), draw " << r.drawSeconds * 1e3 << " ms\n";
   if (r.importanceSteps.empty()) return;
   std::cerr << "  importance:";  // what ran, so a user sees that nothing else did
   for (size_t i = 0; i < r.importanceSteps.size(); ++i) std::cerr << (i ? ", then " : " ") << r.importanceSteps[i];
@@ -205,8 +227,7 @@ int runStipple(CommandLine& c) {
   if (!c.shard.empty()) items = selectShard(items, c.shard);
   const std::vector<std::string> outputs = outputPaths(c, items, batch);
   checkOutputs(items, outputs);
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const unsigned requested = c.threads ? c.threads : cores;
+  const unsigned requested = c.threads ? c.threads : defaultThreadCount();
   // Images in parallel in batch runs; bands of one image's sampling otherwise.
   const unsigned threads = std::max(1u, std::min<unsigned>(requested, static_cast<unsigned>(items.size())));
   job.samplerThreads = batch ? 1 : requested;

@@ -7,6 +7,7 @@
 #include "methods/cdf_sampling.hpp"
 #include "methods/lloyd.hpp"
 #include "methods/ordered_dither.hpp"
+#include "pipeline/stipple_job.hpp"
 #include "util/error.hpp"
 
 namespace stipple {
@@ -36,6 +37,14 @@ std::vector<Vec2> penrosePoints(const MethodInput& in) {
 std::vector<Vec2> correctedPenrosePoints(const MethodInput& in, const CorrectionTable& table) {
   const MaxPyramid pyramid(viewOf(in.darkness));
   return positionsOf(sampleCountCorrected(pyramid, in.points, in.domain, &table).samples);
+}
+
+// As the main command places them (table, then fast Lloyd), on its default threads.
+std::vector<Vec2> placedPoints(const MethodInput& in, const CorrectionTable* table, int relaxIterations) {
+  const ImportanceView view = viewOf(in.darkness);
+  const MaxPyramid pyramid(view);
+  return positionsOf(
+      placePoints(pyramid, view, in.points, in.domain, table, relaxIterations, defaultThreadCount()).set.samples);
 }
 
 using CdfSampler = std::vector<Vec2> (*)(const InverseCdf&, size_t, uint32_t seed);
@@ -88,6 +97,21 @@ void addStippling(std::vector<CompareMethod>& methods, const CompareSettings& s)
                        MethodFamily::Stippling, "correction=table bins=" + std::to_string(table->importanceBins),
                        [table](const MethodInput& in) { return stippleOutput(correctedPenrosePoints(in, *table), true); }});
   }
+  methods.push_back({"default", "what 'stipple IMAGE -n N' draws: Penrose, the built-in table, then " +
+                                     std::to_string(kDefaultRelaxIterations) + " fast Lloyd iterations",
+                     MethodFamily::Stippling, "correction=table relax=" + std::to_string(kDefaultRelaxIterations),
+                     [](const MethodInput& in) {
+                       return stippleOutput(placedPoints(in, &defaultCorrectionTable(), kDefaultRelaxIterations), true);
+                     }});
+  const CorrectionTable* relaxTable = s.table ? s.table : &defaultCorrectionTable();
+  for (int k : kRelaxIterations)
+    methods.push_back({"relax-" + std::to_string(k),
+                       "penrose-table, then " + std::to_string(k) +
+                           " iterations of fast weighted Lloyd on the pixels (docs/relaxation.md)",
+                       MethodFamily::Stippling, "correction=table relax=" + std::to_string(k),
+                       [k, relaxTable](const MethodInput& in) {
+                         return stippleOutput(placedPoints(in, relaxTable, k), true);
+                       }});
   const char* start = s.lloydFromRandom ? "white-noise" : "penrose";
   for (int k : kLloydIterations)
     methods.push_back({"lloyd-" + std::to_string(k),

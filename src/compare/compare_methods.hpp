@@ -54,6 +54,8 @@ struct CompareSettings {
 
 // The Lloyd iteration counts that each get a row (docs/quality-metrics.md).
 inline constexpr int kLloydIterations[] = {1, 2, 5, 10, 20, 50};
+// The fast pixel-Lloyd iteration counts with a row each (relax-K, after the table).
+inline constexpr int kRelaxIterations[] = {1, 2, 5, 10, 20};
 
 // All methods available with these settings, in report order.
 std::vector<CompareMethod> compareMethods(const CompareSettings& settings);

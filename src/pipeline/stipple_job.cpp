@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <thread>
 
 #include "core/max_pyramid.hpp"
 #include "core/sampler.hpp"
@@ -17,28 +18,53 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// Every point with value < m · I, each moved by the table; those moved out of
-// the map are dropped and counted.
+RelaxOptions relaxOptions(int iterations, unsigned threads, double step) {
+  RelaxOptions options;
+  options.iterations = iterations;
+  options.threads = threads;
+  options.overRelaxation = step;
+  return options;
+}
+
+void noteRelaxation(const RelaxReport& relax, double seconds, StippleReport& report) {
+  report.relaxIterationsRun += static_cast<int>(relax.iterations.size());
+  report.relaxSeconds += seconds;
+}
+
+// Every point with value < m · I, each moved by the table (those moved out of
+// the map are dropped and counted), then relaxed.
 std::vector<Sample> samplesAtMagnitude(const MaxPyramid& pyramid, const ImportanceMap& map, const StippleJob& job,
                                        StippleReport& report) {
   SampleSet set = sampleByMagnitude(pyramid, *job.magnitude, map.domain, job.samplerThreads);
   report.magnitude = set.magnitude;
-  if (!job.correction) return std::move(set.samples);
-  CorrectedSet corrected = correctEvery(std::move(set), *job.correction, map.width(), map.height());
-  report.dropped += corrected.dropped;
-  return std::move(corrected.samples);
+  std::vector<Sample> samples;
+  if (job.correction) {
+    CorrectedSet corrected = correctEvery(std::move(set), *job.correction, map.width(), map.height());
+    report.dropped += corrected.dropped;
+    samples = std::move(corrected.samples);
+  } else {
+    samples = std::move(set.samples);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const RelaxReport relax =
+      relaxSamples(map.view(), samples, relaxOptions(job.relaxIterations, job.samplerThreads, job.relaxStep));
+  noteRelaxation(relax, secondsSince(start), report);
+  return samples;
 }
 
 std::vector<Sample> samplesOfCount(const MaxPyramid& pyramid, const ImportanceMap& map, const StippleJob& job,
                                    StippleReport& report) {
   const size_t count = job.points.value_or(kDefaultPoints);
-  CorrectedSet set = sampleCountCorrected(pyramid, count, map.domain, job.correction, job.samplerThreads);
-  report.magnitude = set.magnitude;
-  report.dropped += set.dropped;
-  if (!set.samples.empty() && set.samples.size() < count)  // none at all has its own message
-    report.warnings.push_back("the importance map gives only " + std::to_string(set.samples.size()) +
+  PlacedPoints placed =
+      placePoints(pyramid, map.view(), count, map.domain, job.correction, job.relaxIterations, job.samplerThreads,
+                  job.relaxStep);
+  report.magnitude = placed.set.magnitude;
+  report.dropped += placed.set.dropped;
+  noteRelaxation(placed.relax, placed.relaxSeconds, report);
+  if (!placed.set.samples.empty() && placed.set.samples.size() < count)  // none at all has its own message
+    report.warnings.push_back("the importance map gives only " + std::to_string(placed.set.samples.size()) +
                               " points, not " + std::to_string(count));
-  return std::move(set.samples);
+  return std::move(placed.set.samples);
 }
 
 Layer sampleLayer(const ImportanceMap& map, const StippleJob& job, StippleReport& report) {
@@ -47,7 +73,7 @@ Layer sampleLayer(const ImportanceMap& map, const StippleJob& job, StippleReport
                                                     : samplesOfCount(pyramid, map, job, report);
   Layer layer;
   layer.map = &map;
-  layer.relaxed = job.correction != nullptr;
+  layer.relaxed = job.correction != nullptr || job.relaxIterations > 0;
   layer.points.reserve(samples.size());
   for (const Sample& s : samples) layer.points.push_back({s.position, s.importance});
   report.points += layer.points.size();
@@ -63,6 +89,18 @@ void saveImportanceMaps(const std::vector<ImportanceMap>& maps, const std::strin
 }
 
 }  // namespace
+
+unsigned defaultThreadCount() { return std::max(1u, std::thread::hardware_concurrency()); }
+
+PlacedPoints placePoints(const MaxPyramid& pyramid, ImportanceView density, size_t count, const SamplingDomain& domain,
+                         const CorrectionTable* table, int relaxIterations, unsigned threads, double relaxStep) {
+  PlacedPoints placed;
+  placed.set = sampleCountCorrected(pyramid, count, domain, table, threads);
+  const auto start = std::chrono::steady_clock::now();
+  placed.relax = relaxSamples(density, placed.set.samples, relaxOptions(relaxIterations, threads, relaxStep));
+  placed.relaxSeconds = secondsSince(start);
+  return placed;
+}
 
 StippleReport runStippleJob(const std::string& input, const std::string& output, const StippleJob& job) {
   if (!isSupportedOutput(output)) throw UserError(output + ": unknown output format (use .svg, .pdf, .png or .csv)");

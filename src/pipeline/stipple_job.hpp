@@ -7,10 +7,17 @@
 #include <vector>
 
 #include "core/correction_table.hpp"
+#include "core/pixel_lloyd.hpp"
 #include "io/importance_source.hpp"
 #include "render/drawing.hpp"
 
 namespace stipple {
+
+// Iterations of the fast Lloyd stage after the table, and their step factor
+// (docs/relaxation.md, "Fast relaxation": the best picture within 0.1 s at
+// 20 000 points on 512²; over-relaxed steps get there in fewer iterations).
+inline constexpr int kDefaultRelaxIterations = 5;
+inline constexpr double kDefaultRelaxStep = 1.7;
 
 struct StippleJob {
   ImportanceOptions importance;
@@ -19,6 +26,8 @@ struct StippleJob {
   // The relaxation table (section 6): the embedded one by default, nullptr for
   // raw samples (--no-lut). Not owned.
   const CorrectionTable* correction = &defaultCorrectionTable();
+  int relaxIterations = kDefaultRelaxIterations;  // --relax K; 0 = none
+  double relaxStep = kDefaultRelaxStep;            // --relax-step W; 1 = plain Lloyd
   OutputOptions output;
   std::string saveImportancePath;
   bool invert = false;              // white marks on black
@@ -32,11 +41,29 @@ struct StippleReport {
   size_t dropped = 0;
   double magnitude = 0;
   double loadSeconds = 0, sampleSeconds = 0, drawSeconds = 0;
+  double relaxSeconds = 0;  // the part of sampleSeconds spent relaxing
+  int relaxIterationsRun = 0;  // over all layers
   double loadPeakMegabytes = 0;  // the process's peak resident memory once the map is loaded and filtered
   std::vector<std::string> warnings;
   std::vector<std::string> importanceSteps;  // the decoding, then each filter run, in order
   std::vector<std::string> notes;  // reported unless --quiet (e.g. the plotter's pen-up travel)
 };
+
+// Threads of one image's bands when -j is not given: every core.
+unsigned defaultThreadCount();
+
+// The points of `stipple IMAGE -n count`: exactly `count` (fewer only when the
+// map cannot give that many) from the sampler, moved by `table` (may be
+// nullptr), then `relaxIterations` iterations of the fast Lloyd stage.
+// `compare`'s method `default` calls this too.
+struct PlacedPoints {
+  CorrectedSet set;
+  RelaxReport relax;
+  double relaxSeconds = 0;
+};
+PlacedPoints placePoints(const MaxPyramid& pyramid, ImportanceView density, size_t count, const SamplingDomain& domain,
+                         const CorrectionTable* table, int relaxIterations, unsigned threads,
+                         double relaxStep = kDefaultRelaxStep);
 
 StippleReport runStippleJob(const std::string& input, const std::string& output, const StippleJob& job);
 

@@ -1,0 +1,217 @@
+#include "core/pixel_lloyd.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include "core/correction_table.hpp"
+#include "core/max_pyramid.hpp"
+
+namespace stipple {
+namespace {
+
+struct Map {
+  int width = 0, height = 0;
+  std::vector<float> values;
+  ImportanceView view() const { return {values.data(), width, height, width}; }
+  float& at(int x, int y) { return values[static_cast<size_t>(y) * width + x]; }
+};
+
+Map constantMap(int width, int height, float value) {
+  return {width, height, std::vector<float>(static_cast<size_t>(width) * height, value)};
+}
+
+// Steps of four levels across x (level transitions), a ripple along y, and a
+// white square: what a photograph asks of the relaxation.
+Map photoLikeMap(int width, int height) {
+  Map map = constantMap(width, height, 0);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const float step = 0.1f + 0.3f * static_cast<float>(4 * x / width);
+      map.at(x, y) = step * (0.8f + 0.2f * static_cast<float>(std::sin(0.15 * y)));
+      if (x > width / 8 && x < width / 4 && y > height / 3 && y < height / 2) map.at(x, y) = 0;
+    }
+  return map;
+}
+
+std::vector<Vec2> penrosePoints(const Map& map, size_t count, const CorrectionTable* table) {
+  const MaxPyramid pyramid(map.view());
+  std::vector<Vec2> points;
+  const SamplingDomain domain = SamplingDomain::forImage(map.width, map.height);
+  for (const Sample& s : sampleCountCorrected(pyramid, count, domain, table).samples) points.push_back(s.position);
+  return points;
+}
+
+TEST(PixelLloyd, SinglePointMovesToTheCentroidOfTheMap) {
+  Map map = constantMap(10, 6, 1);
+  for (int y = 0; y < 6; ++y) map.at(9, y) = 3;  // the last column weighs 3
+  std::vector<Vec2> points{{2, 3}};
+  PixelLloyd lloyd(map.view(), 1, 2);
+  lloyd.step(points);
+  // Σw x / Σw with columns at 0.5 .. 8.5 of weight 1 and 9.5 of weight 3.
+  const double expectedX = (50.0 - 9.5 + 3 * 9.5) / 12.0;
+  EXPECT_NEAR(points[0].x, expectedX, 1e-12);
+  EXPECT_NEAR(points[0].y, 3.0, 1e-12);
+}
+
+TEST(PixelLloyd, EnergyDecreasesOnEveryIteration) {
+  const Map map = photoLikeMap(240, 180);
+  std::vector<Vec2> points = penrosePoints(map, 3000, &defaultCorrectionTable());
+  PixelLloyd lloyd(map.view(), points.size());
+  std::vector<double> energies;
+  for (int i = 0; i < 15; ++i) energies.push_back(lloyd.step(points).energy);
+  energies.push_back(lloyd.energy(points));
+  for (size_t i = 1; i < energies.size(); ++i) EXPECT_LT(energies[i], energies[i - 1]) << "iteration " << i;
+  EXPECT_LT(energies.back(), 0.9 * energies.front());
+}
+
+// Rows of spacing a·√3/2, every second one shifted by a/2.
+std::vector<Vec2> hexagonalLattice(double a, int columns, int rows) {
+  std::vector<Vec2> points;
+  const double rowSpacing = a * std::sqrt(3.0) / 2;
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < columns; ++i) points.push_back({(i + 0.25 + 0.5 * (j % 2)) * a, (j + 0.5) * rowSpacing});
+  return points;
+}
+
+// Root-mean-square distance of the points inside `interior` to their places
+// in `reference`, after the mean shift of those points is taken out.
+double interiorRmsDeviation(const std::vector<Vec2>& points, const std::vector<Vec2>& reference, Rect interior) {
+  Vec2 shift;
+  size_t n = 0;
+  for (size_t i = 0; i < points.size(); ++i)
+    if (interior.contains(reference[i])) shift = shift + (points[i] - reference[i]), ++n;
+  shift = (1.0 / static_cast<double>(n)) * shift;
+  double sum = 0;
+  for (size_t i = 0; i < points.size(); ++i)
+    if (interior.contains(reference[i])) sum += std::pow(length(points[i] - reference[i] - shift), 2);
+  return std::sqrt(sum / static_cast<double>(n));
+}
+
+// The largest relative deviation from `a` of the six nearest-neighbour
+// distances of the points inside `interior`.
+double worstHexagonalDeviation(const std::vector<Vec2>& points, double a, Rect interior) {
+  double worst = 0;
+  for (const Vec2& p : points) {
+    if (!interior.contains(p)) continue;
+    std::vector<double> d;
+    for (const Vec2& q : points)
+      if (&q != &p) d.push_back(length(q - p));
+    std::partial_sort(d.begin(), d.begin() + 7, d.end());
+    for (int k = 0; k < 6; ++k) worst = std::max(worst, std::abs(d[k] / a - 1));
+    worst = std::max(worst, std::max(0.0, 1.5 - d[6] / a));  // the seventh is at √3·a
+  }
+  return worst;
+}
+
+TEST(PixelLloyd, PerturbedHexagonalLatticeReturnsToTheLattice) {
+  const double a = 12;
+  const int columns = 16, rows = 18;
+  const Map map = constantMap(static_cast<int>(columns * a), static_cast<int>(std::ceil(rows * a * std::sqrt(3.0) / 2)),
+                              0.5f);
+  const Rect interior{3 * a, 3 * a, map.width - 3 * a, map.height - 3 * a};
+  RelaxOptions options;
+  options.iterations = 400;
+  options.subsamples = 4;
+  // The lattice relaxed as it is: the borders move the outer rows a little,
+  // the inside stays hexagonal.
+  std::vector<Vec2> relaxedLattice = hexagonalLattice(a, columns, rows);
+  EXPECT_TRUE(relaxPoints(map.view(), relaxedLattice, options).converged);
+  EXPECT_LT(worstHexagonalDeviation(relaxedLattice, a, interior), 0.03);
+  // Perturbed by up to 0.15 a, it comes back to that lattice.
+  std::vector<Vec2> points = hexagonalLattice(a, columns, rows);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jitter(-0.15 * a, 0.15 * a);
+  for (Vec2& p : points) p = p + Vec2{jitter(rng), jitter(rng)};
+  const double before = interiorRmsDeviation(points, relaxedLattice, interior);
+  EXPECT_GT(worstHexagonalDeviation(points, a, interior), 0.15);
+  const RelaxReport report = relaxPoints(map.view(), points, options);
+  EXPECT_TRUE(report.converged);  // stopped by the tolerance
+  const double after = interiorRmsDeviation(points, relaxedLattice, interior);
+  EXPECT_GT(before, 0.08 * a);
+  // Back to the lattice within about one subsample spacing (0.25 px = 0.02 a):
+  // the discrete energy has minima that close together.
+  EXPECT_LT(after, 0.03 * a) << "before " << before / a << " a";
+  EXPECT_LT(worstHexagonalDeviation(points, a, interior), 0.03);
+}
+
+TEST(PixelLloyd, SameResultForOneTwoAndThreeThreads) {
+  const Map map = photoLikeMap(300, 200);
+  const std::vector<Vec2> start = penrosePoints(map, 6000, &defaultCorrectionTable());
+  std::vector<std::vector<Vec2>> results;
+  std::vector<double> energies;
+  for (unsigned threads : {1u, 2u, 3u}) {
+    std::vector<Vec2> points = start;
+    RelaxOptions options;
+    options.iterations = 4;
+    options.threads = threads;
+    const RelaxReport report = relaxPoints(map.view(), points, options);
+    ASSERT_EQ(report.iterations.size(), 4u);
+    energies.push_back(report.iterations.back().energy);
+    results.push_back(points);
+  }
+  for (size_t t = 1; t < results.size(); ++t) {
+    ASSERT_EQ(results[t].size(), results[0].size());
+    EXPECT_EQ(0, std::memcmp(results[t].data(), results[0].data(), results[0].size() * sizeof(Vec2))) << t + 1;
+    EXPECT_EQ(energies[t], energies[0]);
+  }
+  EXPECT_NE(0, std::memcmp(results[0].data(), start.data(), start.size() * sizeof(Vec2)));  // they did move
+}
+
+TEST(PixelLloyd, CountStaysExactWithPointsOnTheBorderAndInWhiteAreas) {
+  Map map = constantMap(100, 80, 0.7f);
+  for (int y = 0; y < 80; ++y)
+    for (int x = 0; x < 50; ++x) map.at(x, y) = 0;  // the left half is white
+  std::vector<Vec2> points;
+  for (int i = 0; i < 400; ++i) points.push_back({(i % 20) * 5.0 + 0.5 * (i % 3), (i / 20) * 4.0});
+  points.push_back({0, 0});
+  points.push_back({std::nextafter(100.0, 0.0), std::nextafter(80.0, 0.0)});
+  points.push_back({99.999, 0});
+  const std::vector<Vec2> start = points;
+  RelaxOptions options;
+  options.iterations = 10;
+  const RelaxReport report = relaxPoints(map.view(), points, options);
+  ASSERT_EQ(points.size(), start.size());
+  size_t stayed = 0;
+  for (size_t i = 0; i < points.size(); ++i) {
+    EXPECT_TRUE(points[i].x >= 0 && points[i].x < 100 && points[i].y >= 0 && points[i].y < 80) << i;
+    if (start[i].x < 40) {  // deep in the white half: no mass, so it stays
+      EXPECT_EQ(points[i].x, start[i].x);
+      EXPECT_EQ(points[i].y, start[i].y);
+      ++stayed;
+    }
+  }
+  EXPECT_GT(stayed, 100u);
+  EXPECT_GE(report.iterations.front().emptyCells, stayed);
+}
+
+TEST(PixelLloyd, RelaxedSamplesReadTheirImportanceWhereTheyLand) {
+  const Map map = photoLikeMap(120, 90);
+  const MaxPyramid pyramid(map.view());
+  CorrectedSet set = sampleCountCorrected(pyramid, 800, SamplingDomain::forImage(120, 90), &defaultCorrectionTable());
+  RelaxOptions options;
+  options.iterations = 3;
+  relaxSamples(map.view(), set.samples, options);
+  ASSERT_EQ(set.samples.size(), 800u);
+  for (const Sample& s : set.samples)
+    EXPECT_EQ(s.importance, map.view().at(static_cast<int>(s.position.x), static_cast<int>(s.position.y)));
+}
+
+TEST(PixelLloyd, SubsamplesGiveEveryPointMassAtSeveralPointsPerPixel) {
+  const Map map = constantMap(64, 64, 1);
+  std::vector<Vec2> points = penrosePoints(map, 8000, nullptr);  // about two points per pixel
+  ASSERT_EQ(points.size(), 8000u);
+  PixelLloyd chosen(map.view(), points.size());
+  EXPECT_GE(chosen.subsamples(), 3);
+  std::vector<Vec2> copy = points;
+  EXPECT_LT(chosen.step(copy).emptyCells, points.size() / 500);
+  PixelLloyd pixelsOnly(map.view(), points.size(), 1);
+  copy = points;
+  EXPECT_GT(pixelsOnly.step(copy).emptyCells, points.size() / 3);  // what the subsamples avoid
+}
+
+}  // namespace
+}  // namespace stipple
