@@ -91,6 +91,79 @@ TEST(Metrics, LatticeSpectrumHasPeaksAndNoLowPower) {
   EXPECT_GT(s.anisotropyDb[19], 10);
 }
 
+// A map of width x height whose value is f(x) at pixel column x.
+struct ColumnMap {
+  std::vector<float> pixels;
+  int width, height;
+  template <class F>
+  ColumnMap(int w, int h, F f) : pixels(static_cast<size_t>(w) * h), width(w), height(h) {
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) pixels[static_cast<size_t>(y) * w + x] = static_cast<float>(f(x));
+  }
+  ImportanceView view() const { return {pixels.data(), width, height, width}; }
+};
+
+// Moves the lattice point nearest to `near` to index `slot` and plants a second
+// point `offset` away from it at index slot + 1 (the front indices win the ties
+// of equal steepness, so the pair is sure to be in its group).
+void plantPair(std::vector<Vec2>& points, Vec2 near, Vec2 offset, size_t slot) {
+  size_t nearest = 0;
+  for (size_t i = 1; i < points.size(); ++i)
+    if (length(points[i] - near) < length(points[nearest] - near)) nearest = i;
+  std::swap(points[slot], points[nearest]);
+  points.push_back(points[slot] + offset);
+  std::swap(points[slot + 1], points.back());
+}
+
+TEST(Metrics, ClosePairsFindAPairPlantedAtAStepAndNoneInALattice) {
+  // A hexagonal lattice on a step from 1 to 1.3: every local ρ is sqrt(I / mean I) ≈ 0.93 or 1.06.
+  const double a = 4;
+  const ColumnMap map(160, 160, [](int x) { return x < 80 ? 1.0 : 1.3; });
+  const std::vector<Vec2> points = hexagonalLattice({0, 0, 160, 160}, a);
+  const ClosePairStats clean = closePairsWhereDensityChanges(points, map.view());
+  EXPECT_NEAR(clean.blurSigma, hexagonalSpacing(static_cast<double>(points.size()) / (160.0 * 160.0)), 1e-12);
+  EXPECT_NEAR(clean.blurSigma, a, 0.1);
+  EXPECT_EQ(clean.steepClose, 0u);
+  EXPECT_EQ(clean.flatClose, 0u);
+  EXPECT_GT(clean.steepCount, 100u);
+  EXPECT_NEAR(static_cast<double>(clean.steepCount), clean.flatCount / 5.0, 1.0);  // 10 % against 50 %
+
+  auto withPairNear = [&](Vec2 near) {
+    std::vector<Vec2> planted = points;
+    plantPair(planted, near, {a / 4, 0}, 0);
+    return closePairsWhereDensityChanges(planted, map.view());
+  };
+  // One pair a quarter spacing apart on the step: both of its points count, in the steep group only.
+  const ClosePairStats s = withPairNear({80, 80});
+  EXPECT_EQ(s.steepClose, 2u);
+  EXPECT_EQ(s.flatClose, 0u);
+  EXPECT_DOUBLE_EQ(s.steepFraction, 2.0 / static_cast<double>(s.steepCount));
+  // The same pair where the map is flat counts in the flat half only.
+  const ClosePairStats f = withPairNear({30, 80});
+  EXPECT_EQ(f.steepClose, 0u);
+  EXPECT_EQ(f.flatClose, 2u);
+  EXPECT_DOUBLE_EQ(f.flatFraction, 2.0 / static_cast<double>(f.flatCount));
+}
+
+TEST(Metrics, ClosePairsOfWhiteNoiseMatchPoisson) {
+  // Poisson points that follow I(x) = (0.2 + x / 200)²: P(ρ < 1/2) = 1 − exp(−λπ(d_hex/2)²)
+  // = 1 − exp(−π / (2√3)) ≈ 0.596 wherever the density is locally constant.
+  const ColumnMap map(200, 200, [](int x) { return (0.2 + x / 200.0) * (0.2 + x / 200.0); });
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Vec2> points;
+  while (points.size() < 20000) {
+    const Vec2 p{200 * u(rng), 200 * u(rng)};
+    if (u(rng) * 1.44 < map.pixels[static_cast<size_t>(p.x)]) points.push_back(p);
+  }
+  const ClosePairStats s = closePairsWhereDensityChanges(points, map.view());
+  const double expected = 1 - std::exp(-kPi / (2 * std::sqrt(3.0)));
+  EXPECT_NEAR(expected, 0.596, 1e-3);
+  EXPECT_GT(s.steepCount, 1500u);
+  EXPECT_NEAR(s.steepFraction, expected, 0.04);
+  EXPECT_NEAR(s.flatFraction, expected, 0.04);
+}
+
 TEST(Metrics, CropMapsToUnitSquare) {
   const std::vector<Vec2> c = cropToUnitSquare({{5, 5}, {15, 7.5}, {25, 5}}, {10, 5, 20, 15});
   ASSERT_EQ(c.size(), 1u);

@@ -19,6 +19,18 @@ std::string csvField(const std::string& text) {
   return quoted + "\"";
 }
 
+// Share of points with local ρ < 0.5 among the steepest 10 % and the flattest half.
+nlohmann::json closePairsJson(const MethodRow& r) {
+  if (!r.closePairs) return nullptr;
+  const ClosePairStats& c = *r.closePairs;
+  return {{"steep_fraction", c.steepFraction}, {"steep_points", c.steepCount}, {"flat_fraction", c.flatFraction},
+          {"flat_points", c.flatCount}, {"blur_sigma_px", c.blurSigma}};
+}
+
+std::string optionalNumber(const std::optional<ClosePairStats>& c, double ClosePairStats::*field) {
+  return c ? reportNumber((*c).*field) : "";
+}
+
 nlohmann::json rowJson(const MethodRow& r) {
   return {{"method", r.name},
           {"family", r.family},
@@ -32,7 +44,8 @@ nlohmann::json rowJson(const MethodRow& r) {
           {"psnr_best_shift_db", jsonNumber(r.error.shiftedPsnr)},
           {"ssim", r.error.ssim},
           {"tone_error", r.error.tone},
-          {"tone_curve_max_deviation", r.toneCurveDeviation ? jsonNumber(*r.toneCurveDeviation) : nlohmann::json()}};
+          {"tone_curve_max_deviation", r.toneCurveDeviation ? jsonNumber(*r.toneCurveDeviation) : nlohmann::json()},
+          {"close_pairs", closePairsJson(r)}};
 }
 
 }  // namespace
@@ -47,14 +60,16 @@ std::string reportNumber(double v) {
 std::string resultsCsv(const std::vector<MethodRow>& rows) {
   std::ostringstream out;
   out << "method,family,parameters,marks,dot_radius_px,median_s,min_s,max_s,mse,psnr_db,shift_dx,shift_dy,"
-         "psnr_best_shift_db,ssim,tone_error,tone_curve_max_deviation\n";
+         "psnr_best_shift_db,ssim,tone_error,tone_curve_max_deviation,close_pairs_steep,close_pairs_flat\n";
   for (const MethodRow& r : rows)
     out << csvField(r.name) << ',' << csvField(r.family) << ',' << csvField(r.parameters) << ',' << r.marks << ','
         << reportNumber(r.dotRadius) << ',' << reportNumber(r.seconds.median) << ',' << reportNumber(r.seconds.min) << ','
         << reportNumber(r.seconds.max) << ',' << reportNumber(r.error.mse) << ',' << reportNumber(r.error.psnr) << ','
         << reportNumber(r.error.shifted.dx) << ',' << reportNumber(r.error.shifted.dy) << ',' << reportNumber(r.error.shiftedPsnr)
         << ',' << reportNumber(r.error.ssim) << ',' << reportNumber(r.error.tone) << ','
-        << (r.toneCurveDeviation ? reportNumber(*r.toneCurveDeviation) : "") << '\n';
+        << (r.toneCurveDeviation ? reportNumber(*r.toneCurveDeviation) : "") << ','
+        << optionalNumber(r.closePairs, &ClosePairStats::steepFraction) << ','
+        << optionalNumber(r.closePairs, &ClosePairStats::flatFraction) << '\n';
   return out.str();
 }
 
@@ -74,14 +89,16 @@ std::string resultsJson(const std::vector<MethodRow>& rows, const ReportContext&
 std::string resultsTable(const std::vector<MethodRow>& rows) {
   std::ostringstream out;
   char line[160];
-  std::snprintf(line, sizeof line, "%-22s %9s %11s %8s %8s %7s %8s %7s\n", "method", "marks", "median ms", "PSNR",
-                "PSNR@sh", "SSIM", "tone", "curve");
+  std::snprintf(line, sizeof line, "%-22s %9s %11s %8s %8s %7s %8s %7s %7s\n", "method", "marks", "median ms", "PSNR",
+                "PSNR@sh", "SSIM", "tone", "curve", "close%");
   out << line;
   for (const MethodRow& r : rows) {
     char curve[16] = "-";
+    char close[16] = "-";
     if (r.toneCurveDeviation) std::snprintf(curve, sizeof curve, "%.4f", *r.toneCurveDeviation);
-    std::snprintf(line, sizeof line, "%-22s %9zu %11.2f %8.2f %8.2f %7.4f %+8.4f %7s\n", r.name.c_str(), r.marks,
-                  r.seconds.median * 1e3, r.error.psnr, r.error.shiftedPsnr, r.error.ssim, r.error.tone, curve);
+    if (r.closePairs) std::snprintf(close, sizeof close, "%.2f", 100 * r.closePairs->steepFraction);
+    std::snprintf(line, sizeof line, "%-22s %9zu %11.2f %8.2f %8.2f %7.4f %+8.4f %7s %7s\n", r.name.c_str(), r.marks,
+                  r.seconds.median * 1e3, r.error.psnr, r.error.shiftedPsnr, r.error.ssim, r.error.tone, curve, close);
     out << line;
   }
   return out.str();

@@ -37,13 +37,18 @@ MethodOutput timedRuns(const CompareMethod& method, const MethodInput& input, in
 }
 
 MethodRow rowFor(const CompareMethod& method, const MethodInput& input, const RunSettings& settings) {
-  MethodRow row{method.name, familyName(method.family), method.parameters, 0, 0, {}, {}, {}, {}, {}};
+  MethodRow row{method.name, familyName(method.family), method.parameters, 0, 0, {}, {}, {}, {}, {}, {}};
   if (method.prepare) method.prepare();
   row.output = timedRuns(method, input, settings.runs, row.seconds);
   const MethodOutput& output = row.output;
   row.halftone = renderedDarkness(output, input);
   row.marks = output.isStipple() ? output.points.size() : static_cast<size_t>(cv::countNonZero(output.halftone));
-  if (output.isStipple()) row.dotRadius = coverageMatchedRadius(integralOf(input.darkness), output.points.size());
+  if (output.isStipple()) {
+    row.dotRadius = coverageMatchedRadius(integralOf(input.darkness), output.points.size());
+    const ImportanceView darkness{input.darkness.ptr<float>(0), input.darkness.cols, input.darkness.rows,
+                                  static_cast<std::ptrdiff_t>(input.darkness.step1())};
+    row.closePairs = closePairsWhereDensityChanges(output.points, darkness);
+  }
   row.error = compareImages(input.darkness, row.halftone, settings.sigma);
   if (settings.toneCurve) {
     const double radius = row.dotRadius > 0 ? row.dotRadius : kDefaultDotRadius;

@@ -9,6 +9,7 @@
 
 #include "compare/compare_methods.hpp"
 #include "compare/image_error.hpp"
+#include "core/metrics.hpp"
 #include "render/drawing.hpp"
 
 namespace stipple {
@@ -35,6 +36,8 @@ struct MethodRow {
   ImageError error;
   // max |mean darkness − g| over constant patches g = 0, 0.1, … 1; empty when not measured
   std::optional<double> toneCurveDeviation;
+  // Close pairs where the density changes (stipples only; docs/quality-metrics.md)
+  std::optional<ClosePairStats> closePairs;
   cv::Mat halftone;         // the rendering as darkness, at the input's resolution
   MethodOutput output;      // what the method produced (points or binary raster), for styled drawings
 };

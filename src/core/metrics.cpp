@@ -115,6 +115,94 @@ std::vector<double> densityFromImportance(const std::vector<Vec2>& points, const
   return density;
 }
 
+namespace {
+
+// The map blurred with a Gaussian of this σ (truncated at 3σ), renormalised at
+// the border so that a constant map stays constant.
+std::vector<double> gaussianBlurred(const ImportanceView& map, double sigma) {
+  const int w = map.width, h = map.height, radius = std::max(1, static_cast<int>(std::ceil(3 * sigma)));
+  std::vector<double> kernel(static_cast<size_t>(2 * radius + 1));
+  for (int t = -radius; t <= radius; ++t) kernel[static_cast<size_t>(t + radius)] = std::exp(-0.5 * t * t / (sigma * sigma));
+  auto blurLine = [&](auto value, int n, auto store) {
+    for (int i = 0; i < n; ++i) {
+      double sum = 0, weight = 0;
+      for (int t = std::max(-radius, -i); t <= std::min(radius, n - 1 - i); ++t) {
+        const double k = kernel[static_cast<size_t>(t + radius)];
+        sum += k * value(i + t);
+        weight += k;
+      }
+      store(i, sum / weight);
+    }
+  };
+  std::vector<double> rows(static_cast<size_t>(w) * h), out(rows.size());
+  for (int y = 0; y < h; ++y)
+    blurLine([&](int x) { return static_cast<double>(map.at(x, y)); }, w,
+             [&](int x, double v) { rows[static_cast<size_t>(y) * w + x] = v; });
+  for (int x = 0; x < w; ++x)
+    blurLine([&](int y) { return rows[static_cast<size_t>(y) * w + x]; }, h,
+             [&](int y, double v) { out[static_cast<size_t>(y) * w + x] = v; });
+  return out;
+}
+
+// The `share` of the candidates with the largest (or smallest) key; ties by index.
+std::vector<size_t> extremeShare(const std::vector<size_t>& candidates, const std::vector<double>& key, double share,
+                                 bool largest) {
+  std::vector<size_t> sorted = candidates;
+  const auto count = static_cast<size_t>(std::llround(share * static_cast<double>(sorted.size())));
+  auto before = [&](size_t a, size_t b) {
+    if (key[a] != key[b]) return largest ? key[a] > key[b] : key[a] < key[b];
+    return a < b;
+  };
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(std::min(count, sorted.size())),
+                   sorted.end(), before);
+  sorted.resize(std::min(count, sorted.size()));
+  return sorted;
+}
+
+}  // namespace
+
+ClosePairStats closePairsWhereDensityChanges(const std::vector<Vec2>& points, const ImportanceView& importance,
+                                             const ClosePairOptions& options) {
+  ClosePairStats stats;
+  if (points.size() < 2 || importance.empty()) return stats;
+  const int w = importance.width, h = importance.height;
+  const Rect domain{0, 0, static_cast<double>(w), static_cast<double>(h)};
+  const double meanSpacing = hexagonalSpacing(static_cast<double>(points.size()) / (domain.width() * domain.height()));
+  stats.blurSigma = std::max(0.5, options.blurSpacings * meanSpacing);
+  const std::vector<double> blurred = gaussianBlurred(importance, stats.blurSigma);
+  double integral = 0;
+  for (double v : blurred) integral += v;
+  if (!(integral > 0)) return stats;
+  auto value = [&](int x, int y) {
+    return blurred[static_cast<size_t>(std::clamp(y, 0, h - 1)) * w + std::clamp(x, 0, w - 1)];
+  };
+
+  const PointGrid grid(points, domain, meanSpacing);
+  std::vector<double> rho(points.size(), 0), steepness(points.size(), 0);
+  std::vector<size_t> measured;
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (!domain.contains(points[i])) continue;
+    const int x = static_cast<int>(points[i].x), y = static_cast<int>(points[i].y);
+    const double density = static_cast<double>(points.size()) * value(x, y) / integral;
+    if (!(density > 0)) continue;
+    const double spacing = hexagonalSpacing(density);
+    if (distanceToBorder(points[i], domain) < options.borderSpacings * spacing) continue;
+    rho[i] = grid.nearestDistance(i) / spacing;
+    steepness[i] = std::hypot(value(x + 1, y) - value(x - 1, y), value(x, y + 1) - value(x, y - 1)) / 2;
+    measured.push_back(i);
+  }
+  auto countClose = [&](const std::vector<size_t>& group, size_t& count, size_t& close, double& fraction) {
+    count = group.size();
+    close = static_cast<size_t>(std::count_if(group.begin(), group.end(), [&](size_t i) { return rho[i] < options.closeRho; }));
+    fraction = count > 0 ? static_cast<double>(close) / static_cast<double>(count) : 0;
+  };
+  countClose(extremeShare(measured, steepness, options.steepShare, true), stats.steepCount, stats.steepClose,
+             stats.steepFraction);
+  countClose(extremeShare(measured, steepness, options.flatShare, false), stats.flatCount, stats.flatClose,
+             stats.flatFraction);
+  return stats;
+}
+
 std::vector<Vec2> cropToUnitSquare(const std::vector<Vec2>& points, Rect window) {
   std::vector<Vec2> out;
   const double size = window.width();

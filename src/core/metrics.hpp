@@ -30,6 +30,37 @@ NearestNeighbourStats nearestNeighbourRho(const std::vector<Vec2>& points, Rect 
 // Local density of a set that follows an importance map: N · I(p) / ∫I.
 std::vector<double> densityFromImportance(const std::vector<Vec2>& points, const ImportanceView& importance);
 
+// "Close pairs where the density changes" (docs/quality-metrics.md): a point's
+// local ρ is its nearest-neighbour distance over d_hex at the density the
+// blurred importance asks for there, N · I_σ(p) / ∫I_σ. Reported over the
+// `steepShare` of points where |∇I_σ| is largest and over the `flatShare`
+// where it is smallest. I_σ is the importance blurred with a Gaussian of
+// σ = blurSpacings · d_hex(N / area) pixels (at least 0.5 px): about one mean
+// spacing, so a point beside a step is measured against the density of its
+// neighbourhood and not of its pixel alone. ∇I_σ: central differences of I_σ
+// at the point's pixel. Points within borderSpacings local spacings of the
+// map's border are not measured (they still serve as neighbours).
+struct ClosePairOptions {
+  double closeRho = 0.5;
+  double steepShare = 0.10;
+  double flatShare = 0.50;
+  double blurSpacings = 1.0;
+  double borderSpacings = 3;
+};
+
+struct ClosePairStats {
+  double steepFraction = 0;  // of the steep group, the share with local ρ < closeRho
+  size_t steepCount = 0;     // points in the steep group
+  size_t steepClose = 0;     // of them, with local ρ < closeRho
+  double flatFraction = 0;
+  size_t flatCount = 0;
+  size_t flatClose = 0;
+  double blurSigma = 0;      // σ used, in pixels
+};
+
+ClosePairStats closePairsWhereDensityChanges(const std::vector<Vec2>& points, const ImportanceView& importance,
+                                             const ClosePairOptions& options = {});
+
 struct RadialSpectrum {
   std::vector<double> frequency;    // ν = |k| / (√N / 2), ring centres
   std::vector<double> power;        // mean periodogram over the ring
