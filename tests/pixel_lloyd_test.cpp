@@ -9,6 +9,8 @@
 
 #include "core/correction_table.hpp"
 #include "core/max_pyramid.hpp"
+#include "core/metrics.hpp"
+#include "pipeline/stipple_job.hpp"
 
 namespace stipple {
 namespace {
@@ -211,6 +213,32 @@ TEST(PixelLloyd, SubsamplesGiveEveryPointMassAtSeveralPointsPerPixel) {
   PixelLloyd pixelsOnly(map.view(), points.size(), 1);
   copy = points;
   EXPECT_GT(pixelsOnly.step(copy).emptyCells, points.size() / 3);  // what the subsamples avoid
+}
+
+// docs/quality-metrics.md, "Close pairs where the density changes": the
+// default placement (table, then the default relaxation) has no more close
+// pairs among the steepest 10 % of points than raw Penrose sampling.
+TEST(PixelLloyd, ClosePairsAtLevelTransitionsNoMoreThanRawPenrose) {
+  const Map map = photoLikeMap(400, 300);
+  const MaxPyramid pyramid(map.view());
+  const SamplingDomain domain = SamplingDomain::forImage(map.width, map.height);
+  auto positions = [](const std::vector<Sample>& samples) {
+    std::vector<Vec2> points;
+    for (const Sample& s : samples) points.push_back(s.position);
+    return points;
+  };
+  const size_t count = 8000;
+  const std::vector<Vec2> raw = positions(sampleCount(pyramid, count, domain).samples);
+  const PlacedPoints placed = placePoints(pyramid, map.view(), count, domain, &defaultCorrectionTable(),
+                                          kDefaultRelaxIterations, 2);
+  ASSERT_EQ(placed.set.samples.size(), count);
+  const ClosePairStats before = closePairsWhereDensityChanges(raw, map.view());
+  const ClosePairStats after = closePairsWhereDensityChanges(positions(placed.set.samples), map.view());
+  ASSERT_GT(after.steepCount, 500u);
+  RecordProperty("raw_steep_close", static_cast<int>(before.steepClose));
+  RecordProperty("relaxed_steep_close", static_cast<int>(after.steepClose));
+  EXPECT_LE(after.steepFraction, before.steepFraction) << "raw " << before.steepClose << " relaxed " << after.steepClose;
+  EXPECT_LE(after.flatFraction, before.flatFraction);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <array>
 
 #include "compare/cairo_png.hpp"
+#include "compare/compare_methods.hpp"
 #include "core/geometry.hpp"
 
 namespace stipple {
@@ -179,6 +180,23 @@ void drawLegend(cairo_t* cr, const std::vector<MethodRow>& rows, const Frame& f)
   }
 }
 
+// The fast front: raw Penrose, the table, then relax-K for growing K, joined
+// in that order (those of them that ran), so the plot shows what each stage buys.
+void drawRelaxationFront(cairo_t* cr, const std::vector<MethodRow>& rows, const std::vector<Vec2>& markers) {
+  std::vector<std::string> order{"penrose", "penrose-table"};
+  for (int k : kRelaxIterations) order.push_back("relax-" + std::to_string(k));
+  std::vector<Vec2> path;
+  for (const std::string& name : order)
+    for (size_t i = 0; i < rows.size(); ++i)
+      if (rows[i].name == name) path.push_back(markers[i]);
+  if (path.size() < 2) return;
+  cairo_set_source_rgb(cr, 0.55, 0.55, 0.55);
+  cairo_set_line_width(cr, 1.2);
+  cairo_move_to(cr, path[0].x, path[0].y);
+  for (size_t i = 1; i < path.size(); ++i) cairo_line_to(cr, path[i].x, path[i].y);
+  cairo_stroke(cr);
+}
+
 }  // namespace
 
 void writeErrorPlot(const std::vector<MethodRow>& rows, const PlotOptions& options, const std::string& path) {
@@ -202,6 +220,7 @@ void writeErrorPlot(const std::vector<MethodRow>& rows, const PlotOptions& optio
       markers.push_back({f.px(std::max(r.seconds.median, 1e-7)), f.py(finiteOr(r.error.shiftedPsnr, 100))});
       placed.push_back({markers.back().x - 5, markers.back().y - 5, markers.back().x + 5, markers.back().y + 5});
     }
+    drawRelaxationFront(cr, rows, markers);
     for (size_t i = 0; i < rows.size(); ++i) {
       setFamilyColour(cr, rows[i].family);
       cairo_arc(cr, markers[i].x, markers[i].y, 4.5, 0, 2 * std::numbers::pi);

@@ -49,19 +49,26 @@ struct Nearest {
 // `spread` > 0 (subsamples at centre ± spread in x and y), `near` gets every
 // candidate that is the nearest to some subsample: only the winner when the
 // whole pixel lies in its cell. Candidates are sorted by distance to their
-// bucket's centre, which is at most `halfDiagonal` from `centre`, so the scan
-// stops at the first one too far from the bucket's centre to qualify.
-Nearest nearestToPixel(const std::vector<Candidate>& cands, Vec2 centre, double halfDiagonal, double spread,
+// bucket's centre, which is `offset` from `centre`, so the scan stops at the
+// first one too far from the bucket's centre to qualify.
+Nearest nearestToPixel(const std::vector<Candidate>& cands, Vec2 centre, double offset, double spread,
                        std::vector<Candidate>& near) {
   near.clear();
   Nearest n;
-  const double reach = 2 * std::sqrt(2.0) * spread;  // a subsample is within √2·spread of the centre
-  double limit = std::numeric_limits<double>::infinity();
+  // A subsample is within √2·spread of the centre, so a candidate that wins
+  // one is within √best + reach of the centre.
+  const double reach = 2 * std::sqrt(2.0) * spread;
+  double limit = std::numeric_limits<double>::infinity(), within = limit;
   for (const Candidate& c : cands) {
     if (c.fromCentre > limit) break;
     const double d = squared(c.x - centre.x) + squared(c.y - centre.y);
-    if (d < n.distanceSquared) n = {d, c.sorted, c.x, c.y}, limit = halfDiagonal + std::sqrt(d) + reach;
-    if (spread > 0) near.push_back({c.x, c.y, d, c.sorted});  // fromCentre holds d² here
+    if (d < n.distanceSquared) {
+      n = {d, c.sorted, c.x, c.y};
+      const double root = std::sqrt(d);
+      limit = offset + root + reach;
+      within = squared(root + reach);
+    }
+    if (spread > 0 && d <= within) near.push_back({c.x, c.y, d, c.sorted});  // fromCentre holds d² here
   }
   // Candidate j beats the winner w somewhere in the box only if
   // |x − w|² − |x − j|², linear in x, reaches 0 at a corner of the box.
@@ -186,15 +193,17 @@ void PixelLloyd::accumulateBand(int cy, Scratch& scratch, std::vector<Entry>& ou
   // Mean |x − centre|² over a pixel's subsamples: 2 · (s² − 1) / (12 s²).
   const double subsampleVariance = (s * s - 1) / (6.0 * s * s);
   const double spread = (s - 1) / (2.0 * s);  // subsamples lie at a pixel's centre ± spread
-  auto addMass = [&](Scratch& sc, uint32_t winner, double mass, Vec2 p, uint32_t count, double energyTerm) {
+  auto addMass = [&](Scratch& sc, uint32_t winner, double mass, double massX, double massY, uint32_t count,
+                     double energyTerm) {
     Moments& m = sc.dense[winner];
     if (m.count == 0) sc.touched.push_back(winner);
     m.mass += mass;
-    m.x += mass * p.x;
-    m.y += mass * p.y;
+    m.x += massX;
+    m.y += massY;
     m.count += count;
     energy += energyTerm;
   };
+  std::vector<Moments> shares;
   for (int cx = 0; cx < gridWidth_; ++cx) {
     if (!bucketHasMass_[static_cast<size_t>(cy) * gridWidth_ + cx]) continue;
     candidatesOf(cx, cy, ids);
@@ -202,7 +211,6 @@ void PixelLloyd::accumulateBand(int cy, Scratch& scratch, std::vector<Entry>& ou
     const int x0 = cx * bucket_, y0 = cy * bucket_;
     const int x1 = std::min(density_.width, x0 + bucket_), y1 = std::min(density_.height, y0 + bucket_);
     const double mx = (x0 + x1) / 2.0, my = (y0 + y1) / 2.0;
-    const double halfDiagonal = std::hypot(x1 - x0, y1 - y0) / 2;
     cands.clear();
     for (uint32_t k : ids)
       cands.push_back({sorted_[k].x, sorted_[k].y, std::sqrt(squared(sorted_[k].x - mx) + squared(sorted_[k].y - my)), k});
@@ -214,24 +222,37 @@ void PixelLloyd::accumulateBand(int cy, Scratch& scratch, std::vector<Entry>& ou
         const double w = density_.at(x, y);
         if (!(w > 0)) continue;
         const Vec2 centre{x + 0.5, y + 0.5};
-        const Nearest nearest = nearestToPixel(cands, centre, halfDiagonal, spread, near);
+        const double offset = std::sqrt(squared(centre.x - mx) + squared(centre.y - my));
+        const Nearest nearest = nearestToPixel(cands, centre, offset, spread, near);
         if (near.size() <= 1) {  // the whole pixel is nearest to one point
-          addMass(scratch, nearest.sorted, w, centre, static_cast<uint32_t>(s * s),
+          addMass(scratch, nearest.sorted, w, w * centre.x, w * centre.y, static_cast<uint32_t>(s * s),
                   w * (nearest.distanceSquared + subsampleVariance));
           continue;
         }
-        const double mass = w * subMass;
+        // The subsamples shared among the few candidates, summed here first.
+        shares.assign(near.size(), {});
+        double pixelEnergy = 0;
         for (int b = 0; b < s; ++b)
           for (int a = 0; a < s; ++a) {
-            const Vec2 p{x + (a + 0.5) * step, y + (b + 0.5) * step};
-            double nearest = std::numeric_limits<double>::infinity();
-            uint32_t winner = 0;
-            for (const Candidate& c : near) {
-              const double d = squared(c.x - p.x) + squared(c.y - p.y);
-              if (d < nearest) nearest = d, winner = c.sorted;
+            const double px = x + (a + 0.5) * step, py = y + (b + 0.5) * step;
+            double best = std::numeric_limits<double>::infinity();
+            size_t winner = 0;
+            for (size_t j = 0; j < near.size(); ++j) {
+              const double d = squared(near[j].x - px) + squared(near[j].y - py);
+              if (d < best) best = d, winner = j;
             }
-            addMass(scratch, winner, mass, p, 1, mass * nearest);
+            Moments& share = shares[winner];
+            share.x += px;
+            share.y += py;
+            ++share.count;
+            pixelEnergy += best;
           }
+        const double mass = w * subMass;
+        for (size_t j = 0; j < near.size(); ++j)
+          if (shares[j].count)
+            addMass(scratch, near[j].sorted, mass * shares[j].count, mass * shares[j].x, mass * shares[j].y,
+                    shares[j].count, 0);
+        energy += mass * pixelEnergy;
       }
   }
   for (uint32_t k : scratch.touched) {
