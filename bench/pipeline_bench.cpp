@@ -21,5 +21,22 @@ BENCHMARK_CAPTURE(BM_MainJob, svg, ".svg")->Arg(20'000)->Arg(100'000)->Unit(benc
 BENCHMARK_CAPTURE(BM_MainJob, png, ".png")->Arg(20'000)->Arg(100'000)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_MainJob, csv, ".csv")->Arg(20'000)->Unit(benchmark::kMillisecond);
 
+// `stipple camera.png -o out.svg` (20 000 points) with the default relaxation
+// and without it (--relax 0), side by side: the difference is what it adds.
+void BM_MainJobRelaxation(benchmark::State& state) {
+  const std::string input = std::string(STIPPLE_SOURCE_DIR) + "/samples/camera.png";
+  const std::string output = (std::filesystem::temp_directory_path() / "stipple-bench-relax.svg").string();
+  StippleJob job;
+  job.points = 20'000;
+  job.relaxIterations = static_cast<int>(state.range(0));
+  job.samplerThreads = defaultThreadCount();  // as the main command without -j
+  double relaxSeconds = 0;
+  for (auto _ : state) relaxSeconds += runStippleJob(input, output, job).relaxSeconds;
+  std::filesystem::remove(output);
+  state.counters["relax_ms"] = 1e3 * relaxSeconds / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_MainJobRelaxation)->ArgName("relax")->Arg(0)->Arg(kDefaultRelaxIterations)->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 }  // namespace
 }  // namespace stipple

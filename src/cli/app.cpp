@@ -60,6 +60,7 @@ const char* kExamples = R"(
 Examples:
   stipple photo.png -o out.svg                 20000 dots, drawn at 96 dpi
   stipple photo.jpg -n 5000 -o out.pdf --width 200mm
+  stipple photo.png --relax 20 -o out.svg      more relaxation: closer to Lloyd, slower
   stipple photo.jpg -o a4.pdf --page A4        fitted and centred inside 10 mm margins
   stipple scan.tif --gamma 1.8 --filter unsharp=2 -o out.png --dpi 300
   stipple photos/*.jpg -o prints/ --format pdf -j 2

@@ -106,8 +106,8 @@ void addStippling(std::vector<CompareMethod>& methods, const CompareSettings& s)
   const CorrectionTable* relaxTable = s.table ? s.table : &defaultCorrectionTable();
   for (int k : kRelaxIterations)
     methods.push_back({"relax-" + std::to_string(k),
-                       "penrose-table, then " + std::to_string(k) +
-                           " iterations of fast weighted Lloyd on the pixels (docs/relaxation.md)",
+                       "penrose-table, then " + std::to_string(k) + (k == 1 ? " iteration" : " iterations") +
+                           " of fast weighted Lloyd on the pixels (docs/relaxation.md)",
                        MethodFamily::Stippling, "correction=table relax=" + std::to_string(k),
                        [k, relaxTable](const MethodInput& in) {
                          return stippleOutput(placedPoints(in, relaxTable, k), true);
