@@ -208,7 +208,7 @@ void checkOutputs(const std::vector<BatchItem>& items, const std::vector<std::st
 void reportJob(const std::string& input, const std::string& output, const StippleReport& r, int verbosity) {
   if (verbosity <= 0) return;
   std::cerr << input << " -> " << output << ": " << r.points << " points (magnitude " << r.magnitude << ", "
-            << r.dropped << " dropped by relaxation); load " << r.loadSeconds * 1e3 << " ms (peak memory "
+            << r.dropped << " dropped by the table); load " << r.loadSeconds * 1e3 << " ms (peak memory "
             << std::lround(r.loadPeakMegabytes) << " MB), sample "
             << r.sampleSeconds * 1e3 << " ms (relax " << r.relaxSeconds * 1e3 << " ms, " << r.relaxIterationsRun
             << " iterations), draw " << r.drawSeconds * 1e3 << " ms\n";
