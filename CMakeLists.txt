@@ -31,6 +31,8 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(LCMS2 REQUIRED IMPORTED_TARGET lcms2)  # CIEDE2000 colour differences
+pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)  # is the glyph style's font installed?
 find_package(Threads REQUIRED)
 find_package(pugixml REQUIRED)
 
@@ -49,8 +51,10 @@ list(FILTER STIPPLE_ADAPTER_SOURCES EXCLUDE REGEX "src/cli/main\\.cpp$")
 add_library(stipple_adapters STATIC ${STIPPLE_ADAPTER_SOURCES})
 target_include_directories(stipple_adapters PUBLIC src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stipple_adapters PUBLIC stipple_core ${OpenCV_LIBS} OpenImageIO::OpenImageIO
-  PkgConfig::CAIRO CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads pugixml::pugixml)
+  PkgConfig::CAIRO PkgConfig::LCMS2 PkgConfig::FONTCONFIG CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads pugixml::pugixml)
 target_include_directories(stipple_adapters SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+
+target_compile_definitions(stipple_adapters PRIVATE STIPPLE_VERSION="${PROJECT_VERSION}")
 
 add_executable(stipple src/cli/main.cpp)
 target_link_libraries(stipple PRIVATE stipple_adapters)

@@ -85,12 +85,6 @@ const FilterParam& findParam(const FilterInfo& info, const std::string& key) {
                   (known.empty() ? " (it takes none)" : " (known: " + known + ")"));
 }
 
-std::string formatNumber(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 double parseChoice(const FilterInfo& info, const FilterParam& p, const std::string& text) {
   for (size_t i = 0; i < p.choices.size(); ++i)
     if (p.choices[i] == text) return static_cast<double>(i);
@@ -106,7 +100,7 @@ double parseNumber(const FilterInfo& info, const FilterParam& p, const std::stri
     throw UserError("filter " + info.name + ": " + p.name + " '" + text + "' is not a number");
   if (v < p.min || v > p.max)
     throw UserError("filter " + info.name + ": " + p.name + " = " + text + " is out of range [" +
-                    formatNumber(p.min) + ", " + formatNumber(p.max) + "]");
+                    shortNumber(p.min) + ", " + shortNumber(p.max) + "]");
   if (p.integer && v != std::floor(v))
     throw UserError("filter " + info.name + ": " + p.name + " = " + text + " must be a whole number");
   return v;
@@ -182,7 +176,7 @@ std::string describeRange(const FilterParam& p) {
 
 std::string describeDefault(const FilterParam& p) {
   if (!p.choices.empty()) return p.choices.at(static_cast<size_t>(p.defaultValue));
-  return p.defaultValue < p.min ? "not set" : formatNumber(p.defaultValue);  // e.g. crop's width: the rest
+  return p.defaultValue < p.min ? "not set" : shortNumber(p.defaultValue);  // e.g. crop's width: the rest
 }
 
 }  // namespace

@@ -2,19 +2,14 @@
 #include <sstream>
 
 #include "styles/style.hpp"
+#include "util/error.hpp"
 
 namespace stipple {
 
 namespace {
 
-std::string number(double x) {
-  std::ostringstream out;
-  out << x;
-  return out.str();
-}
-
 std::string allowedValues(const ParamSpec& p) {
-  if (p.kind == ParamKind::Number) return number(p.min) + " .. " + number(p.max);
+  if (p.kind == ParamKind::Number) return shortNumber(p.min) + " .. " + shortNumber(p.max);
   if (p.choices.empty()) return "text";
   std::string values;
   for (const std::string& c : p.choices) values += (values.empty() ? "" : ", ") + c;

@@ -1,6 +1,7 @@
 #include "styles/glyph_outline.hpp"
 
 #include <cairo.h>
+#include <fontconfig/fontconfig.h>
 
 #include <algorithm>
 #include <cctype>
@@ -197,8 +198,34 @@ Glyph normalisedGlyph(std::vector<Polyline> contours) {
   return glyph;
 }
 
+namespace {
+
+// Cairo's font selection falls back to another font for a family that is not
+// installed; a user who named one should hear that instead. The generic names
+// fontconfig resolves (sans-serif, serif, monospace, ...) are accepted as such.
+void checkFontInstalled(const std::string& family) {
+  static const char* const kGeneric[] = {"sans-serif", "sans", "serif", "monospace", "mono", "cursive", "fantasy",
+                                         "system-ui", "emoji", "math"};
+  for (const char* generic : kGeneric)
+    if (FcStrCmpIgnoreCase(reinterpret_cast<const FcChar8*>(generic), reinterpret_cast<const FcChar8*>(family.c_str())) == 0)
+      return;
+  FcPattern* pattern = FcPatternCreate();
+  FcPatternAddString(pattern, FC_FAMILY, reinterpret_cast<const FcChar8*>(family.c_str()));
+  FcObjectSet* properties = FcObjectSetBuild(FC_FAMILY, nullptr);
+  FcFontSet* fonts = FcFontList(nullptr, pattern, properties);
+  const bool found = fonts && fonts->nfont > 0;
+  if (fonts) FcFontSetDestroy(fonts);
+  FcObjectSetDestroy(properties);
+  FcPatternDestroy(pattern);
+  if (!found)
+    throw UserError("style glyph: font '" + family + "' is not installed ('fc-list : family' lists the fonts)");
+}
+
+}  // namespace
+
 Glyph characterGlyph(const std::string& utf8, const std::string& fontFamily) {
   if (utf8.empty()) throw UserError("style glyph: char= is empty");
+  checkFontInstalled(fontFamily);
   cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_A8, 1, 1);
   cairo_t* cr = cairo_create(surface);
   cairo_select_font_face(cr, fontFamily.c_str(), CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);

@@ -34,23 +34,23 @@ std::vector<ParamSpec> joined(std::vector<ParamSpec> a, const std::vector<ParamS
   return a;
 }
 
-double importanceScale(const Layer& layer) {
-  if (!layer.map) return 1;
-  double peak = 0;
-  cv::minMaxLoc(layer.map->values, nullptr, &peak);
-  return std::max(peak, 1.0);
-}
+double inkDarkness(double importance) { return std::clamp(importance, 0.0, 1.0); }
 
 namespace {
 
-// Area per mark that reproduces the map's tone when marks do not overlap.
-double toneArea(const StyleInput& input, double scale) {
+// Area per mark that reproduces the map's tone when marks do not overlap, for
+// a point where the importance is 1 or less. The points' density follows the
+// importance itself, N · I / ∫I, so this area is ∫I / N; where I > 1 it is
+// scaled by 1 / I (densityFactor), so the ink there is full darkness, not more.
+double toneArea(const StyleInput& input) {
   const size_t n = input.layer.points.size();
   if (n == 0) return 0;
   if (!input.layer.map) return kPi * 0.25;  // no map: one-pixel dots
-  const double ink = cv::sum(cv::min(input.layer.map->values / scale, 1.0))[0];
-  return ink / static_cast<double>(n);
+  return cv::sum(input.layer.map->values)[0] / static_cast<double>(n);
 }
+
+// Where a filter overshoots (I > 1) points are denser than full darkness needs.
+double densityFactor(double importance) { return importance > 1 ? 1 / importance : 1; }
 
 // Coverage C(x) of stipple dots against x = density · dot area, measured by
 // rendering constant patches (800² px, 5000 and 20000 points, averaged;
@@ -77,31 +77,31 @@ double overlapFactor(double t, bool relaxed) {
   return kCoverageX[n - 1] / t;
 }
 
-std::vector<double> normalisedImportance(const Layer& layer, double scale) {
+std::vector<double> inkDarknessAtPoints(const Layer& layer) {
   std::vector<double> t;
   t.reserve(layer.points.size());
-  for (const Stipple& s : layer.points) t.push_back(std::clamp(s.importance / scale, 0.0, 1.0));
+  for (const Stipple& s : layer.points) t.push_back(inkDarkness(s.importance));
   return t;
 }
 
 }  // namespace
 
 std::vector<double> markAreas(const StyleInput& input, const StyleOptions& options) {
-  const double scale = importanceScale(input.layer);
-  const std::vector<double> t = normalisedImportance(input.layer, scale);
+  const std::vector<double> t = inkDarknessAtPoints(input.layer);
   std::vector<double> areas(t.size());
   if (options.number("max") > 0) {
     const double rMin = options.number("min"), rMax = options.number("max");
     for (size_t i = 0; i < t.size(); ++i) areas[i] = kPi * (rMin * rMin + (rMax * rMax - rMin * rMin) * t[i]);
     return areas;
   }
-  const double base = options.number("size") * toneArea(input, scale);
+  const double base = options.number("size") * toneArea(input);
   const double m = options.number("modulate");
   double meanT = 0;
   for (double x : t) meanT += x / static_cast<double>(t.size());
   const bool overlap = options.number("overlap") > 0;
   for (size_t i = 0; i < t.size(); ++i)
-    areas[i] = base * ((1 - m) + (meanT > 0 ? m * t[i] / meanT : m)) * (overlap ? overlapFactor(t[i], input.layer.relaxed) : 1);
+    areas[i] = base * densityFactor(input.layer.points[i].importance) * ((1 - m) + (meanT > 0 ? m * t[i] / meanT : m)) *
+               (overlap ? overlapFactor(t[i], input.layer.relaxed) : 1);
   return areas;
 }
 

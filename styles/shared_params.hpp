@@ -15,14 +15,16 @@ std::vector<ParamSpec> withSharedParams(std::vector<ParamSpec> own, const std::s
 // a followed by b, for styles assembling their table from shared groups.
 std::vector<ParamSpec> joined(std::vector<ParamSpec> a, const std::vector<ParamSpec>& b);
 
-// Area of each point's mark, in square map pixels. Default (tone rule): every
-// mark has the area that makes the marks cover the map's mean darkness,
-// N · area = ∫ min(I, 1) dA (for HDR maps ∫ I / max I), times `size`;
-// `modulate` m in [0, 1] scales areas by importance keeping their sum;
-// `min`/`max` instead give radii of the equal-area circle at I = 0 and I = 1.
+// Area of each point's mark, in square map pixels. Default (tone rule): the
+// marks reproduce the map's darkness, N · area = ∫ I dA where I <= 1, times
+// `size`. Importance above 1 (a filter's overshoot: unsharp, dog) is full
+// darkness for the ink, while the points stay denser there: such a mark's
+// area is divided by I, so the ink is black there and the tone elsewhere is
+// unchanged. `modulate` m in [0, 1] scales areas by importance keeping their
+// sum; `min`/`max` instead give radii of the equal-area circle at I = 0 and I = 1.
 std::vector<double> markAreas(const StyleInput& input, const StyleOptions& options);
 
-// Importance scaled to [0, 1]: photos are darkness already, HDR maps are divided by their maximum.
-double importanceScale(const Layer& layer);
+// The darkness the ink reproduces for an importance: I clipped to [0, 1].
+double inkDarkness(double importance);
 
 }  // namespace stipple

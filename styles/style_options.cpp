@@ -44,8 +44,8 @@ void checkValue(const std::string& where, const ParamSpec& spec, const std::stri
   if (value.empty() || *end != '\0' || !std::isfinite(x))
     throw UserError(where + ": " + spec.name + "=" + value + " is not a number");
   if (x < spec.min || x > spec.max)
-    throw UserError(where + ": " + spec.name + "=" + value + " is outside [" + std::to_string(spec.min) + ", " +
-                    std::to_string(spec.max) + "]");
+    throw UserError(where + ": " + spec.name + "=" + value + " is outside [" + shortNumber(spec.min) + ", " +
+                    shortNumber(spec.max) + "]");
 }
 
 bool looksLikePresetFile(const std::string& style) {

@@ -331,5 +331,80 @@ TEST(Cli, VerboseListsTheImportanceStepsThatRan) {
   EXPECT_EQ(runStipple(in + " --filter blur=1").err, "");  // quiet unless asked
 }
 
+// The rough edges a new user met (issue 10): each a clear one-line answer.
+TEST(CliRoughEdges, OneOutputFileForSeveralInputsIsAnError) {
+  TempDir dir;
+  std::vector<float> grey(32 * 32, 0.5f);
+  writeImage(dir / "a.png", 32, 32, 1, grey);
+  writeImage(dir / "b.png", 32, 32, 1, grey);
+  const RunResult r = runStipple(quoted(dir / "a.png") + " " + quoted(dir / "b.png") + " -n 50 -o " + quoted(dir / "one.pdf"));
+  expectOneLineErrorNaming(r, "one.pdf");
+  EXPECT_NE(r.err.find("--format pdf"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "one.pdf"));
+}
+
+TEST(CliRoughEdges, PlotterWithCsvIsAnError) {
+  TempDir dir;
+  const RunResult r = runStipple(quoted(samplePath("camera.png")) + " -n 100 --plotter -o " + quoted(dir / "x.csv"));
+  expectOneLineErrorNaming(r, "--plotter");
+  EXPECT_TRUE(dir.files().empty());
+}
+
+TEST(CliRoughEdges, FontThatIsNotInstalledIsAnError) {
+  TempDir dir;
+  const std::string in = quoted(samplePath("camera.png")) + " -n 100 --style glyph -o " + quoted(dir / "g.svg");
+  expectOneLineErrorNaming(runStipple(in + " --style-opt font=NoSuchFontFamily"), "NoSuchFontFamily");
+  EXPECT_TRUE(dir.files().empty());
+  EXPECT_EQ(runStipple(in + " --style-opt 'font=DejaVu Sans'").exitCode, 0);  // fonts-dejavu-core
+  EXPECT_EQ(runStipple(in + " --style-opt font=serif").exitCode, 0);           // a generic family
+}
+
+TEST(CliRoughEdges, NumbersInMessagesArePrintedShort) {
+  TempDir dir;
+  const std::string in = quoted(samplePath("camera.png")) + " -n 100 -o " + quoted(dir / "o.svg");
+  const RunResult style = runStipple(in + " --style ellipses --style-opt aspect=0.2");
+  EXPECT_NE(style.err.find("outside [1, "), std::string::npos) << style.err;
+  EXPECT_EQ(style.err.find(".000000"), std::string::npos) << style.err;
+  const RunResult filter = runStipple(in + " --filter blur=sigma:0");
+  EXPECT_NE(filter.err.find("[0.1, 500]"), std::string::npos) << filter.err;
+  const RunResult verbose = runStipple(in + " -v --gamma 1.8");
+  EXPECT_NE(verbose.err.find("then gamma=1.8\n"), std::string::npos) << verbose.err;
+}
+
+TEST(CliRoughEdges, VerboseSaysWhatRelaxationDidAtTheBorder) {
+  TempDir dir;
+  const RunResult r = runStipple(quoted(samplePath("camera.png")) + " -n 3000 -v -o " + quoted(dir / "o.csv"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.err.find("dropped"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("3000 points"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("took their place"), std::string::npos) << r.err;
+  EXPECT_EQ(parseCsv(readFile(dir / "o.csv")).size(), 3000u);
+}
+
+TEST(CliRoughEdges, ZeroPointsAskedForIsNoWarning) {
+  TempDir dir;
+  const RunResult r = runStipple(quoted(samplePath("camera.png")) + " -n 0 -o " + quoted(dir / "o.csv"));
+  EXPECT_EQ(r.exitCode, 0);
+  EXPECT_EQ(r.err, "");
+  EXPECT_TRUE(parseCsv(readFile(dir / "o.csv")).empty());
+}
+
+TEST(CliRoughEdges, ListSaysPenroseTableUsesTheBuiltInTable) {
+  const RunResult r = runStipple("list");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const size_t row = r.out.find("penrose-table");
+  ASSERT_NE(row, std::string::npos) << r.out;
+  const std::string line = r.out.substr(row, r.out.find('\n', row) - row);
+  EXPECT_EQ(line.find("needs"), std::string::npos) << line;
+  EXPECT_NE(line.find("built-in"), std::string::npos) << line;
+}
+
+TEST(CliRoughEdges, VersionNamesTheLibraries) {
+  const RunResult r = runStipple("--version");
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  for (const char* name : {"stipple 0.", "OpenCV 4.", "OpenImageIO 2.", "Cairo 1."})
+    EXPECT_NE(r.out.find(name), std::string::npos) << name << " in " << r.out;
+}
+
 }  // namespace
 }  // namespace stipple::testing

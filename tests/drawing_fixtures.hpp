@@ -12,6 +12,7 @@
 #include "core/correction_table.hpp"
 #include "core/max_pyramid.hpp"
 #include "core/sampler.hpp"
+#include "io/image_input.hpp"
 #include "render/drawing.hpp"
 
 namespace stipple::fixtures {
@@ -75,21 +76,29 @@ inline cv::Rect inkBox(const cv::Mat& darkness) {
   return cv::boundingRect(ink);
 }
 
-// A rendered image as darkness (1 − mean of R, G, B), CV_32FC1; empty if unreadable.
-inline cv::Mat readDarkness(const std::string& path) {
+// A rendered image as a viewer sees it, in linear light: the sRGB decoding of
+// each channel (CV_32FC3 for colour files, CV_32FC1 for grey), empty if unreadable.
+inline cv::Mat readLinearLight(const std::string& path) {
   auto in = OIIO::ImageInput::open(path);
   if (!in) return {};
   const OIIO::ImageSpec& spec = in->spec();
   std::vector<float> pixels(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
   if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data())) return {};
-  cv::Mat darkness(spec.height, spec.width, CV_32FC1);
-  const int colours = std::min(spec.nchannels, 3);
-  for (int i = 0; i < spec.width * spec.height; ++i) {
-    float sum = 0;
-    for (int c = 0; c < colours; ++c) sum += pixels[static_cast<size_t>(i) * spec.nchannels + c];
-    darkness.at<float>(i / spec.width, i % spec.width) = 1 - sum / static_cast<float>(colours);
-  }
-  return darkness;
+  const int colours = spec.nchannels >= 3 ? 3 : 1;
+  cv::Mat light(spec.height, spec.width, CV_32FC(colours));
+  for (int i = 0; i < spec.width * spec.height; ++i)
+    for (int c = 0; c < colours; ++c)
+      light.ptr<float>(i / spec.width)[(i % spec.width) * colours + c] =
+          srgbToLinear(pixels[static_cast<size_t>(i) * spec.nchannels + c]);
+  return light;
+}
+
+// A rendered image as darkness, 1 − linear luminance (Rec. 709), CV_32FC1; empty if unreadable.
+inline cv::Mat readDarkness(const std::string& path) {
+  cv::Mat light = readLinearLight(path);
+  if (light.empty()) return {};
+  if (light.channels() == 3) cv::transform(light, light, cv::Matx13f(0.2126f, 0.7152f, 0.0722f));
+  return 1.0f - light;
 }
 
 // A file path under the system's temporary folder, in a folder of this

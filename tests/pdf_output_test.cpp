@@ -52,7 +52,7 @@ TEST(PdfOutput, PageHasTheAskedWidthAndTheImageAspect) {
   EXPECT_NEAR(box.height, 150 * kPointsPerMm, 0.01);
 }
 
-TEST(PdfOutput, PageSizeFromHeightOrBothOrTheDpi) {
+TEST(PdfOutput, PageSizeFromHeightOrBothOrTheImagesPixelsAt96Dpi) {
   const ImportanceMap map = fixtures::photoLikeMap(400, 300);
   const Drawing drawing = fixtures::drawingOf(map, 1000);
   OutputOptions a4;
@@ -65,10 +65,10 @@ TEST(PdfOutput, PageSizeFromHeightOrBothOrTheDpi) {
   box = pageOf(drawing, height);
   EXPECT_NEAR(box.width, 400.0 / 3 * kPointsPerMm, 0.01);
   OutputOptions dpi;
-  dpi.dpi = 72;  // one map pixel per point
+  dpi.dpi = 72;  // the PNG's resolution only: unsized, a map pixel is 1/96 in, 0.75 pt
   box = pageOf(drawing, dpi);
-  EXPECT_NEAR(box.width, 400, 0.01);
-  EXPECT_NEAR(box.height, 300, 0.01);
+  EXPECT_NEAR(box.width, 300, 0.01);
+  EXPECT_NEAR(box.height, 225, 0.01);
 }
 
 TEST(PdfOutput, PagesBeyondThePdfLimitAreRefused) {

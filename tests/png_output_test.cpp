@@ -5,6 +5,8 @@
 #include <OpenImageIO/imageio.h>
 #include <opencv2/imgproc.hpp>
 
+#include "compare/colour_difference.hpp"
+#include "io/image_input.hpp"
 #include "tests/drawing_fixtures.hpp"
 #include "util/error.hpp"
 
@@ -35,9 +37,9 @@ TEST_F(PngOutput, SizeIsPhysicalWidthTimesDpi) {
   writeDrawing(drawing, path, o);
   EXPECT_EQ(pngSize(path), cv::Size(600, 450));
   o.widthMm.reset();
-  o.dpi = 192;  // map pixels at 192 dpi on a page of the same inches as at 96 dpi? no: the page follows the dpi
+  o.dpi = 192;  // --dpi alone: the unsized drawing is the map's pixels at 96 dpi, drawn at 192 dpi
   writeDrawing(drawing, path, o);
-  EXPECT_EQ(pngSize(path), cv::Size(400, 300));
+  EXPECT_EQ(pngSize(path), cv::Size(800, 600));
   o.heightMm = 25.4;  // 1 in high at 192 dpi
   writeDrawing(drawing, path, o);
   EXPECT_EQ(pngSize(path), cv::Size(256, 192));
@@ -162,6 +164,46 @@ TEST(PngColour, InkLayersMixLikeInksOnPaper) {
   EXPECT_NEAR(centre[2], 1, 0.01);
   const float* corner = &rgb[0];
   EXPECT_NEAR(corner[0] + corner[1] + corner[2], 3, 0.01);  // paper
+}
+
+// A flat sRGB 120 patch (linear 0.188): the PNG's pixels are the sRGB encoding
+// of the light the drawing reflects, so its blurred linear reflectance is the
+// patch's. Cairo blending the encoded values gave 0.065 (ΔE2000 9.7 to 18.2).
+TEST(PngTone, FlatGreyReflectsThePatchsLightInLinearLight) {
+  const double reflectance = srgbToLinear(120 / 255.0f);
+  const ImportanceMap map = fixtures::constantMap(300, 300, static_cast<float>(1 - reflectance));
+  for (size_t count : {2000u, 6000u, 20000u}) {
+    const std::string path = fixtures::temporaryPath("grey120.png");
+    writeDrawing(fixtures::drawingOf(map, count, true), path, {});
+    cv::Mat light = fixtures::readLinearLight(path), seen;
+    ASSERT_EQ(light.type(), CV_32FC1) << "black ink makes a grey PNG";
+    const double sigma = 2 * std::sqrt(300.0 * 300 / static_cast<double>(count));  // two dot spacings
+    cv::GaussianBlur(light, seen, cv::Size(0, 0), sigma, sigma, cv::BORDER_REFLECT);
+    const double mean = cv::mean(seen)[0];
+    double worst = 0;
+    cv::minMaxLoc(cv::abs(seen - reflectance), nullptr, &worst);
+    const double dE = deltaE2000({mean, mean, mean}, {reflectance, reflectance, reflectance});
+    std::printf("%zu dots: mean linear %.4f (target %.4f), worst blurred pixel off by %.4f, dE2000 %.2f\n", count,
+                mean, reflectance, worst, dE);
+    EXPECT_NEAR(mean, reflectance, 0.02) << count << " dots";
+    EXPECT_LT(dE, 2.5) << count << " dots";
+  }
+}
+
+// One black dot covering half of a pixel's area: the pixel shows half the
+// light, sRGB 188, not the encoded half (128) that reads as linear 0.21.
+TEST(PngTone, HalfCoveredPixelIsHalfTheLight) {
+  Drawing d;
+  d.width = d.height = 1;
+  Layer& layer = d.layers.emplace_back();
+  layer.points = {{{-999.5, 0.5}, 1}};  // a huge dot whose edge is the pixel's vertical centre line
+  OutputOptions o;
+  o.styleOptions = {"radius=1000"};
+  const std::string path = fixtures::temporaryPath("half.png");
+  writeDrawing(d, path, o);
+  const cv::Mat light = fixtures::readLinearLight(path);
+  ASSERT_EQ(light.total(), 1u);
+  EXPECT_NEAR(light.at<float>(0, 0), 0.5, 0.01);
 }
 
 }  // namespace

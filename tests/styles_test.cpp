@@ -68,23 +68,22 @@ TEST(Styles, WithoutOverlapCompensationEveryShapeCarriesTheSameInk) {
         << info.name;
 }
 
-TEST(Styles, HighDynamicRangeMapsAreNormalisedByTheirMaximum) {
-  const ImportanceMap hdr = fixtures::photoLikeMap(100, 80);
-  ImportanceMap scaled = hdr;
-  scaled.values = cv::Mat(hdr.values * 6.0);  // a new buffer (assigning the expression would write into hdr's)
-  const Layer a = fixtures::sampledLayer(hdr, 400);
-  Layer b = a;
-  b.map = &scaled;
-  for (Stipple& s : b.points) s.importance *= 6;
-  ImportanceMap peakOne = hdr;
-  double peak = 0;
-  cv::minMaxLoc(hdr.values, nullptr, &peak);
-  peakOne.values = cv::Mat(hdr.values / peak);
-  Layer c = a;
-  c.map = &peakOne;
-  for (Stipple& s : c.points) s.importance /= static_cast<float>(peak);
-  const MarkLayer fromScaled = marksOf("dots", b, 100, 80), fromPeakOne = marksOf("dots", c, 100, 80);
-  for (size_t i = 0; i < a.points.size(); ++i) EXPECT_NEAR(fromScaled.marks[i].radius, fromPeakOne.marks[i].radius, 1e-6);
+// Importance above 1 (a filter's overshoot) is full darkness for the ink; the
+// points are denser there, so their marks are smaller, and the total ink is
+// ∫ min(I, 1): the tone elsewhere does not change (it was divided by the peak).
+TEST(Styles, ImportanceAboveOneIsFullDarknessForTheInk) {
+  ImportanceMap map = fixtures::photoLikeMap(200, 150);
+  map.values = cv::Mat(map.values * 2.0);  // 0.2 .. 1.9: half the map above 1
+  const Drawing drawing = fixtures::drawingOf(map, 3000);
+  const double ink = cv::sum(cv::min(map.values, 1.0f))[0];
+  EXPECT_NEAR(totalArea(marksOf("dots", drawing.layers[0], 200, 150, {"overlap=0"})), ink, 0.02 * ink);
+  const MarkLayer marks = marksOf("dots", drawing.layers[0], 200, 150, {"overlap=0"});
+  const double areaPerUnit = cv::sum(map.values)[0] / 3000;  // ∫I / N: the area at I <= 1
+  for (size_t i = 0; i < marks.marks.size(); ++i) {
+    const double importance = drawing.layers[0].points[i].importance;
+    const double area = kPi * marks.marks[i].radius * marks.marks[i].radius;
+    EXPECT_NEAR(area, areaPerUnit / std::max(importance, 1.0), 1e-6 * areaPerUnit) << "I = " << importance;
+  }
 }
 
 TEST(Styles, MinMaxRadiiFollowImportance) {

@@ -3,6 +3,7 @@
 // back with mean darkness close to g.
 #include <gtest/gtest.h>
 
+#include "io/importance_source.hpp"
 #include "tests/drawing_fixtures.hpp"
 
 namespace stipple {
@@ -59,6 +60,37 @@ TEST(ToneCalibration, DISABLED_PrintCoverageOfDots) {
       coverage += meanDarknessOfPng(path) / 2;
     }
     std::printf("%s x %.1f coverage %.4f\n", relaxed ? "relaxed" : "raw", x, coverage);
+  }
+}
+
+// Filters that overshoot 1 (unsharp, dog) keep the drawing's tone: its ink is
+// the clipped importance, min(I, 1), whatever the peak (the marks were divided
+// by the peak: unsharp=2 on a photo drew 0.56 instead of 0.80). Contrast,
+// levels and exposure clip at 1 themselves. The camera photo, 20000 dots.
+TEST(ToneReproduction, FiltersThatOvershootKeepTheClippedTone) {
+  const std::string photo = std::string(STIPPLE_SOURCE_DIR) + "/samples/camera.png";
+  const std::vector<std::string> chains[] = {{},
+                                             {"unsharp=2"},
+                                             {"unsharp=sigma:2,amount:0.3"},
+                                             {"unsharp=sigma:4,amount:3"},
+                                             {"dog"},
+                                             {"dog=gain:20"},
+                                             {"contrast=3"},
+                                             {"levels=black:0.2,white:0.6"},
+                                             {"exposure=-1"}};
+  for (const auto& chain : chains) {
+    ImportanceOptions options;
+    options.filters = chain;
+    const ImportanceMap map = loadImportance(photo, options).front();
+    double peak = 0;
+    cv::minMaxLoc(map.values, nullptr, &peak);
+    const double wanted = cv::mean(cv::min(map.values, 1.0f))[0];
+    const std::string path = fixtures::temporaryPath("overshoot.png");
+    writeDrawing(fixtures::drawingOf(map, 20000, true), path, {});
+    const double rendered = meanDarknessOfPng(path);
+    const std::string name = chain.empty() ? "no filter" : chain.front();
+    std::printf("%-28s peak %.2f: clipped darkness %.4f, drawn %.4f\n", name.c_str(), peak, wanted, rendered);
+    EXPECT_NEAR(rendered, wanted, 0.02) << name << " (peak " << peak << ")";
   }
 }
 

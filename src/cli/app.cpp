@@ -3,6 +3,10 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <OpenImageIO/oiioversion.h>
+#include <OpenImageIO/imageio.h>
+#include <cairo.h>
+#include <opencv2/core/utility.hpp>
 #include <atomic>
 #include <cmath>
 #include <filesystem>
@@ -18,6 +22,7 @@
 #include "cli/list_command.hpp"
 #include "cli/lut_command.hpp"
 #include "pipeline/stipple_job.hpp"
+#include "render/drawing.hpp"
 #include "util/error.hpp"
 #include "util/units.hpp"
 
@@ -66,7 +71,16 @@ Examples:
   stipple lut build -o table.txt               learn the relaxation table
 )";
 
+// The libraries as they run (the shared objects loaded, not the headers built against).
+std::string versionText() {
+  const int oiio = OIIO::openimageio_version();
+  return std::string("stipple ") + STIPPLE_VERSION + "\nOpenCV " + cv::getVersionString() + "\nOpenImageIO " +
+         std::to_string(oiio / 10000) + "." + std::to_string(oiio / 100 % 100) + "." + std::to_string(oiio % 100) +
+         "\nCairo " + cairo_version_string();
+}
+
 void addOptions(CLI::App& app, CommandLine& c) {
+  app.set_version_flag("--version", versionText, "Print the version of stipple and of its libraries");
   app.add_option("inputs", c.inputs, "Images to stipple (PNG, JPEG, TIFF, EXR, HDR, ...), or folders of them");
   app.add_option("-o,--output", c.output, "Output file (.svg .pdf .png .csv), a folder, or - for SVG on stdout")
       ->group("Output");
@@ -104,7 +118,7 @@ void addOptions(CLI::App& app, CommandLine& c) {
   app.add_option("--margin", c.margin, "Blank border with a unit (default 10mm with --page, else 0; without --page "
                                        "the sheet is the drawing plus the margins)")
       ->group("Output");
-  app.add_option("--dpi", c.dpi, "Resolution: PNG pixels per inch, and the size of a pixel of the input")
+  app.add_option("--dpi", c.dpi, "PNG pixels per inch, and the size of the px unit; an unsized drawing is the image's pixels at 96 dpi")
       ->check(CLI::PositiveNumber)
       ->group("Output");
   app.add_option("--style", c.style, "Drawing style NAME (dots, squares, ellipses, strokes, glyph; see 'stipple list "
@@ -135,7 +149,7 @@ void addOptions(CLI::App& app, CommandLine& c) {
 StippleJob jobFrom(CommandLine& c) {
   StippleJob job;
   job.importance.filters = c.filters;
-  if (c.gamma) job.importance.filters.push_back("gamma=" + std::to_string(*c.gamma));
+  if (c.gamma) job.importance.filters.push_back("gamma=" + shortNumber(*c.gamma));
   if (c.invert) job.importance.filters.push_back("invert");
   job.importance.colorMode = c.colorMode == "rgb" ? ColorMode::Rgb : c.colorMode == "cmyk" ? ColorMode::Cmyk
                                                                                           : ColorMode::Luminance;
@@ -161,6 +175,10 @@ std::vector<std::string> outputPaths(const CommandLine& c, const std::vector<Bat
   if (c.output == "-") throw UserError("-o - takes one input, not " + std::to_string(items.size()));
   if (!c.saveImportance.empty())  // every image would overwrite the one file
     throw UserError("--save-importance takes one input, not " + std::to_string(items.size()));
+  if (!c.output.empty() && !fs::is_directory(c.output) && c.output.back() != '/' && isSupportedOutput(c.output))
+    throw UserError("-o " + c.output + " names one file, but a batch run (" + std::to_string(items.size()) +
+                    " inputs) writes one drawing per input into a folder: give -o FOLDER/ --format " +
+                    fs::path(c.output).extension().string().substr(1));
   const fs::path dir = c.output.empty() ? fs::path(".") : fs::path(c.output);
   std::vector<std::string> paths;
   for (const BatchItem& item : items) {
@@ -185,8 +203,8 @@ void checkOutputs(const std::vector<BatchItem>& items, const std::vector<std::st
 
 void reportJob(const std::string& input, const std::string& output, const StippleReport& r, int verbosity) {
   if (verbosity <= 0) return;
-  std::cerr << input << " -> " << output << ": " << r.points << " points (magnitude " << r.magnitude << ", "
-            << r.dropped << " dropped by relaxation); load " << r.loadSeconds * 1e3 << " ms (peak memory "
+  std::cerr << input << " -> " << output << ": " << r.points << " points (magnitude " << r.magnitude << "; "
+            << describeRelaxationLosses(r) << "); load " << r.loadSeconds * 1e3 << " ms (peak memory "
             << std::lround(r.loadPeakMegabytes) << " MB), sample "
             << r.sampleSeconds * 1e3 << " ms, draw " << r.drawSeconds * 1e3 << " ms\n";
   if (r.importanceSteps.empty()) return;
@@ -205,6 +223,7 @@ int runStipple(CommandLine& c) {
   if (!c.shard.empty()) items = selectShard(items, c.shard);
   const std::vector<std::string> outputs = outputPaths(c, items, batch);
   checkOutputs(items, outputs);
+  checkOutput(outputs.front(), job.output);  // one format for all: refused once, before any work
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   const unsigned requested = c.threads ? c.threads : cores;
   // Images in parallel in batch runs; bands of one image's sampling otherwise.

@@ -14,6 +14,8 @@ namespace stipple {
 namespace {
 
 constexpr const char* kTableName = "penrose-table";
+constexpr const char* kTableSummary =
+    "Penrose sampling with the corrective-vector lookup table (section 6): the built-in table, or --lut FILE";
 
 ImportanceView viewOf(const cv::Mat& darkness) {
   return {darkness.ptr<float>(0), darkness.cols, darkness.rows, static_cast<std::ptrdiff_t>(darkness.step1())};
@@ -84,7 +86,7 @@ void addStippling(std::vector<CompareMethod>& methods, const CompareSettings& s)
                      [](const MethodInput& in) { return stippleOutput(penrosePoints(in)); }});
   if (s.table) {
     const CorrectionTable* table = s.table;
-    methods.push_back({kTableName, "Penrose sampling with the corrective-vector lookup table (section 6)",
+    methods.push_back({kTableName, kTableSummary,
                        MethodFamily::Stippling, "correction=table bins=" + std::to_string(table->importanceBins),
                        [table](const MethodInput& in) { return stippleOutput(correctedPenrosePoints(in, *table), true); }});
   }
@@ -144,7 +146,7 @@ std::vector<MethodSummary> compareMethodCatalogue() {
   for (const CompareMethod& m : compareMethods({})) {
     catalogue.push_back({m.name, m.summary});
     if (m.name == "penrose")
-      catalogue.push_back({kTableName, "Penrose sampling with the corrective-vector lookup table (needs --lut FILE)"});
+      catalogue.push_back({kTableName, kTableSummary});
   }
   return catalogue;
 }

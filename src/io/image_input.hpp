@@ -63,6 +63,8 @@ LinearImage readLinearImage(const std::string& path, const ReadOptions& options 
 
 // The sRGB transfer function, decoded (IEC 61966-2-1).
 float srgbToLinear(float encoded);
+// Its inverse, for linear light clamped to [0, 1]: what a PNG stores.
+double linearToSrgb(double linear);
 
 // Rotates/flips `pixels` from file order to display order for EXIF orientation 1-8.
 cv::Mat orientedForDisplay(const cv::Mat& pixels, int orientation);

@@ -85,7 +85,7 @@ void addAutomaticToneMapping(ChainPlan& plan, const LinearImage& image, const st
   FilterStep step = parseFilterSpec("tonemap=reinhard");
   step.spec += " (automatic: HDR input)";
   plan.light.insert(plan.light.begin(), std::move(step));
-  report.warnings.push_back(path + ": high dynamic range (values up to " + std::to_string(image.peak) +
+  report.warnings.push_back(path + ": high dynamic range (values up to " + shortNumber(static_cast<float>(image.peak)) +
                             "), tone mapped with tonemap=reinhard; name a tonemap or exposure filter, or "
                             "'none', to choose");
 }

@@ -35,6 +35,7 @@ std::vector<Sample> samplesOfCount(const MaxPyramid& pyramid, const ImportanceMa
   CorrectedSet set = sampleCountCorrected(pyramid, count, map.domain, job.correction, job.samplerThreads);
   report.magnitude = set.magnitude;
   report.dropped += set.dropped;
+  report.countKept = true;
   if (!set.samples.empty() && set.samples.size() < count)  // none at all has its own message
     report.warnings.push_back("the importance map gives only " + std::to_string(set.samples.size()) +
                               " points, not " + std::to_string(count));
@@ -64,8 +65,15 @@ void saveImportanceMaps(const std::vector<ImportanceMap>& maps, const std::strin
 
 }  // namespace
 
+std::string describeRelaxationLosses(const StippleReport& r) {
+  if (r.dropped == 0) return "relaxation moved no point out of the image";
+  const std::string n = std::to_string(r.dropped);
+  return "relaxation moved " + n + " points out of the image; " +
+         (r.countKept ? "the next " + n + " samples in rank took their place" : "they are left out");
+}
+
 StippleReport runStippleJob(const std::string& input, const std::string& output, const StippleJob& job) {
-  if (!isSupportedOutput(output)) throw UserError(output + ": unknown output format (use .svg, .pdf, .png or .csv)");
+  checkOutput(output, job.output);
   checkStyle(job.output);  // before the image is loaded and sampled
   if (!job.saveImportancePath.empty()) importanceFileType(job.saveImportancePath);  // refused before any work
   StippleReport report;
@@ -86,7 +94,8 @@ StippleReport runStippleJob(const std::string& input, const std::string& output,
   drawing.invert = job.invert;
   for (const ImportanceMap& map : maps) drawing.layers.push_back(sampleLayer(map, job, report));
   report.sampleSeconds = secondsSince(start);
-  if (report.points == 0) report.warnings.push_back(input + ": importance is zero everywhere: no points");
+  const bool askedForNone = !job.magnitude && job.points == size_t{0};
+  if (report.points == 0 && !askedForNone) report.warnings.push_back(input + ": importance is zero everywhere: no points");
 
   start = std::chrono::steady_clock::now();
   const DrawingReport drawn = writeDrawing(drawing, output, job.output);

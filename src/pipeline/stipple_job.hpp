@@ -29,7 +29,8 @@ inline constexpr size_t kDefaultPoints = 20000;
 
 struct StippleReport {
   size_t points = 0;
-  size_t dropped = 0;
+  size_t dropped = 0;       // moved out of the image by the relaxation table
+  bool countKept = false;   // -n: samples next in rank replaced the dropped ones
   double magnitude = 0;
   double loadSeconds = 0, sampleSeconds = 0, drawSeconds = 0;
   double loadPeakMegabytes = 0;  // the process's peak resident memory once the map is loaded and filtered
@@ -37,6 +38,10 @@ struct StippleReport {
   std::vector<std::string> importanceSteps;  // the decoding, then each filter run, in order
   std::vector<std::string> notes;  // reported unless --quiet (e.g. the plotter's pen-up travel)
 };
+
+// What the relaxation did at the border, for -v: "relaxation moved 57 points out
+// of the image; the next 57 samples took their place" (the count stays exact).
+std::string describeRelaxationLosses(const StippleReport& report);
 
 StippleReport runStippleJob(const std::string& input, const std::string& output, const StippleJob& job);
 

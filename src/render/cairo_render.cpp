@@ -2,13 +2,16 @@
 #include <cairo-pdf.h>
 #include <cairo.h>
 
-#include <algorithm>
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <memory>
 #include <cstdint>
 #include <vector>
 
+#include "io/image_input.hpp"
 #include "render/scene.hpp"
 #include "util/error.hpp"
 
@@ -143,27 +146,88 @@ bool isGrey(const Scene& scene) {
   });
 }
 
+// One layer's ink coverage (alpha in [0, 255]) at the PNG's resolution. Cairo's
+// coverage is geometric, so it is linear in light; blending is done afterwards.
+struct CoverageMask {
+  cairo_surface_t* surface;
+  explicit CoverageMask(int w, int h) : surface(cairo_image_surface_create(CAIRO_FORMAT_A8, w, h)) {}
+  ~CoverageMask() { cairo_surface_destroy(surface); }
+  CoverageMask(const CoverageMask&) = delete;
+  CoverageMask& operator=(const CoverageMask&) = delete;
+  const unsigned char* row(int y) const {
+    return cairo_image_surface_get_data(surface) + static_cast<size_t>(y) * cairo_image_surface_get_stride(surface);
+  }
+};
+
+void drawLayerCoverage(CoverageMask& mask, const Scene& scene, size_t i, double dpi, const std::string& path) {
+  check(cairo_surface_status(mask.surface), path);
+  cairo_t* cr = cairo_create(mask.surface);
+  cairo_set_antialias(cr, CAIRO_ANTIALIAS_GOOD);
+  placeOnPage(cr, scene.page, dpi / 25.4);
+  if (scene.plotter) drawPenLayer(cr, scene, scene.pen[i]);
+  else drawMarkLayer(cr, scene.layers[i], Surface::Raster);
+  cairo_destroy(cr);
+  cairo_surface_flush(mask.surface);
+}
+
+// Linear light -> 8-bit sRGB through a table fine enough for the darkest steps
+// (1/65535 in linear light is 0.05 of a code value).
+class SrgbEncoder {
+ public:
+  SrgbEncoder() : table_(65536) {
+    for (size_t i = 0; i < table_.size(); ++i)
+      table_[i] = static_cast<unsigned char>(std::lround(255 * linearToSrgb(static_cast<double>(i) / 65535)));
+  }
+  unsigned char operator()(float linear) const {
+    return table_[static_cast<size_t>(std::lround(std::clamp(linear, 0.0f, 1.0f) * 65535))];
+  }
+
+ private:
+  std::vector<unsigned char> table_;
+};
+
+// The light each pixel sends back, composed in linear light. On paper, a layer
+// with coverage a of an ink of linear reflectance r keeps 1 − a(1 − r) of the
+// light, and layers multiply (inks on paper); on black paper the complement
+// inks emit a·c and lights combine as 1 − Π(1 − a·c) (screen).
+std::vector<unsigned char> composedPixels(const Scene& scene, const std::vector<std::unique_ptr<CoverageMask>>& masks,
+                                          int w, int h, int channels) {
+  // factor[layer][channel][alpha]: the fraction of light (or darkness, inverted) the layer keeps
+  std::vector<std::array<std::array<float, 256>, 3>> factor(scene.layers.size());
+  for (size_t i = 0; i < scene.layers.size(); ++i) {
+    const RGB ink = scene.inkOf(scene.layers[i]);
+    const double inkRgb[3] = {ink.r, ink.g, ink.b};
+    for (int c = 0; c < 3; ++c) {
+      const double linear = srgbToLinear(static_cast<float>(inkRgb[c]));
+      for (int a = 0; a < 256; ++a)
+        factor[i][c][a] = static_cast<float>(1 - a / 255.0 * (scene.invert ? linear : 1 - linear));
+    }
+  }
+  static const SrgbEncoder encode;
+  std::vector<unsigned char> pixels(static_cast<size_t>(w) * h * channels);
+  std::vector<const unsigned char*> rows(masks.size());
+  for (int y = 0; y < h; ++y) {
+    for (size_t i = 0; i < masks.size(); ++i) rows[i] = masks[i]->row(y);
+    unsigned char* out = &pixels[static_cast<size_t>(y) * w * channels];
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < channels; ++c) {
+        float kept = 1;
+        for (size_t i = 0; i < masks.size(); ++i) kept *= factor[i][c][rows[i][x]];
+        *out++ = encode(scene.invert ? 1 - kept : kept);
+      }
+  }
+  return pixels;
+}
+
 // Through OpenImageIO rather than cairo_surface_write_to_png, for the zlib
 // level and grey files: stipples are noise to a compressor, and level 2 wrote
 // the camera gallery image 20% smaller than Cairo's writer and in less time
 // (levels 4 and 6 were larger still, measured 2026-12).
-void writePngFile(cairo_surface_t* surface, const std::string& path, bool grey) {
-  cairo_surface_flush(surface);
-  const int w = cairo_image_surface_get_width(surface), h = cairo_image_surface_get_height(surface);
-  const int stride = cairo_image_surface_get_stride(surface);
-  const unsigned char* data = cairo_image_surface_get_data(surface);
-  const int channels = grey ? 1 : 3;
-  std::vector<unsigned char> pixels(static_cast<size_t>(w) * h * channels);
-  for (int y = 0; y < h; ++y) {
-    const uint32_t* row = reinterpret_cast<const uint32_t*>(data + static_cast<size_t>(y) * stride);
-    unsigned char* out = &pixels[static_cast<size_t>(y) * w * channels];
-    for (int x = 0; x < w; ++x) {  // CAIRO_FORMAT_RGB24: native-endian 0x00RRGGBB
-      for (int c = 0; c < channels; ++c) *out++ = static_cast<unsigned char>(row[x] >> (16 - 8 * c));
-    }
-  }
+void writePngFile(const std::vector<unsigned char>& pixels, int w, int h, int channels, const std::string& path) {
   auto file = OIIO::ImageOutput::create(path);
   OIIO::ImageSpec spec(w, h, channels, OIIO::TypeDesc::UINT8);
   spec.attribute("png:compressionLevel", 2);
+  spec.attribute("oiio:ColorSpace", "sRGB");
   if (!file || !file->open(path, spec) || !file->write_image(OIIO::TypeDesc::UINT8, pixels.data()) || !file->close())
     throw UserError(path + ": cannot write PNG" + (file ? " (" + file->geterror() + ")" : ""));
 }
@@ -206,21 +270,19 @@ void writePng(const Scene& scene, const std::string& path, double dpi) {
   const int w = std::max(1, static_cast<int>(std::lround(scene.page.widthMm / 25.4 * dpi)));
   const int h = std::max(1, static_cast<int>(std::lround(scene.page.heightMm / 25.4 * dpi)));
   constexpr int kCairoLimit = 32767;  // pixels per side of a Cairo image surface
-  // 2^28 pixels: 1 GiB of surface plus the copy handed to the PNG writer.
+  // 2^28 pixels: a byte of coverage per layer and pixel plus the pixels handed to the PNG writer.
   constexpr double kMaxPixels = 268435456;
   if (w > kCairoLimit || h > kCairoLimit || static_cast<double>(w) * h > kMaxPixels)
     throw UserError(path + ": a PNG of " + std::to_string(w) + " x " + std::to_string(h) +
                     " pixels is too large (at most 32767 a side and 268 million in all): lower --dpi or the "
                     "size, or write PDF or SVG");
-  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
-  check(cairo_surface_status(surface), path);
-  cairo_t* cr = cairo_create(surface);
-  cairo_set_antialias(cr, CAIRO_ANTIALIAS_GOOD);
-  placeOnPage(cr, scene.page, dpi / 25.4);
-  drawScene(cr, scene, Surface::Raster);
-  cairo_destroy(cr);
-  writePngFile(surface, path, isGrey(scene));
-  cairo_surface_destroy(surface);
+  std::vector<std::unique_ptr<CoverageMask>> masks;
+  for (size_t i = 0; i < scene.layers.size(); ++i) {
+    masks.push_back(std::make_unique<CoverageMask>(w, h));
+    drawLayerCoverage(*masks.back(), scene, i, dpi, path);
+  }
+  const int channels = isGrey(scene) ? 1 : 3;
+  writePngFile(composedPixels(scene, masks, w, h, channels), w, h, channels, path);
 }
 
 }  // namespace stipple

@@ -135,9 +135,16 @@ void checkStyle(const OutputOptions& o) {
   if (!options.text("ink").empty()) parseInk(options.text("ink"));
 }
 
+void checkOutput(const std::string& path, const OutputOptions& o) {
+  if (!formatFor(path)) throw UserError(path + ": unknown output format (use .svg, .pdf, .png or .csv)");
+  if (o.plotter && extensionOf(path) == ".csv")
+    throw UserError(path + ": --plotter draws pen paths, which a CSV of dot centres and radii cannot hold: "
+                    "write .svg (or .pdf, .png)");
+}
+
 DrawingReport writeDrawing(const Drawing& d, const std::string& path, const OutputOptions& o) {
+  checkOutput(path, o);
   const OutputFormat* format = formatFor(path);
-  if (!format) throw UserError(path + ": unknown output format (use .svg, .pdf, .png or .csv)");
   Scene scene = styledScene(d, o);
   DrawingReport report;
   for (const MarkLayer& layer : scene.layers) report.marks += layer.marks.size();

@@ -35,7 +35,8 @@ Layer rasterLayer(const cv::Mat& dots, const ImportanceMap* map);
 // Physical size and format of the output. The drawing keeps the map's aspect:
 // widthMm and/or heightMm size it (both: fitted into that box); without them
 // it fills the page inside the margins, or, without a page, is the map's
-// pixels at `dpi`. With a page, a drawing that does not fit inside the
+// pixels at 96 dpi (kUnsizedDpi). `dpi` is the PNG's resolution (raised
+// when the marks would be smaller than its pixels, see DrawingReport). With a page, a drawing that does not fit inside the
 // margins is an error; without one, the sheet is the drawing plus the margins.
 // The drawing is centred on the sheet.
 struct OutputOptions {
@@ -50,6 +51,7 @@ struct OutputOptions {
 };
 
 inline constexpr double kDefaultMarginMm = 10;
+inline constexpr double kUnsizedDpi = 96;
 
 // Pen-up travel of the plotter order, from the sheet's top-left corner and back,
 // before (the sampler's order) and after optimisation.
@@ -84,5 +86,9 @@ void checkStyle(const OutputOptions& options);
 
 // The output formats writeDrawing accepts, for early checks of -o.
 bool isSupportedOutput(const std::string& path);
+
+// Throws UserError for an output writeDrawing would refuse: an unknown
+// format, or --plotter with a CSV (which has no paths).
+void checkOutput(const std::string& path, const OutputOptions& options);
 
 }  // namespace stipple

@@ -1,5 +1,5 @@
-// The drawing on the sheet: its size from --width/--height, the page or the
-// dpi, fitted (aspect kept) and centred; a drawing larger than the page's
+// The drawing on the sheet: its size from --width/--height, the page, or the
+// map's pixels at 96 dpi, fitted (aspect kept) and centred; a drawing larger than the page's
 // area inside the margins is refused rather than cropped.
 #include <cmath>
 #include <cstdio>
@@ -64,7 +64,8 @@ Page pageFor(int width, int height, const OutputOptions& o) {
       throw UserError("the drawing (" + mm(drawing) + ") does not fit inside the margins of the " + mm(sheet) +
                       " page (" + mm(area) + "): lower --width/--height or --margin");
   } else {
-    box = askedBox(width, height, o, {width / o.dpi * 25.4, height / o.dpi * 25.4});
+    // Unsized, the drawing is the map's pixels at 96 dpi (CSS pixels); --dpi is the PNG's resolution.
+    box = askedBox(width, height, o, {width / kUnsizedDpi * 25.4, height / kUnsizedDpi * 25.4});
     sheet = {box.width + 2 * margin, box.height + 2 * margin};
   }
   const double scale = std::min(box.width / width, box.height / height);

@@ -28,7 +28,7 @@ void calibrateTone(MarkLayer& marks, const Layer& layer, int width, int height, 
   // A few mark spacings: the scale at which the eye sees tone rather than marks.
   const double spacing = std::sqrt(static_cast<double>(width) * height / static_cast<double>(marks.marks.size()));
   const double sigma = std::clamp(2 * spacing, 1.0, 50.0);
-  const cv::Mat wanted = eyeFiltered(cv::min(layer.map->values / importanceScale(layer), 1.0), sigma);
+  const cv::Mat wanted = eyeFiltered(cv::min(layer.map->values, 1.0), sigma);  // inkDarkness
   for (int round = 0; round < rounds; ++round) {
     const cv::Mat seen = eyeFiltered(coverageOf(marks, width, height), sigma);
     for (Mark& m : marks.marks) {

@@ -1,4 +1,5 @@
 #pragma once
+#include <charconv>
 #include <stdexcept>
 #include <string>
 
@@ -13,5 +14,15 @@ struct UserError : std::runtime_error {
 // A library's message cut to its first line (OpenCV's and libpng's run over several),
 // so that errors stay one line.
 inline std::string firstLine(const std::string& message) { return message.substr(0, message.find('\n')); }
+
+// A number as a message shows it: the shortest text that reads back as the
+// same value ("1", "50", "0.3", "1e-07"), not std::to_string's "1.000000";
+// a float (a pixel value) reads back as that float.
+template <typename Number>
+std::string shortNumber(Number value) {
+  char text[32];
+  const auto result = std::to_chars(text, text + sizeof text, value);
+  return std::string(text, result.ptr);
+}
 
 }  // namespace stipple
