@@ -71,6 +71,7 @@ TEST_F(PngOutput, MarginsWithoutAPageAddToTheDrawing) {
 }
 
 TEST_F(PngOutput, HugeImagesAreRefusedBeforeAnythingIsWritten) {
+  std::filesystem::remove(path);  // another test of this process may have written it
   OutputOptions o;
   o.widthMm = 1000;
   o.dpi = 1200;  // 47244 px: wider than a Cairo surface

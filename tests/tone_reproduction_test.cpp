@@ -3,6 +3,7 @@
 // back with mean darkness close to g.
 #include <gtest/gtest.h>
 
+#include "io/image_input.hpp"
 #include "io/importance_source.hpp"
 #include "tests/drawing_fixtures.hpp"
 
@@ -60,6 +61,27 @@ TEST(ToneCalibration, DISABLED_PrintCoverageOfDots) {
       coverage += meanDarknessOfPng(path) / 2;
     }
     std::printf("%s x %.1f coverage %.4f\n", relaxed ? "relaxed" : "raw", x, coverage);
+  }
+}
+
+// From 10^3 to 10^6 dots on a 512^2 image (10^6: four dots a pixel, radius
+// 0.3 px) the default PNG, read in linear light as a viewer shows it, keeps the
+// tone of a flat sRGB 120 patch: sub-pixel dots are drawn with subpixels (they
+// lost ink: linear 0.28 for 0.19 at 10^6).
+TEST(ToneReproduction, PngKeepsTheToneFromAThousandToAMillionDots) {
+  const double reflectance = srgbToLinear(120 / 255.0f);
+  const ImportanceMap map = fixtures::constantMap(512, 512, static_cast<float>(1 - reflectance));
+  for (size_t count : {1000u, 10000u, 100000u, 1000000u}) {
+    const std::string path = fixtures::temporaryPath("million.png");
+    writeDrawing(fixtures::drawingOf(map, count, true), path, {});
+    const cv::Mat light = fixtures::readLinearLight(path);
+    ASSERT_EQ(light.size(), cv::Size(512, 512)) << "the PNG keeps its size";
+    cv::Mat seen;
+    const double sigma = std::max(2.0, 2 * std::sqrt(512.0 * 512 / static_cast<double>(count)));
+    cv::GaussianBlur(light, seen, cv::Size(0, 0), sigma, sigma, cv::BORDER_REFLECT);
+    const double mean = cv::mean(seen)[0];
+    std::printf("%zu dots: blurred linear reflectance %.4f (target %.4f)\n", count, mean, reflectance);
+    EXPECT_NEAR(mean, reflectance, 0.02) << count << " dots";
   }
 }
 

@@ -190,8 +190,10 @@ class SrgbEncoder {
 // with coverage a of an ink of linear reflectance r keeps 1 − a(1 − r) of the
 // light, and layers multiply (inks on paper); on black paper the complement
 // inks emit a·c and lights combine as 1 − Π(1 − a·c) (screen).
+// The masks are k times the PNG's size each way: a PNG pixel is the mean light
+// of its k x k subpixels, as a viewer's eye averages it.
 std::vector<unsigned char> composedPixels(const Scene& scene, const std::vector<std::unique_ptr<CoverageMask>>& masks,
-                                          int w, int h, int channels) {
+                                          int w, int h, int channels, int k) {
   // factor[layer][channel][alpha]: the fraction of light (or darkness, inverted) the layer keeps
   std::vector<std::array<std::array<float, 256>, 3>> factor(scene.layers.size());
   for (size_t i = 0; i < scene.layers.size(); ++i) {
@@ -206,17 +208,41 @@ std::vector<unsigned char> composedPixels(const Scene& scene, const std::vector<
   static const SrgbEncoder encode;
   std::vector<unsigned char> pixels(static_cast<size_t>(w) * h * channels);
   std::vector<const unsigned char*> rows(masks.size());
+  std::vector<float> light(static_cast<size_t>(w) * channels);
+  const float perSubpixel = 1.0f / static_cast<float>(k * k);
   for (int y = 0; y < h; ++y) {
-    for (size_t i = 0; i < masks.size(); ++i) rows[i] = masks[i]->row(y);
+    std::fill(light.begin(), light.end(), 0.0f);
+    for (int sy = 0; sy < k; ++sy) {
+      for (size_t i = 0; i < masks.size(); ++i) rows[i] = masks[i]->row(y * k + sy);
+      for (int x = 0; x < w * k; ++x)
+        for (int c = 0; c < channels; ++c) {
+          float kept = 1;
+          for (size_t i = 0; i < masks.size(); ++i) kept *= factor[i][c][rows[i][x]];
+          light[static_cast<size_t>(x / k) * channels + c] += kept * perSubpixel;
+        }
+    }
     unsigned char* out = &pixels[static_cast<size_t>(y) * w * channels];
-    for (int x = 0; x < w; ++x)
-      for (int c = 0; c < channels; ++c) {
-        float kept = 1;
-        for (size_t i = 0; i < masks.size(); ++i) kept *= factor[i][c][rows[i][x]];
-        *out++ = encode(scene.invert ? 1 - kept : kept);
-      }
+    for (const float kept : light) *out++ = encode(scene.invert ? 1 - kept : kept);
   }
   return pixels;
+}
+
+// Marks smaller than a pixel lose ink to Cairo's antialiasing (flattened arcs,
+// partly covered pixels of neighbouring fills combined as if independent):
+// 10^6 dots on a 512^2 image drew linear 0.28 for 0.19. They are drawn with
+// subpixels instead, as many as give the mean mark a radius of 1.8 subpixels
+// (measured: within 0.002 of the target then), at most 8 x 8, within the pixel limit.
+int subpixelsPerPixel(const Scene& scene, double dpi, int w, int h, double maxPixels, int maxSide) {
+  double radiusSum = 0;
+  size_t marks = 0;
+  for (const MarkLayer& layer : scene.layers)
+    for (const Mark& m : layer.marks) radiusSum += std::sqrt(markArea(layer, m) / kPi), ++marks;
+  if (marks == 0) return 1;
+  const double pixelsPerMapPixel = scene.page.mmPerPixel() / 25.4 * dpi;
+  const double radius = (scene.plotter ? scene.penWidth / 2 : radiusSum / static_cast<double>(marks)) * pixelsPerMapPixel;
+  int k = std::clamp(static_cast<int>(std::ceil(1.8 / std::max(radius, 1e-9))), 1, 8);
+  while (k > 1 && (static_cast<double>(w) * h * k * k > maxPixels || std::max(w, h) * k > maxSide)) --k;
+  return k;
 }
 
 // Through OpenImageIO rather than cairo_surface_write_to_png, for the zlib
@@ -276,13 +302,14 @@ void writePng(const Scene& scene, const std::string& path, double dpi) {
     throw UserError(path + ": a PNG of " + std::to_string(w) + " x " + std::to_string(h) +
                     " pixels is too large (at most 32767 a side and 268 million in all): lower --dpi or the "
                     "size, or write PDF or SVG");
+  const int k = subpixelsPerPixel(scene, dpi, w, h, kMaxPixels, kCairoLimit);
   std::vector<std::unique_ptr<CoverageMask>> masks;
   for (size_t i = 0; i < scene.layers.size(); ++i) {
-    masks.push_back(std::make_unique<CoverageMask>(w, h));
-    drawLayerCoverage(*masks.back(), scene, i, dpi, path);
+    masks.push_back(std::make_unique<CoverageMask>(w * k, h * k));
+    drawLayerCoverage(*masks.back(), scene, i, dpi * k, path);
   }
   const int channels = isGrey(scene) ? 1 : 3;
-  writePngFile(composedPixels(scene, masks, w, h, channels), w, h, channels, path);
+  writePngFile(composedPixels(scene, masks, w, h, channels, k), w, h, channels, path);
 }
 
 }  // namespace stipple
