@@ -423,5 +423,28 @@ INSTANTIATE_TEST_SUITE_P(Importance, CropInvariance,
                          ::testing::Values(CropCase{{}, 16, 8, 32, 24}, CropCase{{"resize=0.5"}, 8, 4, 16, 12},
                                            CropCase{{"resize=2", "blur=1"}, 40, 20, 50, 40}));
 
+// --tone perceptual takes the pixel values as they are: a mid-grey photo (sRGB
+// 0.45) gets 55 % ink instead of 1 - its linear light (83 %); colour channels too.
+TEST(ImportanceSource, PerceptualToneIsOneMinusTheSrgbValue) {
+  TempDir dir;
+  const std::vector<float> encoded{0.0f, 0.2f, 0.45f, 0.7f, 1.0f, 0.45f, 0.3f, 0.9f};
+  std::vector<float> rgb;
+  for (float v : encoded) rgb.insert(rgb.end(), {v, v, v});
+  writeImage(dir.file("grey.png"), 4, 2, 3, OIIO::TypeDesc::UINT16, rgb);
+  ImportanceOptions options;
+  options.tone = Tone::Perceptual;
+  const cv::Mat perceptual = loadImportance(dir.file("grey.png"), options).front().values;
+  const cv::Mat linear = load(dir.file("grey.png")).front().values;
+  for (int i = 0; i < 8; ++i) {
+    EXPECT_NEAR(perceptual.at<float>(i / 4, i % 4), 1 - encoded[i], 1e-3) << "pixel " << i;
+    EXPECT_NEAR(linear.at<float>(i / 4, i % 4), 1 - srgbToLinear(encoded[i]), 1e-3) << "pixel " << i;
+  }
+  EXPECT_NEAR(linear.at<float>(0, 2), 0.83, 0.01);
+  options.colorMode = ColorMode::Rgb;
+  const std::vector<ImportanceMap> inks = loadImportance(dir.file("grey.png"), options);
+  ASSERT_EQ(inks.size(), 3u);
+  for (const ImportanceMap& ink : inks) EXPECT_NEAR(ink.values.at<float>(0, 2), 0.55, 1e-3) << ink.name;
+}
+
 }  // namespace
 }  // namespace stipple

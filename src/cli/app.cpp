@@ -45,6 +45,7 @@ struct CommandLine {
   bool invert = false;
   std::optional<double> gamma;
   std::string colorMode = "luminance";
+  std::string tone = "linear";
   std::string inputTransfer = "auto";
   std::string width, height, page, margin;
   double dpi = 96;
@@ -103,6 +104,10 @@ void addOptions(CLI::App& app, CommandLine& c) {
   app.add_option("--color", c.colorMode, "luminance, rgb (cyan/magenta/yellow layers) or cmyk")
       ->check(CLI::IsMember({"luminance", "rgb", "cmyk"}))
       ->group("Importance");
+  app.add_option("--tone", c.tone, "linear: darkness = 1 - linear light, as ink reflects it (default); perceptual: "
+                                   "1 - the sRGB pixel value, lighter mid-tones (the StippleGen look)")
+      ->check(CLI::IsMember({"linear", "perceptual"}))
+      ->group("Importance");
   app.add_option("--input-transfer", c.inputTransfer,
                  "What 8/16-bit files encode: auto (the file's own tag, else sRGB), srgb, linear, or a gamma "
                  "such as 2.2; for linear scans in TIFF, which cannot say so (float files are always linear)")
@@ -153,6 +158,7 @@ StippleJob jobFrom(CommandLine& c) {
   if (c.invert) job.importance.filters.push_back("invert");
   job.importance.colorMode = c.colorMode == "rgb" ? ColorMode::Rgb : c.colorMode == "cmyk" ? ColorMode::Cmyk
                                                                                           : ColorMode::Luminance;
+  job.importance.tone = c.tone == "perceptual" ? Tone::Perceptual : Tone::Linear;
   job.importance.transfer = parseInputTransfer(c.inputTransfer);
   job.points = c.points;
   job.magnitude = c.magnitude;

@@ -104,9 +104,11 @@ void runSteps(const std::vector<FilterStep>& steps, FilterImage& image, const st
   }
 }
 
-// Darkness of one channel of light, in place: 1 - clamp(light, 0, 1).
-cv::Mat darknessOf(cv::Mat light) {
+// Darkness of one channel of light, in place: 1 - clamp(light, 0, 1), or for
+// Tone::Perceptual 1 - its sRGB encoding.
+cv::Mat darknessOf(cv::Mat light, Tone tone) {
   clampValues(light, 0, 1);
+  if (tone == Tone::Perceptual) light.forEach<float>([](float& v, const int*) { v = static_cast<float>(linearToSrgb(v)); });
   cv::subtract(1.0, light, light);
   return light;
 }
@@ -128,27 +130,27 @@ std::vector<cv::Mat> colourChannels(const cv::Mat& light) {
 }
 
 // Full under-colour removal: black takes the grey part, the colour inks the rest.
-std::vector<ImportanceMap> cmykMaps(const cv::Mat& light, const SamplingDomain& domain) {
+std::vector<ImportanceMap> cmykMaps(const cv::Mat& light, const SamplingDomain& domain, Tone tone) {
   std::vector<cv::Mat> ink = colourChannels(light);
-  for (cv::Mat& channel : ink) channel = darknessOf(channel);
+  for (cv::Mat& channel : ink) channel = darknessOf(channel, tone);
   cv::Mat black = cv::min(cv::min(ink[0], ink[1]), ink[2]);
   for (cv::Mat& channel : ink) channel -= black;
   return {inkMap(ink[0], domain, "cyan", 0, 1, 1), inkMap(ink[1], domain, "magenta", 1, 0, 1),
           inkMap(ink[2], domain, "yellow", 1, 1, 0), inkMap(black, domain, "black", 0, 0, 0)};
 }
 
-std::vector<ImportanceMap> darknessMaps(const FilterImage& light, ColorMode mode) {
-  if (mode == ColorMode::Cmyk) return cmykMaps(light.pixels, light.domain);
+std::vector<ImportanceMap> darknessMaps(const FilterImage& light, ColorMode mode, Tone tone) {
+  if (mode == ColorMode::Cmyk) return cmykMaps(light.pixels, light.domain, tone);
   if (mode == ColorMode::Rgb) {
     std::vector<cv::Mat> ink = colourChannels(light.pixels);
-    return {inkMap(darknessOf(ink[0]), light.domain, "cyan", 0, 1, 1),
-            inkMap(darknessOf(ink[1]), light.domain, "magenta", 1, 0, 1),
-            inkMap(darknessOf(ink[2]), light.domain, "yellow", 1, 1, 0)};
+    return {inkMap(darknessOf(ink[0], tone), light.domain, "cyan", 0, 1, 1),
+            inkMap(darknessOf(ink[1], tone), light.domain, "magenta", 1, 0, 1),
+            inkMap(darknessOf(ink[2], tone), light.domain, "yellow", 1, 1, 0)};
   }
   cv::Mat luminance = light.pixels;
   if (luminance.channels() == 3)
     cv::transform(luminance, luminance, cv::Matx13f(kRec709Weights[0], kRec709Weights[1], kRec709Weights[2]));
-  return {inkMap(darknessOf(luminance), light.domain, "ink", 0, 0, 0)};
+  return {inkMap(darknessOf(luminance, tone), light.domain, "ink", 0, 0, 0)};
 }
 
 // The sampler's precondition: finite and >= 0. Filters keep it; this is the last guard.
@@ -183,7 +185,8 @@ std::vector<ImportanceMap> loadImportance(const std::string& path, const Importa
     plan.light.erase(plan.light.begin());
   }
   runSteps(plan.light, light, path, &r.steps);
-  std::vector<ImportanceMap> maps = darknessMaps(light, options.colorMode);
+  std::vector<ImportanceMap> maps = darknessMaps(light, options.colorMode, options.tone);
+  if (options.tone == Tone::Perceptual) r.steps.push_back("darkness 1 - sRGB value (--tone perceptual)");
   light.pixels.release();
   for (size_t i = 0; i < maps.size(); ++i) {
     FilterImage layer{maps[i].values, maps[i].domain};

@@ -11,11 +11,17 @@ namespace stipple {
 
 enum class ColorMode { Luminance, Rgb, Cmyk };
 
+// Darkness from light: Linear, 1 - linear light (what ink on paper reflects:
+// a mid-grey photo, sRGB 0.45, gets 83 % ink); Perceptual, 1 - the sRGB-encoded
+// value (the pixel values as they are, as StippleGen uses them: 55 % ink there).
+enum class Tone { Linear, Perceptual };
+
 struct ImportanceOptions {
   // Filter specs in the order given, e.g. {"tonemap=reinhard", "gamma=1.8"}.
   // {"none"} turns every default step off: importance = 1 - linear luminance exactly.
   std::vector<std::string> filters;
   ColorMode colorMode = ColorMode::Luminance;
+  Tone tone = Tone::Linear;  // --tone
   InputTransfer transfer;  // what 8/16-bit files encode (--input-transfer)
 };
 
