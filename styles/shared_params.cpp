@@ -22,7 +22,7 @@ std::vector<ParamSpec> withSharedParams(std::vector<ParamSpec> own, const std::s
       {"ink", "colour of a one-layer drawing: #rrggbb or a name (black, red, ...); default: the layer's ink", "",
        ParamKind::Text},
       {"pen", "pen width in mm for --plotter output", "0.3", ParamKind::Number, 0.01, 10},
-      {"pendots", "--plotter dots: loop (closed path inside the dot), tick (short pen-down mark) or auto (tick if narrower than the pen)",
+      {"pendots", "--plotter dots: auto (filled with concentric loops a pen width apart; a tick if narrower than the pen), loop (one closed path inside the dot: a ring) or tick (short pen-down mark)",
        "auto", ParamKind::Text, 0, 0, {"auto", "loop", "tick"}},
   };
   for (ParamSpec& p : shared) p.shared = true;
