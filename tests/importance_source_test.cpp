@@ -258,16 +258,25 @@ TEST(Inks, RgbGivesCyanMagentaYellowFromTheChannels) {
   EXPECT_EQ(maps[1].inkRgb[1], 0);
 }
 
+// Full grey-component replacement for inks that overlap independently: black
+// 1 - max(R, G, B), each colour ink 1 - channel / max, so that the product
+// (1 - c)(1 - k) of the inks' light is the channel again.
 TEST(Inks, CmykPutsTheGreyPartIntoBlack) {
   TempDir dir;
-  writeImage(dir.file("c.exr"), 1, 1, 3, OIIO::TypeDesc::FLOAT, {0.2f, 0.5f, 0.9f});
+  const float light[3] = {0.2f, 0.5f, 0.9f};
+  writeImage(dir.file("c.exr"), 1, 1, 3, OIIO::TypeDesc::FLOAT, {light[0], light[1], light[2]});
   const std::vector<ImportanceMap> maps = load(dir.file("c.exr"), {}, ColorMode::Cmyk);
   ASSERT_EQ(maps.size(), 4u);
   EXPECT_EQ(maps[3].name, "black");
-  EXPECT_NEAR(maps[3].values.at<float>(0, 0), 0.1f, 1e-6f);  // min(0.8, 0.5, 0.1)
-  EXPECT_NEAR(maps[0].values.at<float>(0, 0), 0.7f, 1e-6f);
-  EXPECT_NEAR(maps[1].values.at<float>(0, 0), 0.4f, 1e-6f);
+  const float black = maps[3].values.at<float>(0, 0);
+  EXPECT_NEAR(black, 0.1f, 1e-6f);  // 1 - max(0.2, 0.5, 0.9)
+  EXPECT_NEAR(maps[0].values.at<float>(0, 0), 1 - 0.2f / 0.9f, 1e-6f);
+  EXPECT_NEAR(maps[1].values.at<float>(0, 0), 1 - 0.5f / 0.9f, 1e-6f);
   EXPECT_NEAR(maps[2].values.at<float>(0, 0), 0.0f, 1e-6f);
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR((1 - maps[static_cast<size_t>(c)].values.at<float>(0, 0)) * (1 - black), light[c], 1e-6f) << c;
+  for (size_t i = 1; i < maps.size(); ++i)  // each ink on its own part of the tiling
+    EXPECT_NE(maps[i].domain.origin.x, maps[i - 1].domain.origin.x) << maps[i].name;
 }
 
 TEST(ZeroImportance, AWhiteImageGivesAZeroMapNotACrash) {

@@ -129,23 +129,51 @@ std::vector<cv::Mat> colourChannels(const cv::Mat& light) {
   return rgb;
 }
 
-// Full under-colour removal: black takes the grey part, the colour inks the rest.
+// Separation for dots laid down independently of each other (each ink on its
+// own tiling): the light kept in a channel is the product over the inks of
+// 1 - a·(1 - r_ink), so with ideal inks R = (1 - c)(1 - k), G = (1 - m)(1 - k),
+// B = (1 - y)(1 - k). Full grey-component replacement: black takes all it can,
+// 1 - k = max(R, G, B), and the colour inks the rest, c = 1 - R / max(R, G, B)
+// (so at least one of them is 0); the product is then exactly the colour.
 std::vector<ImportanceMap> cmykMaps(const cv::Mat& light, const SamplingDomain& domain, Tone tone) {
   std::vector<cv::Mat> ink = colourChannels(light);
-  for (cv::Mat& channel : ink) channel = darknessOf(channel, tone);
-  cv::Mat black = cv::min(cv::min(ink[0], ink[1]), ink[2]);
-  for (cv::Mat& channel : ink) channel -= black;
+  for (cv::Mat& channel : ink) channel = 1.0 - darknessOf(channel, tone);  // light as the tone sees it
+  const cv::Mat brightest = cv::max(cv::max(ink[0], ink[1]), ink[2]);
+  const cv::Mat black = 1.0 - brightest;
+  const cv::Mat lit = brightest > 0;
+  for (cv::Mat& channel : ink) {
+    cv::Mat colour = 1.0 - channel / cv::max(brightest, 1e-12f);
+    colour.setTo(0, ~lit);
+    channel = colour;
+  }
   return {inkMap(ink[0], domain, "cyan", 0, 1, 1), inkMap(ink[1], domain, "magenta", 1, 0, 1),
           inkMap(ink[2], domain, "yellow", 1, 1, 0), inkMap(black, domain, "black", 0, 0, 0)};
 }
 
+// Each ink sampled from its own part of the tiling, so that its dots do not
+// sit on the other inks' (the same tiling put every ink's dots on the same
+// places, hiding colour inks under black): ink i's map is moved by i times an
+// offset no lattice translation matches, a few percent of the image's size.
+void decorrelateInks(std::vector<ImportanceMap>& maps) {
+  for (size_t i = 1; i < maps.size(); ++i) {
+    const double shift = static_cast<double>(i) * maps[i].domain.referenceSize;
+    maps[i].domain.origin = maps[i].domain.origin + Vec2{0.0618034 * shift, 0.0381966 * shift};
+  }
+}
+
 std::vector<ImportanceMap> darknessMaps(const FilterImage& light, ColorMode mode, Tone tone) {
-  if (mode == ColorMode::Cmyk) return cmykMaps(light.pixels, light.domain, tone);
-  if (mode == ColorMode::Rgb) {
+  if (mode == ColorMode::Cmyk) {
+    std::vector<ImportanceMap> maps = cmykMaps(light.pixels, light.domain, tone);
+    decorrelateInks(maps);
+    return maps;
+  }
+  if (mode == ColorMode::Rgb) {  // ideal inks: each takes one channel, so c = 1 - R holds with overlaps too
     std::vector<cv::Mat> ink = colourChannels(light.pixels);
-    return {inkMap(darknessOf(ink[0], tone), light.domain, "cyan", 0, 1, 1),
-            inkMap(darknessOf(ink[1], tone), light.domain, "magenta", 1, 0, 1),
-            inkMap(darknessOf(ink[2], tone), light.domain, "yellow", 1, 1, 0)};
+    std::vector<ImportanceMap> maps = {inkMap(darknessOf(ink[0], tone), light.domain, "cyan", 0, 1, 1),
+                                       inkMap(darknessOf(ink[1], tone), light.domain, "magenta", 1, 0, 1),
+                                       inkMap(darknessOf(ink[2], tone), light.domain, "yellow", 1, 1, 0)};
+    decorrelateInks(maps);
+    return maps;
   }
   cv::Mat luminance = light.pixels;
   if (luminance.channels() == 3)

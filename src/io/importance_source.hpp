@@ -34,8 +34,10 @@ struct ImportanceReport {
 };
 
 // One map for Luminance ("ink"), three for Rgb (cyan = 1 - R, magenta = 1 - G,
-// yellow = 1 - B), four for Cmyk (full under-colour removal: black = min(c, m, y),
-// each colour ink = its darkness - black), all in linear light.
+// yellow = 1 - B), four for Cmyk (for independently placed dots, full grey-
+// component replacement: black = 1 - max(R, G, B), cyan = 1 - R / max(R, G, B),
+// ...), all in linear light. In Rgb and Cmyk each ink's domain is moved to its
+// own part of the tiling, so the inks' dots do not coincide.
 // Throws UserError with a one-line message naming the file on any bad input.
 std::vector<ImportanceMap> loadImportance(const std::string& path, const ImportanceOptions& options,
                                           ImportanceReport* report = nullptr);

@@ -2,7 +2,9 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
+#include <functional>
 #include <filesystem>
 
 #include "core/max_pyramid.hpp"
@@ -29,9 +31,8 @@ std::vector<Sample> samplesAtMagnitude(const MaxPyramid& pyramid, const Importan
   return std::move(corrected.samples);
 }
 
-std::vector<Sample> samplesOfCount(const MaxPyramid& pyramid, const ImportanceMap& map, const StippleJob& job,
-                                   StippleReport& report) {
-  const size_t count = job.points.value_or(kDefaultPoints);
+std::vector<Sample> samplesOfCount(const MaxPyramid& pyramid, const ImportanceMap& map, size_t count,
+                                   const StippleJob& job, StippleReport& report) {
   CorrectedSet set = sampleCountCorrected(pyramid, count, map.domain, job.correction, job.samplerThreads);
   report.magnitude = set.magnitude;
   report.dropped += set.dropped;
@@ -42,10 +43,10 @@ std::vector<Sample> samplesOfCount(const MaxPyramid& pyramid, const ImportanceMa
   return std::move(set.samples);
 }
 
-Layer sampleLayer(const ImportanceMap& map, const StippleJob& job, StippleReport& report) {
+Layer sampleLayer(const ImportanceMap& map, size_t count, const StippleJob& job, StippleReport& report) {
   const MaxPyramid pyramid(map.view());
   const std::vector<Sample> samples = job.magnitude ? samplesAtMagnitude(pyramid, map, job, report)
-                                                    : samplesOfCount(pyramid, map, job, report);
+                                                    : samplesOfCount(pyramid, map, count, job, report);
   Layer layer;
   layer.map = &map;
   layer.relaxed = job.correction != nullptr;
@@ -53,6 +54,27 @@ Layer sampleLayer(const ImportanceMap& map, const StippleJob& job, StippleReport
   for (const Sample& s : samples) layer.points.push_back({s.position, s.importance});
   report.points += layer.points.size();
   return layer;
+}
+
+// -n N for several inks: N in all, shared by how much of each ink the image
+// needs (∫I per map; largest remainders), so all inks' dots have one size.
+std::vector<size_t> pointsPerInk(const std::vector<ImportanceMap>& maps, size_t total) {
+  std::vector<double> ink;
+  double sum = 0;
+  for (const ImportanceMap& map : maps) sum += ink.emplace_back(cv::sum(map.values)[0]);
+  std::vector<size_t> counts(maps.size(), 0);
+  if (!(sum > 0)) return counts;
+  std::vector<std::pair<double, size_t>> remainders;
+  size_t given = 0;
+  for (size_t i = 0; i < maps.size(); ++i) {
+    const double share = static_cast<double>(total) * ink[i] / sum;
+    counts[i] = static_cast<size_t>(share);
+    given += counts[i];
+    remainders.push_back({share - static_cast<double>(counts[i]), i});
+  }
+  std::sort(remainders.begin(), remainders.end(), std::greater<>());
+  for (size_t r = 0; given < total && r < remainders.size(); ++r, ++given) ++counts[remainders[r].second];
+  return counts;
 }
 
 // One ink: the path as given; several: photo-cyan.exr, photo-magenta.exr, ...
@@ -92,7 +114,9 @@ StippleReport runStippleJob(const std::string& input, const std::string& output,
   drawing.width = maps.front().width();
   drawing.height = maps.front().height();
   drawing.invert = job.invert;
-  for (const ImportanceMap& map : maps) drawing.layers.push_back(sampleLayer(map, job, report));
+  const size_t total = job.points.value_or(kDefaultPoints);
+  const std::vector<size_t> counts = maps.size() == 1 ? std::vector<size_t>{total} : pointsPerInk(maps, total);
+  for (size_t i = 0; i < maps.size(); ++i) drawing.layers.push_back(sampleLayer(maps[i], counts[i], job, report));
   report.sampleSeconds = secondsSince(start);
   const bool askedForNone = !job.magnitude && job.points == size_t{0};
   if (report.points == 0 && !askedForNone) report.warnings.push_back(input + ": importance is zero everywhere: no points");

@@ -14,7 +14,7 @@ namespace stipple {
 
 struct StippleJob {
   ImportanceOptions importance;
-  std::optional<size_t> points;     // exactly this many per layer (default when neither is set)
+  std::optional<size_t> points;     // exactly this many in all, shared among the inks by their need (default when neither is set)
   std::optional<double> magnitude;  // or: every point with value < m · I
   // The relaxation table (section 6): the embedded one by default, nullptr for
   // raw samples (--no-lut). Not owned.
