@@ -258,16 +258,25 @@ TEST(Inks, RgbGivesCyanMagentaYellowFromTheChannels) {
   EXPECT_EQ(maps[1].inkRgb[1], 0);
 }
 
+// Full grey-component replacement for inks that overlap independently: black
+// 1 - max(R, G, B), each colour ink 1 - channel / max, so that the product
+// (1 - c)(1 - k) of the inks' light is the channel again.
 TEST(Inks, CmykPutsTheGreyPartIntoBlack) {
   TempDir dir;
-  writeImage(dir.file("c.exr"), 1, 1, 3, OIIO::TypeDesc::FLOAT, {0.2f, 0.5f, 0.9f});
+  const float light[3] = {0.2f, 0.5f, 0.9f};
+  writeImage(dir.file("c.exr"), 1, 1, 3, OIIO::TypeDesc::FLOAT, {light[0], light[1], light[2]});
   const std::vector<ImportanceMap> maps = load(dir.file("c.exr"), {}, ColorMode::Cmyk);
   ASSERT_EQ(maps.size(), 4u);
   EXPECT_EQ(maps[3].name, "black");
-  EXPECT_NEAR(maps[3].values.at<float>(0, 0), 0.1f, 1e-6f);  // min(0.8, 0.5, 0.1)
-  EXPECT_NEAR(maps[0].values.at<float>(0, 0), 0.7f, 1e-6f);
-  EXPECT_NEAR(maps[1].values.at<float>(0, 0), 0.4f, 1e-6f);
+  const float black = maps[3].values.at<float>(0, 0);
+  EXPECT_NEAR(black, 0.1f, 1e-6f);  // 1 - max(0.2, 0.5, 0.9)
+  EXPECT_NEAR(maps[0].values.at<float>(0, 0), 1 - 0.2f / 0.9f, 1e-6f);
+  EXPECT_NEAR(maps[1].values.at<float>(0, 0), 1 - 0.5f / 0.9f, 1e-6f);
   EXPECT_NEAR(maps[2].values.at<float>(0, 0), 0.0f, 1e-6f);
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR((1 - maps[static_cast<size_t>(c)].values.at<float>(0, 0)) * (1 - black), light[c], 1e-6f) << c;
+  for (size_t i = 1; i < maps.size(); ++i)  // each ink on its own part of the tiling
+    EXPECT_NE(maps[i].domain.origin.x, maps[i - 1].domain.origin.x) << maps[i].name;
 }
 
 TEST(ZeroImportance, AWhiteImageGivesAZeroMapNotACrash) {
@@ -422,6 +431,29 @@ TEST_P(CropInvariance, TheCropSeesTheFullImagesPoints) {
 INSTANTIATE_TEST_SUITE_P(Importance, CropInvariance,
                          ::testing::Values(CropCase{{}, 16, 8, 32, 24}, CropCase{{"resize=0.5"}, 8, 4, 16, 12},
                                            CropCase{{"resize=2", "blur=1"}, 40, 20, 50, 40}));
+
+// --tone perceptual takes the pixel values as they are: a mid-grey photo (sRGB
+// 0.45) gets 55 % ink instead of 1 - its linear light (83 %); colour channels too.
+TEST(ImportanceSource, PerceptualToneIsOneMinusTheSrgbValue) {
+  TempDir dir;
+  const std::vector<float> encoded{0.0f, 0.2f, 0.45f, 0.7f, 1.0f, 0.45f, 0.3f, 0.9f};
+  std::vector<float> rgb;
+  for (float v : encoded) rgb.insert(rgb.end(), {v, v, v});
+  writeImage(dir.file("grey.png"), 4, 2, 3, OIIO::TypeDesc::UINT16, rgb);
+  ImportanceOptions options;
+  options.tone = Tone::Perceptual;
+  const cv::Mat perceptual = loadImportance(dir.file("grey.png"), options).front().values;
+  const cv::Mat linear = load(dir.file("grey.png")).front().values;
+  for (int i = 0; i < 8; ++i) {
+    EXPECT_NEAR(perceptual.at<float>(i / 4, i % 4), 1 - encoded[i], 1e-3) << "pixel " << i;
+    EXPECT_NEAR(linear.at<float>(i / 4, i % 4), 1 - srgbToLinear(encoded[i]), 1e-3) << "pixel " << i;
+  }
+  EXPECT_NEAR(linear.at<float>(0, 2), 0.83, 0.01);
+  options.colorMode = ColorMode::Rgb;
+  const std::vector<ImportanceMap> inks = loadImportance(dir.file("grey.png"), options);
+  ASSERT_EQ(inks.size(), 3u);
+  for (const ImportanceMap& ink : inks) EXPECT_NEAR(ink.values.at<float>(0, 2), 0.55, 1e-3) << ink.name;
+}
 
 }  // namespace
 }  // namespace stipple

@@ -3,6 +3,8 @@
 // back with mean darkness close to g.
 #include <gtest/gtest.h>
 
+#include "io/image_input.hpp"
+#include "io/importance_source.hpp"
 #include "tests/drawing_fixtures.hpp"
 
 namespace stipple {
@@ -59,6 +61,58 @@ TEST(ToneCalibration, DISABLED_PrintCoverageOfDots) {
       coverage += meanDarknessOfPng(path) / 2;
     }
     std::printf("%s x %.1f coverage %.4f\n", relaxed ? "relaxed" : "raw", x, coverage);
+  }
+}
+
+// From 10^3 to 10^6 dots on a 512^2 image (10^6: four dots a pixel, radius
+// 0.3 px) the default PNG, read in linear light as a viewer shows it, keeps the
+// tone of a flat sRGB 120 patch: sub-pixel dots are drawn with subpixels (they
+// lost ink: linear 0.28 for 0.19 at 10^6).
+TEST(ToneReproduction, PngKeepsTheToneFromAThousandToAMillionDots) {
+  const double reflectance = srgbToLinear(120 / 255.0f);
+  const ImportanceMap map = fixtures::constantMap(512, 512, static_cast<float>(1 - reflectance));
+  for (size_t count : {1000u, 10000u, 100000u, 1000000u}) {
+    const std::string path = fixtures::temporaryPath("million.png");
+    writeDrawing(fixtures::drawingOf(map, count, true), path, {});
+    const cv::Mat light = fixtures::readLinearLight(path);
+    ASSERT_EQ(light.size(), cv::Size(512, 512)) << "the PNG keeps its size";
+    cv::Mat seen;
+    const double sigma = std::max(2.0, 2 * std::sqrt(512.0 * 512 / static_cast<double>(count)));
+    cv::GaussianBlur(light, seen, cv::Size(0, 0), sigma, sigma, cv::BORDER_REFLECT);
+    const double mean = cv::mean(seen)[0];
+    std::printf("%zu dots: blurred linear reflectance %.4f (target %.4f)\n", count, mean, reflectance);
+    EXPECT_NEAR(mean, reflectance, 0.02) << count << " dots";
+  }
+}
+
+// Filters that overshoot 1 (unsharp, dog) keep the drawing's tone: its ink is
+// the clipped importance, min(I, 1), whatever the peak (the marks were divided
+// by the peak: unsharp=2 on a photo drew 0.56 instead of 0.80). Contrast,
+// levels and exposure clip at 1 themselves. The camera photo, 20000 dots.
+TEST(ToneReproduction, FiltersThatOvershootKeepTheClippedTone) {
+  const std::string photo = std::string(STIPPLE_SOURCE_DIR) + "/samples/camera.png";
+  const std::vector<std::string> chains[] = {{},
+                                             {"unsharp=2"},
+                                             {"unsharp=sigma:2,amount:0.3"},
+                                             {"unsharp=sigma:4,amount:3"},
+                                             {"dog"},
+                                             {"dog=gain:20"},
+                                             {"contrast=3"},
+                                             {"levels=black:0.2,white:0.6"},
+                                             {"exposure=-1"}};
+  for (const auto& chain : chains) {
+    ImportanceOptions options;
+    options.filters = chain;
+    const ImportanceMap map = loadImportance(photo, options).front();
+    double peak = 0;
+    cv::minMaxLoc(map.values, nullptr, &peak);
+    const double wanted = cv::mean(cv::min(map.values, 1.0f))[0];
+    const std::string path = fixtures::temporaryPath("overshoot.png");
+    writeDrawing(fixtures::drawingOf(map, 20000, true), path, {});
+    const double rendered = meanDarknessOfPng(path);
+    const std::string name = chain.empty() ? "no filter" : chain.front();
+    std::printf("%-28s peak %.2f: clipped darkness %.4f, drawn %.4f\n", name.c_str(), peak, wanted, rendered);
+    EXPECT_NEAR(rendered, wanted, 0.02) << name << " (peak " << peak << ")";
   }
 }
 

@@ -3,6 +3,10 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <OpenImageIO/oiioversion.h>
+#include <OpenImageIO/imageio.h>
+#include <cairo.h>
+#include <opencv2/core/utility.hpp>
 #include <atomic>
 #include <cmath>
 #include <filesystem>
@@ -19,6 +23,7 @@
 #include "cli/list_command.hpp"
 #include "cli/lut_command.hpp"
 #include "pipeline/stipple_job.hpp"
+#include "render/drawing.hpp"
 #include "util/error.hpp"
 #include "util/units.hpp"
 
@@ -41,6 +46,7 @@ struct CommandLine {
   bool invert = false;
   std::optional<double> gamma;
   std::string colorMode = "luminance";
+  std::string tone = "linear";
   std::string inputTransfer = "auto";
   std::string width, height, page, margin;
   double dpi = 96;
@@ -70,13 +76,16 @@ Examples:
   stipple lut build -o table.txt               learn the relaxation table
 )";
 
-std::string reportStep(double step) {
-  std::ostringstream text;
-  text << step;
-  return text.str();
+// The libraries as they run (the shared objects loaded, not the headers built against).
+std::string versionText() {
+  const int oiio = OIIO::openimageio_version();
+  return std::string("stipple ") + STIPPLE_VERSION + "\nOpenCV " + cv::getVersionString() + "\nOpenImageIO " +
+         std::to_string(oiio / 10000) + "." + std::to_string(oiio / 100 % 100) + "." + std::to_string(oiio % 100) +
+         "\nCairo " + cairo_version_string();
 }
 
 void addOptions(CLI::App& app, CommandLine& c) {
+  app.set_version_flag("--version", versionText, "Print the version of stipple and of its libraries");
   app.add_option("inputs", c.inputs, "Images to stipple (PNG, JPEG, TIFF, EXR, HDR, ...), or folders of them");
   app.add_option("-o,--output", c.output, "Output file (.svg .pdf .png .csv), a folder, or - for SVG on stdout")
       ->group("Output");
@@ -99,6 +108,10 @@ void addOptions(CLI::App& app, CommandLine& c) {
   app.add_option("--color", c.colorMode, "luminance, rgb (cyan/magenta/yellow layers) or cmyk")
       ->check(CLI::IsMember({"luminance", "rgb", "cmyk"}))
       ->group("Importance");
+  app.add_option("--tone", c.tone, "linear: darkness = 1 - linear light, as ink reflects it (default); perceptual: "
+                                   "1 - the sRGB pixel value, lighter mid-tones (the StippleGen look)")
+      ->check(CLI::IsMember({"linear", "perceptual"}))
+      ->group("Importance");
   app.add_option("--input-transfer", c.inputTransfer,
                  "What 8/16-bit files encode: auto (the file's own tag, else sRGB), srgb, linear, or a gamma "
                  "such as 2.2; for linear scans in TIFF, which cannot say so (float files are always linear)")
@@ -114,7 +127,7 @@ void addOptions(CLI::App& app, CommandLine& c) {
   app.add_option("--margin", c.margin, "Blank border with a unit (default 10mm with --page, else 0; without --page "
                                        "the sheet is the drawing plus the margins)")
       ->group("Output");
-  app.add_option("--dpi", c.dpi, "Resolution: PNG pixels per inch, and the size of a pixel of the input")
+  app.add_option("--dpi", c.dpi, "PNG pixels per inch, and the size of the px unit; an unsized drawing is the image's pixels at 96 dpi")
       ->check(CLI::PositiveNumber)
       ->group("Output");
   app.add_option("--style", c.style, "Drawing style NAME (dots, squares, ellipses, strokes, glyph; see 'stipple list "
@@ -135,7 +148,7 @@ void addOptions(CLI::App& app, CommandLine& c) {
       ->group("Points");
   app.add_option("--relax-step", c.relaxStep, "Step factor W of the relaxation, p += W * (centroid - p): 1 = plain "
                                               "Lloyd, up to 1.9 over-relaxes (default " +
-                                                  reportStep(kDefaultRelaxStep) + ")")
+                                                  shortNumber(kDefaultRelaxStep) + ")")
       ->check(CLI::Range(1.0, 1.9))
       ->group("Points");
   app.add_option("--save-importance", c.saveImportance, "Also write the final importance map (.exr or .png)")
@@ -155,10 +168,11 @@ void addOptions(CLI::App& app, CommandLine& c) {
 StippleJob jobFrom(CommandLine& c) {
   StippleJob job;
   job.importance.filters = c.filters;
-  if (c.gamma) job.importance.filters.push_back("gamma=" + std::to_string(*c.gamma));
+  if (c.gamma) job.importance.filters.push_back("gamma=" + shortNumber(*c.gamma));
   if (c.invert) job.importance.filters.push_back("invert");
   job.importance.colorMode = c.colorMode == "rgb" ? ColorMode::Rgb : c.colorMode == "cmyk" ? ColorMode::Cmyk
                                                                                           : ColorMode::Luminance;
+  job.importance.tone = c.tone == "perceptual" ? Tone::Perceptual : Tone::Linear;
   job.importance.transfer = parseInputTransfer(c.inputTransfer);
   job.points = c.points;
   job.magnitude = c.magnitude;
@@ -183,6 +197,10 @@ std::vector<std::string> outputPaths(const CommandLine& c, const std::vector<Bat
   if (c.output == "-") throw UserError("-o - takes one input, not " + std::to_string(items.size()));
   if (!c.saveImportance.empty())  // every image would overwrite the one file
     throw UserError("--save-importance takes one input, not " + std::to_string(items.size()));
+  if (!c.output.empty() && !fs::is_directory(c.output) && c.output.back() != '/' && isSupportedOutput(c.output))
+    throw UserError("-o " + c.output + " names one file, but a batch run (" + std::to_string(items.size()) +
+                    " inputs) writes one drawing per input into a folder: give -o FOLDER/ --format " +
+                    fs::path(c.output).extension().string().substr(1));
   const fs::path dir = c.output.empty() ? fs::path(".") : fs::path(c.output);
   std::vector<std::string> paths;
   for (const BatchItem& item : items) {
@@ -207,8 +225,8 @@ void checkOutputs(const std::vector<BatchItem>& items, const std::vector<std::st
 
 void reportJob(const std::string& input, const std::string& output, const StippleReport& r, int verbosity) {
   if (verbosity <= 0) return;
-  std::cerr << input << " -> " << output << ": " << r.points << " points (magnitude " << r.magnitude << ", "
-            << r.dropped << " dropped by the table); load " << r.loadSeconds * 1e3 << " ms (peak memory "
+  std::cerr << input << " -> " << output << ": " << r.points << " points (magnitude " << r.magnitude << "; "
+            << describeRelaxationLosses(r) << "); load " << r.loadSeconds * 1e3 << " ms (peak memory "
             << std::lround(r.loadPeakMegabytes) << " MB), sample "
             << r.sampleSeconds * 1e3 << " ms (relax " << r.relaxSeconds * 1e3 << " ms, " << r.relaxIterationsRun
             << " iterations), draw " << r.drawSeconds * 1e3 << " ms\n";
@@ -228,6 +246,7 @@ int runStipple(CommandLine& c) {
   if (!c.shard.empty()) items = selectShard(items, c.shard);
   const std::vector<std::string> outputs = outputPaths(c, items, batch);
   checkOutputs(items, outputs);
+  checkOutput(outputs.front(), job.output);  // one format for all: refused once, before any work
   const unsigned requested = c.threads ? c.threads : defaultThreadCount();
   // Images in parallel in batch runs; bands of one image's sampling otherwise.
   const unsigned threads = std::max(1u, std::min<unsigned>(requested, static_cast<unsigned>(items.size())));

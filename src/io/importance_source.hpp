@@ -11,11 +11,17 @@ namespace stipple {
 
 enum class ColorMode { Luminance, Rgb, Cmyk };
 
+// Darkness from light: Linear, 1 - linear light (what ink on paper reflects:
+// a mid-grey photo, sRGB 0.45, gets 83 % ink); Perceptual, 1 - the sRGB-encoded
+// value (the pixel values as they are, as StippleGen uses them: 55 % ink there).
+enum class Tone { Linear, Perceptual };
+
 struct ImportanceOptions {
   // Filter specs in the order given, e.g. {"tonemap=reinhard", "gamma=1.8"}.
   // {"none"} turns every default step off: importance = 1 - linear luminance exactly.
   std::vector<std::string> filters;
   ColorMode colorMode = ColorMode::Luminance;
+  Tone tone = Tone::Linear;  // --tone
   InputTransfer transfer;  // what 8/16-bit files encode (--input-transfer)
 };
 
@@ -28,8 +34,10 @@ struct ImportanceReport {
 };
 
 // One map for Luminance ("ink"), three for Rgb (cyan = 1 - R, magenta = 1 - G,
-// yellow = 1 - B), four for Cmyk (full under-colour removal: black = min(c, m, y),
-// each colour ink = its darkness - black), all in linear light.
+// yellow = 1 - B), four for Cmyk (for independently placed dots, full grey-
+// component replacement: black = 1 - max(R, G, B), cyan = 1 - R / max(R, G, B),
+// ...), all in linear light. In Rgb and Cmyk each ink's domain is moved to its
+// own part of the tiling, so the inks' dots do not coincide.
 // Throws UserError with a one-line message naming the file on any bad input.
 std::vector<ImportanceMap> loadImportance(const std::string& path, const ImportanceOptions& options,
                                           ImportanceReport* report = nullptr);

@@ -21,7 +21,7 @@ inline constexpr double kDefaultRelaxStep = 1.7;
 
 struct StippleJob {
   ImportanceOptions importance;
-  std::optional<size_t> points;     // exactly this many per layer (default when neither is set)
+  std::optional<size_t> points;     // exactly this many in all, shared among the inks by their need (default when neither is set)
   std::optional<double> magnitude;  // or: every point with value < m · I
   // The relaxation table (section 6): the embedded one by default, nullptr for
   // raw samples (--no-lut). Not owned.
@@ -38,7 +38,8 @@ inline constexpr size_t kDefaultPoints = 20000;
 
 struct StippleReport {
   size_t points = 0;
-  size_t dropped = 0;
+  size_t dropped = 0;       // moved out of the image by the relaxation table
+  bool countKept = false;   // -n: samples next in rank replaced the dropped ones
   double magnitude = 0;
   double loadSeconds = 0, sampleSeconds = 0, drawSeconds = 0;
   double relaxSeconds = 0;  // the part of sampleSeconds spent relaxing
@@ -64,6 +65,10 @@ struct PlacedPoints {
 PlacedPoints placePoints(const MaxPyramid& pyramid, ImportanceView density, size_t count, const SamplingDomain& domain,
                          const CorrectionTable* table, int relaxIterations, unsigned threads,
                          double relaxStep = kDefaultRelaxStep);
+
+// What the relaxation table did at the border, for -v: "the relaxation table moved 57
+// points out of the image; the next 57 samples took their place" (the count stays exact).
+std::string describeRelaxationLosses(const StippleReport& report);
 
 StippleReport runStippleJob(const std::string& input, const std::string& output, const StippleJob& job);
 
