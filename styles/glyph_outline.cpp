@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <opencv2/imgproc.hpp>
 #include <pugixml.hpp>
 
 #include "util/error.hpp"
@@ -177,11 +178,38 @@ void addShape(const pugi::xml_node& node, std::vector<Polyline>& contours) {
     throw UserError("glyph SVG: transform attributes are not supported (apply them to the paths first)");
 }
 
+size_t pointCount(const std::vector<Polyline>& contours) {
+  size_t total = 0;
+  for (const Polyline& c : contours) total += c.size();
+  return total;
+}
+
+// Outlines past kMaxGlyphPoints: Douglas-Peucker (OpenCV's) at kGlyphTolerance of the
+// half side, far below a pixel at mark size, so that a 200 000-point outline no longer
+// costs 200 000 segments a mark; refused if that is not enough.
+void simplify(std::vector<Polyline>& unitContours) {
+  if (pointCount(unitContours) <= kMaxGlyphPoints) return;
+  for (Polyline& c : unitContours) {
+    std::vector<cv::Point2f> in, out;
+    for (const Vec2& p : c) in.emplace_back(static_cast<float>(p.x), static_cast<float>(p.y));
+    cv::approxPolyDP(in, out, kGlyphTolerance, true);
+    if (out.size() < 3) continue;  // a contour smaller than the tolerance keeps its points
+    c.clear();
+    for (const cv::Point2f& p : out) c.push_back({p.x, p.y});
+  }
+  if (const size_t total = pointCount(unitContours); total > kMaxGlyphPoints)
+    throw UserError("glyph outline has " + std::to_string(total) + " points after simplification (at most " +
+                    std::to_string(kMaxGlyphPoints) + "): simplify it");
+}
+
 }  // namespace
 
 Glyph normalisedGlyph(std::vector<Polyline> contours) {
   std::erase_if(contours, [](const Polyline& c) { return c.size() < 3; });
   if (contours.empty()) throw UserError("glyph has no filled outline");
+  for (const Polyline& c : contours)
+    for (const Vec2& p : c)
+      if (!std::isfinite(p.x) || !std::isfinite(p.y)) throw UserError("glyph outline has a coordinate that is not a finite number");
   Rect box{1e300, 1e300, -1e300, -1e300};
   for (const Polyline& c : contours)
     for (const Vec2& p : c) box = {std::min(box.x0, p.x), std::min(box.y0, p.y), std::max(box.x1, p.x), std::max(box.y1, p.y)};
@@ -190,6 +218,7 @@ Glyph normalisedGlyph(std::vector<Polyline> contours) {
   const Vec2 centre{(box.x0 + box.x1) / 2, (box.y0 + box.y1) / 2};
   for (Polyline& c : contours)
     for (Vec2& p : c) p = (1 / halfSide) * (p - centre);
+  simplify(contours);
   Glyph glyph;
   glyph.inkArea = inkAreaOf(contours);
   glyph.contours = std::move(contours);

@@ -17,6 +17,11 @@ Glyph svgGlyph(const std::string& path);
 
 // Centres the contours' bounding box at the origin, scales its longer side
 // to 2 and measures the filled area (nonzero winding).
+// Outlines of more than kMaxGlyphPoints points are simplified to kGlyphTolerance (of the
+// half side), and refused if still larger, so that a glyph's cost per mark stays bounded.
+// Coordinates that are not finite are refused.
+inline constexpr double kGlyphTolerance = 1e-3;
+inline constexpr size_t kMaxGlyphPoints = 5000;
 Glyph normalisedGlyph(std::vector<Polyline> contours);
 
 }  // namespace stipple

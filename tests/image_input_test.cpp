@@ -257,6 +257,69 @@ TEST(ImageInput, OrientationPlacesEveryStripOfATallImage) {
   }
 }
 
+// A tiled copy of `samples` (tiles of 16 x 16, which do not divide 70 x 45).
+void writeTiled(const std::string& path, int w, int h, int channels, OIIO::TypeDesc format,
+                const std::vector<float>& samples, int orientation) {
+  auto out = OIIO::ImageOutput::create(path);
+  ASSERT_TRUE(out && out->supports("tiles")) << path;
+  OIIO::ImageSpec spec(w, h, channels, format);
+  spec.tile_width = spec.tile_height = 16;
+  spec.attribute("Orientation", orientation);
+  ASSERT_TRUE(out->open(path, spec)) << out->geterror();
+  ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, samples.data())) << out->geterror();
+  ASSERT_TRUE(out->close());
+}
+
+// Tiled TIFF and EXR (OpenImageIO 2.4 died of SIGFPE reading them by scanlines) give the
+// pixels of the same file untiled: 8, 16 and 32 bits, every orientation, whole and
+// through a leading crop, which reads only the tiles under it.
+TEST(ImageInput, TiledFilesReadAsTheirUntiledTwin) {
+  TempDir dir;
+  const int w = 70, h = 45, channels = 3;
+  std::vector<float> v(static_cast<size_t>(w) * h * channels);
+  for (size_t i = 0; i < v.size(); ++i) v[i] = static_cast<float>((i * 7919) % 1000) / 999;
+  const std::vector<std::pair<std::string, OIIO::TypeDesc>> kinds{
+      {"tif", OIIO::TypeDesc::UINT8}, {"tif", OIIO::TypeDesc::UINT16}, {"tif", OIIO::TypeDesc::FLOAT},
+      {"exr", OIIO::TypeDesc::HALF},  {"exr", OIIO::TypeDesc::FLOAT}};
+  ReadOptions cropped;
+  cropped.region = [](cv::Size, bool) { return cv::Rect(7, 5, 30, 20); };
+  for (const auto& [ext, type] : kinds)
+    for (int orientation = 1; orientation <= 8; ++orientation) {
+      const std::string name = ext + std::string(type.c_str()) + "-" + std::to_string(orientation);
+      const std::string flat = dir.file(name + "." + ext), tiled = dir.file(name + "-tiled." + ext);
+      writeImage(flat, w, h, channels, type, v, {{"Orientation", orientation}});
+      writeTiled(tiled, w, h, channels, type, v, orientation);
+      OIIO::ImageSpec config;
+      ASSERT_GT(OIIO::ImageInput::open(tiled, &config)->spec().tile_width, 0) << name;
+      for (const ReadOptions& options : {ReadOptions{}, cropped}) {
+        const LinearImage a = readLinearImage(flat, options), b = readLinearImage(tiled, options);
+        ASSERT_EQ(a.pixels.size(), b.pixels.size()) << name;
+        EXPECT_EQ(b.orientation, orientation) << name;
+        EXPECT_EQ(cv::norm(a.pixels, b.pixels, cv::NORM_INF), 0) << name << (options.region ? " cropped" : "");
+      }
+    }
+}
+
+TEST(ImageInput, DamagedTiledTiffIsAUserError) {
+  TempDir dir;
+  std::vector<float> v(64 * 64, 0.5f);
+  for (size_t i = 0; i < v.size(); ++i) v[i] = static_cast<float>(i % 97) / 96;
+  writeTiled(dir.file("t.tif"), 64, 64, 1, OIIO::TypeDesc::UINT8, v, 1);
+  std::string bytes;
+  {
+    std::ifstream in(dir.file("t.tif"), std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  for (const size_t at : {bytes.size() / 3, bytes.size() / 2}) {
+    std::string damaged = bytes;  // compressed tile data overwritten, the directory intact
+    for (size_t i = at; i < at + 64; ++i) damaged[i] = static_cast<char>(0xff);
+    std::ofstream(dir.file("bad.tif"), std::ios::binary) << damaged;
+    EXPECT_THROW(readLinearImage(dir.file("bad.tif")), UserError) << at;
+    std::ofstream(dir.file("cut.tif"), std::ios::binary) << bytes.substr(0, at);
+    EXPECT_THROW(readLinearImage(dir.file("cut.tif")), UserError) << at;
+  }
+}
+
 // Extra channels are neither colour nor alpha: an EXR depth channel of 0.25 must not
 // make the picture a quarter opaque.
 TEST(ImageInput, ExtraChannelsAreNotTakenForAlpha) {

@@ -9,15 +9,16 @@
 #include <iostream>
 #include <mutex>
 #include <optional>
-#include <set>
 #include <thread>
 
 #include "cli/batch.hpp"
 #include "cli/compare_command.hpp"
+#include "cli/finite_numbers.hpp"
 #include "cli/lights_command.hpp"
 #include "cli/list_command.hpp"
 #include "cli/lut_command.hpp"
 #include "pipeline/stipple_job.hpp"
+#include "util/atomic_file.hpp"
 #include "util/error.hpp"
 #include "util/units.hpp"
 
@@ -74,17 +75,17 @@ void addOptions(CLI::App& app, CommandLine& c) {
       ->check(CLI::IsMember({"svg", "pdf", "png", "csv"}))
       ->group("Output");
   auto* n = app.add_option("-n,--points", c.points, "Exactly this many points (default 20000)")
-                ->check(CLI::Range(static_cast<size_t>(0), static_cast<size_t>(100'000'000)))
+                ->check(CLI::Range(static_cast<size_t>(0), kMaxPoints))
                 ->group("Points");
   app.add_option("-m,--magnitude", c.magnitude, "Instead of -n: keep every point whose F-code value < m * importance")
-      ->check(CLI::PositiveNumber)->excludes(n)
+      ->check(numberWithin(0, 1e300))->excludes(n)
       ->group("Points");
   app.add_option("--filter", c.filters, "Importance filter NAME[=ARGS], repeatable, applied in order; 'none' = raw darkness")
       ->group("Importance");
   app.add_flag("--invert", c.invert, "White dots on black (shortcut for the invert filter, applied last)")
       ->group("Importance");
   app.add_option("--gamma", c.gamma, "Shortcut for --filter gamma=G (applied after the --filter chain)")
-      ->check(CLI::PositiveNumber)
+      ->check(numberWithin(0, 100))
       ->group("Importance");
   app.add_option("--color", c.colorMode, "luminance, rgb (cyan/magenta/yellow layers) or cmyk")
       ->check(CLI::IsMember({"luminance", "rgb", "cmyk"}))
@@ -105,7 +106,7 @@ void addOptions(CLI::App& app, CommandLine& c) {
                                        "the sheet is the drawing plus the margins)")
       ->group("Output");
   app.add_option("--dpi", c.dpi, "Resolution: PNG pixels per inch, and the size of a pixel of the input")
-      ->check(CLI::PositiveNumber)
+      ->check(numberWithin(1, 100000))
       ->group("Output");
   app.add_option("--style", c.style, "Drawing style NAME (dots, squares, ellipses, strokes, glyph; see 'stipple list "
                                      "styles'), or a preset FILE.txt of style= and key=value lines (copy one from "
@@ -163,23 +164,33 @@ std::vector<std::string> outputPaths(const CommandLine& c, const std::vector<Bat
     throw UserError("--save-importance takes one input, not " + std::to_string(items.size()));
   const fs::path dir = c.output.empty() ? fs::path(".") : fs::path(c.output);
   std::vector<std::string> paths;
-  for (const BatchItem& item : items) {
-    const fs::path out = dir / fs::path(item.relativeName).replace_extension(c.format);
-    std::error_code ec;
-    fs::create_directories(out.parent_path(), ec);
-    if (!fs::is_directory(out.parent_path())) throw UserError("cannot create output folder " + out.parent_path().string());
-    paths.push_back(out.string());
-  }
+  for (const BatchItem& item : items) paths.push_back((dir / fs::path(item.relativeName).replace_extension(c.format)).string());
   return paths;
 }
 
-void checkOutputs(const std::vector<BatchItem>& items, const std::vector<std::string>& outputs) {
-  std::set<std::string> seen;
-  for (size_t i = 0; i < outputs.size(); ++i) {
-    std::error_code ec;
-    if (fs::exists(outputs[i], ec) && fs::equivalent(outputs[i], items[i].input, ec))
-      throw UserError(outputs[i] + ": output would overwrite its input");
-    if (!seen.insert(outputs[i]).second) throw UserError(outputs[i] + ": two inputs would write the same output");
+// Files the run reads besides the images: a table, a style preset, a glyph's SVG or font.
+std::vector<std::string> otherInputs(const CommandLine& c) {
+  std::vector<std::string> files{c.table.spec, c.style};
+  for (const std::string& option : c.styleOptions)
+    if (const size_t eq = option.find('='); eq != std::string::npos) files.push_back(option.substr(eq + 1));
+  return files;
+}
+
+// Every file written (drawings, importance maps) against every file read, before any work.
+void checkOutputs(const CommandLine& c, const StippleJob& job, const std::vector<BatchItem>& items,
+                  const std::vector<std::string>& outputs) {
+  std::vector<std::string> inputs = otherInputs(c), written;
+  for (size_t i = 0; i < items.size(); ++i) {
+    inputs.push_back(items[i].input);
+    for (const std::string& path : jobOutputs(outputs[i], job)) written.push_back(path);
+  }
+  refuseOverwritingInputs(written, inputs);
+}
+
+void createOutputFolders(const std::vector<std::string>& outputs) {
+  for (const std::string& out : outputs) {
+    const fs::path parent = fs::path(out).parent_path();
+    if (!parent.empty()) createOutputFolder(parent);
   }
 }
 
@@ -204,7 +215,8 @@ int runStipple(CommandLine& c) {
   std::vector<BatchItem> items = expandInputs(c.inputs, c.recursive);
   if (!c.shard.empty()) items = selectShard(items, c.shard);
   const std::vector<std::string> outputs = outputPaths(c, items, batch);
-  checkOutputs(items, outputs);
+  checkOutputs(c, job, items, outputs);
+  if (batch) createOutputFolders(outputs);  // only once the run is known to go ahead
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   const unsigned requested = c.threads ? c.threads : cores;
   // Images in parallel in batch runs; bands of one image's sampling otherwise.
@@ -215,7 +227,8 @@ int runStipple(CommandLine& c) {
   std::mutex stderrLock;
   auto worker = [&] {
     for (size_t i; (i = next++) < items.size();) {
-      if (c.skipExisting && batch && fs::exists(outputs[i])) {
+      std::error_code ec;  // a path that cannot be looked at (a link loop) is not skipped: the job reports it
+      if (c.skipExisting && batch && fs::exists(outputs[i], ec)) {
         ++skipped;
       } else {
         try {
@@ -229,7 +242,8 @@ int runStipple(CommandLine& c) {
         } catch (const std::exception& e) {
           ++failed;
           std::lock_guard lock(stderrLock);
-          std::cerr << (progress ? "\r" : "") << "stipple: " << firstLine(e.what()) << '\n';
+          std::cerr << (progress ? "\r" : "") << "stipple: " << messageLine(e.what(), {items[i].input, outputs[i]})
+                    << '\n';
         }
       }
       ++done;
@@ -262,16 +276,18 @@ int runCommandLine(int argc, char** argv) {
   registerCompareCommand(app);
   registerLutCommand(app);
   app.footer(kExamples);  // after the subcommands, which would inherit it
+  requireFiniteNumbers(app);
+  const std::vector<std::string> arguments(argv + 1, argv + argc);  // file names escaped in messages
   try {
     app.parse(argc, argv);
     if (!app.get_subcommands().empty()) return 0;  // a subcommand ran in its callback
     return runStipple(c);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help
-    std::cerr << "stipple: " << e.what() << " (see 'stipple --help')\n";
+    std::cerr << "stipple: " << messageLine(e.what(), arguments) << " (see 'stipple --help')\n";
     return e.get_exit_code();
   } catch (const std::exception& e) {
-    std::cerr << "stipple: " << firstLine(e.what()) << '\n';
+    std::cerr << "stipple: " << messageLine(e.what(), arguments) << '\n';
     return 1;
   }
 }

@@ -83,10 +83,18 @@ Selection chooseMethods(const CompareOptions& o, CompareSettings& settings, Corr
   return s;
 }
 
-void prepareFolder(const std::string& folder) {
-  std::error_code ec;
-  fs::create_directories(folder, ec);
-  if (!fs::is_directory(folder)) throw UserError("cannot create output folder " + folder);
+// Every file the report writes, as writeReport names them.
+std::vector<std::string> reportFiles(const CompareOptions& o, const std::vector<CompareMethod>& methods) {
+  const fs::path dir(o.output);
+  std::vector<std::string> files;
+  for (const char* name : {"results.csv", "results.json", "error-vs-time.png", "side-by-side.png"})
+    files.push_back((dir / name).string());
+  for (const CompareMethod& m : methods) {
+    files.push_back((dir / (m.name + ".png")).string());
+    if (!o.styled.style.empty())
+      files.push_back((dir / fs::path(o.styled.style).stem() / (m.name + "." + o.styled.format)).string());
+  }
+  return files;
 }
 
 void writeReport(const CompareOptions& o, const MethodInput& input, const std::vector<MethodRow>& rows,
@@ -110,9 +118,11 @@ void runCompare(const CompareOptions& o) {
   CompareSettings settings;
   CorrectionTable table;
   const Selection selection = chooseMethods(o, settings, table);
+  refuseOverwritingInputs(reportFiles(o, selection.methods), {o.input, o.kernelPath, o.lutPath, o.styled.style});
   MethodInput input = loadInput(o);
   input.points = stipplePointCount(input.darkness, o.points);
-  prepareFolder(o.output);
+  OutputGroup outputs;  // the report appears whole or not at all, with the folders it made
+  createOutputFolder(o.output);
   RunSettings run{o.runs, o.sigma, input.points, !o.noToneCurve};
   ReportContext context{o.input, input.darkness.cols, input.darkness.rows, run, selection.notes};
   for (const std::string& note : selection.notes)
@@ -122,6 +132,7 @@ void runCompare(const CompareOptions& o) {
   };
   const std::vector<MethodRow> rows = runComparison(input, selection.methods, run, progress);
   writeReport(o, input, rows, context);
+  outputs.commitAll();
   std::cout << resultsTable(rows);
 }
 

@@ -11,6 +11,7 @@
 
 #include "cli/lut_command.hpp"
 #include "io/image_input.hpp"
+#include "io/image_output.hpp"
 #include "lights/environment_lights.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
@@ -88,17 +89,13 @@ void writePreview(const cv::Mat& radiance, const LightsResult& r, const std::str
   for (const EnvironmentLight& l : r.lights)
     cv::circle(shown, cv::Point(static_cast<int>(l.pixel.x), static_cast<int>(l.pixel.y)), 3, cv::Scalar(255, 0, 0), 1,
                cv::LINE_AA);
-  AtomicFile file(path);
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out) throw UserError(path + ": cannot write an image of this type");
-  const OIIO::ImageSpec spec(shown.cols, shown.rows, 3, OIIO::TypeDesc::UINT8);
-  if (!out->open(file.temporaryPath().string(), spec) || !out->write_image(OIIO::TypeDesc::UINT8, shown.data) ||
-      !out->close())
-    throw UserError(path + ": cannot write preview");
-  file.commit();
+  writeImageFile(path, "", OIIO::ImageSpec(shown.cols, shown.rows, 3, OIIO::TypeDesc::UINT8), OIIO::TypeDesc::UINT8,
+                 shown.data);
 }
 
 void run(LightsCommand& c) {
+  refuseOverwritingInputs({c.output, c.preview}, {c.input, c.table.spec});
+  OutputGroup outputs;  // the lights and the preview appear together or not at all
   const cv::Mat radiance = readRadiance(c.input, c.quiet);
   LightsOptions options;
   options.count = c.count;
@@ -109,6 +106,7 @@ void run(LightsCommand& c) {
   const std::string format = formatFor(c);
   writeFileAtomically(c.output, format == "csv" ? asCsv(r) : format == "pbrt" ? asPbrt(r) : asJson(r, c.input));
   if (!c.preview.empty()) writePreview(radiance, r, c.preview);
+  outputs.commitAll();
   if (c.verbose)
     std::cerr << c.input << ": " << r.lights.size() << " lights from " << radiance.cols << "x" << radiance.rows
               << " in " << r.samplingSeconds * 1e3 << " ms (cells integrated in " << r.integrationSeconds * 1e3

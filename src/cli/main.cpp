@@ -1,11 +1,15 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <iostream>
 #include <cstdio>
 #include <string>
 #include <string_view>
 
 #include "cli/app.hpp"
+#include "util/atomic_file.hpp"
 
 namespace {
 
@@ -43,5 +47,12 @@ void filterLibraryStderr() {
 
 int main(int argc, char** argv) {
   filterLibraryStderr();
-  return stipple::runCommandLine(argc, argv);
+  stipple::installTemporaryCleanup();
+  const int status = stipple::runCommandLine(argc, argv);
+  // What went to standard output must have arrived (a full disk, a closed stdout).
+  if (!std::cout.flush() || std::fflush(stdout) != 0) {
+    std::cerr << "stipple: cannot write standard output: " << std::strerror(errno) << '\n';
+    return status ? status : 1;
+  }
+  return status;
 }

@@ -38,11 +38,17 @@ SurfacePtr surfaceFromDarkness(const cv::Mat& darkness) {
   return surface;
 }
 
+// Encoded in memory and written by writeFileAtomically: Cairo's own file writer does not
+// check fclose, where a full disk shows.
 void writeSurfacePng(cairo_surface_t* surface, const std::string& path) {
-  AtomicFile file(path);
-  if (cairo_surface_write_to_png(surface, file.temporaryPath().c_str()) != CAIRO_STATUS_SUCCESS)
-    throw UserError("cannot write " + path);
-  file.commit();
+  std::string encoded;
+  const auto append = [](void* closure, const unsigned char* data, unsigned int length) {
+    static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+    return CAIRO_STATUS_SUCCESS;
+  };
+  const cairo_status_t status = cairo_surface_write_to_png_stream(surface, append, &encoded);
+  if (status != CAIRO_STATUS_SUCCESS) throw UserError(path + ": cannot write (" + cairo_status_to_string(status) + ")");
+  writeFileAtomically(path, encoded);
 }
 
 }  // namespace stipple

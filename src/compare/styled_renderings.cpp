@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "util/atomic_file.hpp"
 #include "util/error.hpp"
 
 namespace stipple {
@@ -36,9 +37,7 @@ void writeStyledRenderings(const std::vector<MethodRow>& rows, const MethodInput
                            const StyledRenderings& styled, const std::string& folder) {
   if (styled.style.empty()) return;
   const fs::path dir = fs::path(folder) / fs::path(styled.style).stem();
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (!fs::is_directory(dir)) throw UserError("cannot create output folder " + dir.string());
+  createOutputFolder(dir);
   ImportanceMap map;
   map.values = input.darkness;
   map.domain = input.domain;

@@ -213,7 +213,8 @@ struct FloatRepair {
   }
 };
 
-// The file read in strips of 64 rows: integer samples decoded through a table, float
+// The file read in strips of 64 rows (tiled files: whole rows of tiles, through the
+// tile interface, and only the tiles under the region's columns): integer samples decoded through a table, float
 // samples repaired, then composed and placed where the orientation shows them. Only
 // `file` (the file pixels of the region shown) is read, and the only full-size buffer
 // is the output (no raw copy, no colour copy when reducing, no rotated copy).
@@ -222,7 +223,9 @@ class StripReader {
   StripReader(OIIO::ImageInput& in, const Layout& l, const ReadOptions& options, int orientation,
               const cv::Rect& shown, const std::string& path)
       : in_(in), spec_(in.spec()), l_(l), options_(options), orientation_(orientation), shown_(shown),
-        file_(fileRect(shown, displayedSizeOf(spec_, orientation), orientation)), path_(path) {}
+        file_(fileRect(shown, displayedSizeOf(spec_, orientation), orientation)), path_(path),
+        strip_(spec_.tile_width > 0 ? spec_.tile_height * ((kStrip + spec_.tile_height - 1) / spec_.tile_height)
+                                    : kStrip) {}
 
   template <typename Raw>
   void readInteger(const std::function<float(float)>& decode, cv::Mat& out) {
@@ -230,7 +233,7 @@ class StripReader {
     std::vector<float> decoded(kLevels);
     for (int i = 0; i < kLevels; ++i) decoded[i] = decode(static_cast<float>(i) / (kLevels - 1));
     const OIIO::TypeDesc type = sizeof(Raw) == 1 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16;
-    std::vector<Raw> raw(static_cast<size_t>(kStrip) * rowSamples());
+    std::vector<Raw> raw(static_cast<size_t>(strip_) * rowSamples());
     const Layout rowLayout = rgbRowLayout(l_);
     std::vector<float> row(static_cast<size_t>(file_.width) * rowLayout.channels);
     forEachStrip(out, [&](int y0, int y1, cv::Mat& composed) {
@@ -263,7 +266,7 @@ class StripReader {
 
   void readFloat(cv::Mat& out, std::vector<std::string>& warnings) {
     FloatRepair repair;
-    std::vector<float> raw(static_cast<size_t>(kStrip) * rowSamples());
+    std::vector<float> raw(static_cast<size_t>(strip_) * rowSamples());
     forEachStrip(out, [&](int y0, int y1, cv::Mat& composed) {
       readStrip(y0, y1, OIIO::TypeDesc::FLOAT, raw.data());
       for (int y = y0; y < y1; ++y) {
@@ -287,18 +290,39 @@ class StripReader {
   static constexpr int kStrip = 64;
   size_t rowSamples() const { return static_cast<size_t>(spec_.width) * l_.channels; }
 
+  // File rows [y0, y1), all columns, `rowSamples()` samples a row (only the region's are filled).
   void readStrip(int y0, int y1, OIIO::TypeDesc type, void* data) {
     // Some readers (a truncated JPEG) return true and only record the error.
-    if (!in_.read_scanlines(0, 0, spec_.y + y0, spec_.y + y1, 0, 0, l_.channels, type, data) || in_.has_error())
+    const bool read = spec_.tile_width > 0 ? readTiles(y0, y1, type, static_cast<unsigned char*>(data))
+                                           : in_.read_scanlines(0, 0, spec_.y + y0, spec_.y + y1, 0, 0, l_.channels, type, data);
+    if (!read || in_.has_error())
       throw UserError(path_ + ": cannot decode image, truncated or corrupt (" + firstLine(in_.geterror()) + ")");
+  }
+
+  // A tiled file has no scanlines (OpenImageIO 2.4's read_scanlines divides by zero on
+  // one): the tiles under rows [y0, y1) and the region's columns, edges on tile bounds.
+  bool readTiles(int y0, int y1, OIIO::TypeDesc type, unsigned char* data) {
+    const int tw = spec_.tile_width, th = spec_.tile_height;
+    const int ty0 = y0 / th * th, ty1 = std::min(spec_.height, (y1 + th - 1) / th * th);
+    const int tx0 = file_.x / tw * tw, tx1 = std::min(spec_.width, (file_.x + file_.width + tw - 1) / tw * tw);
+    const size_t pixelBytes = type.size() * l_.channels, bandRow = static_cast<size_t>(tx1 - tx0) * pixelBytes;
+    band_.resize(bandRow * (ty1 - ty0));
+    if (!in_.read_tiles(0, 0, spec_.x + tx0, spec_.x + tx1, spec_.y + ty0, spec_.y + ty1, spec_.z,
+                        spec_.z + std::max(1, spec_.depth), 0, l_.channels, type, band_.data()))
+      return false;
+    for (int y = y0; y < y1; ++y)
+      std::copy_n(band_.data() + (y - ty0) * bandRow + (file_.x - tx0) * pixelBytes, file_.width * pixelBytes,
+                  data + ((y - y0) * rowSamples() + static_cast<size_t>(file_.x) * l_.channels) * type.size());
+    return true;
   }
 
   // compose(y0, y1, rows): fill `rows` (file order, the region's columns) from file rows [y0, y1).
   template <typename Compose>
   void forEachStrip(cv::Mat& out, Compose compose) {
     cv::Mat strip;
-    for (int y0 = file_.y; y0 < file_.y + file_.height; y0 += kStrip) {
-      const int y1 = std::min(file_.y + file_.height, y0 + kStrip);
+    // Strips on multiples of strip_ in the file, so that no row of tiles is decoded twice.
+    for (int y0 = file_.y, y1; y0 < file_.y + file_.height; y0 = y1) {
+      y1 = std::min(file_.y + file_.height, (y0 / strip_ + 1) * strip_);
       if (orientation_ == 1) {
         cv::Mat rows = out.rowRange(y0 - file_.y, y1 - file_.y);
         compose(y0, y1, rows);
@@ -319,6 +343,8 @@ class StripReader {
   cv::Rect shown_;  // of the displayed picture
   cv::Rect file_;   // the same pixels in the file
   const std::string& path_;
+  int strip_;                        // rows a strip: 64, or whole rows of tiles
+  std::vector<unsigned char> band_;  // a tiled file's band of tiles
 };
 
 void checkReadable(const std::string& path) {

@@ -12,6 +12,7 @@
 #include "filters/filter.hpp"
 #include "filters/luminance.hpp"
 #include "io/image_input.hpp"
+#include "io/image_output.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
 
@@ -204,9 +205,6 @@ ImportanceFileType importanceFileType(const std::string& path) {
 
 void saveImportance(const ImportanceMap& map, const std::string& path) {
   const bool exr = importanceFileType(path) == ImportanceFileType::Exr;
-  AtomicFile file(path);
-  auto out = OIIO::ImageOutput::create(exr ? "openexr" : "png");  // the format importanceFileType chose
-  if (!out) throw UserError(path + ": cannot write an image of this type");
   OIIO::ImageSpec spec(map.width(), map.height(), 1, exr ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT16);
   spec.channelnames = {"Y"};
   // PNG: 16-bit linear (a gAMA chunk of 1.0), value = importance * scale, scale 1
@@ -223,10 +221,8 @@ void saveImportance(const ImportanceMap& map, const std::string& path) {
     spec.attribute("ImageDescription", OIIO::Strutil::fmt::format("stipple importance map: value = importance * {:g}",
                                                                   peak > 1 ? 1 / peak : 1.0));
   }
-  if (!out->open(file.temporaryPath().string(), spec) ||
-      !out->write_image(OIIO::TypeDesc::FLOAT, pixels.ptr<float>(0)) || !out->close())
-    throw UserError(path + ": cannot write (" + firstLine(out->geterror()) + ")");
-  file.commit();
+  // The format importanceFileType chose.
+  writeImageFile(path, exr ? "openexr" : "png", spec, OIIO::TypeDesc::FLOAT, pixels.ptr<float>(0));
 }
 
 }  // namespace stipple

@@ -2,11 +2,14 @@
 
 #include <sys/resource.h>
 
+#include <OpenImageIO/strutil.h>
+
 #include <chrono>
 #include <filesystem>
 
 #include "core/max_pyramid.hpp"
 #include "core/sampler.hpp"
+#include "util/atomic_file.hpp"
 #include "util/error.hpp"
 
 namespace stipple {
@@ -21,6 +24,12 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 // the map are dropped and counted.
 std::vector<Sample> samplesAtMagnitude(const MaxPyramid& pyramid, const ImportanceMap& map, const StippleJob& job,
                                        StippleReport& report) {
+  // Bounded before sampling: -m 1e300 grew memory until std::bad_alloc.
+  const double expected = expectedCount(pyramid.sum(), *job.magnitude, map.domain);
+  if (!(expected <= static_cast<double>(kMaxPoints)))
+    throw UserError(OIIO::Strutil::fmt::format("-m {:g} would give about {:.3g} points{}, more than the limit of {}: "
+                                               "lower -m", *job.magnitude, expected,
+                                               map.name == "ink" ? "" : " of " + map.name, kMaxPoints));
   SampleSet set = sampleByMagnitude(pyramid, *job.magnitude, map.domain, job.samplerThreads);
   report.magnitude = set.magnitude;
   if (!job.correction) return std::move(set.samples);
@@ -55,19 +64,37 @@ Layer sampleLayer(const ImportanceMap& map, const StippleJob& job, StippleReport
 }
 
 // One ink: the path as given; several: photo-cyan.exr, photo-magenta.exr, ...
-void saveImportanceMaps(const std::vector<ImportanceMap>& maps, const std::string& path) {
-  if (maps.size() == 1) return saveImportance(maps.front(), path);
+std::string importancePath(const std::string& path, const std::string& ink, size_t inks) {
+  if (inks == 1) return path;
   const std::filesystem::path p(path);
-  for (const ImportanceMap& map : maps)
-    saveImportance(map, (p.parent_path() / (p.stem().string() + "-" + map.name + p.extension().string())).string());
+  return (p.parent_path() / (p.stem().string() + "-" + ink + p.extension().string())).string();
+}
+
+void saveImportanceMaps(const std::vector<ImportanceMap>& maps, const std::string& path) {
+  for (const ImportanceMap& map : maps) saveImportance(map, importancePath(path, map.name, maps.size()));
 }
 
 }  // namespace
+
+std::vector<std::string> inkNames(ColorMode mode) {
+  if (mode == ColorMode::Rgb) return {"cyan", "magenta", "yellow"};
+  if (mode == ColorMode::Cmyk) return {"cyan", "magenta", "yellow", "black"};
+  return {"ink"};
+}
+
+std::vector<std::string> jobOutputs(const std::string& output, const StippleJob& job) {
+  std::vector<std::string> paths{output};
+  if (job.saveImportancePath.empty()) return paths;
+  const std::vector<std::string> inks = inkNames(job.importance.colorMode);
+  for (const std::string& ink : inks) paths.push_back(importancePath(job.saveImportancePath, ink, inks.size()));
+  return paths;
+}
 
 StippleReport runStippleJob(const std::string& input, const std::string& output, const StippleJob& job) {
   if (!isSupportedOutput(output)) throw UserError(output + ": unknown output format (use .svg, .pdf, .png or .csv)");
   checkStyle(job.output);  // before the image is loaded and sampled
   if (!job.saveImportancePath.empty()) importanceFileType(job.saveImportancePath);  // refused before any work
+  OutputGroup outputs;  // the drawing and the importance maps appear together or not at all
   StippleReport report;
   auto start = std::chrono::steady_clock::now();
   ImportanceReport loaded;
@@ -91,6 +118,7 @@ StippleReport runStippleJob(const std::string& input, const std::string& output,
   start = std::chrono::steady_clock::now();
   const DrawingReport drawn = writeDrawing(drawing, output, job.output);
   if (drawn.plotter) report.notes.push_back(describe(*drawn.plotter));
+  outputs.commitAll();
   report.drawSeconds = secondsSince(start);
   return report;
 }

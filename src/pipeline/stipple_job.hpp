@@ -26,6 +26,8 @@ struct StippleJob {
 };
 
 inline constexpr size_t kDefaultPoints = 20000;
+// The most points of a layer, by -n or as -m would give them (checked before sampling).
+inline constexpr size_t kMaxPoints = 100'000'000;
 
 struct StippleReport {
   size_t points = 0;
@@ -37,6 +39,12 @@ struct StippleReport {
   std::vector<std::string> importanceSteps;  // the decoding, then each filter run, in order
   std::vector<std::string> notes;  // reported unless --quiet (e.g. the plotter's pen-up travel)
 };
+
+// The names of the layers of a colour mode, as the importance maps are named.
+std::vector<std::string> inkNames(ColorMode mode);
+
+// Every file a job writes: the drawing, then the importance maps (one per ink).
+std::vector<std::string> jobOutputs(const std::string& output, const StippleJob& job);
 
 StippleReport runStippleJob(const std::string& input, const std::string& output, const StippleJob& job);
 

@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <OpenImageIO/imageio.h>
+#include <OpenImageIO/strutil.h>
 
 #include <cmath>
 #include <cstdint>
 #include <vector>
 
+#include "io/image_output.hpp"
 #include "render/scene.hpp"
 #include "util/error.hpp"
 
@@ -161,11 +163,9 @@ void writePngFile(cairo_surface_t* surface, const std::string& path, bool grey) 
       for (int c = 0; c < channels; ++c) *out++ = static_cast<unsigned char>(row[x] >> (16 - 8 * c));
     }
   }
-  auto file = OIIO::ImageOutput::create(path);
   OIIO::ImageSpec spec(w, h, channels, OIIO::TypeDesc::UINT8);
   spec.attribute("png:compressionLevel", 2);
-  if (!file || !file->open(path, spec) || !file->write_image(OIIO::TypeDesc::UINT8, pixels.data()) || !file->close())
-    throw UserError(path + ": cannot write PNG" + (file ? " (" + file->geterror() + ")" : ""));
+  writeImageFile(path, "png", spec, OIIO::TypeDesc::UINT8, pixels.data());
 }
 
 }  // namespace
@@ -203,15 +203,17 @@ void writePdf(const Scene& scene, const std::string& path) {
 }
 
 void writePng(const Scene& scene, const std::string& path, double dpi) {
-  const int w = std::max(1, static_cast<int>(std::lround(scene.page.widthMm / 25.4 * dpi)));
-  const int h = std::max(1, static_cast<int>(std::lround(scene.page.heightMm / 25.4 * dpi)));
-  constexpr int kCairoLimit = 32767;  // pixels per side of a Cairo image surface
+  // Sides in double first: an int would overflow for --width 1e9mm and slip past the check.
+  const double wide = std::max(1.0, std::round(scene.page.widthMm / 25.4 * dpi));
+  const double high = std::max(1.0, std::round(scene.page.heightMm / 25.4 * dpi));
+  constexpr double kCairoLimit = 32767;  // pixels per side of a Cairo image surface
   // 2^28 pixels: 1 GiB of surface plus the copy handed to the PNG writer.
   constexpr double kMaxPixels = 268435456;
-  if (w > kCairoLimit || h > kCairoLimit || static_cast<double>(w) * h > kMaxPixels)
-    throw UserError(path + ": a PNG of " + std::to_string(w) + " x " + std::to_string(h) +
+  if (!(wide <= kCairoLimit && high <= kCairoLimit && wide * high <= kMaxPixels))
+    throw UserError(path + ": a PNG of " + OIIO::Strutil::fmt::format("{:g} x {:g}", wide, high) +
                     " pixels is too large (at most 32767 a side and 268 million in all): lower --dpi or the "
                     "size, or write PDF or SVG");
+  const int w = static_cast<int>(wide), h = static_cast<int>(high);
   cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
   check(cairo_surface_status(surface), path);
   cairo_t* cr = cairo_create(surface);

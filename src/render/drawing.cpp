@@ -28,7 +28,11 @@ struct OutputFormat {
 
 void writeViaTemporary(const std::string& path, const auto& writeTo) {
   AtomicFile file(path);
-  writeTo(file.temporaryPath().string());
+  try {
+    writeTo(file.temporaryPath().string());
+  } catch (const UserError& e) {  // the back ends name the file they were given
+    throw UserError(file.userMessage(e.what()));
+  }
   file.commit();
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace stipple {
 
@@ -13,5 +14,15 @@ struct UserError : std::runtime_error {
 // A library's message cut to its first line (OpenCV's and libpng's run over several),
 // so that errors stay one line.
 inline std::string firstLine(const std::string& message) { return message.substr(0, message.find('\n')); }
+
+// A name as it may stand in a one-line message: control characters as \n, \t, \xHH.
+std::string printable(const std::string& name);
+
+// The line to show for `message`: each of `names` (the user's file names) that holds a
+// control character is escaped first, so that a newline in a name does not cut it.
+std::string messageLine(std::string message, const std::vector<std::string>& names);
+
+// "what: reason" with strerror(errno) as the reason.
+std::string withReason(const std::string& what, int error);
 
 }  // namespace stipple

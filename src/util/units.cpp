@@ -13,7 +13,13 @@ namespace stipple {
 
 namespace {
 
-double lengthMm(const std::string& text, double dpi, bool allowZero) {
+double checkedLengthMm(const std::string& text, double mm, bool allowZero) {
+  if (!std::isfinite(mm) || mm > kMaxLengthMm || (mm < kMinLengthMm && !(allowZero && mm == 0)))
+    throw UserError("bad length '" + text + "': want " + (allowZero ? "0 or " : "") + "between 0.001 mm and 100 m");
+  return mm;
+}
+
+double unitLengthMm(const std::string& text, double dpi, bool allowZero) {
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);
   if (end == text.c_str() || !std::isfinite(value) || value < 0 || (value == 0 && !allowZero))
@@ -26,6 +32,10 @@ double lengthMm(const std::string& text, double dpi, bool allowZero) {
   if (unit == "pt") return value * 25.4 / 72;
   if (unit == "px") return value * 25.4 / dpi;
   throw UserError("bad length '" + text + "': unknown unit '" + unit + "' (use mm, cm, in, pt or px)");
+}
+
+double lengthMm(const std::string& text, double dpi, bool allowZero) {
+  return checkedLengthMm(text, unitLengthMm(text, dpi, allowZero), allowZero);
 }
 
 std::string lowercase(std::string text) {

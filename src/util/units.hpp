@@ -3,9 +3,14 @@
 
 namespace stipple {
 
+// Lengths the user gives (sizes, margins, pages): 1 µm to 100 m, finite; beyond that
+// the page arithmetic and pixel counts lose meaning (1e308mm overflowed to inf).
+inline constexpr double kMinLengthMm = 1e-3;
+inline constexpr double kMaxLengthMm = 1e5;
+
 // A physical length such as "200mm", "20cm", "8.5in", "612pt" or "96px" (at
 // `dpi`), in millimetres. A bare number is millimetres. Throws UserError
-// unless the length is positive.
+// unless the length is positive and within [kMinLengthMm, kMaxLengthMm].
 double parseLengthMm(const std::string& text, double dpi);
 
 // As parseLengthMm, but 0 is allowed (a margin).

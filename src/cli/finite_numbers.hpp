@@ -1,0 +1,48 @@
+#pragma once
+// Every option value that reads as a number must be a finite one: CLI11's Range and
+// PositiveNumber let NaN through (every comparison with it is false).
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+namespace stipple {
+
+inline std::string notFinite(const std::string& text) {
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  const bool number = !text.empty() && end == text.c_str() + text.size();
+  return number && !std::isfinite(value) ? "'" + text + "' is not a finite number" : std::string();
+}
+
+// A number in [low, high] (or (0, high] when low is 0), the bounds printed short
+// (CLI11's PositiveNumber printed a 330-digit range).
+inline CLI::Validator numberWithin(double low, double high) {
+  return CLI::Validator(
+      [low, high](const std::string& text) {
+        char* end = nullptr;
+        const double value = std::strtod(text.c_str(), &end);
+        const bool inside = low > 0 ? value >= low && value <= high : value > 0 && value <= high;
+        if (!text.empty() && end == text.c_str() + text.size() && inside) return std::string();
+        const auto shortNumber = [](double v) {
+          char buffer[32];
+          std::snprintf(buffer, sizeof buffer, "%g", v);
+          return std::string(buffer);
+        };
+        const std::string range = low > 0 ? "from " + shortNumber(low) + " to " + shortNumber(high)
+                                           : "above 0 and at most " + shortNumber(high);
+        return "'" + text + "': want a number " + range;
+      },
+      "", "");
+}
+
+// Adds the check to every named option of `app` and of its subcommands, at any depth.
+inline void requireFiniteNumbers(CLI::App& app) {
+  for (CLI::Option* option : app.get_options())
+    if (!option->get_positional() && option->get_expected_max() > 0) option->check(CLI::Validator(notFinite, "", ""));
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) requireFiniteNumbers(*sub);
+}
+
+}  // namespace stipple
