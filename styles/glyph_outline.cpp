@@ -10,6 +10,7 @@
 #include <pugixml.hpp>
 
 #include "util/error.hpp"
+#include "util/read_file.hpp"
 
 namespace stipple {
 
@@ -243,7 +244,8 @@ Glyph characterGlyph(const std::string& utf8, const std::string& fontFamily) {
 
 Glyph svgGlyph(const std::string& path) {
   pugi::xml_document doc;
-  const pugi::xml_parse_result parsed = doc.load_file(path.c_str());
+  const std::string text = readSmallFile(path, "glyph SVG", 16 << 20);
+  const pugi::xml_parse_result parsed = doc.load_buffer(text.data(), text.size());
   if (!parsed) throw UserError(path + ": not a readable SVG file (" + parsed.description() + ")");
   std::vector<Polyline> contours;
   for (const pugi::xpath_node& x : doc.select_nodes("//*")) {

@@ -3,9 +3,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
 
 #include "styles/style.hpp"
 #include "util/error.hpp"
+#include "util/read_file.hpp"
 
 namespace stipple {
 
@@ -109,8 +111,7 @@ const StyleInfo& findStyle(const std::string& name) {
 
 ResolvedStyle resolveStyle(const std::string& styleOrPreset, const std::vector<std::string>& keyValues) {
   if (!looksLikePresetFile(styleOrPreset)) return {&findStyle(styleOrPreset), keyValues};
-  std::ifstream in(styleOrPreset);
-  if (!in) throw UserError("cannot read style preset " + styleOrPreset);
+  std::istringstream in(readSmallFile(styleOrPreset, "style preset", 1 << 20));
   std::string styleName;
   std::vector<std::string> merged;
   std::string line;

@@ -3,7 +3,16 @@
 #include <gtest/gtest.h>
 #include <sys/mount.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
+#include <zlib.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <csignal>
+#include <chrono>
+#include <thread>
 
 #include "test_support.hpp"
 
@@ -91,6 +100,277 @@ TEST(OutputSafety, CompareReportOntoTheInputIsRefused) {
                                       " --methods penrose --runs 1 --no-tone-curve -q -o " + quoted(dir / "rep")),
                            dir / ("rep/" + name), before);
   }
+}
+
+
+// A tmpfs of 256 KiB mounted by the test (CI runs as root), filled but for `free` bytes,
+// or mounted read-only. Tests skip, saying why, where mounting is not allowed.
+class SmallDisk {
+ public:
+  explicit SmallDisk(size_t free, bool readOnly = false) {
+    mounted_ = mount("tmpfs", mount_.path().c_str(), "tmpfs", readOnly ? MS_RDONLY : 0, "size=256k") == 0;
+    if (!mounted_ || readOnly) return;
+    std::ofstream(path("filler"), std::ios::binary) << std::string(256 * 1024 - free, 'x');
+  }
+  ~SmallDisk() {
+    if (mounted_) umount(mount_.path().c_str());
+  }
+  bool mounted() const { return mounted_; }
+  std::string path(const std::string& name) const { return mount_ / name; }
+  std::vector<std::string> files() const {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(mount_.path()))
+      if (e.path().filename() != "filler") names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+
+ private:
+  TempDir mount_;
+  bool mounted_ = false;
+};
+
+#define REQUIRE_SMALL_DISK(disk) \
+  if (!(disk).mounted()) GTEST_SKIP() << "cannot mount a tmpfs here (needs root / CAP_SYS_ADMIN)"
+
+void expectOneLineFailure(const RunResult& r, const std::string& words) {
+  EXPECT_NE(r.exitCode, 0) << r.err;
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(words), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find(".tmp"), std::string::npos) << "names a temporary: " << r.err;
+}
+
+TEST(FullDisk, PngDrawingFailsAndKeepsTheOldFile) {
+  SmallDisk disk(8 * 1024);
+  REQUIRE_SMALL_DISK(disk);
+  std::ofstream(disk.path("out.png")) << "the old file\n";
+  const RunResult r = runStipple(quoted(samplePath("camera.png")) + " -n 20000 --dpi 300 -o " + quoted(disk.path("out.png")));
+  expectOneLineFailure(r, "No space left on device");
+  EXPECT_EQ(readFile(disk.path("out.png")), "the old file\n");
+  EXPECT_EQ(disk.files(), std::vector<std::string>{"out.png"});
+}
+
+TEST(FullDisk, SaveImportancePngLightsPreviewAndCompareLeaveNothing) {
+  SmallDisk disk(8 * 1024);
+  REQUIRE_SMALL_DISK(disk);
+  expectOneLineFailure(runStipple(quoted(samplePath("camera.png")) + " -n 200 --save-importance " +
+                                  quoted(disk.path("map.png")) + " -o " + quoted(disk.path("out.csv"))),
+                       "No space left on device");
+  expectOneLineFailure(runStipple("lights " + quoted(samplePath("camera.png")) + " -n 4 -o " + quoted(disk.path("l.json")) +
+                                  " --preview " + quoted(disk.path("p.png"))),
+                       "No space left on device");
+  expectOneLineFailure(runStipple("compare " + quoted(samplePath("camera.png")) +
+                                  " --methods penrose,floyd-steinberg --runs 1 --no-tone-curve -q -o " +
+                                  quoted(disk.path("rep"))),
+                       "No space left on device");
+  EXPECT_EQ(disk.files(), std::vector<std::string>{}) << "a failed run leaves nothing it made";
+}
+
+TEST(FullDisk, ReadOnlyFolderGivesTheReason) {
+  SmallDisk disk(0, true);
+  REQUIRE_SMALL_DISK(disk);
+  expectOneLineFailure(runStipple(quoted(samplePath("camera.png")) + " -n 100 -o " + quoted(disk.path("out.svg"))),
+                       "Read-only file system");
+}
+
+// In a subshell: runCommand's own redirections come after and would win.
+RunResult runWithStdout(const std::string& args, const std::string& redirect) {
+  return runCommand("( '" + std::string(STIPPLE_EXE) + "' " + args + " " + redirect + " )");
+}
+
+TEST(FullDisk, StandardOutputErrorsAreErrors) {
+  const std::string camera = quoted(samplePath("camera.png"));
+  expectOneLineFailure(runWithStdout(camera + " -n 100 -o -", ">/dev/full"), "No space left on device");
+  const RunResult build = runWithStdout("lut build --iv-bins 1 --outer-rounds 1 --inner-rounds 1 --patches 1 "
+                                        "--patch-points 200 --lloyd-iterations 1 -o -", ">/dev/full");
+  EXPECT_NE(build.exitCode, 0);
+  EXPECT_NE(build.err.find("stipple: cannot write standard output: No space left on device"), std::string::npos)
+      << build.err;
+  expectOneLineFailure(runWithStdout("lut show builtin:8", ">/dev/full"), "No space left on device");
+  expectOneLineFailure(runWithStdout(camera + " -n 100 -o -", ">&-"), "standard output");
+}
+
+TEST(FailedRun, LeavesNothingItMade) {
+  TempDir dir;
+  writeGrey(dir / "in.png");
+  // The PNG is refused after the map was made: the map goes too.
+  const RunResult png = runStipple(quoted(dir / "in.png") + " -n 20 --width 9000mm --dpi 10000 --save-importance " +
+                                   quoted(dir / "map.png") + " -o " + quoted(dir / "out.png"));
+  expectOneLineFailure(png, "out.png: a PNG of");
+  const RunResult lights = runStipple("lights " + quoted(dir / "in.png") + " -n 4 -o " + quoted(dir / "l.csv") +
+                                      " --preview " + quoted(dir / "l.unknown-format"));
+  EXPECT_NE(lights.exitCode, 0);
+  EXPECT_EQ(sortedFiles(dir), std::vector<std::string>{"in.png"});
+}
+
+TEST(Replacing, KeepsTheModeAndFitsLongNames) {
+  TempDir dir;
+  writeGrey(dir / "in.png");
+  std::ofstream(dir / "out.svg") << "old";
+  fs::permissions(dir / "out.svg", fs::perms::owner_read | fs::perms::owner_write);
+  ASSERT_EQ(runStipple(quoted(dir / "in.png") + " -n 20 -o " + quoted(dir / "out.svg")).exitCode, 0);
+  EXPECT_EQ(fs::status(dir / "out.svg").permissions() & fs::perms::all, fs::perms::owner_read | fs::perms::owner_write);
+  EXPECT_NE(readFile(dir / "out.svg"), "old");
+  const std::string longName = std::string(249, 'n') + ".svg";  // 253 bytes, legal
+  const RunResult r = runStipple(quoted(dir / "in.png") + " -n 20 -o " + quoted(dir / longName));
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / longName));
+}
+
+// SIGINT, SIGTERM and SIGHUP while the PDF is being written: the temporary is removed
+// and the process dies of the signal.
+TEST(Signals, RemoveTheTemporaryBeingWritten) {
+  TempDir dir;
+  for (const int signal : {SIGINT, SIGTERM, SIGHUP}) {
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      execl(STIPPLE_EXE, STIPPLE_EXE, samplePath("camera.png").c_str(), "-q", "-n", "1000000", "-o",
+            (dir / "big.pdf").c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    bool seen = false;
+    for (int i = 0; i < 6000 && !seen; ++i) {
+      for (const std::string& name : dir.files()) seen |= name.find(".tmp") != std::string::npos;
+      if (!seen) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    EXPECT_TRUE(seen) << "no temporary appeared";
+    kill(child, signal);
+    int status = 0;
+    waitpid(child, &status, 0);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal) << signal << " status " << status;
+    EXPECT_EQ(dir.files(), std::vector<std::string>{}) << "signal " << signal;
+  }
+}
+
+TEST(Numbers, NotFiniteOrOutOfRangeValuesAreRefused) {
+  TempDir dir;
+  writeGrey(dir / "in.png");
+  const std::string in = quoted(dir / "in.png") + " ";
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"-m nan -o x.svg", "--magnitude"},          {"-m 0 -o x.svg", "--magnitude"},
+      {"--dpi nan -o x.svg", "--dpi"},             {"--dpi 1e-300 -o x.svg", "--dpi"},
+      {"--width 1e9mm -o x.png", "1e9mm"},         {"--margin 1e308mm -o x.svg", "1e308mm"},
+      {"--margin 1e308mm --plotter -o x.svg", "1e308mm"}, {"--page 1e300x100mm -o x.svg", "1e300"},
+      {"--gamma inf -o x.svg", "--gamma"},         {"-m 1e300 -o x.svg", "limit of 100000000"},
+      {"--shard 2/18446744073709551615 -o out/", "--shard"}, {"--shard 1/-1 -o out/", "--shard"},
+      {"--shard 1/2x -o out/", "--shard"}};
+  for (const auto& [args, named] : cases) {
+    const RunResult r = runStipple(in + args);
+    EXPECT_NE(r.exitCode, 0) << args;
+    EXPECT_EQ(lineCount(r.err), 1) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(named), std::string::npos) << args << ": " << r.err;
+    EXPECT_LT(r.err.size(), 200u) << "short numbers: " << r.err;
+  }
+  for (const std::string lut : {"lut refine builtin:8 --step nan -o t.txt", "lut build --patch-points nan -o t.txt"}) {
+    const RunResult r = runStipple(lut);
+    EXPECT_NE(r.exitCode, 0) << lut;
+    EXPECT_NE(r.err.find("not a finite number"), std::string::npos) << r.err;
+  }
+  EXPECT_EQ(sortedFiles(dir), std::vector<std::string>{"in.png"});
+}
+
+TEST(Limits, PixelCountIsCheckedFromTheHeader) {
+  TempDir dir;
+  // A valid PNG header of 20000 x 20000 and a few rows: refused before any allocation.
+  auto chunk = [](const std::string& type, const std::string& data) {
+    std::string out;
+    for (int shift = 24; shift >= 0; shift -= 8) out += static_cast<char>((data.size() >> shift) & 0xff);
+    const std::string body = type + data;
+    out += body;
+    const uLong crc = crc32(0, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size()));
+    for (int shift = 24; shift >= 0; shift -= 8) out += static_cast<char>((crc >> shift) & 0xff);
+    return out;
+  };
+  std::string header = {0, 0, 0x4e, 0x20, 0, 0, 0x4e, 0x20, 8, 0, 0, 0, 0};
+  const std::string rows(20001 * 4, '\0');  // four rows of filter byte 0 and black
+  std::string packed(compressBound(rows.size()), '\0');
+  uLongf packedSize = packed.size();
+  compress(reinterpret_cast<Bytef*>(packed.data()), &packedSize, reinterpret_cast<const Bytef*>(rows.data()), rows.size());
+  packed.resize(packedSize);
+  std::ofstream(dir / "bomb.png", std::ios::binary) << std::string("\x89PNG\r\n\x1a\n", 8) << chunk("IHDR", header)
+                                                    << chunk("IDAT", packed) << chunk("IEND", "");
+  const RunResult bomb = runStipple(quoted(dir / "bomb.png") + " -o " + quoted(dir / "x.svg"));
+  expectOneLineFailure(bomb, "--max-megapixels");
+  EXPECT_NE(bomb.err.find("bomb.png: 20000 x 20000 is 400 megapixels"), std::string::npos) << bomb.err;
+  writeGrey(dir / "small.png", 100, 100);
+  expectOneLineFailure(runStipple(quoted(dir / "small.png") + " --max-megapixels 0.005 -o " + quoted(dir / "x.svg")),
+                       "more than the limit of 0.005");
+  EXPECT_EQ(runStipple(quoted(dir / "small.png") + " --max-megapixels 0.01 -n 10 -o " + quoted(dir / "x.svg")).exitCode, 0);
+  expectOneLineFailure(runStipple("lights " + quoted(dir / "small.png") + " --max-megapixels 0.005 -o -"),
+                       "--max-megapixels");
+}
+
+TEST(Limits, DevicesFoldersAndHugeTablesAreRefusedQuickly) {
+  TempDir dir;
+  writeGrey(dir / "in.png");
+  expectOneLineFailure(runStipple("/dev/zero -o " + quoted(dir / "x.svg")), "/dev/zero: not a regular file");
+  expectOneLineFailure(runStipple("--lut /dev/zero " + quoted(dir / "in.png") + " -o " + quoted(dir / "x.svg")),
+                       "/dev/zero: not a regular file");
+  expectOneLineFailure(runStipple("lut show /dev/zero"), "/dev/zero: not a regular file");
+  expectOneLineFailure(runStipple("--lut " + quoted(dir.path().string()) + " " + quoted(dir / "in.png") + " -o " +
+                                  quoted(dir / "x.svg")),
+                       "is a folder");
+  expectOneLineFailure(runStipple("lut refine " + quoted(dir / "in.png") + " -o " + quoted(dir / "t.txt")), "in.png");
+  EXPECT_EQ(sortedFiles(dir), std::vector<std::string>{"in.png"});
+}
+
+TEST(Batch, SymbolicLinkLoopsDoNotStopTheBatch) {
+  TempDir dir;
+  fs::create_directories(dir.path() / "in");
+  writeGrey(dir / "in/good.png");
+  fs::create_symlink(dir / "in/loop.png", dir / "in/loop.png");
+  const RunResult r = runStipple(quoted(dir / "in") + " -n 20 --format csv -o " + quoted(dir / "out/"));
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_TRUE(fs::exists(dir / "out/good.csv")) << r.err;
+  EXPECT_NE(r.err.find("loop.png"), std::string::npos) << r.err;
+  // An output path that is a link loop: reported, never std::terminate.
+  fs::create_directories(dir.path() / "out2");
+  fs::create_symlink(dir / "out2/good.csv", dir / "out2/good.csv");
+  writeGrey(dir / "in2.png");
+  const RunResult skip = runStipple(quoted(dir / "in/good.png") + " " + quoted(dir / "in2.png") +
+                                    " --skip-existing -j 2 -n 20 --format csv -o " + quoted(dir / "out2/"));
+  EXPECT_EQ(skip.exitCode, 0) << skip.err;  // the loop is not an existing output: it is replaced
+  EXPECT_EQ(skip.err.find("terminate"), std::string::npos) << skip.err;
+  EXPECT_TRUE(fs::is_regular_file(dir / "out2/good.csv")) << skip.err;
+  EXPECT_TRUE(fs::exists(dir / "out2/in2.csv")) << skip.err;
+}
+
+TEST(Messages, NewlinesInNamesAreEscaped) {
+  TempDir dir;
+  const RunResult r = runStipple(quoted(dir / "two\nlines.png") + " -o " + quoted(dir / "x.svg"));
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("two\\nlines.png: no such file"), std::string::npos) << r.err;
+}
+
+TEST(Glyphs, NotFiniteCoordinatesAreRefusedAndHugeOutlinesSimplified) {
+  TempDir dir;
+  writeGrey(dir / "in.png");
+  std::ofstream(dir / "nan.svg") << "<svg xmlns='http://www.w3.org/2000/svg'><path d='M 0 0 L 1 0 L nan 1 Z'/></svg>";
+  expectOneLineFailure(runStipple(quoted(dir / "in.png") + " --style glyph --style-opt svg=" + quoted(dir / "nan.svg") +
+                                  " -n 50 -o " + quoted(dir / "x.svg")),
+                       "finite");
+  // A circle of 200 000 points: drawn as a few hundred.
+  std::ostringstream circle, noise;
+  circle << "<svg xmlns='http://www.w3.org/2000/svg'><polygon points='";
+  noise << "<svg xmlns='http://www.w3.org/2000/svg'><polygon points='";
+  for (int i = 0; i < 200000; ++i) {
+    const double a = 2 * M_PI * i / 200000;
+    circle << 100 + 90 * std::cos(a) << ',' << 100 + 90 * std::sin(a) << ' ';
+    noise << (i * 7919LL) % 1000 << ',' << (i * 104729LL) % 997 << ' ';
+  }
+  circle << "'/></svg>";
+  noise << "'/></svg>";
+  std::ofstream(dir / "circle.svg") << circle.str();
+  std::ofstream(dir / "noise.svg") << noise.str();
+  const RunResult ok = runStipple(quoted(dir / "in.png") + " --style glyph --style-opt svg=" + quoted(dir / "circle.svg") +
+                                  " -n 500 -o " + quoted(dir / "c.svg"));
+  ASSERT_EQ(ok.exitCode, 0) << ok.err;
+  EXPECT_LT(fs::file_size(dir / "c.svg"), 5'000'000u) << "500 marks of an unsimplified outline";
+  expectOneLineFailure(runStipple(quoted(dir / "in.png") + " --style glyph --style-opt svg=" + quoted(dir / "noise.svg") +
+                                  " -n 50 -o " + quoted(dir / "x.svg")),
+                       "points after simplification");
 }
 
 }  // namespace

@@ -13,7 +13,7 @@
 
 #include "cli/batch.hpp"
 #include "cli/compare_command.hpp"
-#include "cli/finite_numbers.hpp"
+#include "cli/option_checks.hpp"
 #include "cli/lights_command.hpp"
 #include "cli/list_command.hpp"
 #include "cli/lut_command.hpp"
@@ -117,6 +117,7 @@ void addOptions(CLI::App& app, CommandLine& c) {
   app.add_flag("--plotter", c.plotter, "Pen-plotter output: marks as paths in a short drawing order")
       ->group("Drawing");
   addCorrectionTableOptions(app, c.table);
+  addPixelLimitOption(app);
   app.get_option("--lut")->group("Points");
   app.get_option("--no-lut")->group("Points");
   app.add_option("--save-importance", c.saveImportance, "Also write the final importance map (.exr or .png)")
@@ -284,6 +285,7 @@ int runCommandLine(int argc, char** argv) {
     return runStipple(c);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    if (dynamic_cast<const CLI::RuntimeError*>(&e)) return e.get_exit_code();  // a subcommand already said why
     std::cerr << "stipple: " << messageLine(e.what(), arguments) << " (see 'stipple --help')\n";
     return e.get_exit_code();
   } catch (const std::exception& e) {

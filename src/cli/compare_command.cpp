@@ -1,5 +1,6 @@
 #include "cli/compare_command.hpp"
 #include "cli/lut_command.hpp"
+#include "cli/option_checks.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include "io/importance_source.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
+#include "util/read_file.hpp"
 
 namespace stipple {
 
@@ -32,14 +34,6 @@ struct CompareOptions {
   bool serpentine = false, lloydFromRandom = false, noToneCurve = false, quiet = false;
   StyledRenderings styled;
 };
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw UserError("cannot read " + path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // The user's image as darkness in [0, 1] (a halftone can only show that range).
 MethodInput loadInput(const CompareOptions& o) {
@@ -69,7 +63,7 @@ Selection chooseMethods(const CompareOptions& o, CompareSettings& settings, Corr
   settings.lloydFromRandom = o.lloydFromRandom;
   std::vector<std::string> names = o.methods;
   if (!o.kernelPath.empty()) {
-    settings.userKernel = parseDiffusionKernel(readText(o.kernelPath), o.kernelPath);
+    settings.userKernel = parseDiffusionKernel(readSmallFile(o.kernelPath, "kernel file"), o.kernelPath);
     for (const CompareMethod& m : compareMethods({}))
       if (m.name == settings.userKernel->name)
         throw UserError(o.kernelPath + ": kernel name '" + m.name + "' is taken by a built-in method");
@@ -167,6 +161,7 @@ void registerCompareCommand(CLI::App& app) {
       ->check(CLI::IsMember({"png", "svg", "pdf"}));
   cmd->add_option("--style-zoom", options->styled.zoom, "Output pixels per input pixel of the styled drawings")
       ->check(CLI::Range(1, 16));
+  addPixelLimitOption(*cmd);
   cmd->add_flag("-q,--quiet", options->quiet, "No progress on stderr");
   cmd->callback([options] { runCompare(*options); });
 }

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "cli/lut_command.hpp"
+#include "cli/option_checks.hpp"
 #include "io/image_input.hpp"
 #include "io/image_output.hpp"
 #include "lights/environment_lights.hpp"
@@ -125,6 +126,7 @@ void registerLightsCommand(CLI::App& app) {
       ->check(CLI::IsMember({"json", "csv", "pbrt"}));
   sub->add_option("--preview", command->preview, "Also write a PNG of the map with the lights marked");
   addCorrectionTableOptions(*sub, command->table);
+  addPixelLimitOption(*sub);
   sub->add_option("-j,--threads", command->threads, "Threads for the sampler");
   sub->add_flag("-v,--verbose", command->verbose, "Report timings on stderr");
   sub->add_flag("-q,--quiet", command->quiet, "Only errors on stderr");

@@ -15,6 +15,7 @@
 #include "methods/lut_refinement.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
+#include "util/read_file.hpp"
 
 namespace stipple {
 
@@ -25,12 +26,9 @@ CorrectionTable loadCorrectionTable(const std::string& spec) {
     if (!shipped) throw UserError("no built-in correction table with " + spec.substr(8) + " importance bins");
     return *shipped;
   }
-  std::ifstream in(spec, std::ios::binary);
-  if (!in) throw UserError("cannot read correction table " + spec);
-  std::ostringstream text;
-  text << in.rdbuf();
+  const std::string text = readSmallFile(spec, "correction table");
   try {
-    return parseCorrectionTable(text.str());
+    return parseCorrectionTable(text);
   } catch (const UserError& e) {
     throw UserError(spec + ": " + e.what());
   }
@@ -60,7 +58,7 @@ std::function<void()> reportingUserErrors(Action action) {
     try {
       action();
     } catch (const UserError& e) {
-      std::cerr << "stipple: " << e.what() << "\n";
+      std::cerr << "stipple: " << firstLine(e.what()) << "\n";
       throw CLI::RuntimeError(1);
     }
   };

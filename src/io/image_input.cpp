@@ -3,7 +3,11 @@
 #include <OpenImageIO/imageio.h>
 #include <OpenImageIO/strutil.h>
 
+#include <sys/stat.h>
+
 #include <algorithm>
+#include <atomic>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -347,14 +351,36 @@ class StripReader {
   std::vector<unsigned char> band_;  // a tiled file's band of tiles
 };
 
+// Before OpenImageIO's format probe, which never returns on /dev/zero.
 void checkReadable(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw UserError(path + ": no such file");
-  if (std::filesystem::is_directory(path, ec)) throw UserError(path + ": is a folder, not an image");
-  if (std::filesystem::file_size(path, ec) == 0 && !ec) throw UserError(path + ": empty file (0 bytes), not an image");
+  struct stat s {};
+  if (stat(path.c_str(), &s) != 0)
+    throw UserError(errno == ENOENT ? path + ": no such file" : withReason(path + ": cannot read", errno));
+  if (S_ISDIR(s.st_mode)) throw UserError(path + ": is a folder, not an image");
+  if (!S_ISREG(s.st_mode)) throw UserError(path + ": not a regular file (a device or socket), not an image");
+  if (s.st_size == 0) throw UserError(path + ": empty file (0 bytes), not an image");
+}
+
+std::atomic<double> g_pixelLimit{kDefaultPixelLimit};
+
+// From the header, before any buffer: the picture, and a tiled file's band of tiles.
+void checkPixelCount(const OIIO::ImageSpec& spec, const std::string& path) {
+  const double limit = g_pixelLimit.load();
+  const double pixels = static_cast<double>(spec.width) * spec.height * std::max(1, spec.depth);
+  const double band = static_cast<double>(spec.tile_height) * spec.width;
+  if (pixels > limit || band > limit)
+    throw UserError(OIIO::Strutil::fmt::format("{}: {} x {} is {:.4g} megapixels, more than the limit of {:g} "
+                                               "(raise it with --max-megapixels)",
+                                               path, spec.width, spec.height, std::max(pixels, band) / 1e6, limit / 1e6));
+  if (spec.tile_width > 0 && (spec.tile_height <= 0 || spec.tile_depth > 1))
+    throw UserError(path + ": tiles of " + std::to_string(spec.tile_width) + " x " + std::to_string(spec.tile_height) +
+                    " x " + std::to_string(spec.tile_depth) + " are not supported");
 }
 
 }  // namespace
+
+void setPixelLimit(double pixels) { g_pixelLimit.store(pixels); }
+double pixelLimit() { return g_pixelLimit.load(); }
 
 InputTransfer parseInputTransfer(const std::string& text) {
   if (iequals(text, "auto")) return {InputTransfer::Kind::Auto};
@@ -389,6 +415,7 @@ LinearImage readLinearImage(const std::string& path, const ReadOptions& options)
   if (!in) throw UserError(path + ": not a readable image (" + firstLine(OIIO::geterror()) + ")");
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) throw UserError(path + ": image has no pixels");
+  checkPixelCount(spec, path);
   const Layout layout = layoutOf(spec);
   LinearImage image;
   image.floatingPoint = isFloatFormat(spec.format);

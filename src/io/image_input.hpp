@@ -58,7 +58,15 @@ struct LinearImage {
   std::vector<std::string> warnings;  // bad float values found and how they were replaced (one line)
 };
 
-// Throws UserError naming the file when it is missing or not a readable image.
+// The most pixels of a picture read (ImageMagick's policy is the model: a default that
+// stops decompression bombs, an option to raise it). Checked from the header, before
+// any allocation; the importance map after the filters is held to it too.
+inline constexpr double kDefaultPixelLimit = 128e6;
+void setPixelLimit(double pixels);
+double pixelLimit();
+
+// Throws UserError naming the file when it is missing, not a regular file, larger than
+// pixelLimit(), or not a readable image.
 LinearImage readLinearImage(const std::string& path, const ReadOptions& options = {});
 
 // The sRGB transfer function, decoded (IEC 61966-2-1).

@@ -9,6 +9,7 @@
 
 #include "core/max_pyramid.hpp"
 #include "core/sampler.hpp"
+#include "io/image_input.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
 
@@ -99,6 +100,11 @@ StippleReport runStippleJob(const std::string& input, const std::string& output,
   auto start = std::chrono::steady_clock::now();
   ImportanceReport loaded;
   const std::vector<ImportanceMap> maps = loadImportance(input, job.importance, &loaded);
+  // Filters may enlarge the picture (resize): the map the pyramid is built on keeps the limit.
+  if (static_cast<double>(maps.front().width()) * maps.front().height() > pixelLimit())
+    throw UserError(OIIO::Strutil::fmt::format("{}: the importance map of {} x {} is more than the limit of {:g} "
+                                               "megapixels (raise it with --max-megapixels)",
+                                               input, maps.front().width(), maps.front().height(), pixelLimit() / 1e6));
   report.warnings = loaded.warnings;
   report.importanceSteps = loaded.steps;
   if (!job.saveImportancePath.empty()) saveImportanceMaps(maps, job.saveImportancePath);

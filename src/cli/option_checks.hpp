@@ -1,12 +1,15 @@
 #pragma once
-// Every option value that reads as a number must be a finite one: CLI11's Range and
-// PositiveNumber let NaN through (every comparison with it is false).
+// Checks of option values shared by the commands. Every option value that reads as a
+// number must be a finite one: CLI11's Range and PositiveNumber let NaN through (every
+// comparison with it is false).
 #include <CLI/CLI.hpp>
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+
+#include "io/image_input.hpp"
 
 namespace stipple {
 
@@ -36,6 +39,14 @@ inline CLI::Validator numberWithin(double low, double high) {
         return "'" + text + "': want a number " + range;
       },
       "", "");
+}
+
+// --max-megapixels: the pixel limit of the images read (io/image_input.hpp).
+inline void addPixelLimitOption(CLI::App& app) {
+  app.add_option_function<double>(
+         "--max-megapixels", [](double megapixels) { setPixelLimit(megapixels * 1e6); },
+         "Refuse images of more pixels than this, from the header (default 128, as ImageMagick's policy)")
+      ->check(numberWithin(0, 1e6));
 }
 
 // Adds the check to every named option of `app` and of its subcommands, at any depth.
