@@ -373,5 +373,32 @@ TEST(Glyphs, NotFiniteCoordinatesAreRefusedAndHugeOutlinesSimplified) {
                        "points after simplification");
 }
 
+// The main job and `lights` on tiled files (they died of SIGFPE): the same output as the untiled file.
+TEST(TiledInput, MainJobAndLightsMatchTheUntiledFile) {
+  TempDir dir;
+  const int w = 90, h = 45;
+  std::vector<float> v(static_cast<size_t>(w) * h * 3);
+  for (size_t i = 0; i < v.size(); ++i) v[i] = static_cast<float>((i * 7919) % 1000) / 250;
+  for (const std::string ext : {"tif", "exr"}) {
+    const std::string flat = dir / ("flat." + ext), tiled = dir / ("tiled." + ext);
+    writeImage(flat, w, h, 3, v, OIIO::TypeDesc::FLOAT);
+    auto out = OIIO::ImageOutput::create(tiled);
+    OIIO::ImageSpec spec(w, h, 3, OIIO::TypeDesc::FLOAT);
+    spec.tile_width = spec.tile_height = 32;
+    ASSERT_TRUE(out->open(tiled, spec) && out->write_image(OIIO::TypeDesc::FLOAT, v.data()) && out->close());
+    for (const std::string command : {"", "lights "}) {
+      const std::string common = command + (command.empty() ? "-n 300 -o -" : "-n 20 -o -");
+      const RunResult a = runStipple(common.substr(0, command.size()) + quoted(flat) + " " + common.substr(command.size()));
+      const RunResult b = runStipple(common.substr(0, command.size()) + quoted(tiled) + " " + common.substr(command.size()));
+      ASSERT_EQ(b.exitCode, 0) << ext << " " << command << b.err;
+      EXPECT_EQ(a.exitCode, 0) << a.err;
+      EXPECT_FALSE(b.out.empty());
+      std::string expected = a.out;  // lights names its source
+      for (size_t at; (at = expected.find("flat." + ext)) != std::string::npos;) expected.replace(at, 4, "tiled");
+      EXPECT_EQ(b.out, expected) << ext << " " << command;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace stipple::testing
