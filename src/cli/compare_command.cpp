@@ -1,5 +1,6 @@
 #include "cli/compare_command.hpp"
 #include "cli/lut_command.hpp"
+#include "cli/option_checks.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include "io/importance_source.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
+#include "util/read_file.hpp"
 
 namespace stipple {
 
@@ -32,14 +34,6 @@ struct CompareOptions {
   bool serpentine = false, lloydFromRandom = false, noToneCurve = false, quiet = false;
   StyledRenderings styled;
 };
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw UserError("cannot read " + path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // The user's image as darkness in [0, 1] (a halftone can only show that range).
 MethodInput loadInput(const CompareOptions& o) {
@@ -69,7 +63,7 @@ Selection chooseMethods(const CompareOptions& o, CompareSettings& settings, Corr
   settings.lloydFromRandom = o.lloydFromRandom;
   std::vector<std::string> names = o.methods;
   if (!o.kernelPath.empty()) {
-    settings.userKernel = parseDiffusionKernel(readText(o.kernelPath), o.kernelPath);
+    settings.userKernel = parseDiffusionKernel(readSmallFile(o.kernelPath, "kernel file"), o.kernelPath);
     for (const CompareMethod& m : compareMethods({}))
       if (m.name == settings.userKernel->name)
         throw UserError(o.kernelPath + ": kernel name '" + m.name + "' is taken by a built-in method");
@@ -83,10 +77,18 @@ Selection chooseMethods(const CompareOptions& o, CompareSettings& settings, Corr
   return s;
 }
 
-void prepareFolder(const std::string& folder) {
-  std::error_code ec;
-  fs::create_directories(folder, ec);
-  if (!fs::is_directory(folder)) throw UserError("cannot create output folder " + folder);
+// Every file the report writes, as writeReport names them.
+std::vector<std::string> reportFiles(const CompareOptions& o, const std::vector<CompareMethod>& methods) {
+  const fs::path dir(o.output);
+  std::vector<std::string> files;
+  for (const char* name : {"results.csv", "results.json", "error-vs-time.png", "side-by-side.png"})
+    files.push_back((dir / name).string());
+  for (const CompareMethod& m : methods) {
+    files.push_back((dir / (m.name + ".png")).string());
+    if (!o.styled.style.empty())
+      files.push_back((dir / fs::path(o.styled.style).stem() / (m.name + "." + o.styled.format)).string());
+  }
+  return files;
 }
 
 void writeReport(const CompareOptions& o, const MethodInput& input, const std::vector<MethodRow>& rows,
@@ -110,9 +112,11 @@ void runCompare(const CompareOptions& o) {
   CompareSettings settings;
   CorrectionTable table;
   const Selection selection = chooseMethods(o, settings, table);
+  refuseOverwritingInputs(reportFiles(o, selection.methods), {o.input, o.kernelPath, o.lutPath, o.styled.style});
   MethodInput input = loadInput(o);
   input.points = stipplePointCount(input.darkness, o.points);
-  prepareFolder(o.output);
+  OutputGroup outputs;  // the report appears whole or not at all, with the folders it made
+  createOutputFolder(o.output);
   RunSettings run{o.runs, o.sigma, input.points, !o.noToneCurve};
   ReportContext context{o.input, input.darkness.cols, input.darkness.rows, run, selection.notes};
   for (const std::string& note : selection.notes)
@@ -122,6 +126,7 @@ void runCompare(const CompareOptions& o) {
   };
   const std::vector<MethodRow> rows = runComparison(input, selection.methods, run, progress);
   writeReport(o, input, rows, context);
+  outputs.commitAll();
   std::cout << resultsTable(rows);
 }
 
@@ -156,6 +161,7 @@ void registerCompareCommand(CLI::App& app) {
       ->check(CLI::IsMember({"png", "svg", "pdf"}));
   cmd->add_option("--style-zoom", options->styled.zoom, "Output pixels per input pixel of the styled drawings")
       ->check(CLI::Range(1, 16));
+  addPixelLimitOption(*cmd);
   cmd->add_flag("-q,--quiet", options->quiet, "No progress on stderr");
   cmd->callback([options] { runCompare(*options); });
 }

@@ -2,6 +2,8 @@
 
 #include <sys/resource.h>
 
+#include <OpenImageIO/strutil.h>
+
 #include <algorithm>
 #include <chrono>
 #include <functional>
@@ -10,6 +12,8 @@
 
 #include "core/max_pyramid.hpp"
 #include "core/sampler.hpp"
+#include "io/image_input.hpp"
+#include "util/atomic_file.hpp"
 #include "util/error.hpp"
 
 namespace stipple {
@@ -37,6 +41,12 @@ void noteRelaxation(const RelaxReport& relax, double seconds, StippleReport& rep
 // the map are dropped and counted), then relaxed.
 std::vector<Sample> samplesAtMagnitude(const MaxPyramid& pyramid, const ImportanceMap& map, const StippleJob& job,
                                        StippleReport& report) {
+  // Bounded before sampling: -m 1e300 grew memory until std::bad_alloc.
+  const double expected = expectedCount(pyramid.sum(), *job.magnitude, map.domain);
+  if (!(expected <= static_cast<double>(kMaxPoints)))
+    throw UserError(OIIO::Strutil::fmt::format("-m {:g} would give about {:.3g} points{}, more than the limit of {}: "
+                                               "lower -m", *job.magnitude, expected,
+                                               map.name == "ink" ? "" : " of " + map.name, kMaxPoints));
   SampleSet set = sampleByMagnitude(pyramid, *job.magnitude, map.domain, job.samplerThreads);
   report.magnitude = set.magnitude;
   std::vector<Sample> samples;
@@ -104,11 +114,14 @@ std::vector<size_t> pointsPerInk(const std::vector<ImportanceMap>& maps, size_t 
 }
 
 // One ink: the path as given; several: photo-cyan.exr, photo-magenta.exr, ...
-void saveImportanceMaps(const std::vector<ImportanceMap>& maps, const std::string& path) {
-  if (maps.size() == 1) return saveImportance(maps.front(), path);
+std::string importancePath(const std::string& path, const std::string& ink, size_t inks) {
+  if (inks == 1) return path;
   const std::filesystem::path p(path);
-  for (const ImportanceMap& map : maps)
-    saveImportance(map, (p.parent_path() / (p.stem().string() + "-" + map.name + p.extension().string())).string());
+  return (p.parent_path() / (p.stem().string() + "-" + ink + p.extension().string())).string();
+}
+
+void saveImportanceMaps(const std::vector<ImportanceMap>& maps, const std::string& path) {
+  for (const ImportanceMap& map : maps) saveImportance(map, importancePath(path, map.name, maps.size()));
 }
 
 }  // namespace
@@ -132,14 +145,34 @@ std::string describeRelaxationLosses(const StippleReport& r) {
          (r.countKept ? "the next " + n + " samples in rank took their place" : "they are left out");
 }
 
+std::vector<std::string> inkNames(ColorMode mode) {
+  if (mode == ColorMode::Rgb) return {"cyan", "magenta", "yellow"};
+  if (mode == ColorMode::Cmyk) return {"cyan", "magenta", "yellow", "black"};
+  return {"ink"};
+}
+
+std::vector<std::string> jobOutputs(const std::string& output, const StippleJob& job) {
+  std::vector<std::string> paths{output};
+  if (job.saveImportancePath.empty()) return paths;
+  const std::vector<std::string> inks = inkNames(job.importance.colorMode);
+  for (const std::string& ink : inks) paths.push_back(importancePath(job.saveImportancePath, ink, inks.size()));
+  return paths;
+}
+
 StippleReport runStippleJob(const std::string& input, const std::string& output, const StippleJob& job) {
   checkOutput(output, job.output);
   checkStyle(job.output);  // before the image is loaded and sampled
   if (!job.saveImportancePath.empty()) importanceFileType(job.saveImportancePath);  // refused before any work
+  OutputGroup outputs;  // the drawing and the importance maps appear together or not at all
   StippleReport report;
   auto start = std::chrono::steady_clock::now();
   ImportanceReport loaded;
   const std::vector<ImportanceMap> maps = loadImportance(input, job.importance, &loaded);
+  // Filters may enlarge the picture (resize): the map the pyramid is built on keeps the limit.
+  if (static_cast<double>(maps.front().width()) * maps.front().height() > pixelLimit())
+    throw UserError(OIIO::Strutil::fmt::format("{}: the importance map of {} x {} is more than the limit of {:g} "
+                                               "megapixels (raise it with --max-megapixels)",
+                                               input, maps.front().width(), maps.front().height(), pixelLimit() / 1e6));
   report.warnings = loaded.warnings;
   report.importanceSteps = loaded.steps;
   if (!job.saveImportancePath.empty()) saveImportanceMaps(maps, job.saveImportancePath);
@@ -162,6 +195,7 @@ StippleReport runStippleJob(const std::string& input, const std::string& output,
   start = std::chrono::steady_clock::now();
   const DrawingReport drawn = writeDrawing(drawing, output, job.output);
   if (drawn.plotter) report.notes.push_back(describe(*drawn.plotter));
+  outputs.commitAll();
   report.drawSeconds = secondsSince(start);
   return report;
 }

@@ -35,6 +35,8 @@ struct StippleJob {
 };
 
 inline constexpr size_t kDefaultPoints = 20000;
+// The most points of a layer, by -n or as -m would give them (checked before sampling).
+inline constexpr size_t kMaxPoints = 100'000'000;
 
 struct StippleReport {
   size_t points = 0;
@@ -69,6 +71,12 @@ PlacedPoints placePoints(const MaxPyramid& pyramid, ImportanceView density, size
 // What the relaxation table did at the border, for -v: "the relaxation table moved 57
 // points out of the image; the next 57 samples took their place" (the count stays exact).
 std::string describeRelaxationLosses(const StippleReport& report);
+
+// The names of the layers of a colour mode, as the importance maps are named.
+std::vector<std::string> inkNames(ColorMode mode);
+
+// Every file a job writes: the drawing, then the importance maps (one per ink).
+std::vector<std::string> jobOutputs(const std::string& output, const StippleJob& job);
 
 StippleReport runStippleJob(const std::string& input, const std::string& output, const StippleJob& job);
 

@@ -3,6 +3,7 @@
 #include <cairo.h>
 
 #include <OpenImageIO/imageio.h>
+#include <OpenImageIO/strutil.h>
 
 #include <algorithm>
 #include <array>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "io/image_input.hpp"
+#include "io/image_output.hpp"
 #include "render/scene.hpp"
 #include "util/error.hpp"
 
@@ -250,12 +252,10 @@ int subpixelsPerPixel(const Scene& scene, double dpi, int w, int h, double maxPi
 // the camera gallery image 20% smaller than Cairo's writer and in less time
 // (levels 4 and 6 were larger still, measured 2026-12).
 void writePngFile(const std::vector<unsigned char>& pixels, int w, int h, int channels, const std::string& path) {
-  auto file = OIIO::ImageOutput::create(path);
   OIIO::ImageSpec spec(w, h, channels, OIIO::TypeDesc::UINT8);
   spec.attribute("png:compressionLevel", 2);
   spec.attribute("oiio:ColorSpace", "sRGB");
-  if (!file || !file->open(path, spec) || !file->write_image(OIIO::TypeDesc::UINT8, pixels.data()) || !file->close())
-    throw UserError(path + ": cannot write PNG" + (file ? " (" + file->geterror() + ")" : ""));
+  writeImageFile(path, "png", spec, OIIO::TypeDesc::UINT8, pixels.data());
 }
 
 }  // namespace
@@ -293,16 +293,18 @@ void writePdf(const Scene& scene, const std::string& path) {
 }
 
 void writePng(const Scene& scene, const std::string& path, double dpi) {
-  const int w = std::max(1, static_cast<int>(std::lround(scene.page.widthMm / 25.4 * dpi)));
-  const int h = std::max(1, static_cast<int>(std::lround(scene.page.heightMm / 25.4 * dpi)));
-  constexpr int kCairoLimit = 32767;  // pixels per side of a Cairo image surface
+  // Sides in double first: an int would overflow for --width 1e9mm and slip past the check.
+  const double wide = std::max(1.0, std::round(scene.page.widthMm / 25.4 * dpi));
+  const double high = std::max(1.0, std::round(scene.page.heightMm / 25.4 * dpi));
+  constexpr double kCairoLimit = 32767;  // pixels per side of a Cairo image surface
   // 2^28 pixels: a byte of coverage per layer and pixel plus the pixels handed to the PNG writer.
   constexpr double kMaxPixels = 268435456;
-  if (w > kCairoLimit || h > kCairoLimit || static_cast<double>(w) * h > kMaxPixels)
-    throw UserError(path + ": a PNG of " + std::to_string(w) + " x " + std::to_string(h) +
+  if (!(wide <= kCairoLimit && high <= kCairoLimit && wide * high <= kMaxPixels))
+    throw UserError(path + ": a PNG of " + OIIO::Strutil::fmt::format("{:g} x {:g}", wide, high) +
                     " pixels is too large (at most 32767 a side and 268 million in all): lower --dpi or the "
                     "size, or write PDF or SVG");
-  const int k = subpixelsPerPixel(scene, dpi, w, h, kMaxPixels, kCairoLimit);
+  const int w = static_cast<int>(wide), h = static_cast<int>(high);
+  const int k = subpixelsPerPixel(scene, dpi, w, h, kMaxPixels, static_cast<int>(kCairoLimit));
   std::vector<std::unique_ptr<CoverageMask>> masks;
   for (size_t i = 0; i < scene.layers.size(); ++i) {
     masks.push_back(std::make_unique<CoverageMask>(w * k, h * k));

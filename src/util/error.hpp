@@ -2,6 +2,7 @@
 #include <charconv>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace stipple {
 
@@ -24,5 +25,15 @@ std::string shortNumber(Number value) {
   const auto result = std::to_chars(text, text + sizeof text, value);
   return std::string(text, result.ptr);
 }
+
+// A name as it may stand in a one-line message: control characters as \n, \t, \xHH.
+std::string printable(const std::string& name);
+
+// The line to show for `message`: each of `names` (the user's file names) that holds a
+// control character is escaped first, so that a newline in a name does not cut it.
+std::string messageLine(std::string message, const std::vector<std::string>& names);
+
+// "what: reason" with strerror(errno) as the reason.
+std::string withReason(const std::string& what, int error);
 
 }  // namespace stipple
