@@ -10,7 +10,9 @@
 #include <string>
 
 #include "core/default_correction_table.hpp"
+#include "core/metrics.hpp"
 #include "core/tiling.hpp"
+#include "io/importance_source.hpp"
 #include "methods/lut_learning.hpp"
 #include "util/error.hpp"
 
@@ -360,6 +362,73 @@ TEST(CorrectionTable, CorrectEveryMovesEachPointAndDropsThoseLeavingTheMap) {
     EXPECT_NEAR(corrected.samples[i].position.y, inside[i].y, 1e-9);
   }
   EXPECT_EQ(corrected.magnitude, set.magnitude);
+}
+
+}  // namespace
+}  // namespace stipple
+
+namespace stipple {
+namespace {
+
+// Maps with level transitions: steps (stripes and discs from 0.05 to 0.9) and
+// an exponential ramp over six levels, 384².
+std::vector<float> transitionMap(bool steps) {
+  const int size = 384;
+  std::vector<float> map(size * size);
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      const double disc = std::hypot(x - 260.0, y - 250.0) < 70 ? 0.6 : 0;
+      map[static_cast<size_t>(y) * size + x] =
+          steps ? static_cast<float>(std::min(0.9, ((x / 48) % 2 ? 0.9 : 0.05) + disc))
+                : static_cast<float>(0.9 * std::pow(kPhi, -12.0 * x / size));
+    }
+  return map;
+}
+
+struct TransitionFractions {
+  double raw, table, undamped;
+};
+
+TransitionFractions closePairFractions(const std::vector<float>& pixels, int width, int height, size_t count) {
+  const ImportanceView view{pixels.data(), width, height, width};
+  const MaxPyramid pyramid(view);
+  const SamplingDomain domain = SamplingDomain::forImage(width, height);
+  auto fraction = [&](const std::vector<Sample>& samples) {
+    std::vector<Vec2> points;
+    for (const Sample& s : samples) points.push_back(s.position);
+    return closePairsWhereDensityChanges(points, view).steepFraction;
+  };
+  const SampleSet raw = sampleCount(pyramid, count, domain);
+  const CorrectedSet table = sampleCountCorrected(pyramid, count, domain, &defaultCorrectionTable());
+  EXPECT_EQ(table.samples.size(), count);
+  const CorrectedSet undamped = correctEvery(raw, defaultCorrectionTable(), width, height);
+  return {fraction(raw.samples), fraction(table.samples), fraction(undamped.samples)};
+}
+
+// The share of the steepest 10 % with a neighbour closer than half the local
+// spacing (closePairsWhereDensityChanges): the damped table against raw
+// Penrose and against the table applied as on constant importance.
+TEST(CorrectionTable, FewerClosePairsWhereTheLevelChanges) {
+  // Ramp: measured 0 for all three.
+  const TransitionFractions ramp = closePairFractions(transitionMap(false), 384, 384, 20000);
+  EXPECT_LE(ramp.table, ramp.raw);
+  // Steps: measured raw 0.020, damped 0.040, undamped 0.050. Not yet as good as
+  // raw Penrose (docs/relaxation.md says what is left).
+  const TransitionFractions steps = closePairFractions(transitionMap(true), 384, 384, 20000);
+  EXPECT_LT(steps.table, 0.85 * steps.undamped);
+  EXPECT_LT(steps.table, steps.raw + 0.025);
+}
+
+TEST(CorrectionTable, FewerClosePairsWhereTheLevelChangesOnAPhoto) {
+  ImportanceOptions options;
+  const ImportanceMap map = loadImportance(std::string(STIPPLE_SOURCE_DIR) + "/samples/camera.png", options).front();
+  cv::Mat darkness;
+  cv::min(cv::max(map.values, 0.0), 1.0, darkness);
+  std::vector<float> pixels(darkness.begin<float>(), darkness.end<float>());
+  const TransitionFractions f = closePairFractions(pixels, darkness.cols, darkness.rows, 25000);
+  // Measured raw 0.0095, damped 0.026, undamped 0.087.
+  EXPECT_LT(f.table, 0.4 * f.undamped);
+  EXPECT_LT(f.table, f.raw + 0.02);
 }
 
 }  // namespace

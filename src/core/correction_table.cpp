@@ -67,8 +67,8 @@ Vec2 correctedPosition(const Sample& sample, double magnitude, double rootScale,
   return sample.position + frame.scale * (offset.x * direction(frame.dir) + offset.y * direction(frame.dir + 5));
 }
 
-Corrector::Corrector(const CorrectionTable& table, double magnitude, double rootScale)
-    : table_(table), digits_(table.structuralDigits), magnitude_(magnitude) {
+Corrector::Corrector(const CorrectionTable& table, double magnitude, double rootScale, const ImportanceView* map)
+    : table_(table), map_(map), digits_(table.structuralDigits), magnitude_(magnitude) {
   const int bins = table.importanceBins;
   while (startsPerLevel_ < bins) startsPerLevel_ *= 2;  // room for bins − 1 starts, padded by +inf
   binStarts_.assign(static_cast<size_t>(kDeepestLevel + 1) * static_cast<size_t>(startsPerLevel_),
@@ -84,6 +84,45 @@ Corrector::Corrector(const CorrectionTable& table, double magnitude, double root
   // Maps have runs of equal values (8-bit sources, flat regions), so most points
   // find their frame here. NaN matches nothing.
   recent_.assign(size_t{1} << kRecentBits, {std::numeric_limits<float>::quiet_NaN(), 0, nullptr, 0});
+}
+
+namespace {
+
+// log2(x) to within 0.005 from the float's bits (0 gives about −127): no call,
+// no cache; the weight below needs importance ratios to a fraction of a bin.
+float fastLog2(float x) {
+  const uint32_t bits = std::bit_cast<uint32_t>(x);
+  const float mantissa = static_cast<float>(bits & 0x7fffffu) * (1.0f / 8388608.0f);
+  return static_cast<float>(static_cast<int>(bits >> 23) - 127) + mantissa * (1.0f + 0.346607f * (1.0f - mantissa));
+}
+
+}  // namespace
+
+// How much of its move a point keeps where the importance changes around it:
+// the table was learnt where every neighbour has the point's level and bin, and
+// moving a point at a transition as if it were not makes close pairs. Probes on
+// rings of radius s_k and 2·s_k (the second counting half) find the largest
+// difference in importance bins, |log_{φ²}(I_probe / I)| · n_iv, from the
+// point's; the move fades out linearly and is gone at kFadeBins
+// (docs/relaxation.md, section 8, measures the choices).
+double Corrector::neighbourhoodWeight(const Sample& s, double scale, size_t dir) const {
+  constexpr int kRings = 2, kProbes = 5;
+  constexpr double kFadeBins = 12;
+  const double binsPerOctave = table_.importanceBins / std::log2(kPhi * kPhi);
+  const float here = fastLog2(s.importance);
+  float worst = 0;
+  for (int ring = 0; ring < kRings; ++ring) {
+    const double radius = (ring + 1) * scale;
+    const float falloff = 1 - static_cast<float>(ring) / kRings;
+    for (int j = 0; j < kProbes; ++j) {
+      // Five directions 72° apart, the second ring turned by 36°: dir + 4j + 2·ring < 40.
+      const Vec2 p = s.position + radius * kDirections[dir + static_cast<size_t>(4 * j + 2 * ring)];
+      const int x = std::clamp(static_cast<int>(p.x), 0, map_->width - 1);
+      const int y = std::clamp(static_cast<int>(p.y), 0, map_->height - 1);
+      worst = std::max(worst, falloff * std::abs(fastLog2(map_->at(x, y)) - here));
+    }
+  }
+  return std::max(0.0, 1 - worst * binsPerOctave / kFadeBins);
 }
 
 int Corrector::binAt(double threshold, int level) const {
@@ -356,13 +395,14 @@ void replaceDropped(std::vector<Sample>& samples, std::vector<Sample>& spares, s
 // since compaction overwrites them and they may replace dropped points.
 // False when the candidates ran out before N were kept.
 bool keepCorrected(std::vector<Sample>& candidates, size_t count, double candidateMagnitude, double rootScale,
-                   const CorrectionTable& table, Rect image, CorrectedSet& result) {
+                   const CorrectionTable& table, const ImportanceView& map, CorrectedSet& result) {
+  const Rect image{0, 0, static_cast<double>(map.width), static_cast<double>(map.height)};
   Contenders c = findContenders(candidates, count, candidateMagnitude);
   const auto nth = c.keys.begin() + static_cast<std::ptrdiff_t>(count - c.surelyAdmitted);
   std::nth_element(c.keys.begin(), nth, c.keys.end());
   const RatioKey firstRejected = *nth;
   result.magnitude = firstRejected.ratio;
-  Corrector correct(table, result.magnitude, rootScale);
+  Corrector correct(table, result.magnitude, rootScale, &map);
   std::vector<Sample> spares;
   spares.reserve(c.keys.end() - nth);
   size_t kept = 0;
@@ -414,7 +454,6 @@ CorrectedSet sampleCountCorrected(const MaxPyramid& importance, size_t count, co
   const double integral = importance.sum();
   if (count == 0 || !(integral > 0)) return {};
   const int width = importance.base().width, height = importance.base().height;
-  const Rect image{0, 0, static_cast<double>(width), static_cast<double>(height)};
   // The margin of sampleCount, plus room for the points that corrections push
   // out: border points, about 1/√N of them.
   const double margin = 1.03 + 5 / std::sqrt(static_cast<double>(count));
@@ -424,7 +463,7 @@ CorrectedSet sampleCountCorrected(const MaxPyramid& importance, size_t count, co
     const bool exhausted = set.stats.depthLimitReached || pass >= 63;
     if (set.samples.size() > count) {
       CorrectedSet result;
-      if (keepCorrected(set.samples, count, set.magnitude, set.rootScale, *table, image, result) || exhausted) {
+      if (keepCorrected(set.samples, count, set.magnitude, set.rootScale, *table, importance.base(), result) || exhausted) {
         result.samples = std::move(set.samples);
         return result;
       }

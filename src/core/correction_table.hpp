@@ -8,6 +8,7 @@
 
 #include "core/fibonacci.hpp"
 #include "core/geometry.hpp"
+#include "core/importance_view.hpp"
 #include "core/sampler.hpp"
 #include "core/tiling.hpp"
 
@@ -63,9 +64,13 @@ Vec2 correctedPosition(const Sample& sample, double magnitude, double rootScale,
 // once, and the level and bin of a point's T = m·I are remembered for recent
 // importance values (maps have runs of equal values: 8-bit sources, flat
 // regions), so most points cost a table lookup. One per thread: it caches.
+//
+// With `map` (the importance the points were sampled from), a point's move is
+// scaled down where the importance changes within two tile scales of it
+// (neighbourhoodWeight); without, every point moves as on constant importance.
 class Corrector {
  public:
-  Corrector(const CorrectionTable& table, double magnitude, double rootScale);
+  Corrector(const CorrectionTable& table, double magnitude, double rootScale, const ImportanceView* map = nullptr);
 
   Vec2 operator()(const Sample& sample) {
     const Frame& frame = frameOf(sample.importance);
@@ -95,14 +100,17 @@ class Corrector {
     const auto dir = static_cast<size_t>(frameDirection(s.birthDir, steps));
     const Vec2 offset = frame.row[classOfCode_[topDigitsAtFrame(s.birthDigits, steps, digits_)]];
     // dir is in 0..19 and the direction table runs twice round: no modulo.
-    return s.position + frame.scale * (offset.x * kDirections[dir] + offset.y * kDirections[dir + 5]);
+    const double scale = map_ ? frame.scale * neighbourhoodWeight(s, frame.scale, dir) : frame.scale;
+    return s.position + scale * (offset.x * kDirections[dir] + offset.y * kDirections[dir + 5]);
   }
+  double neighbourhoodWeight(const Sample& s, double scale, size_t dir) const;
   Frame computeFrame(float importance) const;
   Frame clampedFrame(const Sample& sample) const;
   Frame frameAtLevel(float importance, int level) const;
   int binAt(double threshold, int level) const;
 
   const CorrectionTable& table_;
+  const ImportanceView* map_;
   int digits_;
   double magnitude_;
   int startsPerLevel_ = 1;             // a power of two >= n_iv
