@@ -14,7 +14,7 @@
 namespace stipple {
 
 // Iterations of the fast Lloyd stage after the table, and their step factor
-// (docs/relaxation.md, "Fast relaxation": the best picture within 0.1 s at
+// (docs/relaxation.md, section 9: the best picture measured for its time at
 // 20 000 points on 512²; over-relaxed steps get there in fewer iterations).
 inline constexpr int kDefaultRelaxIterations = 5;
 inline constexpr double kDefaultRelaxStep = 1.7;
