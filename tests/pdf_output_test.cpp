@@ -82,6 +82,18 @@ TEST(PdfOutput, PagesBeyondThePdfLimitAreRefused) {
   EXPECT_FALSE(std::filesystem::exists(path));
 }
 
+TEST(PdfOutput, TheSameDrawingIsTheSameBytesWithNoCreationDate) {
+  const ImportanceMap map = fixtures::photoLikeMap(200, 150);
+  const Drawing drawing = fixtures::drawingOf(map, 800);
+  const std::string first = fixtures::temporaryPath("first.pdf"), second = fixtures::temporaryPath("second.pdf");
+  writeDrawing(drawing, first, OutputOptions{});
+  writeDrawing(drawing, second, OutputOptions{});
+  const std::string a = fileText(first), b = fileText(second);
+  EXPECT_EQ(a.find("/CreationDate"), std::string::npos);
+  EXPECT_GT(a.size(), 1000u);
+  EXPECT_TRUE(a == b) << "two writes of one drawing differ";
+}
+
 // The first page as poppler's pdftoppm rasterises it at `dpi`, as darkness:
 // a reader other than the Cairo code that wrote it.
 cv::Mat popplerPage(const std::string& pdf, int dpi) {

@@ -282,6 +282,9 @@ void writePdf(const Scene& scene, const std::string& path) {
                     std::to_string(std::lround(scene.page.heightMm)) +
                     " mm is too large (at most 5080 mm, 200 in, a side): lower the size, or write SVG");
   cairo_surface_t* surface = cairo_pdf_surface_create(path.c_str(), scene.page.widthPt(), scene.page.heightPt());
+  // An empty creation date makes Cairo leave /CreationDate out, the only part of its PDF
+  // that changes from run to run: the same drawing is then the same bytes, like SVG and PNG.
+  cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATE_DATE, "");
   cairo_t* cr = cairo_create(surface);
   placeOnPage(cr, scene.page, 72 / 25.4);
   drawScene(cr, scene, Surface::Vector);
