@@ -25,6 +25,9 @@ if(STIPPLE_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+# Only the libraries a target calls are recorded as needed (start-up pays for each one).
+add_link_options(LINKER:--as-needed)
+
 find_package(OpenCV REQUIRED COMPONENTS core imgproc photo flann)
 find_package(OpenImageIO CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
@@ -48,35 +51,76 @@ file(GLOB STIPPLE_ADAPTER_SOURCES CONFIGURE_DEPENDS
   src/util/*.cpp src/io/*.cpp src/methods/*.cpp src/render/*.cpp src/pipeline/*.cpp src/cli/*.cpp src/lights/*.cpp src/compare/*.cpp
   filters/*.cpp styles/*.cpp)
 list(FILTER STIPPLE_ADAPTER_SOURCES EXCLUDE REGEX "src/cli/main\\.cpp$")
+# The code that calls OpenImageIO, whose Debian build loads ~200 shared libraries
+# (io/image_codec.hpp): not in the adapters, but in the module the binary opens on first use.
+set(STIPPLE_OIIO_SOURCES src/io/image_input.cpp src/io/oiio_codec.cpp)
+list(FILTER STIPPLE_ADAPTER_SOURCES EXCLUDE REGEX "src/io/(image_input|oiio_codec)\\.cpp$")
 add_library(stipple_adapters STATIC ${STIPPLE_ADAPTER_SOURCES})
 target_include_directories(stipple_adapters PUBLIC src ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(stipple_adapters PUBLIC stipple_core ${OpenCV_LIBS} OpenImageIO::OpenImageIO
+# OpenImageIO's headers only (its bundled fmt is header-only); its libraries are the module's.
+target_link_libraries(stipple_adapters PUBLIC stipple_core ${OpenCV_LIBS} ${CMAKE_DL_LIBS}
   PkgConfig::CAIRO PkgConfig::LCMS2 PkgConfig::FONTCONFIG CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads pugixml::pugixml)
-target_include_directories(stipple_adapters SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_include_directories(stipple_adapters SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS}
+  $<TARGET_PROPERTY:OpenImageIO::OpenImageIO,INTERFACE_INCLUDE_DIRECTORIES>)
 
 target_compile_definitions(stipple_adapters PRIVATE STIPPLE_VERSION="${PROJECT_VERSION}")
+include(GNUInstallDirs)
+set(STIPPLE_MODULE_DIR ${CMAKE_INSTALL_FULL_LIBDIR}/stipple)
+set_property(SOURCE src/io/image_codec.cpp APPEND PROPERTY COMPILE_DEFINITIONS STIPPLE_MODULE_DIR="${STIPPLE_MODULE_DIR}")
+
+# The OpenImageIO code as objects: built into the module, and linked directly into the
+# tests, benchmarks and fuzz targets (which then use it without the module).
+add_library(stipple_oiio_objects OBJECT ${STIPPLE_OIIO_SOURCES})
+set_target_properties(stipple_oiio_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(stipple_oiio_objects PUBLIC src)
+target_include_directories(stipple_oiio_objects SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(stipple_oiio_objects PUBLIC OpenImageIO::OpenImageIO opencv_core)
+
+# stipple_oiio.so, beside the binary (and installed in STIPPLE_MODULE_DIR). It carries its
+# own copy of the few helpers the reader shares with the binary.
+add_library(stipple_oiio MODULE src/io/linear_light.cpp src/util/error.cpp)
+target_link_libraries(stipple_oiio PRIVATE stipple_oiio_objects)
+target_link_options(stipple_oiio PRIVATE LINKER:--no-undefined)
+set_target_properties(stipple_oiio PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 add_executable(stipple src/cli/main.cpp)
 target_link_libraries(stipple PRIVATE stipple_adapters)
+add_dependencies(stipple stipple_oiio)
+install(TARGETS stipple RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS stipple_oiio LIBRARY DESTINATION ${STIPPLE_MODULE_DIR})
 
 enable_testing()
 find_package(GTest REQUIRED)
 find_package(ZLIB REQUIRED)  # the palette PNG test writes its chunks itself
-include(GoogleTest)
 file(GLOB STIPPLE_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
 add_executable(stipple_tests ${STIPPLE_TEST_SOURCES})
-target_link_libraries(stipple_tests PRIVATE stipple_adapters GTest::gtest_main GTest::gmock ZLIB::ZLIB)
+target_link_libraries(stipple_tests PRIVATE stipple_oiio_objects stipple_adapters GTest::gtest_main GTest::gmock ZLIB::ZLIB)
 target_compile_definitions(stipple_tests PRIVATE
-  STIPPLE_EXE="$<TARGET_FILE:stipple>" STIPPLE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  STIPPLE_EXE="$<TARGET_FILE:stipple>" STIPPLE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  STIPPLE_MODULE_DIR="${STIPPLE_MODULE_DIR}")
 add_dependencies(stipple_tests stipple)
-gtest_discover_tests(stipple_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# One ctest entry per suite (`--gtest_filter=Suite.*`), listed after each build of the
+# test binary: a process per test paid ~380 start-ups.
+set(STIPPLE_SUITES_FILE ${CMAKE_CURRENT_BINARY_DIR}/stipple_tests_suites.cmake)
+add_custom_command(TARGET stipple_tests POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -DTEST_EXECUTABLE=$<TARGET_FILE:stipple_tests> -DOUTPUT=${STIPPLE_SUITES_FILE}
+    -DTIMEOUT=600 -DWORKING_DIRECTORY=${CMAKE_CURRENT_BINARY_DIR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/discover_test_suites.cmake
+  BYPRODUCTS ${STIPPLE_SUITES_FILE}
+  VERBATIM)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/stipple_tests_include.cmake
+  "if(EXISTS [==[${STIPPLE_SUITES_FILE}]==])\n  include([==[${STIPPLE_SUITES_FILE}]==])\n"
+  "else()\n  add_test(stipple_tests_NOT_BUILT stipple_tests_NOT_BUILT)\nendif()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/stipple_tests_include.cmake)
 
 if(STIPPLE_BENCHMARKS)
   find_package(benchmark REQUIRED)
   file(GLOB STIPPLE_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
   add_executable(stipple_bench ${STIPPLE_BENCH_SOURCES})
-  target_link_libraries(stipple_bench PRIVATE stipple_adapters benchmark::benchmark)
-  target_compile_definitions(stipple_bench PRIVATE STIPPLE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(stipple_bench PRIVATE stipple_oiio_objects stipple_adapters benchmark::benchmark)
+  target_compile_definitions(stipple_bench PRIVATE
+    STIPPLE_EXE="$<TARGET_FILE:stipple>" STIPPLE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  add_dependencies(stipple_bench stipple)
 endif()
 
 if(STIPPLE_FUZZ)
@@ -84,7 +128,7 @@ if(STIPPLE_FUZZ)
   foreach(source ${STIPPLE_FUZZ_SOURCES})
     get_filename_component(name ${source} NAME_WE)
     add_executable(${name} ${source})
-    target_link_libraries(${name} PRIVATE stipple_adapters)
+    target_link_libraries(${name} PRIVATE stipple_oiio_objects stipple_adapters)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()

@@ -4,7 +4,6 @@
 
 #include <CLI/CLI.hpp>
 #include <OpenImageIO/oiioversion.h>
-#include <OpenImageIO/imageio.h>
 #include <cairo.h>
 #include <opencv2/core/utility.hpp>
 #include <atomic>
@@ -78,12 +77,12 @@ Examples:
   stipple lut build -o table.txt               learn the relaxation table
 )";
 
-// The libraries as they run (the shared objects loaded, not the headers built against).
+// The libraries as they run (the shared objects loaded, not the headers built against),
+// except OpenImageIO: its module is opened on the first image only (io/image_codec.hpp),
+// and opening it here would cost --version the start-up it saves.
 std::string versionText() {
-  const int oiio = OIIO::openimageio_version();
   return std::string("stipple ") + STIPPLE_VERSION + "\nOpenCV " + cv::getVersionString() + "\nOpenImageIO " +
-         std::to_string(oiio / 10000) + "." + std::to_string(oiio / 100 % 100) + "." + std::to_string(oiio % 100) +
-         "\nCairo " + cairo_version_string();
+         OIIO_VERSION_STRING + " (built against; opened for the first image)\nCairo " + cairo_version_string();
 }
 
 void addOptions(CLI::App& app, CommandLine& c) {

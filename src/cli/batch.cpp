@@ -1,14 +1,14 @@
 #include "cli/batch.hpp"
 
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <charconv>
 #include <string_view>
 #include <filesystem>
 #include <set>
 
+#include "io/image_codec.hpp"
 #include "util/error.hpp"
+#include "util/text.hpp"
 
 namespace stipple {
 
@@ -18,16 +18,11 @@ namespace {
 
 constexpr size_t kMaxShards = 1'000'000;
 
-std::string lowercase(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
 // OpenImageIO's "extension_list": "tiff:tif,tiff;openexr:exr;...".
 const std::set<std::string>& readableExtensions() {
   static const std::set<std::string> extensions = [] {
     std::set<std::string> out;
-    const std::string list = OIIO::get_string_attribute("extension_list");
+    const std::string list = imageCodec().extensionList();
     for (size_t pos = 0; pos < list.size();) {
       const size_t end = std::min(list.find(';', pos), list.size());
       const std::string entry = list.substr(pos, end - pos);

@@ -1,7 +1,5 @@
 #include "cli/lights_command.hpp"
 
-#include <OpenImageIO/imageio.h>
-
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -90,8 +88,9 @@ void writePreview(const cv::Mat& radiance, const LightsResult& r, const std::str
   for (const EnvironmentLight& l : r.lights)
     cv::circle(shown, cv::Point(static_cast<int>(l.pixel.x), static_cast<int>(l.pixel.y)), 3, cv::Scalar(255, 0, 0), 1,
                cv::LINE_AA);
-  writeImageFile(path, "", OIIO::ImageSpec(shown.cols, shown.rows, 3, OIIO::TypeDesc::UINT8), OIIO::TypeDesc::UINT8,
-                 shown.data);
+  ImageToWrite image;
+  image.width = shown.cols, image.height = shown.rows, image.channels = 3, image.pixels = shown.data;
+  writeImageFile(path, "", image);
 }
 
 void run(LightsCommand& c) {

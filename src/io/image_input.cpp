@@ -6,7 +6,6 @@
 #include <sys/stat.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -14,18 +13,10 @@
 #include <functional>
 #include <limits>
 
+#include "io/image_codec.hpp"
 #include "util/error.hpp"
 
 namespace stipple {
-
-float srgbToLinear(float v) {
-  return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
-}
-
-double linearToSrgb(double v) {
-  v = std::clamp(v, 0.0, 1.0);
-  return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1 / 2.4) - 0.055;
-}
 
 namespace {
 
@@ -366,11 +357,8 @@ void checkReadable(const std::string& path) {
   if (s.st_size == 0) throw UserError(path + ": empty file (0 bytes), not an image");
 }
 
-std::atomic<double> g_pixelLimit{kDefaultPixelLimit};
-
 // From the header, before any buffer: the picture, and a tiled file's band of tiles.
-void checkPixelCount(const OIIO::ImageSpec& spec, const std::string& path) {
-  const double limit = g_pixelLimit.load();
+void checkPixelCount(const OIIO::ImageSpec& spec, const std::string& path, double limit) {
   const double pixels = static_cast<double>(spec.width) * spec.height * std::max(1, spec.depth);
   const double band = static_cast<double>(spec.tile_height) * spec.width;
   if (pixels > limit || band > limit)
@@ -384,35 +372,7 @@ void checkPixelCount(const OIIO::ImageSpec& spec, const std::string& path) {
 
 }  // namespace
 
-void setPixelLimit(double pixels) { g_pixelLimit.store(pixels); }
-double pixelLimit() { return g_pixelLimit.load(); }
-
-InputTransfer parseInputTransfer(const std::string& text) {
-  if (iequals(text, "auto")) return {InputTransfer::Kind::Auto};
-  if (iequals(text, "srgb")) return {InputTransfer::Kind::Srgb};
-  if (iequals(text, "linear")) return {InputTransfer::Kind::Linear};
-  char* end = nullptr;
-  const float gamma = std::strtof(text.c_str(), &end);
-  if (!text.empty() && end == text.c_str() + text.size() && std::isfinite(gamma) && gamma >= 0.1f && gamma <= 10)
-    return {InputTransfer::Kind::Gamma, gamma};
-  throw UserError("bad input transfer '" + text + "': want auto, srgb, linear or a gamma between 0.1 and 10 (e.g. 2.2)");
-}
-
-cv::Mat orientedForDisplay(const cv::Mat& pixels, int orientation) {
-  cv::Mat out;
-  switch (orientation) {
-    case 2: cv::flip(pixels, out, 1); return out;                        // mirrored left-right
-    case 3: cv::rotate(pixels, out, cv::ROTATE_180); return out;
-    case 4: cv::flip(pixels, out, 0); return out;                        // mirrored top-bottom
-    case 5: cv::transpose(pixels, out); return out;                      // across the main diagonal
-    case 6: cv::rotate(pixels, out, cv::ROTATE_90_CLOCKWISE); return out;
-    case 7: cv::transpose(pixels, out), cv::rotate(out, out, cv::ROTATE_180); return out;  // anti-diagonal
-    case 8: cv::rotate(pixels, out, cv::ROTATE_90_COUNTERCLOCKWISE); return out;
-    default: return pixels;
-  }
-}
-
-LinearImage readLinearImage(const std::string& path, const ReadOptions& options) {
+LinearImage readLinearImageThroughOiio(const std::string& path, const ReadOptions& options, double pixelLimit) {
   checkReadable(path);
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);  // OIIO would premultiply in sRGB-encoded values
@@ -420,7 +380,7 @@ LinearImage readLinearImage(const std::string& path, const ReadOptions& options)
   if (!in) throw UserError(path + ": not a readable image (" + firstLine(OIIO::geterror()) + ")");
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) throw UserError(path + ": image has no pixels");
-  checkPixelCount(spec, path);
+  checkPixelCount(spec, path, pixelLimit);
   const Layout layout = layoutOf(spec);
   LinearImage image;
   image.floatingPoint = isFloatFormat(spec.format);

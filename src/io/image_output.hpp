@@ -1,17 +1,31 @@
 #pragma once
-// Image files out through OpenImageIO, checked to the last byte: the file is encoded
-// in memory (an IOProxy) and written by writeFileAtomically, which checks every write
-// and the close. OpenImageIO 2.4's PNG writer ignores a full disk and reports success.
-#include <OpenImageIO/imageio.h>
-
+// Image files out through OpenImageIO (the module of io/image_codec.hpp), checked to the
+// last byte: the file is encoded in memory and written by writeFileAtomically, which
+// checks every write and the close. OpenImageIO 2.4's PNG writer ignores a full disk
+// and reports success.
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace stipple {
 
-// Writes `pixels` (of `type`, laid out as `spec` says) to `path` in `format`
-// (an OpenImageIO format name, or "" for the one the extension names), atomically.
-// Throws UserError naming `path` and the reason.
-void writeImageFile(const std::string& path, const std::string& format, const OIIO::ImageSpec& spec,
-                    OIIO::TypeDesc type, const void* pixels);
+enum class SampleType { UInt8, UInt16, Float };
+
+// Pixels to write, described without OpenImageIO's types: rows top first, channels
+// interleaved, no padding.
+struct ImageToWrite {
+  int width = 0, height = 0, channels = 0;
+  SampleType stored = SampleType::UInt8;  // in the file
+  SampleType given = SampleType::UInt8;   // in `pixels` (converted to `stored`)
+  const void* pixels = nullptr;
+  std::vector<std::string> channelNames;  // empty: the format's defaults
+  // OpenImageIO attributes, e.g. {"png:compressionLevel", 2}, {"oiio:ColorSpace", "sRGB"}.
+  std::vector<std::pair<std::string, int>> intAttributes;
+  std::vector<std::pair<std::string, std::string>> stringAttributes;
+};
+
+// Writes `image` to `path` in `format` (an OpenImageIO format name, or "" for the one
+// the extension names), atomically. Throws UserError naming `path` and the reason.
+void writeImageFile(const std::string& path, const std::string& format, const ImageToWrite& image);
 
 }  // namespace stipple

@@ -1,6 +1,5 @@
 #include "io/importance_source.hpp"
 
-#include <OpenImageIO/imageio.h>
 #include <OpenImageIO/strutil.h>
 
 #include <algorithm>
@@ -15,6 +14,7 @@
 #include "io/image_output.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
+#include "util/text.hpp"
 
 namespace stipple {
 
@@ -229,19 +229,21 @@ std::vector<ImportanceMap> loadImportance(const std::string& path, const Importa
 
 ImportanceFileType importanceFileType(const std::string& path) {
   const std::string ext = std::filesystem::path(path).extension().string();
-  if (OIIO::Strutil::iequals(ext, ".exr")) return ImportanceFileType::Exr;
-  if (OIIO::Strutil::iequals(ext, ".png")) return ImportanceFileType::Png;
+  if (lowercase(ext) == ".exr") return ImportanceFileType::Exr;
+  if (lowercase(ext) == ".png") return ImportanceFileType::Png;
   throw UserError(path + ": --save-importance writes .exr or .png, not '" + ext + "'");
 }
 
 void saveImportance(const ImportanceMap& map, const std::string& path) {
   const bool exr = importanceFileType(path) == ImportanceFileType::Exr;
-  OIIO::ImageSpec spec(map.width(), map.height(), 1, exr ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT16);
-  spec.channelnames = {"Y"};
+  ImageToWrite image;
+  image.width = map.width(), image.height = map.height(), image.channels = 1;
+  image.stored = exr ? SampleType::Float : SampleType::UInt16, image.given = SampleType::Float;
+  image.channelNames = {"Y"};
   // PNG: 16-bit linear (a gAMA chunk of 1.0), value = importance * scale, scale 1
   // unless the map goes above 1 (unsharp overshoot), then 1 / its peak, stated in
   // the file's description.
-  spec.attribute("oiio:ColorSpace", "linear");
+  image.stringAttributes = {{"oiio:ColorSpace", "linear"}};
   cv::Mat pixels = map.values.isContinuous() ? map.values : map.values.clone();
   if (!exr) {
     double peak = 0;
@@ -249,11 +251,13 @@ void saveImportance(const ImportanceMap& map, const std::string& path) {
     // A new buffer: assigning the expression to `pixels` would write through into the
     // map it shares data with, which is then sampled.
     if (peak > 1) pixels = cv::Mat(map.values / peak);
-    spec.attribute("ImageDescription", OIIO::Strutil::fmt::format("stipple importance map: value = importance * {:g}",
-                                                                  peak > 1 ? 1 / peak : 1.0));
+    image.stringAttributes.emplace_back("ImageDescription",
+                                        OIIO::Strutil::fmt::format("stipple importance map: value = importance * {:g}",
+                                                                   peak > 1 ? 1 / peak : 1.0));
   }
+  image.pixels = pixels.ptr<float>(0);
   // The format importanceFileType chose.
-  writeImageFile(path, exr ? "openexr" : "png", spec, OIIO::TypeDesc::FLOAT, pixels.ptr<float>(0));
+  writeImageFile(path, exr ? "openexr" : "png", image);
 }
 
 }  // namespace stipple

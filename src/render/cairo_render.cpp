@@ -2,7 +2,6 @@
 #include <cairo-pdf.h>
 #include <cairo.h>
 
-#include <OpenImageIO/imageio.h>
 #include <OpenImageIO/strutil.h>
 
 #include <algorithm>
@@ -252,10 +251,11 @@ int subpixelsPerPixel(const Scene& scene, double dpi, int w, int h, double maxPi
 // the camera gallery image 20% smaller than Cairo's writer and in less time
 // (levels 4 and 6 were larger still, measured 2026-12).
 void writePngFile(const std::vector<unsigned char>& pixels, int w, int h, int channels, const std::string& path) {
-  OIIO::ImageSpec spec(w, h, channels, OIIO::TypeDesc::UINT8);
-  spec.attribute("png:compressionLevel", 2);
-  spec.attribute("oiio:ColorSpace", "sRGB");
-  writeImageFile(path, "png", spec, OIIO::TypeDesc::UINT8, pixels.data());
+  ImageToWrite image;
+  image.width = w, image.height = h, image.channels = channels, image.pixels = pixels.data();
+  image.intAttributes = {{"png:compressionLevel", 2}};
+  image.stringAttributes = {{"oiio:ColorSpace", "sRGB"}};
+  writeImageFile(path, "png", image);
 }
 
 }  // namespace

@@ -1,0 +1,81 @@
+// Start-up as a user meets it: a fresh process running `stipple --version` (and `list`),
+// spawned and waited for in the loop. The counter "libraries" is what the dynamic loader
+// initialised in one such run (LD_DEBUG=files).
+//
+// To compare with another build side by side in the same run, name its binary in
+// STIPPLE_STARTUP_OTHER (e.g. STIPPLE_STARTUP_OTHER=/tmp/old/stipple): it is measured too,
+// as BM_Startup*/other.
+#include <benchmark/benchmark.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+#include <vector>
+
+extern char** environ;
+
+namespace {
+
+// Runs `exe args...` with output to /dev/null and `extraEnv` added; its exit status.
+int runQuietly(const std::string& exe, const std::vector<std::string>& args, const std::vector<std::string>& extraEnv = {}) {
+  std::vector<char*> argv{const_cast<char*>(exe.c_str())};
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  std::vector<char*> envp;
+  for (char** e = environ; *e != nullptr; ++e) envp.push_back(*e);
+  for (const std::string& e : extraEnv) envp.push_back(const_cast<char*>(e.c_str()));
+  envp.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  const int failed = posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv.data(), envp.data());
+  posix_spawn_file_actions_destroy(&actions);
+  int status = 0;
+  if (failed != 0 || waitpid(pid, &status, 0) != pid) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// The objects the loader initialised in one run (its "calling init:" lines).
+int librariesLoaded(const std::string& exe, const std::vector<std::string>& args) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("stipple-startup-" + std::to_string(std::random_device{}()));
+  fs::create_directories(dir);
+  if (runQuietly(exe, args, {"LD_DEBUG=files", "LD_DEBUG_OUTPUT=" + (dir / "ld").string()}) != 0) return -1;
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    std::ifstream in(entry.path());
+    for (std::string line; std::getline(in, line);) count += line.find("calling init: ") != std::string::npos;
+  }
+  fs::remove_all(dir);
+  return count;
+}
+
+void startup(benchmark::State& state, const std::string& exe, const std::vector<std::string>& args) {
+  for (auto _ : state)
+    if (runQuietly(exe, args) != 0) return state.SkipWithError((exe + " failed").c_str());
+  state.counters["libraries"] = librariesLoaded(exe, args);
+}
+
+void registerFor(const std::string& label, const std::string& exe) {
+  benchmark::RegisterBenchmark(("BM_StartupVersion/" + label).c_str(), startup, exe, std::vector<std::string>{"--version"})
+      ->Unit(benchmark::kMillisecond)->UseRealTime();
+  benchmark::RegisterBenchmark(("BM_StartupList/" + label).c_str(), startup, exe, std::vector<std::string>{"list"})
+      ->Unit(benchmark::kMillisecond)->UseRealTime();
+}
+
+const bool registered = [] {
+  registerFor("built", STIPPLE_EXE);
+  if (const char* other = std::getenv("STIPPLE_STARTUP_OTHER"); other != nullptr && *other != '\0')
+    registerFor("other", other);
+  return true;
+}();
+
+}  // namespace

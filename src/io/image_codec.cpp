@@ -1,0 +1,86 @@
+#include "io/image_codec.hpp"
+
+#include <dlfcn.h>
+
+#include <atomic>
+#include <filesystem>
+#include <mutex>
+#include <system_error>
+
+#include "util/error.hpp"
+
+// Defined when this program links the codec's code itself (oiio_codec.cpp); null in the
+// binary, which opens the module instead.
+extern "C" const stipple::ImageCodec* stipple_oiio_codec() __attribute__((weak));
+
+namespace stipple {
+namespace {
+
+constexpr const char* kModuleName = "stipple_oiio.so";
+
+// Where the module may be: beside the executable (the build tree), beside the shared
+// object holding this code (a Python module), then the installed library folder.
+std::vector<std::filesystem::path> moduleCandidates() {
+  std::vector<std::filesystem::path> out;
+  std::error_code error;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (!error) out.push_back(exe.parent_path() / kModuleName);
+  Dl_info self{};
+  if (dladdr(reinterpret_cast<const void*>(&moduleCandidates), &self) != 0 && self.dli_fname != nullptr &&
+      std::filesystem::path(self.dli_fname).is_absolute()) {  // never a folder relative to the working one
+    const std::filesystem::path object = std::filesystem::path(self.dli_fname).parent_path() / kModuleName;
+    if (out.empty() || object != out.front()) out.push_back(object);
+  }
+#ifdef STIPPLE_MODULE_DIR
+  out.push_back(std::filesystem::path(STIPPLE_MODULE_DIR) / kModuleName);
+#endif
+  return out;
+}
+
+const ImageCodec* openModule() {
+  std::string tried, reason = "not found";
+  for (const std::filesystem::path& candidate : moduleCandidates()) {
+    tried += (tried.empty() ? "" : ", ") + candidate.string();
+    std::error_code error;
+    if (!std::filesystem::exists(candidate, error)) continue;
+    // Never closed: OpenImageIO keeps threads and caches until the process ends.
+    void* handle = dlopen(candidate.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (handle == nullptr) {
+      reason = firstLine(dlerror());
+      break;
+    }
+    using Entry = const ImageCodec* (*)();
+    const auto entry = reinterpret_cast<Entry>(dlsym(handle, "stipple_oiio_codec"));
+    if (entry == nullptr) {
+      reason = candidate.string() + " has no entry point stipple_oiio_codec";
+      break;
+    }
+    return entry();
+  }
+  throw UserError(std::string("cannot load the image module ") + kModuleName + " (" + reason +
+                  "; looked in " + tried + "): reinstall stipple");
+}
+
+std::mutex g_loading;
+std::atomic<const ImageCodec*> g_codec{nullptr};
+std::atomic<double> g_pixelLimit{kDefaultPixelLimit};
+
+}  // namespace
+
+const ImageCodec& imageCodec() {
+  if (const ImageCodec* codec = g_codec.load(std::memory_order_acquire)) return *codec;
+  const std::lock_guard<std::mutex> lock(g_loading);
+  if (const ImageCodec* codec = g_codec.load(std::memory_order_relaxed)) return *codec;
+  const ImageCodec* codec = stipple_oiio_codec != nullptr ? stipple_oiio_codec() : openModule();
+  g_codec.store(codec, std::memory_order_release);
+  return *codec;
+}
+
+void setPixelLimit(double pixels) { g_pixelLimit.store(pixels); }
+double pixelLimit() { return g_pixelLimit.load(); }
+
+LinearImage readLinearImage(const std::string& path, const ReadOptions& options) {
+  return imageCodec().read(path, options, pixelLimit());
+}
+
+}  // namespace stipple

@@ -1,0 +1,93 @@
+// What a run of the binary loads: the dynamic loader's own list (LD_DEBUG=files), so
+// that a command which reads no image pays for no image library (io/image_codec.hpp).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "test_support.hpp"
+
+namespace stipple::testing {
+namespace {
+
+// Every object the loader initialised in `args`' run (LD_DEBUG "calling init: PATH"
+// lines, dlopen()ed ones included), by file name; `r` gets the run.
+std::set<std::string> loadedBy(const std::string& executable, const std::string& args, RunResult& r) {
+  TempDir trace;
+  r = runCommand("LD_DEBUG=files LD_DEBUG_OUTPUT=" + quoted(trace / "ld") + " " + quoted(executable) + " " + args);
+  std::set<std::string> names;
+  for (const auto& entry : fs::directory_iterator(trace.path())) {  // one file a process: ld.PID
+    std::istringstream lines(readFile(entry.path().string()));
+    for (std::string line; std::getline(lines, line);) {
+      const size_t at = line.find("calling init: ");
+      if (at != std::string::npos) names.insert(fs::path(line.substr(at + 14)).filename().string());
+    }
+  }
+  return names;
+}
+
+std::set<std::string> loadedBy(const std::string& args, RunResult& r) { return loadedBy(STIPPLE_EXE, args, r); }
+
+// Libraries no command needs until it reads or writes an image; prefixes of file names.
+const char* const kImageOnly[] = {"libOpenImageIO", "stipple_oiio", "libgdal", "libgst", "libavcodec", "libavformat",
+                                  "libavutil", "libswscale", "libhdf5", "libpoppler", "libopencv_videoio",
+                                  "libopencv_imgcodecs", "libOpenEXR", "libtiff", "libjpeg", "libheif", "libraw"};
+
+std::string listed(const std::set<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += n + " ";
+  return out;
+}
+
+void expectNoImageLibraries(const std::string& args) {
+  RunResult r;
+  const std::set<std::string> loaded = loadedBy(args, r);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  // The run was traced: the C library is always initialised.
+  ASSERT_TRUE(std::any_of(loaded.begin(), loaded.end(), [](const std::string& n) { return n.rfind("libc.so", 0) == 0; }))
+      << listed(loaded);
+  for (const std::string& name : loaded)
+    for (const char* prefix : kImageOnly) EXPECT_NE(name.rfind(prefix, 0), 0u) << "stipple " << args << " loads " << name;
+  // Before the module: 264 objects. OpenCV's four modules, Cairo, lcms2, fontconfig
+  // and their closures are about 60; a new dependency that brings a large closure fails here.
+  EXPECT_LT(loaded.size(), 100u) << listed(loaded);
+}
+
+TEST(LoadedLibraries, VersionLoadsNoImageLibrary) { expectNoImageLibraries("--version"); }
+
+TEST(LoadedLibraries, HelpLoadsNoImageLibrary) { expectNoImageLibraries("--help"); }
+
+TEST(LoadedLibraries, ListLoadsNoImageLibrary) { expectNoImageLibraries("list"); }
+
+TEST(LoadedLibraries, PngRunOpensTheModuleAndOpenImageIO) {
+  TempDir dir;
+  RunResult r;
+  const std::set<std::string> loaded =
+      loadedBy(quoted(samplePath("camera.png")) + " -n 100 -o " + quoted(dir / "points.csv"), r);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(loaded.count("stipple_oiio.so"), 1u) << listed(loaded);
+  EXPECT_TRUE(std::any_of(loaded.begin(), loaded.end(),
+                          [](const std::string& n) { return n.rfind("libOpenImageIO.so", 0) == 0; }))
+      << listed(loaded);
+}
+
+// The binary alone, without the module beside it: one line naming the module, no output.
+TEST(LoadedLibraries, MissingModuleIsAOneLineError) {
+  if (fs::exists(fs::path(STIPPLE_MODULE_DIR) / "stipple_oiio.so")) GTEST_SKIP() << "an installed module would be found";
+  TempDir dir;
+  fs::copy_file(STIPPLE_EXE, dir / "stipple");
+  const RunResult r =
+      runCommand(quoted(dir / "stipple") + " " + quoted(samplePath("camera.png")) + " -o " + quoted(dir / "out.svg"));
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("stipple_oiio.so"), std::string::npos) << r.err;
+  EXPECT_EQ(dir.files(), std::vector<std::string>{"stipple"});
+  // Commands that read no image still work.
+  EXPECT_EQ(runCommand(quoted(dir / "stipple") + " --version").exitCode, 0);
+}
+
+}  // namespace
+}  // namespace stipple::testing
