@@ -1,6 +1,7 @@
 // Start-up as a user meets it: a fresh process running `stipple --version` (and `list`),
-// spawned and waited for in the loop. The counter "libraries" is what the dynamic loader
-// initialised in one such run (LD_DEBUG=files).
+// spawned and waited for in the loop. Counters: "child_cpu_ms", the child's user + system
+// time a run (what the wall time is on an idle machine, less the waits for the disk);
+// "libraries", what the dynamic loader initialised in one run (LD_DEBUG=files).
 //
 // To compare with another build side by side in the same run, name its binary in
 // STIPPLE_STARTUP_OTHER (e.g. STIPPLE_STARTUP_OTHER=/tmp/old/stipple): it is measured too,
@@ -8,6 +9,7 @@
 #include <benchmark/benchmark.h>
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -58,9 +60,19 @@ int librariesLoaded(const std::string& exe, const std::vector<std::string>& args
   return count;
 }
 
+double childrenCpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_CHILDREN, &usage);
+  const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + t.tv_usec * 1e-6; };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
 void startup(benchmark::State& state, const std::string& exe, const std::vector<std::string>& args) {
+  const double cpuBefore = childrenCpuSeconds();
   for (auto _ : state)
     if (runQuietly(exe, args) != 0) return state.SkipWithError((exe + " failed").c_str());
+  state.counters["child_cpu_ms"] = benchmark::Counter((childrenCpuSeconds() - cpuBefore) * 1e3,
+                                                      benchmark::Counter::kAvgIterations);
   state.counters["libraries"] = librariesLoaded(exe, args);
 }
 
