@@ -80,7 +80,9 @@ target_link_libraries(stipple_oiio_objects PUBLIC OpenImageIO::OpenImageIO openc
 # own copy of the few helpers the reader shares with the binary.
 add_library(stipple_oiio MODULE src/io/linear_light.cpp src/util/error.cpp)
 target_link_libraries(stipple_oiio PRIVATE stipple_oiio_objects)
-target_link_options(stipple_oiio PRIVATE LINKER:--no-undefined)
+if(NOT STIPPLE_SANITIZE AND NOT STIPPLE_FUZZ)  # clang's static sanitizer runtime is the binary's
+  target_link_options(stipple_oiio PRIVATE LINKER:--no-undefined)
+endif()
 set_target_properties(stipple_oiio PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 add_executable(stipple src/cli/main.cpp)
