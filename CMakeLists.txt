@@ -66,7 +66,9 @@ target_include_directories(stipple_adapters SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS}
 target_compile_definitions(stipple_adapters PRIVATE STIPPLE_VERSION="${PROJECT_VERSION}")
 include(GNUInstallDirs)
 set(STIPPLE_MODULE_DIR ${CMAKE_INSTALL_FULL_LIBDIR}/stipple)
-set_property(SOURCE src/io/image_codec.cpp APPEND PROPERTY COMPILE_DEFINITIONS STIPPLE_MODULE_DIR="${STIPPLE_MODULE_DIR}")
+file(RELATIVE_PATH STIPPLE_MODULE_FROM_BIN ${CMAKE_INSTALL_FULL_BINDIR} ${STIPPLE_MODULE_DIR})
+set_property(SOURCE src/io/image_codec.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  STIPPLE_MODULE_DIR="${STIPPLE_MODULE_DIR}" STIPPLE_MODULE_FROM_BIN="${STIPPLE_MODULE_FROM_BIN}")
 
 # The OpenImageIO code as objects: built into the module, and linked directly into the
 # tests, benchmarks and fuzz targets (which then use it without the module).

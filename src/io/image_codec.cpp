@@ -2,6 +2,7 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <atomic>
 #include <filesystem>
 #include <mutex>
@@ -18,18 +19,24 @@ namespace {
 
 constexpr const char* kModuleName = "stipple_oiio.so";
 
-// Where the module may be: beside the executable (the build tree), beside the shared
-// object holding this code (a Python module), then the installed library folder.
+// Where the module may be: beside the executable (the build tree), in the library folder
+// of the install it belongs to, beside the shared object holding this code (a Python
+// module), then the library folder it was installed to.
 std::vector<std::filesystem::path> moduleCandidates() {
   std::vector<std::filesystem::path> out;
   std::error_code error;
   const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
-  if (!error) out.push_back(exe.parent_path() / kModuleName);
+  if (!error) {
+    out.push_back(exe.parent_path() / kModuleName);
+#ifdef STIPPLE_MODULE_FROM_BIN  // an installed tree moved elsewhere: bin/../lib/stipple
+    out.push_back((exe.parent_path() / STIPPLE_MODULE_FROM_BIN / kModuleName).lexically_normal());
+#endif
+  }
   Dl_info self{};
   if (dladdr(reinterpret_cast<const void*>(&moduleCandidates), &self) != 0 && self.dli_fname != nullptr &&
       std::filesystem::path(self.dli_fname).is_absolute()) {  // never a folder relative to the working one
     const std::filesystem::path object = std::filesystem::path(self.dli_fname).parent_path() / kModuleName;
-    if (out.empty() || object != out.front()) out.push_back(object);
+    if (std::find(out.begin(), out.end(), object) == out.end()) out.push_back(object);
   }
 #ifdef STIPPLE_MODULE_DIR
   out.push_back(std::filesystem::path(STIPPLE_MODULE_DIR) / kModuleName);
