@@ -10,6 +10,7 @@
 #include "core/correction_table.hpp"
 #include "core/max_pyramid.hpp"
 #include "core/metrics.hpp"
+#include "methods/lloyd.hpp"
 #include "pipeline/stipple_job.hpp"
 
 namespace stipple {
@@ -51,7 +52,7 @@ TEST(PixelLloyd, SinglePointMovesToTheCentroidOfTheMap) {
   Map map = constantMap(10, 6, 1);
   for (int y = 0; y < 6; ++y) map.at(9, y) = 3;  // the last column weighs 3
   std::vector<Vec2> points{{2, 3}};
-  PixelLloyd lloyd(map.view(), 1, 2);
+  PixelLloyd lloyd(map.view(), 1);
   lloyd.step(points);
   // Σw x / Σw with columns at 0.5 .. 8.5 of weight 1 and 9.5 of weight 3.
   const double expectedX = (50.0 - 9.5 + 3 * 9.5) / 12.0;
@@ -117,7 +118,7 @@ TEST(PixelLloyd, PerturbedHexagonalLatticeReturnsToTheLattice) {
   const Rect interior{3 * a, 3 * a, map.width - 3 * a, map.height - 3 * a};
   RelaxOptions options;
   options.iterations = 400;
-  options.subsamples = 4;
+  options.tolerance = 1e-4;  // plain Lloyd converges slowly near a lattice
   // The lattice relaxed as it is: the borders move the outer rows a little,
   // the inside stays hexagonal.
   std::vector<Vec2> relaxedLattice = hexagonalLattice(a, columns, rows);
@@ -134,9 +135,9 @@ TEST(PixelLloyd, PerturbedHexagonalLatticeReturnsToTheLattice) {
   EXPECT_TRUE(report.converged);  // stopped by the tolerance
   const double after = interiorRmsDeviation(points, relaxedLattice, interior);
   EXPECT_GT(before, 0.08 * a);
-  // Back to the lattice within about one subsample spacing (0.25 px = 0.02 a):
-  // the discrete energy has minima that close together.
-  EXPECT_LT(after, 0.03 * a) << "before " << before / a << " a";
+  // The moments are exact, so nothing holds a point short of the lattice but
+  // the tolerance.
+  EXPECT_LT(after, 0.01 * a) << "before " << before / a << " a";
   EXPECT_LT(worstHexagonalDeviation(points, a, interior), 0.03);
 }
 
@@ -202,17 +203,21 @@ TEST(PixelLloyd, RelaxedSamplesReadTheirImportanceWhereTheyLand) {
     EXPECT_EQ(s.importance, map.view().at(static_cast<int>(s.position.x), static_cast<int>(s.position.y)));
 }
 
-TEST(PixelLloyd, SubsamplesGiveEveryPointMassAtSeveralPointsPerPixel) {
-  const Map map = constantMap(64, 64, 1);
-  std::vector<Vec2> points = penrosePoints(map, 8000, nullptr);  // about two points per pixel
-  ASSERT_EQ(points.size(), 8000u);
-  PixelLloyd chosen(map.view(), points.size());
-  EXPECT_GE(chosen.subsamples(), 3);
-  std::vector<Vec2> copy = points;
-  EXPECT_LT(chosen.step(copy).emptyCells, points.size() / 500);
-  PixelLloyd pixelsOnly(map.view(), points.size(), 1);
-  copy = points;
-  EXPECT_GT(pixelsOnly.step(copy).emptyCells, points.size() / 3);  // what the subsamples avoid
+// Cells smaller than a pixel still get their exact share of it: at about two
+// points per pixel every point gets mass, and the centroids are those of the
+// exact polygon Lloyd (OpenCV's Voronoi cells clipped to each pixel).
+TEST(PixelLloyd, StepIsTheExactPolygonLloydStep) {
+  Map map = photoLikeMap(64, 48);
+  map.at(3, 3) = 0.9f;
+  std::vector<Vec2> points = penrosePoints(map, 5000, nullptr);  // more points than pixels where it is dark
+  ASSERT_GT(points.size(), 4000u);
+  std::vector<Vec2> exact = points;
+  PixelLloyd lloyd(map.view(), points.size());
+  EXPECT_EQ(lloyd.step(points).emptyCells, 0u);
+  LloydRelaxation(map.view()).step(exact);
+  double worst = 0;
+  for (size_t i = 0; i < points.size(); ++i) worst = std::max(worst, length(points[i] - exact[i]));
+  EXPECT_LT(worst, 1e-4);  // cv::Subdiv2D takes the points as floats
 }
 
 // docs/quality-metrics.md, "Close pairs where the density changes": the

@@ -11,10 +11,13 @@ namespace stipple {
 
 namespace {
 
-// Bucket side in mean point spacings: about one point per bucket keeps both
-// the bucket search and the candidate lists short.
+// Bucket side in mean point spacings: about one point per bucket keeps the
+// candidate search short.
 constexpr double kBucketSpacings = 1.0;
-constexpr int kMaxSubsamples = 8;
+// Quadtree roots about two spacings wide (a power of two, 4 to 64 pixels):
+// wider roots have more candidates to sort out, narrower ones fewer whole blocks.
+constexpr double kRootSpacings = 2.0;
+constexpr int kMinRootLevel = 2, kMaxRootLevel = 6;
 
 // Runs fn(band, slot) for every band, on up to `threads` threads; slot < threads
 // names the calling thread's scratch. Which thread runs a band never matters.
@@ -33,82 +36,118 @@ void forEachBand(int bands, unsigned threads, Fn&& fn) {
 
 double squared(double v) { return v * v; }
 
-struct Candidate {
-  double x, y;
-  double fromCentre;  // distance to the bucket's centre
-  uint32_t sorted;    // index in the bucket-sorted points
+using Moments = PixelLloyd::Moments;
+using Candidate = PixelLloyd::Candidate;
+
+// `m` (relative to a corner c) relative to the corner c − offset.
+Moments shifted(const Moments& m, double ox, double oy) {
+  return {m.mass, m.x + ox * m.mass, m.y + oy * m.mass,
+          m.xx + 2 * (ox * m.x + oy * m.y) + (ox * ox + oy * oy) * m.mass, m.area};
+}
+
+void add(Moments& into, const Moments& m) {
+  into.mass += m.mass;
+  into.x += m.x;
+  into.y += m.y;
+  into.xx += m.xx;
+  into.area += m.area;
+}
+
+// One pixel relative to its own corner: its centre at (0.5, 0.5).
+Moments pixelMoments(double w) { return {w, 0.5 * w, 0.5 * w, 0.5 * w, w > 0 ? 1.0 : 0.0}; }
+
+// A convex polygon in storage with room for every corner it can get: a
+// pixel's part is the unit square clipped by at most k − 1 bisectors, so at
+// most 4 + k − 1 corners.
+struct SmallPolygon {
+  Vec2* v;
+  size_t n = 0;
 };
 
-struct Nearest {
-  double distanceSquared = std::numeric_limits<double>::infinity();
-  uint32_t sorted = 0;
-  double x = 0, y = 0;
-};
-
-// The candidate nearest to `centre` (the first in order on a tie). With
-// `spread` > 0 (subsamples at centre ± spread in x and y), `near` gets every
-// candidate that is the nearest to some subsample: only the winner when the
-// whole pixel lies in its cell. Candidates are sorted by distance to their
-// bucket's centre, which is `offset` from `centre`, so the scan stops at the
-// first one too far from the bucket's centre to qualify.
-Nearest nearestToPixel(const std::vector<Candidate>& cands, Vec2 centre, double offset, double spread,
-                       std::vector<Candidate>& near) {
-  near.clear();
-  Nearest n;
-  // A subsample is within √2·spread of the centre, so a candidate that wins
-  // one is within √best + reach of the centre.
-  const double reach = 2 * std::sqrt(2.0) * spread;
-  double limit = std::numeric_limits<double>::infinity(), within = limit;
-  for (const Candidate& c : cands) {
-    if (c.fromCentre > limit) break;
-    const double d = squared(c.x - centre.x) + squared(c.y - centre.y);
-    if (d < n.distanceSquared) {
-      n = {d, c.sorted, c.x, c.y};
-      const double root = std::sqrt(d);
-      limit = offset + root + reach;
-      within = squared(root + reach);
-    }
-    if (spread > 0 && d <= within) near.push_back({c.x, c.y, d, c.sorted});  // fromCentre holds d² here
+// Keeps the part of the convex polygon `in` where a · u ≤ c.
+void clipBelow(const SmallPolygon& in, SmallPolygon& out, Vec2 a, double c) {
+  out.n = 0;
+  const size_t n = in.n;
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2 p = in.v[i], q = in.v[i + 1 == n ? 0 : i + 1];
+    const double fp = dot(a, p) - c, fq = dot(a, q) - c;
+    if (fp <= 0) out.v[out.n++] = p;
+    if ((fp <= 0) != (fq <= 0)) out.v[out.n++] = p + (fp / (fp - fq)) * (q - p);
   }
-  // Candidate j beats the winner w somewhere in the box only if
-  // |x − w|² − |x − j|², linear in x, reaches 0 at a corner of the box.
-  std::erase_if(near, [&](const Candidate& c) {
-    return c.sorted != n.sorted &&
-           n.distanceSquared - c.fromCentre + 2 * spread * (std::abs(c.x - n.x) + std::abs(c.y - n.y)) < 0;
-  });
-  return n;
+}
+
+// Area, ∫u, ∫|u|² of a counter-clockwise polygon (Green's theorem).
+Moments polygonMoments(const SmallPolygon& polygon) {
+  Moments m;
+  const size_t n = polygon.n;
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2 a = polygon.v[i], b = polygon.v[i + 1 == n ? 0 : i + 1];
+    const double c = cross(a, b);
+    m.area += c;
+    m.x += (a.x + b.x) * c;
+    m.y += (a.y + b.y) * c;
+    m.xx += (a.x * a.x + a.x * b.x + b.x * b.x + a.y * a.y + a.y * b.y + b.y * b.y) * c;
+  }
+  m.area /= 2;
+  m.x /= 6;
+  m.y /= 6;
+  m.xx /= 12;
+  return m;
 }
 
 }  // namespace
 
-PixelLloyd::PixelLloyd(ImportanceView density, size_t pointCount, int subsamples) : density_(density) {
+PixelLloyd::PixelLloyd(ImportanceView density, size_t pointCount) : density_(density) {
   if (density.empty()) return;
-  double total = 0, densest = 0;
   size_t massive = 0;
   for (int y = 0; y < density.height; ++y)
-    for (int x = 0; x < density.width; ++x) {
-      const double w = density.at(x, y);
-      total += w;
-      densest = std::max(densest, w);
-      massive += w > 0;
-    }
+    for (int x = 0; x < density.width; ++x) massive += density.at(x, y) > 0;
   const double count = static_cast<double>(std::max<size_t>(pointCount, 1));
-  if (subsamples > 0) {
-    subsamples_ = std::min(subsamples, kMaxSubsamples);
-  } else if (total > 0) {  // enough subsamples that the densest pixel's points all get some
-    const double pointsPerPixel = count * densest / total;
-    subsamples_ = std::clamp(static_cast<int>(std::ceil(std::sqrt(kSamplesPerPoint * pointsPerPixel))), 1,
-                             kMaxSubsamples);
-  }
   const double spacing = std::sqrt(static_cast<double>(std::max<size_t>(massive, 1)) / count);
   bucket_ = std::clamp(static_cast<int>(std::lround(kBucketSpacings * spacing)), 1,
                        std::max(density.width, density.height));
   gridWidth_ = (density.width + bucket_ - 1) / bucket_;
   gridHeight_ = (density.height + bucket_ - 1) / bucket_;
-  bucketHasMass_.assign(static_cast<size_t>(gridWidth_) * gridHeight_, 0);
-  for (int y = 0; y < density.height; ++y)
-    for (int x = 0; x < density.width; ++x)
-      if (density.at(x, y) > 0) bucketHasMass_[static_cast<size_t>(y / bucket_) * gridWidth_ + x / bucket_] = 1;
+  rootLevel_ = std::clamp(static_cast<int>(std::ceil(std::log2(kRootSpacings * spacing))), kMinRootLevel,
+                          kMaxRootLevel);
+  buildBlocks();
+}
+
+// Moments of the aligned blocks of 4, 8, .. 2^rootLevel_ pixels, each from its
+// four children (pixels outside the map weigh nothing).
+void PixelLloyd::buildBlocks() {
+  blocks_.assign(static_cast<size_t>(rootLevel_ - 1), {});
+  blocksWide_.assign(static_cast<size_t>(rootLevel_ - 1), 0);
+  for (int level = 2; level <= rootLevel_; ++level) {
+    const int size = 1 << level, half = size / 2;
+    const int wide = (density_.width + size - 1) / size, high = (density_.height + size - 1) / size;
+    std::vector<Moments>& blocks = blocks_[static_cast<size_t>(level - 2)];
+    blocks.assign(static_cast<size_t>(wide) * high, {});
+    blocksWide_[static_cast<size_t>(level - 2)] = wide;
+    for (int by = 0; by < high; ++by)
+      for (int bx = 0; bx < wide; ++bx) {
+        Moments& m = blocks[static_cast<size_t>(by) * wide + bx];
+        for (int dy = 0; dy < 2; ++dy)
+          for (int dx = 0; dx < 2; ++dx) {
+            const int x0 = bx * size + dx * half, y0 = by * size + dy * half;
+            if (x0 < density_.width && y0 < density_.height)
+              add(m, shifted(blockMoments(level - 1, x0, y0), dx * half, dy * half));
+          }
+      }
+  }
+}
+
+PixelLloyd::Moments PixelLloyd::blockMoments(int level, int x0, int y0) const {
+  if (level >= 2) {
+    const size_t l = static_cast<size_t>(level - 2);
+    return blocks_[l][static_cast<size_t>(y0 >> level) * blocksWide_[l] + (x0 >> level)];
+  }
+  if (level == 0) return pixelMoments(density_.at(x0, y0));
+  Moments m;
+  for (int dy = 0; dy < 2 && y0 + dy < density_.height; ++dy)
+    for (int dx = 0; dx < 2 && x0 + dx < density_.width; ++dx)
+      add(m, shifted(pixelMoments(density_.at(x0 + dx, y0 + dy)), dx, dy));
+  return m;
 }
 
 void PixelLloyd::buildBuckets(const std::vector<Vec2>& points) {
@@ -135,16 +174,16 @@ void PixelLloyd::buildBuckets(const std::vector<Vec2>& points) {
   }
 }
 
-// Every point that can be the nearest to some place in bucket (cx, cy): the
-// point q nearest the bucket's centre is at most U away from every place in
-// the bucket (U: its distance to the farthest corner), so only points within
-// U of the bucket's rectangle can win. Sorted by distance to the centre.
-void PixelLloyd::candidatesOf(int cx, int cy, std::vector<uint32_t>& out) const {
+// Every point that can be the nearest to some place in `r`: the point q
+// nearest r's centre is at most U away from every place in r (U: its distance
+// to r's farthest corner), so only points within U of r can win. In bucket
+// order.
+void PixelLloyd::candidatesOf(Rect r, std::vector<Candidate>& out) const {
   out.clear();
   if (sorted_.empty()) return;
-  const double x0 = cx * bucket_, y0 = cy * bucket_;
-  const double x1 = std::min(density_.width, (cx + 1) * bucket_), y1 = std::min(density_.height, (cy + 1) * bucket_);
-  const Vec2 centre{(x0 + x1) / 2, (y0 + y1) / 2};
+  const Vec2 centre{(r.x0 + r.x1) / 2, (r.y0 + r.y1) / 2};
+  const int cx = std::min(static_cast<int>(centre.x) / bucket_, gridWidth_ - 1);
+  const int cy = std::min(static_cast<int>(centre.y) / bucket_, gridHeight_ - 1);
   auto pointsIn = [&](int bx, int by, auto&& visit) {
     if (bx < 0 || by < 0 || bx >= gridWidth_ || by >= gridHeight_) return;
     const size_t b = static_cast<size_t>(by) * gridWidth_ + bx;
@@ -154,112 +193,146 @@ void PixelLloyd::candidatesOf(int cx, int cy, std::vector<uint32_t>& out) const 
   double best = std::numeric_limits<double>::infinity();
   Vec2 nearest{};
   const int maxRing = std::max(gridWidth_, gridHeight_);
-  for (int r = 0; r <= maxRing; ++r) {
-    for (int by = cy - r; by <= cy + r; ++by)
-      for (int bx = cx - r; bx <= cx + r; bx += (by == cy - r || by == cy + r) ? 1 : 2 * r)
+  for (int ring = 0; ring <= maxRing; ++ring) {
+    for (int by = cy - ring; by <= cy + ring; ++by)
+      for (int bx = cx - ring; bx <= cx + ring; bx += (by == cy - ring || by == cy + ring) ? 1 : 2 * ring)
         pointsIn(bx, by, [&](uint32_t k) {
           const double d = squared(sorted_[k].x - centre.x) + squared(sorted_[k].y - centre.y);
           if (d < best) best = d, nearest = sorted_[k];
         });
-    const double outside = std::min({centre.x - (cx - r) * bucket_, (cx + r + 1) * bucket_ - centre.x,
-                                     centre.y - (cy - r) * bucket_, (cy + r + 1) * bucket_ - centre.y});
+    const double outside = std::min({centre.x - (cx - ring) * bucket_, (cx + ring + 1) * bucket_ - centre.x,
+                                     centre.y - (cy - ring) * bucket_, (cy + ring + 1) * bucket_ - centre.y});
     if (best <= squared(outside)) break;
   }
   double reach = 0;  // U²
-  for (double cornerX : {x0, x1})
-    for (double cornerY : {y0, y1}) reach = std::max(reach, squared(nearest.x - cornerX) + squared(nearest.y - cornerY));
-  const int rings = static_cast<int>(std::ceil(std::sqrt(reach) / bucket_)) + 1;
-  for (int by = cy - rings; by <= cy + rings; ++by)
-    for (int bx = cx - rings; bx <= cx + rings; ++bx) {
-      const double gapX = bucket_ * std::max(0, std::abs(bx - cx) - 1), gapY = bucket_ * std::max(0, std::abs(by - cy) - 1);
-      if (gapX * gapX + gapY * gapY > reach) continue;
+  for (double cornerX : {r.x0, r.x1})
+    for (double cornerY : {r.y0, r.y1}) reach = std::max(reach, squared(nearest.x - cornerX) + squared(nearest.y - cornerY));
+  const double u = std::sqrt(reach);
+  const int bx0 = std::max(0, static_cast<int>(std::floor((r.x0 - u) / bucket_)));
+  const int bx1 = std::min(gridWidth_ - 1, static_cast<int>(std::floor((r.x1 + u) / bucket_)));
+  const int by0 = std::max(0, static_cast<int>(std::floor((r.y0 - u) / bucket_)));
+  const int by1 = std::min(gridHeight_ - 1, static_cast<int>(std::floor((r.y1 + u) / bucket_)));
+  for (int by = by0; by <= by1; ++by)
+    for (int bx = bx0; bx <= bx1; ++bx)
       pointsIn(bx, by, [&](uint32_t k) {
         const Vec2 p = sorted_[k];
-        const double dx = std::max({x0 - p.x, 0.0, p.x - x1}), dy = std::max({y0 - p.y, 0.0, p.y - y1});
-        if (dx * dx + dy * dy <= reach) out.push_back(k);
+        const double dx = std::max({r.x0 - p.x, 0.0, p.x - r.x1}), dy = std::max({r.y0 - p.y, 0.0, p.y - r.y1});
+        if (dx * dx + dy * dy <= reach) out.push_back({p.x, p.y, k});
       });
-    }
 }
 
-// The moments of one row of buckets, in a fixed order: buckets left to right,
-// pixels row by row, subsamples row by row.
-void PixelLloyd::accumulateBand(int cy, Scratch& scratch, std::vector<Entry>& out, double& energy) const {
-  out.clear();
-  energy = 0;
-  std::vector<uint32_t> ids;
-  std::vector<Candidate> cands, near;
-  const int s = subsamples_;
-  const double step = 1.0 / s, subMass = 1.0 / (s * s);
-  // Mean |x − centre|² over a pixel's subsamples: 2 · (s² − 1) / (12 s²).
-  const double subsampleVariance = (s * s - 1) / (6.0 * s * s);
-  const double spread = (s - 1) / (2.0 * s);  // subsamples lie at a pixel's centre ± spread
-  auto addMass = [&](Scratch& sc, uint32_t winner, double mass, double massX, double massY, uint32_t count,
-                     double energyTerm) {
-    Moments& m = sc.dense[winner];
-    if (m.count == 0) sc.touched.push_back(winner);
-    m.mass += mass;
-    m.x += massX;
-    m.y += massY;
-    m.count += count;
-    energy += energyTerm;
+// The block of 2^level pixels at (x0, y0), given every point that can be
+// nearest somewhere in it: the winner at its centre takes it whole unless
+// another candidate beats the winner at one of its corners (|x − w|² − |x − j|²
+// is linear in x, so that is where it peaks; cells are convex, so a candidate
+// that beats nobody there has no part of the block). Otherwise its quarters, in
+// a fixed order, with only those candidates; a pixel is cut exactly.
+void PixelLloyd::visit(int level, int x0, int y0, const std::vector<Candidate>& candidates, Scratch& scratch) const {
+  if (x0 >= density_.width || y0 >= density_.height || candidates.empty()) return;
+  const Moments block = blockMoments(level, x0, y0);
+  if (!(block.mass > 0)) return;
+  const int size = 1 << level;
+  const double hx = (std::min(x0 + size, density_.width) - x0) / 2.0;
+  const double hy = (std::min(y0 + size, density_.height) - y0) / 2.0;
+  const double cx = x0 + hx, cy = y0 + hy;
+  const Candidate* winner = &candidates.front();
+  double best = std::numeric_limits<double>::infinity();
+  for (const Candidate& c : candidates) {
+    const double d = squared(c.x - cx) + squared(c.y - cy);
+    if (d < best) best = d, winner = &c;  // the first in order on a tie
+  }
+  std::vector<Candidate>& near = scratch.near[static_cast<size_t>(level)];
+  near.clear();
+  for (const Candidate& c : candidates) {
+    if (&c == winner) {
+      near.push_back(c);
+      continue;
+    }
+    if (c.x == winner->x && c.y == winner->y) continue;  // a repeat loses every tie
+    const double d = squared(c.x - cx) + squared(c.y - cy);
+    if (best - d + 2 * (hx * std::abs(c.x - winner->x) + hy * std::abs(c.y - winner->y)) >= 0) near.push_back(c);
+  }
+  if (near.size() == 1) {
+    const double px = winner->x - x0, py = winner->y - y0;
+    Moments& m = scratch.dense[winner->sorted];
+    if (m.area == 0 && m.mass == 0) scratch.touched.push_back(winner->sorted);
+    m.mass += block.mass;
+    m.x += block.x + x0 * block.mass;
+    m.y += block.y + y0 * block.mass;
+    m.area += block.area;
+    // Σ w |c − p|² over the pixel centres c, and w/6 for the spread inside each pixel.
+    scratch.energy += block.xx - 2 * (px * block.x + py * block.y) + (px * px + py * py + 1.0 / 6) * block.mass;
+    return;
+  }
+  if (level == 0) {
+    splitPixel(x0, y0, block.mass, near.data(), near.size(), scratch);
+    return;
+  }
+  const int half = size / 2;
+  for (int dy = 0; dy < 2; ++dy)
+    for (int dx = 0; dx < 2; ++dx) visit(level - 1, x0 + dx * half, y0 + dy * half, near, scratch);
+}
+
+// Pixel (x, y) of importance w shared among the candidates near[0 .. count):
+// each one's part is the unit square clipped by its bisectors with the others
+// (in the pixel's own coordinates), the last one's is what the others leave.
+void PixelLloyd::splitPixel(int x, int y, double w, const Candidate* near, size_t count, Scratch& scratch) const {
+  Moments left{1, 0.5, 0.5, 2.0 / 3, 1};  // the unit square's area, ∫u, ∫|u|²
+  auto give = [&](const Candidate& c, const Moments& part) {
+    const double px = c.x - x, py = c.y - y;
+    Moments& m = scratch.dense[c.sorted];
+    if (m.area == 0 && m.mass == 0) scratch.touched.push_back(c.sorted);
+    m.mass += w * part.area;
+    m.x += w * (part.x + x * part.area);
+    m.y += w * (part.y + y * part.area);
+    m.area += part.area;
+    scratch.energy += w * (part.xx - 2 * (px * part.x + py * part.y) + (px * px + py * py) * part.area);
   };
-  std::vector<Moments> shares;
-  for (int cx = 0; cx < gridWidth_; ++cx) {
-    if (!bucketHasMass_[static_cast<size_t>(cy) * gridWidth_ + cx]) continue;
-    candidatesOf(cx, cy, ids);
-    if (ids.empty()) continue;
-    const int x0 = cx * bucket_, y0 = cy * bucket_;
-    const int x1 = std::min(density_.width, x0 + bucket_), y1 = std::min(density_.height, y0 + bucket_);
-    const double mx = (x0 + x1) / 2.0, my = (y0 + y1) / 2.0;
-    cands.clear();
-    for (uint32_t k : ids)
-      cands.push_back({sorted_[k].x, sorted_[k].y, std::sqrt(squared(sorted_[k].x - mx) + squared(sorted_[k].y - my)), k});
-    std::sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) {
-      return a.fromCentre != b.fromCentre ? a.fromCentre < b.fromCentre : a.sorted < b.sorted;
-    });
-    for (int y = y0; y < y1; ++y)
-      for (int x = x0; x < x1; ++x) {
-        const double w = density_.at(x, y);
-        if (!(w > 0)) continue;
-        const Vec2 centre{x + 0.5, y + 0.5};
-        const double offset = std::sqrt(squared(centre.x - mx) + squared(centre.y - my));
-        const Nearest nearest = nearestToPixel(cands, centre, offset, spread, near);
-        if (near.size() <= 1) {  // the whole pixel is nearest to one point
-          addMass(scratch, nearest.sorted, w, w * centre.x, w * centre.y, static_cast<uint32_t>(s * s),
-                  w * (nearest.distanceSquared + subsampleVariance));
-          continue;
-        }
-        // The subsamples shared among the few candidates, summed here first.
-        shares.assign(near.size(), {});
-        double pixelEnergy = 0;
-        for (int b = 0; b < s; ++b)
-          for (int a = 0; a < s; ++a) {
-            const double px = x + (a + 0.5) * step, py = y + (b + 0.5) * step;
-            double best = std::numeric_limits<double>::infinity();
-            size_t winner = 0;
-            for (size_t j = 0; j < near.size(); ++j) {
-              const double d = squared(near[j].x - px) + squared(near[j].y - py);
-              if (d < best) best = d, winner = j;
-            }
-            Moments& share = shares[winner];
-            share.x += px;
-            share.y += py;
-            ++share.count;
-            pixelEnergy += best;
-          }
-        const double mass = w * subMass;
-        for (size_t j = 0; j < near.size(); ++j)
-          if (shares[j].count)
-            addMass(scratch, near[j].sorted, mass * shares[j].count, mass * shares[j].x, mass * shares[j].y,
-                    shares[j].count, 0);
-        energy += mass * pixelEnergy;
+  if (scratch.polygon.size() < count + 4) scratch.polygon.resize(count + 4), scratch.clipped.resize(count + 4);
+  SmallPolygon polygon{scratch.polygon.data()}, clipped{scratch.clipped.data()};
+  for (size_t i = 0; i + 1 < count; ++i) {
+    const Vec2 p{near[i].x - x, near[i].y - y};
+    polygon.n = 4;
+    polygon.v[0] = {0, 0}, polygon.v[1] = {1, 0}, polygon.v[2] = {1, 1}, polygon.v[3] = {0, 1};
+    for (size_t j = 0; j < count && polygon.n > 0; ++j) {
+      if (j == i) continue;
+      const Vec2 q{near[j].x - x, near[j].y - y};
+      if (q.x == p.x && q.y == p.y) {  // a repeat: the first in bucket order takes it all
+        if (near[j].sorted < near[i].sorted) polygon.n = 0;
+        continue;
       }
+      clipBelow(polygon, clipped, q - p, (dot(q, q) - dot(p, p)) / 2);  // nearer p than q
+      std::swap(polygon, clipped);
+    }
+    if (polygon.n < 3) continue;
+    const Moments part = polygonMoments(polygon);
+    if (!(part.area > 0)) continue;
+    give(near[i], part);
+    left = {0, left.x - part.x, left.y - part.y, left.xx - part.xx, left.area - part.area};
+  }
+  if (left.area > 1e-12) give(near[count - 1], left);
+}
+
+// The moments of one row of quadtree roots, in a fixed order.
+void PixelLloyd::accumulateBand(int band, Scratch& scratch, std::vector<Entry>& out, double& energy) const {
+  out.clear();
+  scratch.energy = 0;
+  scratch.near.resize(static_cast<size_t>(rootLevel_) + 2);
+  std::vector<Candidate>& roots = scratch.near[static_cast<size_t>(rootLevel_) + 1];
+  const int size = 1 << rootLevel_, y0 = band * size;
+  for (int x0 = 0; x0 < density_.width; x0 += size) {
+    if (!(blockMoments(rootLevel_, x0, y0).mass > 0)) continue;
+    candidatesOf({static_cast<double>(x0), static_cast<double>(y0), static_cast<double>(std::min(x0 + size, density_.width)),
+                  static_cast<double>(std::min(y0 + size, density_.height))},
+                 roots);
+    visit(rootLevel_, x0, y0, roots, scratch);
   }
   for (uint32_t k : scratch.touched) {
     out.push_back({k, scratch.dense[k]});
     scratch.dense[k] = {};
   }
   scratch.touched.clear();
+  energy = scratch.energy;
 }
 
 double PixelLloyd::accumulate(const std::vector<Vec2>& points, unsigned threads) {
@@ -268,22 +341,18 @@ double PixelLloyd::accumulate(const std::vector<Vec2>& points, unsigned threads)
   if (scratch_.size() < workers) scratch_.resize(workers);
   for (Scratch& sc : scratch_)  // left all zero by every band
     if (sc.dense.size() != points.size()) sc.dense.assign(points.size(), {});
-  bandEntries_.resize(static_cast<size_t>(gridHeight_));
-  bandEnergy_.assign(static_cast<size_t>(gridHeight_), 0);
-  forEachBand(gridHeight_, workers, [&](int band, unsigned slot) {
+  const int size = 1 << rootLevel_;
+  const int bands = (density_.height + size - 1) / size;
+  bandEntries_.resize(static_cast<size_t>(bands));
+  bandEnergy_.assign(static_cast<size_t>(bands), 0);
+  forEachBand(bands, workers, [&](int band, unsigned slot) {
     accumulateBand(band, scratch_[slot], bandEntries_[static_cast<size_t>(band)], bandEnergy_[static_cast<size_t>(band)]);
   });
   // The bands in order: the same sums whichever thread made them.
   moments_.assign(points.size(), {});
   double energy = 0;
-  for (int band = 0; band < gridHeight_; ++band) {
-    for (const Entry& e : bandEntries_[static_cast<size_t>(band)]) {
-      Moments& m = moments_[e.point];
-      m.mass += e.moments.mass;
-      m.x += e.moments.x;
-      m.y += e.moments.y;
-      m.count += e.moments.count;
-    }
+  for (int band = 0; band < bands; ++band) {
+    for (const Entry& e : bandEntries_[static_cast<size_t>(band)]) add(moments_[e.point], e.moments);
     energy += bandEnergy_[static_cast<size_t>(band)];
   }
   return energy;
@@ -300,12 +369,11 @@ RelaxIteration PixelLloyd::step(std::vector<Vec2>& points, double overRelaxation
   it.energy = accumulate(points, threads);
   const double maxX = std::nextafter(static_cast<double>(density_.width), 0.0);
   const double maxY = std::nextafter(static_cast<double>(density_.height), 0.0);
-  const double subsampleArea = 1.0 / (subsamples_ * subsamples_);
   double sumSquares = 0;
   size_t moved = 0;
   for (size_t k = 0; k < sorted_.size(); ++k) {
     const Moments& m = moments_[k];
-    if (m.count == 0) {  // no mass: the point stays
+    if (!(m.mass > 0)) {  // no mass: the point stays
       ++it.emptyCells;
       continue;
     }
@@ -314,7 +382,7 @@ RelaxIteration PixelLloyd::step(std::vector<Vec2>& points, double overRelaxation
     Vec2 next = p + overRelaxation * (centroid - p);
     next = {std::clamp(next.x, 0.0, maxX), std::clamp(next.y, 0.0, maxY)};
     const double distance = length(next - p);
-    sumSquares += squared(distance) / (m.count * subsampleArea);
+    sumSquares += squared(distance) / m.area;
     ++moved;
     it.maxMovement = std::max(it.maxMovement, distance);
     points[sortedIndex_[k]] = next;
@@ -326,8 +394,7 @@ RelaxIteration PixelLloyd::step(std::vector<Vec2>& points, double overRelaxation
 RelaxReport relaxPoints(ImportanceView density, std::vector<Vec2>& points, const RelaxOptions& options) {
   RelaxReport report;
   if (options.iterations <= 0 || points.empty() || density.empty()) return report;
-  PixelLloyd lloyd(density, points.size(), options.subsamples);
-  report.subsamples = lloyd.subsamples();
+  PixelLloyd lloyd(density, points.size());
   for (int i = 0; i < options.iterations; ++i) {
     report.iterations.push_back(lloyd.step(points, options.overRelaxation, options.threads));
     if (report.iterations.back().rmsMovement < options.tolerance) {
