@@ -426,9 +426,10 @@ bool keepCorrected(std::vector<Sample>& candidates, size_t count, double candida
 
 }  // namespace
 
-CorrectedSet correctEvery(SampleSet set, const CorrectionTable& table, int width, int height) {
+CorrectedSet correctEvery(SampleSet set, const CorrectionTable& table, int width, int height,
+                          const ImportanceView* map) {
   const Rect image{0, 0, static_cast<double>(width), static_cast<double>(height)};
-  Corrector correct(table, set.magnitude, set.rootScale);
+  Corrector correct(table, set.magnitude, set.rootScale, map);
   CorrectedSet result;
   result.magnitude = set.magnitude;
   size_t kept = 0;
@@ -468,7 +469,7 @@ CorrectedSet sampleCountCorrected(const MaxPyramid& importance, size_t count, co
         return result;
       }
     } else if (exhausted) {
-      return correctEvery(std::move(set), *table, width, height);  // fewer candidates than asked for
+      return correctEvery(std::move(set), *table, width, height, &importance.base());  // fewer than asked for
     }
     const double have = static_cast<double>(std::max<size_t>(set.samples.size(), 1));
     magnitude *= std::clamp(1.2 * static_cast<double>(count + 1) / have, 1.5, 1e6);

@@ -135,8 +135,10 @@ struct CorrectedSet {
 
 // Every point of `set` moved by the table at the set's magnitude; those that
 // leave [0,width) x [0,height) are dropped and counted (for `-m`, where no
-// count has to be kept).
-CorrectedSet correctEvery(SampleSet set, const CorrectionTable& table, int width, int height);
+// count has to be kept). With `map`, damped where the importance changes, as
+// sampleCountCorrected does (Corrector::neighbourhoodWeight).
+CorrectedSet correctEvery(SampleSet set, const CorrectionTable& table, int width, int height,
+                          const ImportanceView* map = nullptr);
 
 // Exactly `count` corrected points inside the map (fewer only when it cannot
 // give that many); table == nullptr samples without correction.

@@ -37,8 +37,7 @@ void noteRelaxation(const RelaxReport& relax, double seconds, StippleReport& rep
   report.relaxSeconds += seconds;
 }
 
-// Every point with value < m · I, each moved by the table (those moved out of
-// the map are dropped and counted), then relaxed.
+// Every point with value < m · I, placed as -n places its points.
 std::vector<Sample> samplesAtMagnitude(const MaxPyramid& pyramid, const ImportanceMap& map, const StippleJob& job,
                                        StippleReport& report) {
   // Bounded before sampling: -m 1e300 grew memory until std::bad_alloc.
@@ -47,21 +46,12 @@ std::vector<Sample> samplesAtMagnitude(const MaxPyramid& pyramid, const Importan
     throw UserError(OIIO::Strutil::fmt::format("-m {:g} would give about {:.3g} points{}, more than the limit of {}: "
                                                "lower -m", *job.magnitude, expected,
                                                map.name == "ink" ? "" : " of " + map.name, kMaxPoints));
-  SampleSet set = sampleByMagnitude(pyramid, *job.magnitude, map.domain, job.samplerThreads);
-  report.magnitude = set.magnitude;
-  std::vector<Sample> samples;
-  if (job.correction) {
-    CorrectedSet corrected = correctEvery(std::move(set), *job.correction, map.width(), map.height());
-    report.dropped += corrected.dropped;
-    samples = std::move(corrected.samples);
-  } else {
-    samples = std::move(set.samples);
-  }
-  const auto start = std::chrono::steady_clock::now();
-  const RelaxReport relax =
-      relaxSamples(map.view(), samples, relaxOptions(job.relaxIterations, job.samplerThreads, job.relaxStep));
-  noteRelaxation(relax, secondsSince(start), report);
-  return samples;
+  PlacedPoints placed = placePoints(pyramid, map.view(), PointRequest::atMagnitude(*job.magnitude), map.domain,
+                                    job.correction, job.relaxIterations, job.samplerThreads, job.relaxStep);
+  report.magnitude = placed.set.magnitude;
+  report.dropped += placed.set.dropped;
+  noteRelaxation(placed.relax, placed.relaxSeconds, report);
+  return std::move(placed.set.samples);
 }
 
 std::vector<Sample> samplesOfCount(const MaxPyramid& pyramid, const ImportanceMap& map, size_t count,
@@ -128,10 +118,21 @@ void saveImportanceMaps(const std::vector<ImportanceMap>& maps, const std::strin
 
 unsigned defaultThreadCount() { return std::max(1u, std::thread::hardware_concurrency()); }
 
-PlacedPoints placePoints(const MaxPyramid& pyramid, ImportanceView density, size_t count, const SamplingDomain& domain,
-                         const CorrectionTable* table, int relaxIterations, unsigned threads, double relaxStep) {
+PlacedPoints placePoints(const MaxPyramid& pyramid, ImportanceView density, PointRequest request,
+                         const SamplingDomain& domain, const CorrectionTable* table, int relaxIterations,
+                         unsigned threads, double relaxStep) {
   PlacedPoints placed;
-  placed.set = sampleCountCorrected(pyramid, count, domain, table, threads);
+  if (!request.magnitude) {
+    placed.set = sampleCountCorrected(pyramid, request.count, domain, table, threads);
+  } else {
+    SampleSet set = sampleByMagnitude(pyramid, *request.magnitude, domain, threads);
+    if (table) {
+      placed.set = correctEvery(std::move(set), *table, density.width, density.height, &pyramid.base());
+    } else {
+      placed.set.magnitude = set.magnitude;
+      placed.set.samples = std::move(set.samples);
+    }
+  }
   const auto start = std::chrono::steady_clock::now();
   placed.relax = relaxSamples(density, placed.set.samples, relaxOptions(relaxIterations, threads, relaxStep));
   placed.relaxSeconds = secondsSince(start);

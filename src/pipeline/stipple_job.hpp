@@ -14,9 +14,10 @@
 namespace stipple {
 
 // Iterations of the fast Lloyd stage after the table, and their step factor
-// (docs/relaxation.md, section 9: the best picture measured for its time at
-// 20 000 points on 512²; over-relaxed steps get there in fewer iterations).
-inline constexpr int kDefaultRelaxIterations = 5;
+// (docs/relaxation.md, section 9: with exact cell moments, 3 over-relaxed
+// iterations keep every test photo within 1 dB and 0.03 SSIM of lloyd-20;
+// 2 do not on camera.png).
+inline constexpr int kDefaultRelaxIterations = 3;
 inline constexpr double kDefaultRelaxStep = 1.7;
 
 struct StippleJob {
@@ -55,18 +56,33 @@ struct StippleReport {
 // Threads of one image's bands when -j is not given: every core.
 unsigned defaultThreadCount();
 
-// The points of `stipple IMAGE -n count`: exactly `count` (fewer only when the
-// map cannot give that many) from the sampler, moved by `table` (may be
-// nullptr), then `relaxIterations` iterations of the fast Lloyd stage.
+// How many points to place: exactly `count` (-n), or with `magnitude` set
+// every point with value < m · I (-m).
+struct PointRequest {
+  PointRequest(size_t count) : count(count) {}  // NOLINT: -n N is the usual request
+  static PointRequest atMagnitude(double m) {
+    PointRequest request(0);
+    request.magnitude = m;
+    return request;
+  }
+  size_t count = 0;
+  std::optional<double> magnitude;
+};
+
+// The one place-points stage of `stipple IMAGE -n count` and `-m m`: the
+// sampler's points (for -n exactly `count`, fewer only when the map cannot
+// give that many; for -m those the table moves out of the image are dropped),
+// moved by `table` (may be nullptr) damped where the importance changes, then
+// `relaxIterations` iterations of the fast Lloyd stage with step `relaxStep`.
 // `compare`'s method `default` calls this too.
 struct PlacedPoints {
   CorrectedSet set;
   RelaxReport relax;
   double relaxSeconds = 0;
 };
-PlacedPoints placePoints(const MaxPyramid& pyramid, ImportanceView density, size_t count, const SamplingDomain& domain,
-                         const CorrectionTable* table, int relaxIterations, unsigned threads,
-                         double relaxStep = kDefaultRelaxStep);
+PlacedPoints placePoints(const MaxPyramid& pyramid, ImportanceView density, PointRequest request,
+                         const SamplingDomain& domain, const CorrectionTable* table, int relaxIterations,
+                         unsigned threads, double relaxStep = kDefaultRelaxStep);
 
 // What the relaxation table did at the border, for -v: "the relaxation table moved 57
 // points out of the image; the next 57 samples took their place" (the count stays exact).

@@ -1,0 +1,83 @@
+// The place-points stage of the main job (pipeline/stipple_job.hpp): -n and
+// -m go through the same damped table and the same relaxation.
+#include "pipeline/stipple_job.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+#include "core/max_pyramid.hpp"
+#include "test_support.hpp"
+
+namespace stipple {
+namespace {
+
+// Four levels of importance across x and a ripple along y: the table's
+// damping and the relaxation both have work to do.
+struct SteppedMap {
+  int width = 240, height = 180;
+  std::vector<float> values;
+  SteppedMap() : values(static_cast<size_t>(width) * height) {
+    for (int y = 0; y < height; ++y)
+      for (int x = 0; x < width; ++x)
+        values[static_cast<size_t>(y) * width + x] =
+            (0.1f + 0.3f * static_cast<float>(4 * x / width)) * (0.8f + 0.2f * static_cast<float>(std::sin(0.15 * y)));
+  }
+  ImportanceView view() const { return {values.data(), width, height, width}; }
+};
+
+bool samePositions(const std::vector<Sample>& a, const std::vector<Sample>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (std::memcmp(&a[i].position, &b[i].position, sizeof(Vec2)) != 0) return false;
+  return true;
+}
+
+TEST(StippleJob, MagnitudeAndCountGoThroughTheSameDampedTableAndRelaxation) {
+  const SteppedMap map;
+  const MaxPyramid pyramid(map.view());
+  const SamplingDomain domain = SamplingDomain::forImage(map.width, map.height);
+  const CorrectionTable* table = &defaultCorrectionTable();
+  const PlacedPoints byCount = placePoints(pyramid, map.view(), 3000, domain, table, kDefaultRelaxIterations, 1);
+  ASSERT_EQ(byCount.set.samples.size(), 3000u);
+  const double m = byCount.set.magnitude;
+  const PlacedPoints byMagnitude =
+      placePoints(pyramid, map.view(), PointRequest::atMagnitude(m), domain, table, kDefaultRelaxIterations, 1);
+  ASSERT_GT(byMagnitude.set.samples.size(), 2500u);
+  EXPECT_EQ(byMagnitude.set.magnitude, m);
+  EXPECT_EQ(byMagnitude.relax.iterations.size(), byCount.relax.iterations.size());
+  EXPECT_EQ(byMagnitude.relax.iterations.size(), static_cast<size_t>(kDefaultRelaxIterations));
+
+  // -m by hand: the damped table (as sampleCountCorrected damps), then the default relaxation.
+  RelaxOptions relax;
+  relax.iterations = kDefaultRelaxIterations;
+  relax.overRelaxation = kDefaultRelaxStep;
+  const ImportanceView view = map.view();
+  CorrectedSet damped = correctEvery(sampleByMagnitude(pyramid, m, domain), *table, map.width, map.height, &view);
+  relaxSamples(map.view(), damped.samples, relax);
+  EXPECT_TRUE(samePositions(byMagnitude.set.samples, damped.samples));
+  // Not the undamped table, and not the table alone: both stages ran.
+  CorrectedSet undamped = correctEvery(sampleByMagnitude(pyramid, m, domain), *table, map.width, map.height);
+  relaxSamples(map.view(), undamped.samples, relax);
+  EXPECT_FALSE(samePositions(byMagnitude.set.samples, undamped.samples));
+  const PlacedPoints unrelaxed = placePoints(pyramid, map.view(), PointRequest::atMagnitude(m), domain, table, 0, 1);
+  EXPECT_FALSE(samePositions(byMagnitude.set.samples, unrelaxed.set.samples));
+}
+
+TEST(StippleJob, MainJobRelaxesForMagnitudeAsForCount) {
+  testing::TempDir dir;
+  StippleJob job;
+  job.points = 4000;
+  const StippleReport byCount = runStippleJob(testing::samplePath("camera.png"), dir / "n.csv", job);
+  job.points.reset();
+  job.magnitude = byCount.magnitude;
+  const StippleReport byMagnitude = runStippleJob(testing::samplePath("camera.png"), dir / "m.csv", job);
+  EXPECT_EQ(byCount.relaxIterationsRun, kDefaultRelaxIterations);
+  EXPECT_EQ(byMagnitude.relaxIterationsRun, kDefaultRelaxIterations);
+  EXPECT_GT(byMagnitude.points, 3500u);
+}
+
+}  // namespace
+}  // namespace stipple
