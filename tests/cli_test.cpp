@@ -377,7 +377,7 @@ TEST(CliRoughEdges, VerboseSaysWhatRelaxationDidAtTheBorder) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(r.err.find("dropped"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("3000 points"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("took their place"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("stay where they were sampled"), std::string::npos) << r.err;
   EXPECT_EQ(parseCsv(readFile(dir / "o.csv")).size(), 3000u);
 }
 

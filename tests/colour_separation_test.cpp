@@ -40,8 +40,8 @@ LinearRgb drawnColour(const Patch& p, ColorMode mode, testing::TempDir& dir) {
   return light.channels() == 3 ? LinearRgb{mean[0], mean[1], mean[2]} : LinearRgb{mean[0], mean[0], mean[0]};
 }
 
-// `limit` for every patch, `darkGreyLimit` for grey 64 (see the rgb test).
-void expectPatchesWithinDeltaE(ColorMode mode, const char* modeName, double limit, double darkGreyLimit) {
+// Every patch within `limit`.
+void expectPatchesWithinDeltaE(ColorMode mode, const char* modeName, double limit) {
   testing::TempDir dir;
   double worst = 0;
   for (const Patch& p : kPatches) {
@@ -51,17 +51,18 @@ void expectPatchesWithinDeltaE(ColorMode mode, const char* modeName, double limi
     worst = std::max(worst, dE);
     std::printf("%s %-10s linear (%.3f, %.3f, %.3f) for (%.3f, %.3f, %.3f): dE2000 %.2f\n", modeName, p.name, got[0],
                 got[1], got[2], want[0], want[1], want[2], dE);
-    EXPECT_LE(dE, std::string(p.name) == "grey 64" ? darkGreyLimit : limit) << modeName << " " << p.name;
+    EXPECT_LE(dE, limit) << modeName << " " << p.name;
   }
   std::printf("%s worst dE2000 %.2f\n", modeName, worst);
 }
 
-// rgb draws a dark grey with three inks at 95 % darkness each, where the tone
-// rule's overlap table is least exact: magenta covers 0.929 for 0.949 and grey
-// 64 comes out dE2000 6.9 (measured), the one patch over 5. cmyk draws it in black.
-TEST(ColourSeparation, RgbPatchesKeepTheirColour) { expectPatchesWithinDeltaE(ColorMode::Rgb, "rgb", 5, 7.5); }
+// rgb draws a dark grey with three inks at 95 % darkness each: grey 64 came
+// out dE2000 6.9 while the table's border points were replaced by spares from
+// anywhere (the border short of dots, which dark tones show most); 1.2 since
+// they stay where sampled (docs/colour.md lists every patch).
+TEST(ColourSeparation, RgbPatchesKeepTheirColour) { expectPatchesWithinDeltaE(ColorMode::Rgb, "rgb", 5); }
 
-TEST(ColourSeparation, CmykPatchesKeepTheirColour) { expectPatchesWithinDeltaE(ColorMode::Cmyk, "cmyk", 5, 5); }
+TEST(ColourSeparation, CmykPatchesKeepTheirColour) { expectPatchesWithinDeltaE(ColorMode::Cmyk, "cmyk", 5); }
 
 // The inks' dots lie on different parts of the tiling: on a flat patch no
 // magenta dot sits on a yellow one (they coincided to 0.01 px), and -n is the

@@ -72,6 +72,31 @@ TEST(CompareCommand, WritesTablesPlotAndRenderings) {
   EXPECT_EQ(lineCount(r.out), 4) << r.out;  // header and one line per method
 }
 
+// A colour image also gets the colour methods, measured in colour; a grey one does not.
+TEST(CompareCommand, ColourImagesGetTheColourMethods) {
+  TempDir dir;
+  std::vector<float> pixels;
+  for (int y = 0; y < 60; ++y)
+    for (int x = 0; x < 80; ++x) pixels.insert(pixels.end(), {x / 80.0f, y / 60.0f, 0.3f});
+  writeImage(dir / "colour.png", 80, 60, 3, pixels);
+  const RunResult r = runStipple("compare " + quoted(dir / "colour.png") + " -o " + quoted(dir / "report") +
+                                 " --methods floyd-steinberg --runs 1 --no-tone-curve -n 800 -q");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto rows = csvRows(readFile(dir / "report/colour-results.csv"));
+  ASSERT_EQ(rows.size(), 5u);
+  const size_t method = column(rows[0], "method"), marks = column(rows[0], "marks");
+  const size_t deltaE = column(rows[0], "mean_delta_e2000");
+  EXPECT_EQ(rows[1][method], "fs-rgb");
+  EXPECT_EQ(rows[4][method], "stipple-cmyk");
+  EXPECT_EQ(rows[4][marks], "800");
+  for (size_t i = 1; i < rows.size(); ++i) EXPECT_LT(std::stod(rows[i][deltaE]), 15) << rows[i][method];
+  EXPECT_NE(r.out.find("colour method"), std::string::npos) << r.out;
+  const RunResult grey = runStipple("compare " + quoted(cameraCrop(dir)) + " -o " + quoted(dir / "grey") +
+                                    " --methods floyd-steinberg --runs 1 --no-tone-curve -q");
+  ASSERT_EQ(grey.exitCode, 0) << grey.err;
+  EXPECT_FALSE(fs::exists(dir / "grey/colour-results.csv"));
+}
+
 TEST(CompareCommand, UserKernelJoinsTheRun) {
   TempDir dir;
   const std::string input = cameraCrop(dir);

@@ -243,7 +243,8 @@ TEST(CorrectionTable, WithoutTableIsTheSampler) {
 }
 
 TEST(CorrectionTable, CorrectedSetIsTheSamplersSetMoved) {
-  // Same points (by F-code value) as sampleCount, apart from the replaced ones.
+  // Exactly sampleCount's points (by F-code value): none is replaced, those the
+  // table would move out stay where they were sampled (the border keeps its dots).
   const std::vector<float> grey(256 * 256, 0.5f);
   const MaxPyramid pyramid(ImportanceView{grey.data(), 256, 256, 256});
   const SamplingDomain domain = SamplingDomain::forImage(256, 256);
@@ -254,7 +255,8 @@ TEST(CorrectionTable, CorrectedSetIsTheSamplersSetMoved) {
   for (const Sample& s : plain.samples) plainValues.insert(s.value);
   size_t shared = 0;
   for (const Sample& s : corrected.samples) shared += plainValues.count(s.value);
-  EXPECT_EQ(shared + corrected.dropped, 8000u);
+  EXPECT_EQ(shared, 8000u);
+  EXPECT_GT(corrected.dropped, 0u) << "some border points would leave";
   EXPECT_LT(corrected.dropped, 200u);
 }
 
@@ -345,22 +347,22 @@ TEST(CorrectionTable, CorrectorAgreesWithCorrectedPositionOnVaryingImportance) {
     }
 }
 
-TEST(CorrectionTable, CorrectEveryMovesEachPointAndDropsThoseLeavingTheMap) {
+TEST(CorrectionTable, CorrectEveryMovesEachPointUnlessItWouldLeaveTheMap) {
   const SampleSet set = someSamples();
   const CorrectionTable& table = defaultCorrectionTable();
   const CorrectedSet corrected = correctEvery(set, table, 200, 200);
-  std::vector<Vec2> inside;
-  for (const Sample& s : set.samples) {
-    const Vec2 p = correctedPosition(s, set.magnitude, set.rootScale, table);
-    if (p.x >= 0 && p.y >= 0 && p.x < 200 && p.y < 200) inside.push_back(p);
+  ASSERT_EQ(corrected.samples.size(), set.samples.size());
+  size_t keptInPlace = 0;
+  for (size_t i = 0; i < set.samples.size(); ++i) {
+    const Vec2 p = correctedPosition(set.samples[i], set.magnitude, set.rootScale, table);
+    const bool inside = p.x >= 0 && p.y >= 0 && p.x < 200 && p.y < 200;
+    const Vec2 want = inside ? p : set.samples[i].position;
+    keptInPlace += !inside;
+    EXPECT_NEAR(corrected.samples[i].position.x, want.x, 1e-9);
+    EXPECT_NEAR(corrected.samples[i].position.y, want.y, 1e-9);
   }
-  ASSERT_EQ(corrected.samples.size(), inside.size());
-  EXPECT_EQ(corrected.samples.size() + corrected.dropped, set.samples.size());
-  EXPECT_GT(corrected.dropped, 0u) << "border points leave the map";
-  for (size_t i = 0; i < inside.size(); ++i) {
-    EXPECT_NEAR(corrected.samples[i].position.x, inside[i].x, 1e-9);
-    EXPECT_NEAR(corrected.samples[i].position.y, inside[i].y, 1e-9);
-  }
+  EXPECT_EQ(corrected.dropped, keptInPlace);
+  EXPECT_GT(keptInPlace, 0u) << "border points would leave the map";
   EXPECT_EQ(corrected.magnitude, set.magnitude);
 }
 

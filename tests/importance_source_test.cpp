@@ -258,6 +258,26 @@ TEST(Inks, RgbGivesCyanMagentaYellowFromTheChannels) {
   EXPECT_EQ(maps[1].inkRgb[1], 0);
 }
 
+// The maps carry the names and colours of the one list of inks (inksOf),
+// which the main command also names the --save-importance files by.
+TEST(Inks, MapsAreNamedAndColouredByTheModesInks) {
+  TempDir dir;
+  writeImage(dir.file("c.exr"), 1, 1, 3, OIIO::TypeDesc::FLOAT, {0.2f, 0.5f, 0.9f});
+  for (ColorMode mode : {ColorMode::Luminance, ColorMode::Rgb, ColorMode::Cmyk}) {
+    const std::vector<ImportanceMap> maps = load(dir.file("c.exr"), {}, mode);
+    const std::vector<Ink> inks = inksOf(mode);
+    const std::vector<std::string> names = inkNames(mode);
+    ASSERT_EQ(maps.size(), inks.size());
+    ASSERT_EQ(names.size(), inks.size());
+    for (size_t i = 0; i < maps.size(); ++i) {
+      EXPECT_EQ(maps[i].name, names[i]);
+      for (int c = 0; c < 3; ++c) EXPECT_EQ(maps[i].inkRgb[c], inks[i].rgb[c]) << names[i];
+    }
+  }
+  EXPECT_EQ(inkNames(ColorMode::Cmyk), (std::vector<std::string>{"cyan", "magenta", "yellow", "black"}));
+  EXPECT_EQ(inkNames(ColorMode::Luminance), std::vector<std::string>{"ink"});
+}
+
 // Full grey-component replacement for inks that overlap independently: black
 // 1 - max(R, G, B), each colour ink 1 - channel / max, so that the product
 // (1 - c)(1 - k) of the inks' light is the channel again.

@@ -3,8 +3,12 @@
 // back with mean darkness close to g.
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include "io/image_input.hpp"
 #include "io/importance_source.hpp"
+#include "pipeline/stipple_job.hpp"
+#include "test_support.hpp"
 #include "tests/drawing_fixtures.hpp"
 
 namespace stipple {
@@ -22,7 +26,13 @@ double meanDarknessOfPng(const std::string& path) {
 constexpr double kRawTolerance = 0.035;      // measured worst: 0.030
 constexpr double kRelaxedTolerance = 0.015;  // measured worst: 0.007
 
-class ToneReproduction : public testing::TestWithParam<std::tuple<size_t, bool>> {};
+// The last 3 rows of a flat patch against the patch, as the main command draws
+// it (EveryBorderCarriesItsShareOfInk; measured worst: the bottom, 0.084 light
+// at 8000 points). With the table alone (--relax 0) the edges are 0.08-0.35
+// light: the raw tiling's rows of points and dots cut by the border, not met.
+constexpr double kBorderTolerance = 0.09;
+
+class ToneReproduction : public ::testing::TestWithParam<std::tuple<size_t, bool>> {};
 
 TEST_P(ToneReproduction, DefaultDotsFollowTheInputGrey) {
   const auto [count, relaxed] = GetParam();
@@ -42,7 +52,7 @@ TEST_P(ToneReproduction, DefaultDotsFollowTheInputGrey) {
 }
 
 INSTANTIATE_TEST_SUITE_P(DotCounts, ToneReproduction,
-                         testing::Combine(testing::Values(size_t{5000}, size_t{20000}), testing::Bool()));
+                         ::testing::Combine(::testing::Values(size_t{5000}, size_t{20000}), ::testing::Bool()));
 
 // How the coverage table of styles/shared_params.cpp is measured: equal dots of
 // the plain area rule (overlap=0) at x = density · dot area, on 800² patches of
@@ -114,6 +124,48 @@ TEST(ToneReproduction, FiltersThatOvershootKeepTheClippedTone) {
     std::printf("%-28s peak %.2f: clipped darkness %.4f, drawn %.4f\n", name.c_str(), peak, wanted, rendered);
     EXPECT_NEAR(rendered, wanted, 0.02) << name << " (peak " << peak << ")";
   }
+}
+
+// Mean darkness, in linear light, of the last `k` rows or columns at each edge:
+// top, bottom, left, right.
+std::array<double, 4> edgeDarkness(const cv::Mat& darkness, int k) {
+  const int w = darkness.cols, h = darkness.rows;
+  const cv::Rect strips[] = {{0, 0, w, k}, {0, h - k, w, k}, {0, 0, k, h}, {w - k, 0, k, h}};
+  std::array<double, 4> d{};
+  for (int i = 0; i < 4; ++i) d[static_cast<size_t>(i)] = cv::mean(darkness(strips[i]))[0];
+  return d;
+}
+
+// Dots near every border carry their share (issue 10): the table moved border
+// points out of the image and a spare from anywhere took the place; they now
+// stay where sampled. A flat sRGB 120
+// patch, 500 x 500, drawn as the main command draws it with -n and with -m
+// (the magnitude -n found), with and without the fast Lloyd stage; the last 3
+// rows or columns at each edge, read in linear light, against the patch.
+TEST(ToneReproduction, EveryBorderCarriesItsShareOfInk) {
+  testing::TempDir dir;
+  constexpr int kSize = 500;
+  testing::writeImage(dir / "grey.png", kSize, kSize, 1, std::vector<float>(kSize * kSize, 120 / 255.0f));
+  const double target = 1 - srgbToLinear(120 / 255.0f);
+  const char* edges[] = {"top", "bottom", "left", "right"};
+  for (size_t count : {8000u, 20000u})
+    for (int relax : {0, kDefaultRelaxIterations}) {
+      StippleJob job;
+      job.points = count;
+      job.relaxIterations = relax;
+      const StippleReport byCount = runStippleJob(dir / "grey.png", dir / "n.png", job);
+      job.points.reset();
+      job.magnitude = byCount.magnitude;
+      runStippleJob(dir / "grey.png", dir / "m.png", job);
+      for (const char* file : {"n.png", "m.png"}) {
+        const std::array<double, 4> d = edgeDarkness(fixtures::readDarkness(dir / file), 3);
+        std::printf("%s %zu points relax %d: edges %.3f %.3f %.3f %.3f (patch %.3f)\n", file[0] == 'n' ? "-n" : "-m",
+                    count, relax, d[0], d[1], d[2], d[3], target);
+        if (relax == 0) continue;  // the table alone: printed, not met (see kBorderTolerance)
+        for (size_t e = 0; e < 4; ++e)
+          EXPECT_NEAR(d[e], target, kBorderTolerance) << edges[e] << " edge, " << file << ", " << count << " points";
+      }
+    }
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <memory>
 #include <sstream>
 
+#include "compare/colour_compare.hpp"
 #include "compare/compare_images.hpp"
 #include "compare/compare_report.hpp"
 #include "compare/error_plot.hpp"
@@ -81,7 +82,7 @@ Selection chooseMethods(const CompareOptions& o, CompareSettings& settings, Corr
 std::vector<std::string> reportFiles(const CompareOptions& o, const std::vector<CompareMethod>& methods) {
   const fs::path dir(o.output);
   std::vector<std::string> files;
-  for (const char* name : {"results.csv", "results.json", "error-vs-time.png", "side-by-side.png"})
+  for (const char* name : {"results.csv", "results.json", "error-vs-time.png", "side-by-side.png", "colour-results.csv"})
     files.push_back((dir / name).string());
   for (const CompareMethod& m : methods) {
     files.push_back((dir / (m.name + ".png")).string());
@@ -126,8 +127,17 @@ void runCompare(const CompareOptions& o) {
   };
   const std::vector<MethodRow> rows = runComparison(input, selection.methods, run, progress);
   writeReport(o, input, rows, context);
+  // A colour image also gets the colour methods, measured in colour (docs/compare.md).
+  const ColourInput colour = loadColourInput(o.input, o.filters, o.points);
+  std::vector<ColourRow> colourRows;
+  if (!colour.light.empty()) {
+    progress("the colour methods");
+    colourRows = runColourComparison(colour, o.sigma, o.runs);
+    writeFileAtomically((fs::path(o.output) / "colour-results.csv").string(), colourResultsCsv(colourRows));
+  }
   outputs.commitAll();
   std::cout << resultsTable(rows);
+  if (!colourRows.empty()) std::cout << '\n' << colourResultsTable(colourRows);
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 namespace stipple {
 
 cv::Mat eyeFilter(const cv::Mat& image, double sigma) {
-  CV_Assert(image.type() == CV_32FC1 && sigma > 0);
+  CV_Assert(image.depth() == CV_32F && sigma > 0);  // darkness, or linear RGB (colour_compare)
   const int radius = static_cast<int>(std::ceil(4 * sigma));
   cv::Mat blurred;
   cv::GaussianBlur(image, blurred, cv::Size(2 * radius + 1, 2 * radius + 1), sigma, sigma, cv::BORDER_REFLECT101);

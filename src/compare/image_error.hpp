@@ -5,7 +5,8 @@
 
 namespace stipple {
 
-// The eye: a Gaussian of `sigma` pixels (the kernel spans ±4σ), mirrored at the borders.
+// The eye: a Gaussian of `sigma` pixels (the kernel spans ±4σ), mirrored at the borders;
+// each channel of a CV_32F image on its own.
 cv::Mat eyeFilter(const cv::Mat& image, double sigma);
 
 double meanSquaredError(const cv::Mat& a, const cv::Mat& b);

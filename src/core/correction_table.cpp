@@ -322,10 +322,8 @@ CorrectionTable parseCorrectionTable(std::string_view text) { return TableParser
 //    order in which sampleCount admits them; ties broken by value, so strict);
 // 2. m := the ratio of the (N+1)-th candidate, the magnitude of the exact-N set
 //    of sampleCount; every point is corrected with this m;
-// 3. the first N candidates are corrected; those that leave the image are
-//    dropped, and the next candidates in ratio order are corrected with the
-//    same m (their local level clamped to their birth level by localFrame) and
-//    kept if inside, until N are kept. They come after the others.
+// 3. the first N candidates are corrected; one the table would move out of
+//    the image keeps its sampled position (inside), so the border keeps its dots.
 
 namespace {
 
@@ -366,35 +364,21 @@ Contenders findContenders(const std::vector<Sample>& candidates, size_t count, d
   return c.surelyAdmitted > count ? above(0) : c;
 }
 
-// Corrects the spares in ratio order, appending those that stay inside, until
-// `samples` holds `count`; counts the ones that leave.
-void replaceDropped(std::vector<Sample>& samples, std::vector<Sample>& spares, size_t count, Corrector& correct,
-                    Rect image, size_t& dropped) {
-  std::vector<RatioKey> keys(spares.size());
-  for (size_t i = 0; i < spares.size(); ++i) keys[i] = ratioKey(spares[i], i);
-  size_t next = 0;
-  while (samples.size() < count && next < keys.size()) {
-    // Order only as many as are likely needed (drops are rare).
-    const size_t want = std::min(keys.size(), next + 2 * (count - samples.size()) + 16);
-    std::partial_sort(keys.begin() + static_cast<std::ptrdiff_t>(next), keys.begin() + static_cast<std::ptrdiff_t>(want),
-                      keys.end());
-    for (; next < want && samples.size() < count; ++next) {
-      Sample s = spares[keys[next].index];
-      s.position = correct(s);
-      if (image.contains(s.position))
-        samples.push_back(s);
-      else
-        ++dropped;
-    }
-  }
+// The corrected position, or the sampled one (inside the image) when the
+// correction would move the point out: a border point replaced by a spare
+// from anywhere left the border short of dots (the last rows drew 0.53 of the
+// image's darkness where the first drew 0.70). Counts the points kept in place.
+Vec2 correctedInside(Corrector& correct, const Sample& s, Rect image, size_t& keptInPlace) {
+  const Vec2 moved = correct(s);
+  if (image.contains(moved)) return moved;
+  ++keptInPlace;
+  return s.position;
 }
 
 // Steps 2 and 3 of the rule in two passes over the candidates (they do not fit
-// in cache: a pass costs more than the arithmetic). The first N are corrected
-// and compacted in place, in candidate order; the others are set aside first,
-// since compaction overwrites them and they may replace dropped points.
-// False when the candidates ran out before N were kept.
-bool keepCorrected(std::vector<Sample>& candidates, size_t count, double candidateMagnitude, double rootScale,
+// in cache: a pass costs more than the arithmetic): the first N are corrected
+// and compacted in place, in candidate order.
+void keepCorrected(std::vector<Sample>& candidates, size_t count, double candidateMagnitude, double rootScale,
                    const CorrectionTable& table, const ImportanceView& map, CorrectedSet& result) {
   const Rect image{0, 0, static_cast<double>(map.width), static_cast<double>(map.height)};
   Contenders c = findContenders(candidates, count, candidateMagnitude);
@@ -403,25 +387,16 @@ bool keepCorrected(std::vector<Sample>& candidates, size_t count, double candida
   const RatioKey firstRejected = *nth;
   result.magnitude = firstRejected.ratio;
   Corrector correct(table, result.magnitude, rootScale, &map);
-  std::vector<Sample> spares;
-  spares.reserve(c.keys.end() - nth);
   size_t kept = 0;
   for (const Sample& candidate : candidates) {
     Sample s = candidate;
     const double r = ratioOf(s);  // the same division as findContenders': the same double
     if (r < c.cut || RatioKey{r, s.value, 0} < firstRejected) {
-      s.position = correct(s);
-      if (image.contains(s.position))
-        candidates[kept++] = s;
-      else
-        ++result.dropped;
-    } else {
-      spares.push_back(s);
+      s.position = correctedInside(correct, s, image, result.dropped);
+      candidates[kept++] = s;
     }
   }
   candidates.resize(kept);
-  replaceDropped(candidates, spares, count, correct, image, result.dropped);
-  return candidates.size() == count;
 }
 
 }  // namespace
@@ -431,13 +406,7 @@ CorrectedSet correctEvery(SampleSet set, const CorrectionTable& table, int width
   Corrector correct(table, set.magnitude, set.rootScale);
   CorrectedSet result;
   result.magnitude = set.magnitude;
-  size_t kept = 0;
-  for (Sample& s : set.samples) {
-    s.position = correct(s);
-    if (image.contains(s.position)) set.samples[kept++] = s;
-  }
-  result.dropped = set.samples.size() - kept;
-  set.samples.resize(kept);
+  for (Sample& s : set.samples) s.position = correctedInside(correct, s, image, result.dropped);
   result.samples = std::move(set.samples);
   return result;
 }
@@ -454,20 +423,19 @@ CorrectedSet sampleCountCorrected(const MaxPyramid& importance, size_t count, co
   const double integral = importance.sum();
   if (count == 0 || !(integral > 0)) return {};
   const int width = importance.base().width, height = importance.base().height;
-  // The margin of sampleCount, plus room for the points that corrections push
-  // out: border points, about 1/√N of them.
-  const double margin = 1.03 + 5 / std::sqrt(static_cast<double>(count));
+  // The margin of sampleCount: every candidate is kept or rejected by rank alone.
+  const double margin = 1.03 + 4 / std::sqrt(static_cast<double>(count));
   double magnitude = magnitudeForCount(integral, static_cast<double>(count), domain) * margin;
   for (int pass = 0;; ++pass) {
     SampleSet set = sampleByMagnitude(importance, magnitude, domain, threads);
     const bool exhausted = set.stats.depthLimitReached || pass >= 63;
     if (set.samples.size() > count) {
       CorrectedSet result;
-      if (keepCorrected(set.samples, count, set.magnitude, set.rootScale, *table, importance.base(), result) || exhausted) {
-        result.samples = std::move(set.samples);
-        return result;
-      }
-    } else if (exhausted) {
+      keepCorrected(set.samples, count, set.magnitude, set.rootScale, *table, importance.base(), result);
+      result.samples = std::move(set.samples);
+      return result;
+    }
+    if (exhausted) {
       return correctEvery(std::move(set), *table, width, height);  // fewer candidates than asked for
     }
     const double have = static_cast<double>(std::max<size_t>(set.samples.size(), 1));

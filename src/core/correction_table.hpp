@@ -130,16 +130,17 @@ const CorrectionTable& defaultCorrectionTable();
 struct CorrectedSet {
   std::vector<Sample> samples;  // positions corrected, all inside [0,width) x [0,height)
   double magnitude = 0;
-  size_t dropped = 0;           // corrected points that left the image, replaced to keep the count
+  size_t dropped = 0;           // points the table would move out of the image, kept where sampled
 };
 
-// Every point of `set` moved by the table at the set's magnitude; those that
-// leave [0,width) x [0,height) are dropped and counted (for `-m`, where no
-// count has to be kept).
+// Every point of `set` moved by the table at the set's magnitude; one that
+// the table would move out of [0,width) x [0,height) keeps its sampled
+// position and is counted in `dropped` (for `-m`).
 CorrectedSet correctEvery(SampleSet set, const CorrectionTable& table, int width, int height);
 
 // Exactly `count` corrected points inside the map (fewer only when it cannot
-// give that many); table == nullptr samples without correction.
+// give that many): sampleCount's set, each point moved by the table unless
+// that would take it out of the map; table == nullptr samples without correction.
 CorrectedSet sampleCountCorrected(const MaxPyramid& importance, size_t count, const SamplingDomain& domain,
                                   const CorrectionTable* table, unsigned threads = 1);
 

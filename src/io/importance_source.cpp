@@ -114,13 +114,21 @@ cv::Mat darknessOf(cv::Mat light, Tone tone) {
   return light;
 }
 
-ImportanceMap inkMap(cv::Mat values, const SamplingDomain& domain, const char* name, double r, double g, double b) {
+ImportanceMap inkMap(cv::Mat values, const SamplingDomain& domain, const Ink& ink) {
   ImportanceMap map;
   map.values = std::move(values);
   map.domain = domain;
-  map.name = name;
-  map.inkRgb[0] = r, map.inkRgb[1] = g, map.inkRgb[2] = b;
+  map.name = ink.name;
+  std::copy(ink.rgb, ink.rgb + 3, map.inkRgb);
   return map;
+}
+
+// Maps named and coloured by the mode's inks, in order.
+std::vector<ImportanceMap> inkMaps(std::vector<cv::Mat> darkness, const SamplingDomain& domain, ColorMode mode) {
+  const std::vector<Ink> inks = inksOf(mode);
+  std::vector<ImportanceMap> maps;
+  for (size_t i = 0; i < inks.size(); ++i) maps.push_back(inkMap(std::move(darkness[i]), domain, inks[i]));
+  return maps;
 }
 
 std::vector<cv::Mat> colourChannels(const cv::Mat& light) {
@@ -147,8 +155,8 @@ std::vector<ImportanceMap> cmykMaps(const cv::Mat& light, const SamplingDomain& 
     colour.setTo(0, ~lit);
     channel = colour;
   }
-  return {inkMap(ink[0], domain, "cyan", 0, 1, 1), inkMap(ink[1], domain, "magenta", 1, 0, 1),
-          inkMap(ink[2], domain, "yellow", 1, 1, 0), inkMap(black, domain, "black", 0, 0, 0)};
+  ink.push_back(black);
+  return inkMaps(std::move(ink), domain, ColorMode::Cmyk);
 }
 
 // Each ink sampled from its own part of the tiling, so that its dots do not
@@ -170,16 +178,15 @@ std::vector<ImportanceMap> darknessMaps(const FilterImage& light, ColorMode mode
   }
   if (mode == ColorMode::Rgb) {  // ideal inks: each takes one channel, so c = 1 - R holds with overlaps too
     std::vector<cv::Mat> ink = colourChannels(light.pixels);
-    std::vector<ImportanceMap> maps = {inkMap(darknessOf(ink[0], tone), light.domain, "cyan", 0, 1, 1),
-                                       inkMap(darknessOf(ink[1], tone), light.domain, "magenta", 1, 0, 1),
-                                       inkMap(darknessOf(ink[2], tone), light.domain, "yellow", 1, 1, 0)};
+    for (cv::Mat& channel : ink) channel = darknessOf(channel, tone);
+    std::vector<ImportanceMap> maps = inkMaps(std::move(ink), light.domain, ColorMode::Rgb);
     decorrelateInks(maps);
     return maps;
   }
   cv::Mat luminance = light.pixels;
   if (luminance.channels() == 3)
     cv::transform(luminance, luminance, cv::Matx13f(kRec709Weights[0], kRec709Weights[1], kRec709Weights[2]));
-  return {inkMap(darknessOf(luminance, tone), light.domain, "ink", 0, 0, 0)};
+  return inkMaps({darknessOf(luminance, tone)}, light.domain, ColorMode::Luminance);
 }
 
 // The sampler's precondition: finite and >= 0. Filters keep it; this is the last guard.
@@ -191,6 +198,19 @@ void finish(ImportanceMap& map) {
 }
 
 }  // namespace
+
+std::vector<Ink> inksOf(ColorMode mode) {
+  const Ink cyan{"cyan", {0, 1, 1}}, magenta{"magenta", {1, 0, 1}}, yellow{"yellow", {1, 1, 0}};
+  if (mode == ColorMode::Rgb) return {cyan, magenta, yellow};
+  if (mode == ColorMode::Cmyk) return {cyan, magenta, yellow, {"black", {0, 0, 0}}};
+  return {{"ink", {0, 0, 0}}};
+}
+
+std::vector<std::string> inkNames(ColorMode mode) {
+  std::vector<std::string> names;
+  for (const Ink& ink : inksOf(mode)) names.push_back(ink.name);
+  return names;
+}
 
 std::vector<ImportanceMap> loadImportance(const std::string& path, const ImportanceOptions& options,
                                           ImportanceReport* report) {

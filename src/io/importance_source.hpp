@@ -11,6 +11,17 @@ namespace stipple {
 
 enum class ColorMode { Luminance, Rgb, Cmyk };
 
+// One ink of a colour mode: the name its layer and map carry, and its colour
+// (sRGB, ideal process inks).
+struct Ink {
+  const char* name;
+  double rgb[3];
+};
+// The inks of a mode in layer order: "ink" (black) for luminance, cyan, magenta,
+// yellow for rgb, and black after them for cmyk. The one list of ink names.
+std::vector<Ink> inksOf(ColorMode mode);
+std::vector<std::string> inkNames(ColorMode mode);
+
 // Darkness from light: Linear, 1 - linear light (what ink on paper reflects:
 // a mid-grey photo, sRGB 0.45, gets 83 % ink); Perceptual, 1 - the sRGB-encoded
 // value (the pixel values as they are, as StippleGen uses them: 55 % ink there).

@@ -37,8 +37,8 @@ void noteRelaxation(const RelaxReport& relax, double seconds, StippleReport& rep
   report.relaxSeconds += seconds;
 }
 
-// Every point with value < m · I, each moved by the table (those moved out of
-// the map are dropped and counted), then relaxed.
+// Every point with value < m · I, each moved by the table (unless that would
+// take it out of the map), then relaxed.
 std::vector<Sample> samplesAtMagnitude(const MaxPyramid& pyramid, const ImportanceMap& map, const StippleJob& job,
                                        StippleReport& report) {
   // Bounded before sampling: -m 1e300 grew memory until std::bad_alloc.
@@ -92,8 +92,20 @@ Layer sampleLayer(const ImportanceMap& map, size_t count, const StippleJob& job,
   return layer;
 }
 
-// -n N for several inks: N in all, shared by how much of each ink the image
-// needs (∫I per map; largest remainders), so all inks' dots have one size.
+
+// One ink: the path as given; several: photo-cyan.exr, photo-magenta.exr, ...
+std::string importancePath(const std::string& path, const std::string& ink, size_t inks) {
+  if (inks == 1) return path;
+  const std::filesystem::path p(path);
+  return (p.parent_path() / (p.stem().string() + "-" + ink + p.extension().string())).string();
+}
+
+void saveImportanceMaps(const std::vector<ImportanceMap>& maps, const std::string& path) {
+  for (const ImportanceMap& map : maps) saveImportance(map, importancePath(path, map.name, maps.size()));
+}
+
+}  // namespace
+
 std::vector<size_t> pointsPerInk(const std::vector<ImportanceMap>& maps, size_t total) {
   std::vector<double> ink;
   double sum = 0;
@@ -113,19 +125,6 @@ std::vector<size_t> pointsPerInk(const std::vector<ImportanceMap>& maps, size_t 
   return counts;
 }
 
-// One ink: the path as given; several: photo-cyan.exr, photo-magenta.exr, ...
-std::string importancePath(const std::string& path, const std::string& ink, size_t inks) {
-  if (inks == 1) return path;
-  const std::filesystem::path p(path);
-  return (p.parent_path() / (p.stem().string() + "-" + ink + p.extension().string())).string();
-}
-
-void saveImportanceMaps(const std::vector<ImportanceMap>& maps, const std::string& path) {
-  for (const ImportanceMap& map : maps) saveImportance(map, importancePath(path, map.name, maps.size()));
-}
-
-}  // namespace
-
 unsigned defaultThreadCount() { return std::max(1u, std::thread::hardware_concurrency()); }
 
 PlacedPoints placePoints(const MaxPyramid& pyramid, ImportanceView density, size_t count, const SamplingDomain& domain,
@@ -140,15 +139,8 @@ PlacedPoints placePoints(const MaxPyramid& pyramid, ImportanceView density, size
 
 std::string describeRelaxationLosses(const StippleReport& r) {
   if (r.dropped == 0) return "the relaxation table moved no point out of the image";
-  const std::string n = std::to_string(r.dropped);
-  return "the relaxation table moved " + n + " points out of the image; " +
-         (r.countKept ? "the next " + n + " samples in rank took their place" : "they are left out");
-}
-
-std::vector<std::string> inkNames(ColorMode mode) {
-  if (mode == ColorMode::Rgb) return {"cyan", "magenta", "yellow"};
-  if (mode == ColorMode::Cmyk) return {"cyan", "magenta", "yellow", "black"};
-  return {"ink"};
+  return "the relaxation table would have moved " + std::to_string(r.dropped) +
+         " points out of the image; they stay where they were sampled";
 }
 
 std::vector<std::string> jobOutputs(const std::string& output, const StippleJob& job) {

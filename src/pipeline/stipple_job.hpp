@@ -40,7 +40,7 @@ inline constexpr size_t kMaxPoints = 100'000'000;
 
 struct StippleReport {
   size_t points = 0;
-  size_t dropped = 0;       // moved out of the image by the relaxation table
+  size_t dropped = 0;       // the relaxation table would move out of the image: kept where sampled
   bool countKept = false;   // -n: samples next in rank replaced the dropped ones
   double magnitude = 0;
   double loadSeconds = 0, sampleSeconds = 0, drawSeconds = 0;
@@ -68,12 +68,13 @@ PlacedPoints placePoints(const MaxPyramid& pyramid, ImportanceView density, size
                          const CorrectionTable* table, int relaxIterations, unsigned threads,
                          double relaxStep = kDefaultRelaxStep);
 
-// What the relaxation table did at the border, for -v: "the relaxation table moved 57
-// points out of the image; the next 57 samples took their place" (the count stays exact).
+// What the relaxation table did at the border, for -v: "the relaxation table would have
+// moved 57 points out of the image; they stay where they were sampled".
 std::string describeRelaxationLosses(const StippleReport& report);
 
-// The names of the layers of a colour mode, as the importance maps are named.
-std::vector<std::string> inkNames(ColorMode mode);
+// -n N for several inks: N in all, shared by how much of each ink the image
+// needs (∫I per map; largest remainders), so all inks' dots have one size.
+std::vector<size_t> pointsPerInk(const std::vector<ImportanceMap>& maps, size_t total);
 
 // Every file a job writes: the drawing, then the importance maps (one per ink).
 std::vector<std::string> jobOutputs(const std::string& output, const StippleJob& job);

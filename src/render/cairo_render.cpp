@@ -204,7 +204,7 @@ std::vector<unsigned char> composedPixels(const Scene& scene, const std::vector<
     for (int c = 0; c < 3; ++c) {
       const double linear = srgbToLinear(static_cast<float>(inkRgb[c]));
       for (int a = 0; a < 256; ++a)
-        factor[i][c][a] = static_cast<float>(1 - a / 255.0 * (scene.invert ? linear : 1 - linear));
+        factor[i][c][a] = static_cast<float>(keptFraction(a / 255.0, linear, scene.invert));
     }
   }
   static const SrgbEncoder encode;

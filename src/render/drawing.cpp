@@ -10,6 +10,7 @@
 #include <map>
 #include <sstream>
 
+#include "io/image_input.hpp"
 #include "render/pen_paths.hpp"
 #include "render/scene.hpp"
 #include "render/tone_calibration.hpp"
@@ -157,11 +158,27 @@ DrawingReport writeDrawing(const Drawing& d, const std::string& path, const Outp
   return report;
 }
 
-cv::Mat drawingDarkness(const Drawing& d, const OutputOptions& o) {
+cv::Mat drawingLight(const Drawing& d, const OutputOptions& o) {
   const Scene scene = styledScene(d, o);
-  cv::Mat paper(d.height, d.width, CV_32FC1, cv::Scalar(1.0));
-  for (const MarkLayer& layer : scene.layers) paper = paper.mul(1.0f - coverageOf(layer, d.width, d.height));
-  return 1.0f - paper;
+  cv::Mat kept(d.height, d.width, CV_32FC3, cv::Scalar::all(1.0));
+  for (const MarkLayer& layer : scene.layers) {
+    const cv::Mat coverage = coverageOf(layer, d.width, d.height);
+    const RGB ink = scene.inkOf(layer);
+    const float linear[3] = {srgbToLinear(static_cast<float>(ink.r)), srgbToLinear(static_cast<float>(ink.g)),
+                             srgbToLinear(static_cast<float>(ink.b))};
+    kept.forEach<cv::Vec3f>([&](cv::Vec3f& pixel, const int* at) {
+      const float a = coverage.at<float>(at[0], at[1]);
+      for (int c = 0; c < 3; ++c) pixel[c] *= static_cast<float>(keptFraction(a, linear[c], scene.invert));
+    });
+  }
+  if (scene.invert) cv::subtract(cv::Scalar::all(1.0), kept, kept);
+  return kept;
+}
+
+cv::Mat drawingDarkness(const Drawing& d, const OutputOptions& o) {
+  cv::Mat luminance;
+  cv::transform(drawingLight(d, o), luminance, cv::Matx13f(0.2126f, 0.7152f, 0.0722f));  // Rec. 709
+  return 1.0f - luminance;
 }
 
 std::string describe(const PlotterReport& r) {

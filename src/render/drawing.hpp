@@ -74,10 +74,15 @@ std::string describe(const PlotterReport& report);
 // options.style is a style name or a preset FILE.txt (see styles/style.hpp).
 DrawingReport writeDrawing(const Drawing& drawing, const std::string& path, const OutputOptions& options);
 
-// The drawing as seen, at the map's resolution: darkness in [0, 1] per map
-// pixel (CV_32FC1), from the same marks every output draws, antialiased. Inks
-// count as black; layers overlap multiplicatively, as inks on paper. For
-// comparisons of methods and for tests.
+// The drawing as seen, at the map's resolution: the linear light each map
+// pixel reflects (CV_32FC3, R G B in [0, 1]), from the same marks every output
+// draws, antialiased, each ink with its own colour, layers composed as the PNG
+// composes them (inks on paper multiply in linear light). For comparisons of
+// methods and for tests.
+cv::Mat drawingLight(const Drawing& drawing, const OutputOptions& options);
+
+// 1 − the Rec. 709 luminance of drawingLight (CV_32FC1): for black ink, the
+// coverage; for coloured inks, how dark the drawing looks, not how much ink.
 cv::Mat drawingDarkness(const Drawing& drawing, const OutputOptions& options);
 
 // Throws UserError for an unknown style or preset, a bad style option or ink,

@@ -59,6 +59,14 @@ struct Scene {
   bool blendsLayers() const { return layers.size() > 1; }
 };
 
+// In linear light, the fraction of the light a layer keeps where it covers
+// `coverage` of the paper with an ink of linear reflectance `inkLinear`:
+// 1 − a(1 − r), layers multiplying; inverted, the fraction of the darkness,
+// 1 − a·c for a light of linear value c (the PNG and drawingLight both use it).
+inline double keptFraction(double coverage, double inkLinear, bool invert) {
+  return 1 - coverage * (invert ? inkLinear : 1 - inkLinear);
+}
+
 std::string svgText(const Scene& scene);
 // The layer's ink coverage in [0, 1] per map pixel (CV_32FC1), drawn by the PNG code.
 cv::Mat coverageOf(const MarkLayer& layer, int width, int height);
