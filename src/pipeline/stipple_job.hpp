@@ -41,7 +41,7 @@ inline constexpr size_t kMaxPoints = 100'000'000;
 
 struct StippleReport {
   size_t points = 0;
-  size_t dropped = 0;       // moved out of the image by the relaxation table
+  size_t dropped = 0;       // the relaxation table would move out of the image: kept where sampled
   bool countKept = false;   // -n: samples next in rank replaced the dropped ones
   double magnitude = 0;
   double loadSeconds = 0, sampleSeconds = 0, drawSeconds = 0;
@@ -59,7 +59,7 @@ unsigned defaultThreadCount();
 // How many points to place: exactly `count` (-n), or with `magnitude` set
 // every point with value < m · I (-m).
 struct PointRequest {
-  PointRequest(size_t count) : count(count) {}  // NOLINT: -n N is the usual request
+  PointRequest(size_t points) : count(points) {}  // NOLINT: -n N is the usual request
   static PointRequest atMagnitude(double m) {
     PointRequest request(0);
     request.magnitude = m;
@@ -84,12 +84,13 @@ PlacedPoints placePoints(const MaxPyramid& pyramid, ImportanceView density, Poin
                          const SamplingDomain& domain, const CorrectionTable* table, int relaxIterations,
                          unsigned threads, double relaxStep = kDefaultRelaxStep);
 
-// What the relaxation table did at the border, for -v: "the relaxation table moved 57
-// points out of the image; the next 57 samples took their place" (the count stays exact).
+// What the relaxation table did at the border, for -v: "the relaxation table would have
+// moved 57 points out of the image; they stay where they were sampled".
 std::string describeRelaxationLosses(const StippleReport& report);
 
-// The names of the layers of a colour mode, as the importance maps are named.
-std::vector<std::string> inkNames(ColorMode mode);
+// -n N for several inks: N in all, shared by how much of each ink the image
+// needs (∫I per map; largest remainders), so all inks' dots have one size.
+std::vector<size_t> pointsPerInk(const std::vector<ImportanceMap>& maps, size_t total);
 
 // Every file a job writes: the drawing, then the importance maps (one per ink).
 std::vector<std::string> jobOutputs(const std::string& output, const StippleJob& job);
