@@ -59,6 +59,17 @@ target_compile_definitions(stipple_adapters PRIVATE STIPPLE_VERSION="${PROJECT_V
 add_executable(stipple src/cli/main.cpp)
 target_link_libraries(stipple PRIVATE stipple_adapters)
 
+# The Python module (python/, docs/python.md): on where Debian's pybind11-dev is installed
+# (not in sanitized builds: a plain python3 cannot load an ASan extension).
+# Its extension links the static libraries, so they are position-independent.
+find_path(STIPPLE_PYBIND11_INCLUDE pybind11/pybind11.h)
+set(STIPPLE_PYTHON_DEFAULT OFF)
+if(STIPPLE_PYBIND11_INCLUDE AND NOT STIPPLE_SANITIZE AND NOT STIPPLE_FUZZ)
+  set(STIPPLE_PYTHON_DEFAULT ON)
+endif()
+option(STIPPLE_PYTHON "Build the Python module 'stipple' (needs pybind11-dev)" ${STIPPLE_PYTHON_DEFAULT})
+set_target_properties(stipple_core stipple_adapters PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 enable_testing()
 find_package(GTest REQUIRED)
 find_package(ZLIB REQUIRED)  # the palette PNG test writes its chunks itself
@@ -70,6 +81,10 @@ target_compile_definitions(stipple_tests PRIVATE
   STIPPLE_EXE="$<TARGET_FILE:stipple>" STIPPLE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_dependencies(stipple_tests stipple)
 gtest_discover_tests(stipple_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+if(STIPPLE_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(STIPPLE_BENCHMARKS)
   find_package(benchmark REQUIRED)

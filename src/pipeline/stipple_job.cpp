@@ -81,8 +81,7 @@ std::vector<Sample> samplesOfCount(const MaxPyramid& pyramid, const ImportanceMa
 
 Layer sampleLayer(const ImportanceMap& map, size_t count, const StippleJob& job, StippleReport& report) {
   const MaxPyramid pyramid(map.view());
-  const std::vector<Sample> samples = job.magnitude ? samplesAtMagnitude(pyramid, map, job, report)
-                                                    : samplesOfCount(pyramid, map, count, job, report);
+  const std::vector<Sample> samples = placeSamples(pyramid, map, count, job, report);
   Layer layer;
   layer.map = &map;
   layer.relaxed = job.correction != nullptr || job.relaxIterations > 0;
@@ -125,6 +124,12 @@ void saveImportanceMaps(const std::vector<ImportanceMap>& maps, const std::strin
 }
 
 }  // namespace
+
+std::vector<Sample> placeSamples(const MaxPyramid& pyramid, const ImportanceMap& map, size_t count,
+                                 const StippleJob& job, StippleReport& report) {
+  return job.magnitude ? samplesAtMagnitude(pyramid, map, job, report)
+                       : samplesOfCount(pyramid, map, count, job, report);
+}
 
 unsigned defaultThreadCount() { return std::max(1u, std::thread::hardware_concurrency()); }
 

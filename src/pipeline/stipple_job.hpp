@@ -68,6 +68,12 @@ PlacedPoints placePoints(const MaxPyramid& pyramid, ImportanceView density, size
                          const CorrectionTable* table, int relaxIterations, unsigned threads,
                          double relaxStep = kDefaultRelaxStep);
 
+// One map's points as runStippleJob places them (job.magnitude, else `count`),
+// before they become a drawing's layer: the samples keep their tiling values
+// (F-code value, birth level) for callers that report them (the Python module).
+std::vector<Sample> placeSamples(const MaxPyramid& pyramid, const ImportanceMap& map, size_t count,
+                                 const StippleJob& job, StippleReport& report);
+
 // What the relaxation table did at the border, for -v: "the relaxation table moved 57
 // points out of the image; the next 57 samples took their place" (the count stays exact).
 std::string describeRelaxationLosses(const StippleReport& report);

@@ -157,6 +157,8 @@ DrawingReport writeDrawing(const Drawing& d, const std::string& path, const Outp
   return report;
 }
 
+std::vector<MarkLayer> drawingMarks(const Drawing& d, const OutputOptions& o) { return styledScene(d, o).layers; }
+
 cv::Mat drawingDarkness(const Drawing& d, const OutputOptions& o) {
   const Scene scene = styledScene(d, o);
   cv::Mat paper(d.height, d.width, CV_32FC1, cv::Scalar(1.0));

@@ -6,6 +6,7 @@
 
 #include "core/geometry.hpp"
 #include "io/importance_map.hpp"
+#include "render/marks.hpp"
 #include "util/units.hpp"
 
 namespace stipple {
@@ -73,6 +74,10 @@ std::string describe(const PlotterReport& report);
 // "-" writes SVG to stdout. Written atomically. Throws UserError on bad options.
 // options.style is a style name or a preset FILE.txt (see styles/style.hpp).
 DrawingReport writeDrawing(const Drawing& drawing, const std::string& path, const OutputOptions& options);
+
+// The marks writeDrawing draws, one MarkLayer per layer (map pixels): what
+// the CSV lists, for callers that want them as numbers (the Python module).
+std::vector<MarkLayer> drawingMarks(const Drawing& drawing, const OutputOptions& options);
 
 // The drawing as seen, at the map's resolution: darkness in [0, 1] per map
 // pixel (CV_32FC1), from the same marks every output draws, antialiased. Inks
