@@ -7,7 +7,9 @@ At 10^6 points: sample() on the ramp of bench/correction_bench.cpp (1024 x 1024,
 (radius=False), which is what BM_SampleCountCorrectedRamp/1000000 times (plus
 the pyramid, the array check and the result array, which it leaves out).
 The C++ benchmark runs in the same invocation, before and after, so that both
-see the same machine load. At 10^3 points: the overhead of one call, the wall
+see the same machine load. Both are CPU times (time.process_time, the
+benchmark's cpu_time): on this shared machine wall times follow the other
+builds' load. At 10^3 points: the overhead of one call, the wall
 time minus the library's own time (stipple._last_core_seconds()), with every
 default. Medians of the repetitions.
 """
@@ -32,9 +34,9 @@ def ramp():
 def median_seconds(call, repetitions=REPETITIONS):
     times = []
     for _ in range(repetitions):
-        start = time.perf_counter()
+        start = time.process_time()
         call()
-        times.append(time.perf_counter() - start)
+        times.append(time.process_time() - start)
     return statistics.median(times)
 
 
@@ -43,7 +45,7 @@ def cpp_median_ms(bench):
                           f"--benchmark_repetitions={REPETITIONS}", "--benchmark_report_aggregates_only=true",
                           "--benchmark_format=json"], capture_output=True, text=True, check=True).stdout
     rows = json.loads(out)["benchmarks"]
-    return next(r["real_time"] for r in rows if r.get("aggregate_name") == "median")
+    return next(r["cpu_time"] for r in rows if r.get("aggregate_name") == "median")
 
 
 def main():
@@ -52,13 +54,13 @@ def main():
     before = cpp_median_ms(bench) if bench else None
     million = median_seconds(lambda: stipple.sample(values, n=10**6, relax=0, threads=1, radius=False))
     after = cpp_median_ms(bench) if bench else None
-    print(f"python sample, 10^6 points (table, relax=0, 1 thread, radius=False): median {million * 1e3:.1f} ms")
+    print(f"python sample, 10^6 points (table, relax=0, 1 thread, radius=False): median {million * 1e3:.1f} ms CPU")
     if bench:
         cpp = (before + after) / 2
-        print(f"C++ BM_SampleCountCorrectedRamp/1000000: median {before:.1f} ms before, {after:.1f} ms after")
+        print(f"C++ BM_SampleCountCorrectedRamp/1000000: median {before:.1f} ms CPU before, {after:.1f} ms after")
         print(f"python / C++: {million * 1e3 / cpp:.3f}")
-    full = median_seconds(lambda: stipple.sample(values, n=10**6))
-    print(f"python sample, 10^6 points, every default (table, relax 5, all cores, radius): median {full * 1e3:.1f} ms")
+    full = median_seconds(lambda: stipple.sample(values, n=10**6, threads=1))
+    print(f"python sample, 10^6 points, every default but 1 thread (table, relax 5, radius): median {full * 1e3:.1f} ms")
     overheads, walls = [], []
     for _ in range(20):
         start = time.perf_counter()
