@@ -38,11 +38,11 @@ py::array_t<double> rows(const std::vector<EnvironmentLight>& lights, Value valu
   return out;
 }
 
-py::dict lights(const py::object& envmap, size_t n, const py::object& table, std::optional<int> threads) {
+py::dict lights(const py::object& envmap, long long n, const py::object& table, std::optional<int> threads) {
   checkRange("n (--lights)", static_cast<double>(n), 1, 1e6);
   CorrectionTable loaded;
   LightsOptions options;
-  options.count = n;
+  options.count = static_cast<size_t>(n);
   options.correction = tableOf(table, loaded);
   options.threads = threads ? threadsOf(threads) : 1;  // `stipple lights` runs on one thread unless -j
   const cv::Mat radiance = radianceFrom(envmap);

@@ -26,7 +26,7 @@ struct PointRecord {
 };
 
 struct SampleArguments {
-  std::optional<size_t> n;
+  std::optional<long long> n;  // signed, so that -5 gets the range message, not a cast error
   std::optional<double> magnitude;
   py::object table;
   std::optional<int> relax;
@@ -43,7 +43,7 @@ StippleJob jobOf(const SampleArguments& a, CorrectionTable& loaded) {
     throw UserError("magnitude (--magnitude): '" + shortNumber(*a.magnitude) +
                     "': want a number above 0 and at most 1e+300");
   StippleJob job;
-  job.points = a.n;
+  if (a.n) job.points = static_cast<size_t>(*a.n);
   job.magnitude = a.magnitude;
   job.correction = tableOf(a.table, loaded);
   job.relaxIterations = a.relax.value_or(kDefaultRelaxIterations);
@@ -171,7 +171,7 @@ void addSampling(py::module_& m) {
   const auto bind = [&](const char* name, bool releaseGil, const char* doc) {
     m.def(
         name,
-        [releaseGil](const py::array& importance, std::optional<size_t> n, std::optional<double> magnitude,
+        [releaseGil](const py::array& importance, std::optional<long long> n, std::optional<double> magnitude,
                      py::object table, std::optional<int> relax, std::optional<int> threads, double relaxStep,
                      std::optional<std::vector<double>> domain, bool radius) {
           return sample(importance,

@@ -39,5 +39,7 @@ def test_lights_errors():
     import pytest
     with pytest.raises(ValueError, match=r"envmap: shape \(4, 4, 2\)"):
         stipple.lights(np.ones((4, 4, 2), np.float32))
+    with pytest.raises(stipple.Error, match=r"n \(--lights\): value 0 not in range 1 to 1000000"):
+        stipple.lights(np.ones((4, 8, 3), np.float32), n=0)
     with pytest.raises(stipple.Error, match="envmap: value nan"):
         stipple.lights(np.full((4, 8, 3), np.nan, np.float32))

@@ -143,6 +143,7 @@ def test_bad_arrays(bad, error, message):
 @pytest.mark.parametrize("kwargs,message", [
     ({"n": 10, "magnitude": 3.0}, "n (--points) excludes magnitude (--magnitude)"),
     ({"n": 200000000}, "n (--points): value 200000000 not in range 0 to 100000000"),
+    ({"n": -5}, "n (--points): value -5 not in range 0 to 100000000"),
     ({"magnitude": -1.0}, "magnitude (--magnitude): '-1': want a number above 0 and at most 1e+300"),
     ({"magnitude": float("nan")}, "magnitude (--magnitude): 'nan': want a number above 0 and at most 1e+300"),
     ({"relax": 2000}, "relax (--relax): value 2000 not in range 0 to 1000"),
