@@ -93,6 +93,17 @@ add_dependencies(stipple stipple_oiio)
 install(TARGETS stipple RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS stipple_oiio LIBRARY DESTINATION ${STIPPLE_MODULE_DIR})
 
+# The Python module (python/, docs/python.md): on where Debian's pybind11-dev is installed
+# (not in sanitized builds: a plain python3 cannot load an ASan extension).
+# Its extension links the static libraries, so they are position-independent.
+find_path(STIPPLE_PYBIND11_INCLUDE pybind11/pybind11.h)
+set(STIPPLE_PYTHON_DEFAULT OFF)
+if(STIPPLE_PYBIND11_INCLUDE AND NOT STIPPLE_SANITIZE AND NOT STIPPLE_FUZZ)
+  set(STIPPLE_PYTHON_DEFAULT ON)
+endif()
+option(STIPPLE_PYTHON "Build the Python module 'stipple' (needs pybind11-dev)" ${STIPPLE_PYTHON_DEFAULT})
+set_target_properties(stipple_core stipple_adapters PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 enable_testing()
 find_package(GTest REQUIRED)
 find_package(ZLIB REQUIRED)  # the palette PNG test writes its chunks itself
@@ -116,6 +127,10 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/stipple_tests_include.cmake
   "if(EXISTS [==[${STIPPLE_SUITES_FILE}]==])\n  include([==[${STIPPLE_SUITES_FILE}]==])\n"
   "else()\n  add_test(stipple_tests_NOT_BUILT stipple_tests_NOT_BUILT)\nendif()\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/stipple_tests_include.cmake)
+
+if(STIPPLE_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(STIPPLE_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -72,8 +72,7 @@ std::vector<Sample> samplesOfCount(const MaxPyramid& pyramid, const ImportanceMa
 
 Layer sampleLayer(const ImportanceMap& map, size_t count, const StippleJob& job, StippleReport& report) {
   const MaxPyramid pyramid(map.view());
-  const std::vector<Sample> samples = job.magnitude ? samplesAtMagnitude(pyramid, map, job, report)
-                                                    : samplesOfCount(pyramid, map, count, job, report);
+  const std::vector<Sample> samples = placeSamples(pyramid, map, count, job, report);
   Layer layer;
   layer.map = &map;
   layer.relaxed = job.correction != nullptr || job.relaxIterations > 0;
@@ -82,7 +81,6 @@ Layer sampleLayer(const ImportanceMap& map, size_t count, const StippleJob& job,
   report.points += layer.points.size();
   return layer;
 }
-
 
 // One ink: the path as given; several: photo-cyan.exr, photo-magenta.exr, ...
 std::string importancePath(const std::string& path, const std::string& ink, size_t inks) {
@@ -114,6 +112,12 @@ std::vector<size_t> pointsPerInk(const std::vector<ImportanceMap>& maps, size_t 
   std::sort(remainders.begin(), remainders.end(), std::greater<>());
   for (size_t r = 0; given < total && r < remainders.size(); ++r, ++given) ++counts[remainders[r].second];
   return counts;
+}
+
+std::vector<Sample> placeSamples(const MaxPyramid& pyramid, const ImportanceMap& map, size_t count,
+                                 const StippleJob& job, StippleReport& report) {
+  return job.magnitude ? samplesAtMagnitude(pyramid, map, job, report)
+                       : samplesOfCount(pyramid, map, count, job, report);
 }
 
 unsigned defaultThreadCount() { return std::max(1u, std::thread::hardware_concurrency()); }

@@ -84,6 +84,12 @@ PlacedPoints placePoints(const MaxPyramid& pyramid, ImportanceView density, Poin
                          const SamplingDomain& domain, const CorrectionTable* table, int relaxIterations,
                          unsigned threads, double relaxStep = kDefaultRelaxStep);
 
+// One map's points as runStippleJob places them (job.magnitude, else `count`),
+// before they become a drawing's layer: the samples keep their tiling values
+// (F-code value, birth level) for callers that report them (the Python module).
+std::vector<Sample> placeSamples(const MaxPyramid& pyramid, const ImportanceMap& map, size_t count,
+                                 const StippleJob& job, StippleReport& report);
+
 // What the relaxation table did at the border, for -v: "the relaxation table would have
 // moved 57 points out of the image; they stay where they were sampled".
 std::string describeRelaxationLosses(const StippleReport& report);

@@ -158,6 +158,8 @@ DrawingReport writeDrawing(const Drawing& d, const std::string& path, const Outp
   return report;
 }
 
+std::vector<MarkLayer> drawingMarks(const Drawing& d, const OutputOptions& o) { return styledScene(d, o).layers; }
+
 cv::Mat drawingLight(const Drawing& d, const OutputOptions& o) {
   const Scene scene = styledScene(d, o);
   cv::Mat kept(d.height, d.width, CV_32FC3, cv::Scalar::all(1.0));
