@@ -7,6 +7,7 @@
 #include <string>
 
 #include "util/error.hpp"
+#include "util/pixel_limit.hpp"
 
 namespace stipple {
 
@@ -21,17 +22,15 @@ double scaleFactor(const cv::Mat& pixels, const FilterArgs& args) {
   return args.number("scale");
 }
 
-int scaled(int size, double factor) { return std::max(1, static_cast<int>(std::lround(size * factor))); }
-
-// Far beyond any print: a typo such as scale:16 on a 12 MP photo would take 25 GB.
-constexpr double kLargestMegapixels = 400;
+double scaled(int size, double factor) { return std::max(1.0, std::round(size * factor)); }
 
 void applyResize(FilterImage& image, const FilterArgs& args) {
   const double factor = scaleFactor(image.pixels, args);
-  const cv::Size size(scaled(image.pixels.cols, factor), scaled(image.pixels.rows, factor));
-  if (static_cast<double>(size.width) * size.height > kLargestMegapixels * 1e6)
-    throw UserError("filter resize: " + std::to_string(size.width) + "x" + std::to_string(size.height) +
-                    " would exceed " + std::to_string(static_cast<int>(kLargestMegapixels)) + " megapixels");
+  const double width = scaled(image.pixels.cols, factor), height = scaled(image.pixels.rows, factor);
+  // The limit of the images read, before the map is made (scale:16 on a 12 MP photo
+  // would take 25 GB), and in double: a side past INT_MAX would wrap.
+  checkPixelLimit(width, height, "filter resize");
+  const cv::Size size(static_cast<int>(width), static_cast<int>(height));
   cv::Mat resized;
   // Area averaging when shrinking keeps the mean importance; bilinear when enlarging.
   cv::resize(image.pixels, resized, size, 0, 0, factor < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);

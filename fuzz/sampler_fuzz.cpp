@@ -37,7 +37,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   for (const Sample& s : set.samples) {
     check(s.position.x >= 0 && s.position.x < width && s.position.y >= 0 && s.position.y < height);
     check(s.importance > 0);
-    check(static_cast<double>(s.value) < set.magnitude * s.importance);
+    // By magnitude: value < m * I. By count, m is the smallest rejected ratio value / I, and
+    // points whose ratio ties with it may be kept (the fuzzer found such ties, and value
+    // equal to m * I after rounding): the kept ratios are at most m.
+    check(static_cast<double>(s.value) / s.importance <= set.magnitude);
     check(values.insert(s.value).second);
   }
   return 0;

@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # Builds with AddressSanitizer + UndefinedBehaviorSanitizer into build-sanitize/
 # and runs the tests of the core (tiling, sampler, extreme cases, relaxation,
-# metrics) and the command line under them. Usage: scripts/sanitize.sh [ctest -R regex]
+# metrics), the plotter order, the command line, and the robustness cases of numbers
+# and limits (extreme pages and margins with --plotter: a NaN->int conversion in
+# render/plotter_order.cpp once) under them, the binary they run sanitized too.
+# Usage: scripts/sanitize.sh [ctest -R regex]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-filter=${1:-'Fibonacci|Tiling|Sampler|ExtremeCases|CorrectionTable|Metrics|Cli'}
+filter=${1:-'Fibonacci|Tiling|Sampler|ExtremeCases|CorrectionTable|Metrics|Cli|PlotterOrder|Numbers|Limits|NamedPipes|ReadFile|PixelLimit'}
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTIPPLE_SANITIZE=ON -DSTIPPLE_BENCHMARKS=OFF >/dev/null
 cmake --build build-sanitize -j2
 # Leak checking is off: OpenCV and OpenImageIO keep caches alive until exit.

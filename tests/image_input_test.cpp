@@ -2,6 +2,8 @@
 #include "io/image_input.hpp"
 
 #include <gtest/gtest.h>
+
+#include <chrono>
 #include <zlib.h>
 
 #include <cmath>
@@ -426,6 +428,23 @@ TEST(ImageInput, MissingEmptyTruncatedAndNonImageFilesAreUserErrors) {
     // OpenImageIO's JPEG reader decodes while opening; its own words name the problem.
     expectUserError(dir.file("cut-" + name), name == "noise.png" ? "truncated or corrupt" : "Premature end of JPEG file");
   }
+}
+
+// OpenEXR 3.1 allocated and cleared what a header attribute claims (2 GB, 15 s for the
+// fuzzer's 1 KB file): the header is checked against the file's size first.
+TEST(ImageInput, ExrHeaderClaimingMoreThanTheFileIsRefusedQuickly) {
+  const std::string finding = std::string(STIPPLE_SOURCE_DIR) + "/fuzz/findings/exr-header-string-size";
+  const auto start = std::chrono::steady_clock::now();
+  expectUserError(finding, "damaged OpenEXR header: attribute");
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
+  // Good files, scanline and tiled, single part, pass the check unchanged.
+  TempDir dir;
+  std::vector<float> ramp(20 * 10 * 3);
+  for (size_t i = 0; i < ramp.size(); ++i) ramp[i] = static_cast<float>(i) / ramp.size();
+  writeImage(dir.file("f.exr"), 20, 10, 3, OIIO::TypeDesc::FLOAT, ramp);
+  EXPECT_EQ(readLinearImage(dir.file("f.exr")).pixels.size(), cv::Size(20, 10));
+  EXPECT_EQ(readLinearImage(std::string(STIPPLE_SOURCE_DIR) + "/fuzz/corpus/image_input_fuzz/tiled-half.exr").pixels.size(),
+            cv::Size(9, 7));
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/mount.h>
 #include <sys/stat.h>
+#include <sys/statvfs.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <zlib.h>
@@ -116,6 +117,13 @@ class SmallDisk {
     if (mounted_) umount(mount_.path().c_str());
   }
   bool mounted() const { return mounted_; }
+  // Takes what is left (after the test wrote its old files), but for `free` bytes.
+  void fillUp(size_t free) {
+    struct statvfs s {};
+    if (statvfs(mount_.path().c_str(), &s) != 0) return;
+    const size_t left = static_cast<size_t>(s.f_bavail) * s.f_frsize;
+    if (left > free) std::ofstream(path("filler"), std::ios::binary | std::ios::app) << std::string(left - free, 'x');
+  }
   std::string path(const std::string& name) const { return mount_ / name; }
   std::vector<std::string> files() const {
     std::vector<std::string> names;
@@ -368,9 +376,62 @@ TEST(Glyphs, NotFiniteCoordinatesAreRefusedAndHugeOutlinesSimplified) {
                                   " -n 500 -o " + quoted(dir / "c.svg"));
   ASSERT_EQ(ok.exitCode, 0) << ok.err;
   EXPECT_LT(fs::file_size(dir / "c.svg"), 5'000'000u) << "500 marks of an unsimplified outline";
+  const RunResult pdf = runStipple(quoted(dir / "in.png") + " --style glyph --style-opt svg=" + quoted(dir / "circle.svg") +
+                                   " -n 500 -o " + quoted(dir / "c.pdf"));  // took past 120 s before
+  ASSERT_EQ(pdf.exitCode, 0) << pdf.err;
+  EXPECT_LT(fs::file_size(dir / "c.pdf"), 2'000'000u) << "500 marks of an unsimplified outline";
   expectOneLineFailure(runStipple(quoted(dir / "in.png") + " --style glyph --style-opt svg=" + quoted(dir / "noise.svg") +
                                   " -n 50 -o " + quoted(dir / "x.svg")),
                        "points after simplification");
+}
+
+// Headers claiming 100000 x 100000 (PNG, TIFF), 10^9 x 1 (TIFF: "std::bad_alloc" once) and
+// 65500 x 65500 (JPEG): refused from the header in one line, naming the file and the option.
+TEST(Limits, BombHeadersOfEveryFormatAreRefused) {
+  TempDir dir;
+  const auto be32 = [](uint32_t v) {
+    return std::string{static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8), static_cast<char>(v)};
+  };
+  // A small PNG and JPEG with their sizes rewritten (the PNG's IHDR CRC recomputed).
+  writeGrey(dir / "small.png", 8, 8);
+  std::string png = readFile(dir / "small.png");
+  png.replace(16, 8, be32(100000) + be32(100000));
+  const uLong crc = crc32(0, reinterpret_cast<const Bytef*>(png.data() + 12), 17);
+  png.replace(29, 4, be32(static_cast<uint32_t>(crc)));
+  std::ofstream(dir / "png-bomb.png", std::ios::binary) << png;
+  writeGrey(dir / "small.jpg", 8, 8);
+  std::string jpeg = readFile(dir / "small.jpg");
+  const size_t sof = jpeg.find("\xff\xc0");
+  ASSERT_NE(sof, std::string::npos);
+  jpeg.replace(sof + 5, 4, std::string{'\xff', '\xdc', '\xff', '\xdc'});  // height, width 65500
+  std::ofstream(dir / "jpeg-bomb.jpg", std::ios::binary) << jpeg;
+  // A minimal strip TIFF (little-endian, 8-bit grey, one strip of a few bytes).
+  const auto tiff = [](uint32_t width, uint32_t height) {
+    const auto le = [](uint32_t v, int bytes) {
+      std::string out;
+      for (int i = 0; i < bytes; ++i) out += static_cast<char>(v >> (8 * i));
+      return out;
+    };
+    const std::vector<std::pair<uint16_t, uint32_t>> tags{{256, width}, {257, height}, {258, 8},   {259, 1}, {262, 1},
+                                                          {273, 200},   {277, 1},      {278, height}, {279, 16}};
+    std::string out = "II*" + std::string(1, '\0') + le(8, 4) + le(static_cast<uint32_t>(tags.size()), 2);
+    for (const auto& [tag, value] : tags) out += le(tag, 2) + le(tag == 258 || tag == 259 || tag == 262 || tag == 277 ? 3 : 4, 2) + le(1, 4) + le(value, 4);
+    out += le(0, 4);
+    out.resize(200, '\0');
+    return out + std::string(16, '\x80');
+  };
+  std::ofstream(dir / "tiff-bomb.tif", std::ios::binary) << tiff(100000, 100000);
+  std::ofstream(dir / "wide.tif", std::ios::binary) << tiff(1000000000, 1);
+  for (const auto& [name, size] : std::vector<std::pair<std::string, std::string>>{
+           {"png-bomb.png", "100000 x 100000 is 1e+04 megapixels"},
+           {"jpeg-bomb.jpg", "65500 x 65500 is 4290 megapixels"},
+           {"tiff-bomb.tif", "100000 x 100000 is 1e+04 megapixels"},
+           {"wide.tif", "1000000000 x 1 is 1000 megapixels"}}) {
+    const RunResult r = runStipple(quoted(dir / name) + " -o " + quoted(dir / "x.svg"));
+    expectOneLineFailure(r, "--max-megapixels");
+    EXPECT_NE(r.err.find(name + ": " + size), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir / "x.svg"));
 }
 
 // The main job and `lights` on tiled files (they died of SIGFPE): the same output as the untiled file.
@@ -398,6 +459,158 @@ TEST(TiledInput, MainJobAndLightsMatchTheUntiledFile) {
       EXPECT_EQ(b.out, expected) << ext << " " << command;
     }
   }
+}
+
+
+// Every kind of output onto a full disk: one line with the reason, the old file kept,
+// nothing else left (PNG drawing and the folder-less cases above).
+TEST(FullDisk, EveryOutputFailsAndKeepsTheOldFile) {
+  SmallDisk disk(128 * 1024);
+  REQUIRE_SMALL_DISK(disk);
+  const std::string camera = quoted(samplePath("camera.png")) + " ";
+  const std::vector<std::string> olds{"out.svg", "out.pdf", "out.csv", "small.csv", "map.exr", "map.png", "l.json", "p.png"};
+  for (const std::string& name : olds) std::ofstream(disk.path(name)) << "old " << name;
+  fs::create_directories(disk.path("rep"));
+  std::ofstream(disk.path("rep/results.csv")) << "old report";
+  disk.fillUp(8 * 1024);
+  // Cairo's PDF surface reports only its status, not the system's reason.
+  const std::vector<std::pair<std::string, std::string>> runs{
+      {camera + "-n 20000 -o " + quoted(disk.path("out.svg")), "No space left on device"},
+      {camera + "-n 20000 -o " + quoted(disk.path("out.pdf")), "out.pdf: error while writing"},
+      {camera + "-n 20000 -o " + quoted(disk.path("out.csv")), "No space left on device"},
+      {camera + "-n 20 --save-importance " + quoted(disk.path("map.exr")) + " -o " + quoted(disk.path("small.csv")),
+       "No space left on device"},
+      {camera + "-n 20 --save-importance " + quoted(disk.path("map.png")) + " -o " + quoted(disk.path("small.csv")),
+       "No space left on device"},
+      {"lights " + camera + "-n 4 -o " + quoted(disk.path("l.json")) + " --preview " + quoted(disk.path("p.png")),
+       "No space left on device"},
+      {"compare " + camera + "--methods penrose,floyd-steinberg --runs 1 --no-tone-curve -q -o " + quoted(disk.path("rep")),
+       "No space left on device"}};
+  for (const auto& [args, words] : runs) {
+    SCOPED_TRACE(args);
+    expectOneLineFailure(runStipple(args), words);
+  }
+  for (const std::string& name : olds) EXPECT_EQ(readFile(disk.path(name)), "old " + name);
+  EXPECT_EQ(readFile(disk.path("rep/results.csv")), "old report");
+  std::vector<std::string> expected = olds;
+  expected.push_back("rep");
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(disk.files(), expected);
+  EXPECT_EQ(std::distance(fs::directory_iterator(disk.path("rep")), fs::directory_iterator()), 1);
+}
+
+// The target turns into a folder after the checks, while the temporary is written: the
+// final rename fails, the run says so and leaves no temporary.
+TEST(Replacing, AFailedFinalRenameLeavesNoTemporary) {
+  TempDir dir;
+  const std::string target = dir / "big.pdf";
+  const RunResult r = runCommand("( '" + std::string(STIPPLE_EXE) + "' " + quoted(samplePath("camera.png")) +
+                                 " -q -n 300000 -o " + quoted(target) + " & pid=$!; cd " + quoted(dir.path().string()) +
+                                 "; for i in $(seq 3000); do ls -A | grep -q tmp && break; sleep 0.01; done; mkdir big.pdf;"
+                                 " wait $pid )");
+  EXPECT_NE(r.exitCode, 0) << r.err;
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("big.pdf"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("Is a directory"), std::string::npos) << r.err;
+  EXPECT_EQ(dir.files(), std::vector<std::string>{"big.pdf"});
+  EXPECT_TRUE(fs::is_empty(target));
+}
+
+TEST(Numbers, FileNamesThatReadAsNumbersAreNames) {
+  TempDir dir;
+  writeGrey(dir / "in.png");
+  const std::string in = quoted(dir / "in.png") + " -n 20 ";
+  const std::string cd = "cd " + quoted(dir.path().string()) + " && ";
+  for (const std::string out : {"inf.svg", "nan.csv", "1e5.svg"}) {
+    const RunResult r = runCommand(cd + "'" + STIPPLE_EXE + "' " + in + "-o " + out);
+    EXPECT_EQ(r.exitCode, 0) << out << ": " << r.err;
+    EXPECT_TRUE(fs::exists(dir / out)) << out;
+  }
+  const RunResult bare = runCommand(cd + "'" + STIPPLE_EXE + "' " + in + "--format svg -o nan");
+  EXPECT_EQ(bare.err.find("not a finite number"), std::string::npos) << bare.err;
+  const RunResult map = runCommand(cd + "'" + STIPPLE_EXE + "' " + in + "--save-importance inf.exr -o x.svg");
+  EXPECT_EQ(map.exitCode, 0) << map.err;
+  EXPECT_TRUE(fs::exists(dir / "inf.exr"));
+  fs::copy_file(std::string(STIPPLE_SOURCE_DIR) + "/fuzz/corpus/correction_table_fuzz/8x21.txt", dir / "inf");
+  const RunResult lut = runCommand(cd + "'" + STIPPLE_EXE + "' " + in + "--lut inf -o y.svg");
+  EXPECT_EQ(lut.exitCode, 0) << lut.err;
+  // Numeric options still are numbers, and finite ones.
+  for (const auto& [args, named] : std::vector<std::pair<std::string, std::string>>{
+           {"--dpi nan", "--dpi"}, {"--dpi inf", "--dpi"}, {"--relax-step nan", "--relax-step"},
+           {"--gamma nan", "--gamma"}, {"--max-megapixels inf", "--max-megapixels"}, {"-m inf", "--magnitude"}}) {
+    const RunResult r = runStipple(in + args + " -o " + quoted(dir / "z.svg"));
+    EXPECT_NE(r.exitCode, 0) << args;
+    EXPECT_EQ(lineCount(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(named + ": '"), std::string::npos) << args << ": " << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir / "z.svg"));
+}
+
+// Pages and margins at the ends of their ranges with --plotter (UBSan found a NaN->int
+// conversion in render/plotter_order.cpp): drawn or refused in one line, never a crash.
+TEST(Numbers, PlotterAtExtremePagesAndMargins) {
+  TempDir dir;
+  writeGrey(dir / "in.png");
+  const std::string in = quoted(dir / "in.png") + " -n 50 --plotter ";
+  for (const std::string args : {"--margin 1e308mm", "--page 1e300x100mm", "--page 100000mx100000m",
+                                 "--page 0.001mmx0.001mm", "--page A4 --margin 104.9mm", "--page A4 --margin 105mm",
+                                 "--page A4 --margin 0mm", "--width 100000m", "--width 0.001mm", "--margin 99999m"}) {
+    SCOPED_TRACE(args);
+    const RunResult r = runStipple(in + args + " -o " + quoted(dir / "x.svg"));
+    if (r.exitCode == 0) {
+      EXPECT_EQ(readFile(dir / "x.svg").find("nan"), std::string::npos);
+      EXPECT_EQ(readFile(dir / "x.svg").find("inf"), std::string::npos);
+    } else {
+      EXPECT_EQ(r.exitCode, 1) << r.err;  // not a signal, not an abort
+      EXPECT_EQ(lineCount(r.err), 1) << r.err;
+    }
+    std::error_code ignored;
+    fs::remove(dir / "x.svg", ignored);
+  }
+}
+
+// A filter that enlarges the map (resize) is held to the pixel limit before the map is made.
+TEST(Limits, FiltersAreHeldToThePixelLimit) {
+  TempDir dir;
+  writeGrey(dir / "in.png", 100, 100);
+  const std::string in = quoted(dir / "in.png") + " -n 20 ";
+  expectOneLineFailure(runStipple(in + "--filter resize=16 --max-megapixels 1 -o " + quoted(dir / "x.svg")),
+                       "filter resize: 1600 x 1600 is 2.56 megapixels, more than the limit of 1 (raise it with --max-megapixels)");
+  expectOneLineFailure(runStipple(in + "--filter resize=width:100000 -o " + quoted(dir / "x.svg")), "--max-megapixels");
+  EXPECT_EQ(runStipple(in + "--filter resize=16 --max-megapixels 3 -o " + quoted(dir / "x.svg")).exitCode, 0);
+  writeGrey(dir / "tall.png", 1, 30000);  // 100000 wide would be 3e9 tall: past INT_MAX
+  expectOneLineFailure(runStipple(quoted(dir / "tall.png") + " -n 20 --filter resize=width:100000 -o " +
+                                  quoted(dir / "t.svg")),
+                       "--max-megapixels");
+  EXPECT_EQ(sortedFiles(dir), (std::vector<std::string>{"in.png", "tall.png", "x.svg"}));
+}
+
+// A named pipe given as input is read (with a writer) or given up on in one line (without
+// one, after the wait), never a hang in OpenImageIO's probe or in open(2).
+TEST(NamedPipes, InputAndTableFromAPipeOrAClearFailure) {
+  TempDir dir;
+  writeGrey(dir / "in.png", 40, 30, 0.3f);
+  fs::copy_file(std::string(STIPPLE_SOURCE_DIR) + "/fuzz/corpus/correction_table_fuzz/8x21.txt", dir / "t.txt");
+  const std::string pipe = dir / "p", table = dir / "tp";
+  ASSERT_EQ(mkfifo(pipe.c_str(), 0600), 0);
+  ASSERT_EQ(mkfifo(table.c_str(), 0600), 0);
+  const RunResult file = runStipple(quoted(dir / "in.png") + " -n 200 -o -");
+  ASSERT_EQ(file.exitCode, 0) << file.err;
+  const auto writer = [](const std::string& from, const std::string& to) {
+    return "(timeout 30 cat " + quoted(from) + " > " + quoted(to) + " &) ; ";
+  };
+  const RunResult piped = runCommand(writer(dir / "in.png", pipe) + "'" + STIPPLE_EXE + "' " + quoted(pipe) + " -n 200 -o -");
+  EXPECT_EQ(piped.exitCode, 0) << piped.err;
+  EXPECT_EQ(piped.out, file.out);
+  const RunResult lut = runCommand(writer(dir / "t.txt", table) + "'" + STIPPLE_EXE + "' " + quoted(dir / "in.png") +
+                                   " --lut " + quoted(table) + " -n 200 -o -");
+  EXPECT_EQ(lut.exitCode, 0) << lut.err;
+  EXPECT_EQ(lut.out, runStipple(quoted(dir / "in.png") + " --lut " + quoted(dir / "t.txt") + " -n 200 -o -").out);
+  const auto start = std::chrono::steady_clock::now();
+  expectOneLineFailure(runStipple(quoted(pipe) + " -o " + quoted(dir / "x.svg")),
+                       "p: named pipe gave no data for 10 s (no writer?)");
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(30));
+  EXPECT_FALSE(fs::exists(dir / "x.svg"));
 }
 
 }  // namespace

@@ -6,15 +6,18 @@
 #include <sys/stat.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <memory>
 
+#include "io/image_input_exr_guard.hpp"
 #include "util/error.hpp"
+#include "util/memory_file.hpp"
+#include "util/read_file.hpp"
 
 namespace stipple {
 
@@ -356,21 +359,35 @@ class StripReader {
   std::vector<unsigned char> band_;  // a tiled file's band of tiles
 };
 
-// Before OpenImageIO's format probe, which never returns on /dev/zero.
-void checkReadable(const std::string& path) {
+// Before OpenImageIO's format probe, which never returns on /dev/zero. True for a named
+// pipe, which is read into memory first (the probe would wait on it for ever).
+bool checkReadable(const std::string& path) {
   struct stat s {};
   if (stat(path.c_str(), &s) != 0)
     throw UserError(errno == ENOENT ? path + ": no such file" : withReason(path + ": cannot read", errno));
   if (S_ISDIR(s.st_mode)) throw UserError(path + ": is a folder, not an image");
+  if (S_ISFIFO(s.st_mode)) return true;
   if (!S_ISREG(s.st_mode)) throw UserError(path + ": not a regular file (a device or socket), not an image");
   if (s.st_size == 0) throw UserError(path + ": empty file (0 bytes), not an image");
+  return false;
 }
 
-std::atomic<double> g_pixelLimit{kDefaultPixelLimit};
+// The bytes of the named pipe `path`, bounded like the pixels: 16 bytes a pixel of the
+// limit (four float channels, uncompressed).
+std::unique_ptr<MemoryFile> pipeInMemory(const std::string& path) {
+  auto copy = std::make_unique<MemoryFile>();
+  const double limit = 16 * pixelLimit();
+  const size_t maxBytes = limit < 1e18 ? static_cast<size_t>(limit) : size_t{1} << 60;
+  const std::string tooLarge = path + ": named pipe gave more than " + shortNumber(std::round(limit / 1048576)) +
+                               " MiB, 16 bytes a pixel of the limit (raise it with --max-megapixels)";
+  readNamedPipe(path, "image", maxBytes, tooLarge, [&](const char* data, size_t n) { copy->append(data, n); });
+  if (copy->size() == 0) throw UserError(path + ": named pipe gave no bytes, not an image");
+  return copy;
+}
 
 // From the header, before any buffer: the picture, and a tiled file's band of tiles.
 void checkPixelCount(const OIIO::ImageSpec& spec, const std::string& path) {
-  const double limit = g_pixelLimit.load();
+  const double limit = pixelLimit();
   const double pixels = static_cast<double>(spec.width) * spec.height * std::max(1, spec.depth);
   const double band = static_cast<double>(spec.tile_height) * spec.width;
   if (pixels > limit || band > limit)
@@ -383,9 +400,6 @@ void checkPixelCount(const OIIO::ImageSpec& spec, const std::string& path) {
 }
 
 }  // namespace
-
-void setPixelLimit(double pixels) { g_pixelLimit.store(pixels); }
-double pixelLimit() { return g_pixelLimit.load(); }
 
 InputTransfer parseInputTransfer(const std::string& text) {
   if (iequals(text, "auto")) return {InputTransfer::Kind::Auto};
@@ -412,11 +426,14 @@ cv::Mat orientedForDisplay(const cv::Mat& pixels, int orientation) {
   }
 }
 
-LinearImage readLinearImage(const std::string& path, const ReadOptions& options) {
-  checkReadable(path);
+namespace {
+
+// The image at `file`, named `path` in every message.
+LinearImage readImageFile(const std::string& file, const std::string& path, const ReadOptions& options) {
+  checkExrHeaderSizes(file, path);
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);  // OIIO would premultiply in sRGB-encoded values
-  auto in = OIIO::ImageInput::open(path, &config);
+  auto in = OIIO::ImageInput::open(file, &config);
   if (!in) throw UserError(path + ": not a readable image (" + firstLine(OIIO::geterror()) + ")");
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) throw UserError(path + ": image has no pixels");
@@ -447,6 +464,22 @@ LinearImage readLinearImage(const std::string& path, const ReadOptions& options)
     image.peak = 1;
   }
   return image;
+}
+
+}  // namespace
+
+LinearImage readLinearImage(const std::string& path, const ReadOptions& options) {
+  if (!checkReadable(path)) return readImageFile(path, path, options);
+  const std::unique_ptr<MemoryFile> copy = pipeInMemory(path);
+  try {
+    return readImageFile(copy->path(), path, options);
+  } catch (const UserError& e) {  // OpenImageIO's messages name the copy
+    std::string message = e.what();
+    const std::string named = copy->path();
+    for (size_t at = 0; (at = message.find(named, at)) != std::string::npos; at += path.size())
+      message.replace(at, named.size(), path);
+    throw UserError(message);
+  }
 }
 
 }  // namespace stipple

@@ -21,6 +21,8 @@
 #include <string>
 #include <vector>
 
+#include "util/pixel_limit.hpp"  // the limit readLinearImage checks
+
 namespace stipple {
 
 // What the numbers of an 8/16-bit file encode. Auto: what the file declares
@@ -58,15 +60,9 @@ struct LinearImage {
   std::vector<std::string> warnings;  // bad float values found and how they were replaced (one line)
 };
 
-// The most pixels of a picture read (ImageMagick's policy is the model: a default that
-// stops decompression bombs, an option to raise it). Checked from the header, before
-// any allocation; the importance map after the filters is held to it too.
-inline constexpr double kDefaultPixelLimit = 128e6;
-void setPixelLimit(double pixels);
-double pixelLimit();
-
-// Throws UserError naming the file when it is missing, not a regular file, larger than
-// pixelLimit(), or not a readable image.
+// Throws UserError naming the file when it is missing, not a regular file or named pipe,
+// larger than pixelLimit(), or not a readable image. A named pipe is read into memory
+// first (at most 16 bytes a pixel of the limit, waiting at most pipeWaitSeconds()).
 LinearImage readLinearImage(const std::string& path, const ReadOptions& options = {});
 
 // The sRGB transfer function, decoded (IEC 61966-2-1).

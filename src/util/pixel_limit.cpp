@@ -1,0 +1,26 @@
+#include "util/pixel_limit.hpp"
+
+#include <atomic>
+#include <cstdio>
+
+#include "util/error.hpp"
+
+namespace stipple {
+
+namespace {
+std::atomic<double> g_pixelLimit{kDefaultPixelLimit};
+}  // namespace
+
+void setPixelLimit(double pixels) { g_pixelLimit.store(pixels); }
+double pixelLimit() { return g_pixelLimit.load(); }
+
+void checkPixelLimit(double width, double height, const std::string& what) {
+  const double limit = pixelLimit();
+  if (width * height <= limit) return;
+  char megapixels[32];
+  std::snprintf(megapixels, sizeof megapixels, "%.4g", width * height / 1e6);
+  throw UserError(what + ": " + shortNumber(width) + " x " + shortNumber(height) + " is " + megapixels +
+                  " megapixels, more than the limit of " + shortNumber(limit / 1e6) + " (raise it with --max-megapixels)");
+}
+
+}  // namespace stipple
