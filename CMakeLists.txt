@@ -21,6 +21,12 @@ if(STIPPLE_SANITIZE OR STIPPLE_FUZZ)
   endif()
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(STIPPLE_SANITIZE)
+  # GCC's -fsanitize=undefined leaves out float-to-int overflow (a NaN page size once
+  # reached an int in render/plotter_order.cpp); clang's includes it.
+  add_compile_options(-fsanitize=float-cast-overflow)
+  add_link_options(-fsanitize=float-cast-overflow)
+endif()
 if(STIPPLE_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
@@ -53,8 +59,8 @@ file(GLOB STIPPLE_ADAPTER_SOURCES CONFIGURE_DEPENDS
 list(FILTER STIPPLE_ADAPTER_SOURCES EXCLUDE REGEX "src/cli/main\\.cpp$")
 # The code that calls OpenImageIO, whose Debian build loads ~200 shared libraries
 # (io/image_codec.hpp): not in the adapters, but in the module the binary opens on first use.
-set(STIPPLE_OIIO_SOURCES src/io/image_input.cpp src/io/oiio_codec.cpp)
-list(FILTER STIPPLE_ADAPTER_SOURCES EXCLUDE REGEX "src/io/(image_input|oiio_codec)\\.cpp$")
+set(STIPPLE_OIIO_SOURCES src/io/image_input.cpp src/io/image_input_exr_guard.cpp src/io/oiio_codec.cpp)
+list(FILTER STIPPLE_ADAPTER_SOURCES EXCLUDE REGEX "src/io/(image_input|image_input_exr_guard|oiio_codec)\\.cpp$")
 add_library(stipple_adapters STATIC ${STIPPLE_ADAPTER_SOURCES})
 target_include_directories(stipple_adapters PUBLIC src ${CMAKE_CURRENT_SOURCE_DIR})
 # OpenImageIO's headers only (its bundled fmt is header-only); its libraries are the module's.
@@ -80,7 +86,7 @@ target_link_libraries(stipple_oiio_objects PUBLIC OpenImageIO::OpenImageIO openc
 
 # stipple_oiio.so, beside the binary (and installed in STIPPLE_MODULE_DIR). It carries its
 # own copy of the few helpers the reader shares with the binary.
-add_library(stipple_oiio MODULE src/io/linear_light.cpp src/util/error.cpp)
+add_library(stipple_oiio MODULE src/io/linear_light.cpp src/util/error.cpp src/util/memory_file.cpp src/util/read_file.cpp)
 target_link_libraries(stipple_oiio PRIVATE stipple_oiio_objects)
 if(NOT STIPPLE_SANITIZE AND NOT STIPPLE_FUZZ)  # clang's static sanitizer runtime is the binary's
   target_link_options(stipple_oiio PRIVATE LINKER:--no-undefined)
@@ -144,10 +150,18 @@ endif()
 
 if(STIPPLE_FUZZ)
   file(GLOB STIPPLE_FUZZ_SOURCES CONFIGURE_DEPENDS fuzz/*_fuzz.cpp)
+  # Only what the targets reach (the core, util, the filters, the image reader): a fuzz
+  # build need not compile the whole tool with sanitizers.
+  file(GLOB STIPPLE_FUZZ_REACH CONFIGURE_DEPENDS src/util/*.cpp filters/*.cpp src/io/image_input*.cpp
+  src/io/image_codec.cpp src/io/oiio_codec.cpp src/io/linear_light.cpp)
+  add_library(stipple_fuzz_reach STATIC ${STIPPLE_FUZZ_REACH})
+  target_include_directories(stipple_fuzz_reach PUBLIC src ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(stipple_fuzz_reach SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(stipple_fuzz_reach PUBLIC stipple_core ${OpenCV_LIBS} OpenImageIO::OpenImageIO Threads::Threads)
   foreach(source ${STIPPLE_FUZZ_SOURCES})
     get_filename_component(name ${source} NAME_WE)
     add_executable(${name} ${source})
-    target_link_libraries(${name} PRIVATE stipple_oiio_objects stipple_adapters)
+    target_link_libraries(${name} PRIVATE stipple_fuzz_reach)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()

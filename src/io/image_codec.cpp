@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "util/error.hpp"
+#include "util/pixel_limit.hpp"
 
 // Defined when this program links the codec's code itself (oiio_codec.cpp); null in the
 // binary, which opens the module instead.
@@ -70,7 +71,6 @@ const ImageCodec* openModule() {
 
 std::mutex g_loading;
 std::atomic<const ImageCodec*> g_codec{nullptr};
-std::atomic<double> g_pixelLimit{kDefaultPixelLimit};
 
 }  // namespace
 
@@ -82,9 +82,6 @@ const ImageCodec& imageCodec() {
   g_codec.store(codec, std::memory_order_release);
   return *codec;
 }
-
-void setPixelLimit(double pixels) { g_pixelLimit.store(pixels); }
-double pixelLimit() { return g_pixelLimit.load(); }
 
 LinearImage readLinearImage(const std::string& path, const ReadOptions& options) {
   return imageCodec().read(path, options, pixelLimit());
