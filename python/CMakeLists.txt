@@ -12,7 +12,9 @@ file(GLOB STIPPLE_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
 # NO_EXTRAS: no LTO (the work is in the static libraries, built without it) and no strip.
 pybind11_add_module(stipple_python NO_EXTRAS ${STIPPLE_PYTHON_SOURCES})
 set_target_properties(stipple_python PROPERTIES OUTPUT_NAME stipple)
-target_link_libraries(stipple_python PRIVATE stipple_adapters)
+# The image reader linked in (as the tests link it): a Python module has no fixed place
+# relative to stipple_oiio.so.
+target_link_libraries(stipple_python PRIVATE stipple_oiio_objects stipple_adapters)
 
 # The interpreter's own site-packages (Debian: /usr/local/lib/python3.11/dist-packages, on its
 # sys.path). Under the install prefix it is kept relative, so that --prefix moves it along.
