@@ -27,10 +27,11 @@ constexpr double kRawTolerance = 0.035;      // measured worst: 0.030
 constexpr double kRelaxedTolerance = 0.015;  // measured worst: 0.007
 
 // The last 3 rows of a flat patch against the patch, as the main command draws
-// it (EveryBorderCarriesItsShareOfInk; measured worst: the bottom, 0.084 light
-// at 8000 points). With the table alone (--relax 0) the edges are 0.08-0.35
-// light: the raw tiling's rows of points and dots cut by the border, not met.
-constexpr double kBorderTolerance = 0.09;
+// it (EveryBorderCarriesItsShareOfInk; measured worst with the default of 3
+// relaxation iterations: the bottom, 0.091 light at 8000 points; 0.084 with 5).
+// With the table alone (--relax 0) the edges are 0.08-0.35 light: the raw
+// tiling's rows of points and dots cut by the border, not met (issue 10).
+constexpr double kBorderTolerance = 0.10;
 
 class ToneReproduction : public ::testing::TestWithParam<std::tuple<size_t, bool>> {};
 
