@@ -152,8 +152,11 @@ if(STIPPLE_FUZZ)
   file(GLOB STIPPLE_FUZZ_SOURCES CONFIGURE_DEPENDS fuzz/*_fuzz.cpp)
   # Only what the targets reach (the core, util, the filters, the image reader): a fuzz
   # build need not compile the whole tool with sanitizers.
-  file(GLOB STIPPLE_FUZZ_REACH CONFIGURE_DEPENDS src/util/*.cpp filters/*.cpp src/io/image_input*.cpp
-  src/io/image_codec.cpp src/io/oiio_codec.cpp src/io/linear_light.cpp)
+  # The reader comes as stipple_oiio_objects: an object library, so that oiio_codec.cpp's
+  # stipple_oiio_codec, only weakly referenced, is linked in (from an archive it was not,
+  # and every input failed to find the image module).
+  file(GLOB STIPPLE_FUZZ_REACH CONFIGURE_DEPENDS src/util/*.cpp filters/*.cpp
+  src/io/image_codec.cpp src/io/linear_light.cpp)
   add_library(stipple_fuzz_reach STATIC ${STIPPLE_FUZZ_REACH})
   target_include_directories(stipple_fuzz_reach PUBLIC src ${CMAKE_CURRENT_SOURCE_DIR})
   target_include_directories(stipple_fuzz_reach SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
@@ -161,7 +164,7 @@ if(STIPPLE_FUZZ)
   foreach(source ${STIPPLE_FUZZ_SOURCES})
     get_filename_component(name ${source} NAME_WE)
     add_executable(${name} ${source})
-    target_link_libraries(${name} PRIVATE stipple_fuzz_reach)
+    target_link_libraries(${name} PRIVATE stipple_oiio_objects stipple_fuzz_reach)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()
