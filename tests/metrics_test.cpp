@@ -22,6 +22,24 @@ std::vector<Vec2> hexagonalLattice(Rect r, double a) {
 }
 
 
+TEST(Metrics, EdgeBandDensityCountsEachBorderBandAgainstTheMean) {
+  // One point at every pixel centre of 100 x 80: a band of width 1 holds
+  // exactly one row or column, so each edge gets its share.
+  std::vector<Vec2> grid;
+  for (int y = 0; y < 80; ++y)
+    for (int x = 0; x < 100; ++x) grid.push_back({x + 0.5, y + 0.5});
+  const Rect domain{0, 0, 100, 80};
+  for (const double d : edgeBandDensity(grid, domain, 1)) EXPECT_NEAR(d, 1, 1e-12);
+  for (const double d : edgeBandDensity(grid, domain, 0.4)) EXPECT_EQ(d, 0);  // no row that close
+  // Without its top row the top band is empty, and the rest a little denser
+  // than the (now lower) mean.
+  std::vector<Vec2> noTopRow(grid.begin() + 100, grid.end());
+  const auto d = edgeBandDensity(noTopRow, domain, 1);
+  EXPECT_EQ(d[0], 0);
+  EXPECT_NEAR(d[1], 80.0 / 79, 1e-12);
+  EXPECT_NEAR(d[2], 1, 1e-12);  // 79 of its 80 points, as the mean
+}
+
 TEST(Metrics, HexagonalSpacingMatchesTheLatticeDensity) {
   // One point per hexagon of area (√3/2)·a².
   const double a = 2.5;

@@ -3,12 +3,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <random>
 #include <set>
 #include <string>
 
+#include "core/metrics.hpp"
 #include "core/tiling.hpp"
 
 namespace stipple {
@@ -29,6 +32,10 @@ Map smoothTestImage(int w, int h) {
       m.at(x, y) = static_cast<float>(0.02 + 0.98 * std::pow(std::sin(0.05 * x) * std::cos(0.03 * y), 2));
   return m;
 }
+
+// EveryBorderBandHoldsItsShareOfRawPoints: measured worst 0.105 (600 x 400,
+// 8000 points, top: 49 points where 54.8; one point is 2 %). Unturned: 1.0.
+constexpr double kRawBandTolerance = 0.12;
 
 std::map<uint64_t, Vec2> byValue(const SampleSet& set) {
   std::map<uint64_t, Vec2> out;
@@ -234,6 +241,34 @@ TEST(Sampler, CropSeesExactlyTheFullImagesPoints) {
     }
     EXPECT_EQ(cropPoints.size(), inside);
   }
+}
+
+// Raw Penrose points keep their share at every border: a band of half the
+// mean spacing along each edge holds as many points as the mean density puts
+// there. The tiling's rows of points ran parallel to the image's edges (a row
+// 1.25 px inside the top edge: top 1.42, bottom 0.73); turned by 9 degrees
+// (core/tiling.hpp) every band cuts across many rows. Constant importance,
+// three shapes, three counts; the worst edge is printed.
+TEST(Sampler, EveryBorderBandHoldsItsShareOfRawPoints) {
+  double worst = 0;
+  for (auto [w, h] : {std::pair{500, 500}, std::pair{600, 400}, std::pair{400, 600}}) {
+    const Map grey(w, h, 0.5f);
+    const MaxPyramid pyramid(grey.view());
+    for (size_t count : {8000u, 20000u, 60000u}) {
+      const SampleSet set = sampleCount(pyramid, count, SamplingDomain::forImage(w, h));
+      std::vector<Vec2> points;
+      for (const Sample& s : set.samples) points.push_back(s.position);
+      const double band = 0.5 * std::sqrt(static_cast<double>(w) * h / static_cast<double>(count));
+      const auto d = edgeBandDensity(points, {0, 0, static_cast<double>(w), static_cast<double>(h)}, band);
+      std::printf("%d x %d, %zu points: band density top %.3f bottom %.3f left %.3f right %.3f\n", w, h, count, d[0],
+                  d[1], d[2], d[3]);
+      for (const double e : d) {
+        worst = std::max(worst, std::abs(e - 1));
+        EXPECT_NEAR(e, 1, kRawBandTolerance) << w << " x " << h << ", " << count << " points";
+      }
+    }
+  }
+  std::printf("worst |band density - 1|: %.3f\n", worst);
 }
 
 TEST(Sampler, LocalFrameCarriesThePointToItsLocalLevel) {

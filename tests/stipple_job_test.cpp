@@ -4,11 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <vector>
 
 #include "core/max_pyramid.hpp"
+#include "core/metrics.hpp"
 #include "test_support.hpp"
 
 namespace stipple {
@@ -64,6 +67,35 @@ TEST(StippleJob, MagnitudeAndCountGoThroughTheSameDampedTableAndRelaxation) {
   EXPECT_FALSE(samePositions(byMagnitude.set.samples, undamped.samples));
   const PlacedPoints unrelaxed = placePoints(pyramid, map.view(), PointRequest::atMagnitude(m), domain, table, 0, 1);
   EXPECT_FALSE(samePositions(byMagnitude.set.samples, unrelaxed.set.samples));
+}
+
+// The default placement (table, then relaxation) keeps every border's share
+// of points: a band of one mean spacing along each edge of a flat patch,
+// against the mean density; measured worst 0.032. (Half a spacing is the
+// wrong width here: relaxation sets the outer row inside it, 1.12-1.31.)
+TEST(StippleJob, DefaultPlacementKeepsEveryBorderBandsShare) {
+  constexpr double kTolerance = 0.05;
+  double worst = 0;
+  for (auto [w, h] : {std::pair{500, 500}, std::pair{600, 400}}) {
+    const std::vector<float> grey(static_cast<size_t>(w) * h, 0.5f);
+    const ImportanceView view{grey.data(), w, h, w};
+    const MaxPyramid pyramid(view);
+    for (size_t count : {8000u, 20000u, 60000u}) {
+      const PlacedPoints placed = placePoints(pyramid, view, count, SamplingDomain::forImage(w, h),
+                                              &defaultCorrectionTable(), kDefaultRelaxIterations, 1);
+      std::vector<Vec2> points;
+      for (const Sample& s : placed.set.samples) points.push_back(s.position);
+      const double band = std::sqrt(static_cast<double>(w) * h / static_cast<double>(count));
+      const auto d = edgeBandDensity(points, {0, 0, static_cast<double>(w), static_cast<double>(h)}, band);
+      std::printf("%d x %d, %zu points: band density top %.3f bottom %.3f left %.3f right %.3f\n", w, h, count, d[0],
+                  d[1], d[2], d[3]);
+      for (const double e : d) {
+        worst = std::max(worst, std::abs(e - 1));
+        EXPECT_NEAR(e, 1, kTolerance) << w << " x " << h << ", " << count << " points";
+      }
+    }
+  }
+  std::printf("worst |band density - 1|: %.3f\n", worst);
 }
 
 TEST(StippleJob, MainJobRelaxesForMagnitudeAsForCount) {

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -72,12 +73,21 @@ TEST(Fibonacci, LocalLevelByOctaveMatchesTheSearch) {
   for (double t : thresholds) EXPECT_EQ(localLevel(t), detail::localLevelBySearch(t)) << t;
 }
 
+// u(k) is (0, 1) turned by kπ/10 plus the tiling's turn (π/20: no direction
+// of the tiling lies along an image axis, so no row of points runs along a border).
 TEST(Tiling, DirectionTable) {
-  EXPECT_NEAR(direction(0).x, 0, 1e-15);
-  EXPECT_NEAR(direction(0).y, 1, 1e-15);
-  EXPECT_NEAR(direction(15).x, 1, 1e-15);  // east
-  EXPECT_NEAR(direction(-5).x, 1, 1e-15);
-  for (int k = 0; k < 20; ++k) EXPECT_NEAR(dot(direction(k), direction(k + 5)), 0, 1e-15);
+  EXPECT_NEAR(tilingTurn(), kPi / 20, 1e-15);
+  EXPECT_NEAR(direction(0).x, -std::sin(kPi / 20), 1e-15);
+  EXPECT_NEAR(direction(0).y, std::cos(kPi / 20), 1e-15);
+  EXPECT_NEAR(direction(15).x, std::cos(kPi / 20), 1e-15);  // east, turned by 9 degrees
+  EXPECT_NEAR(direction(15).y, std::sin(kPi / 20), 1e-15);
+  EXPECT_NEAR(direction(-5).x, direction(15).x, 1e-15);
+  for (int k = 0; k < 20; ++k) {
+    EXPECT_NEAR(dot(direction(k), direction(k + 5)), 0, 1e-15);
+    EXPECT_NEAR(dot(direction(k), direction(k + 1)), std::cos(kPi / 10), 1e-15);
+    // 9 degrees or more from both image axes
+    EXPECT_GE(std::min(std::abs(direction(k).x), std::abs(direction(k).y)), std::sin(kPi / 20) - 1e-15);
+  }
 }
 
 TEST(Tiling, RootCoversReferenceSquare) {

@@ -100,6 +100,24 @@ NearestNeighbourStats nearestNeighbourRho(const std::vector<Vec2>& points, Rect 
   return stats;
 }
 
+std::array<double, 4> edgeBandDensity(const std::vector<Vec2>& points, Rect domain, double bandWidth) {
+  std::array<double, 4> inBand{};
+  size_t inside = 0;
+  for (const Vec2 p : points) {
+    if (!domain.contains(p)) continue;
+    ++inside;
+    if (p.y < domain.y0 + bandWidth) ++inBand[0];
+    if (p.y >= domain.y1 - bandWidth) ++inBand[1];
+    if (p.x < domain.x0 + bandWidth) ++inBand[2];
+    if (p.x >= domain.x1 - bandWidth) ++inBand[3];
+  }
+  const double density = static_cast<double>(inside) / (domain.width() * domain.height());
+  const double lengths[4] = {domain.width(), domain.width(), domain.height(), domain.height()};
+  std::array<double, 4> ratio{};
+  for (size_t e = 0; e < 4; ++e) ratio[e] = inside == 0 ? 0 : inBand[e] / (density * bandWidth * lengths[e]);
+  return ratio;
+}
+
 std::vector<double> densityFromImportance(const std::vector<Vec2>& points, const ImportanceView& importance) {
   double integral = 0;
   for (int y = 0; y < importance.height; ++y)

@@ -1,6 +1,7 @@
 #pragma once
 // Blue-noise measures of point sets (docs/quality-metrics.md, "Point sets"):
 // normalised nearest-neighbour distances and the radial power spectrum.
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -26,6 +27,12 @@ NearestNeighbourStats nearestNeighbourRho(const std::vector<Vec2>& points, Rect 
 // ρ against a local density per point (points per unit area at that point).
 NearestNeighbourStats nearestNeighbourRho(const std::vector<Vec2>& points, Rect domain,
                                           const std::vector<double>& localDensity, double borderSpacings = 3);
+
+// Whether the border keeps its share of points: the points within `bandWidth`
+// of each edge of `domain` (top, bottom, left, right: least y, greatest y,
+// least x, greatest x) over the count the set's mean density puts in that band.
+// 1 where a border band is as dense as the whole; corners count in two bands.
+std::array<double, 4> edgeBandDensity(const std::vector<Vec2>& points, Rect domain, double bandWidth);
 
 // Local density of a set that follows an importance map: N · I(p) / ∫I.
 std::vector<double> densityFromImportance(const std::vector<Vec2>& points, const ImportanceView& importance);

@@ -12,12 +12,20 @@ namespace stipple {
 // a, b: point tiles; c, d: thin half-rhombs; e, f: fat half-rhombs.
 enum class TileType : uint8_t { A, B, C, D, E, F };
 
-// u(k) = (-sin(kπ/10), cos(kπ/10)), k mod 20: every angle of the tiling is a
-// multiple of π/10, so a table replaces trigonometry.
-// Twice round, so that a direction plus an offset below 20 needs no modulo.
+// The whole tiling is turned about the reference frame's origin by this
+// angle, in radians (tiling.cpp says why and by how much); rootTile turns the
+// root to match.
+double tilingTurn();
+
+// u(k) = (-sin(kπ/10 + turn), cos(kπ/10 + turn)), k mod 20: every angle of
+// the tiling is the turn plus a multiple of π/10, so a table replaces
+// trigonometry. Twice round, so that a direction plus an offset below 20 needs no modulo.
 inline const std::array<Vec2, 40> kDirections = [] {
   std::array<Vec2, 40> t{};
-  for (int k = 0; k < 40; ++k) t[static_cast<size_t>(k)] = {-std::sin(k * kPi / 10), std::cos(k * kPi / 10)};
+  for (int k = 0; k < 40; ++k) {
+    const double angle = k * kPi / 10 + tilingTurn();
+    t[static_cast<size_t>(k)] = {-std::sin(angle), std::cos(angle)};
+  }
   return t;
 }();
 inline Vec2 direction(int k) { return kDirections[static_cast<size_t>(((k % 20) + 20) % 20)]; }
