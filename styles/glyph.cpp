@@ -47,7 +47,7 @@ StyleInfo glyphStyle() {
                                    {"svg", "an SVG file whose filled shapes replace char", "", ParamKind::Text},
                                },
                                orientationParams("fixed", "0")),
-                           "0.7"),
+                           "0.7", kMarkCalibrationRounds),
           [](const StyleOptions& o) { return std::make_unique<GlyphStyle>(o); }};
 }
 

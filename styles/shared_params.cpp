@@ -6,7 +6,8 @@
 
 namespace stipple {
 
-std::vector<ParamSpec> withSharedParams(std::vector<ParamSpec> own, const std::string& modulateDefault) {
+std::vector<ParamSpec> withSharedParams(std::vector<ParamSpec> own, const std::string& modulateDefault,
+                                        const std::string& calibrateDefault) {
   std::vector<ParamSpec> shared = {
       {"size", "mark area as a multiple of the tone-reproducing area", "1", ParamKind::Number, 0.01, 100},
       {"modulate", "0: equal marks; 1: mark area proportional to importance (same total ink)", modulateDefault,
@@ -18,7 +19,7 @@ std::vector<ParamSpec> withSharedParams(std::vector<ParamSpec> own, const std::s
       {"overlap", "1: enlarge marks where the tone needs them to overlap (dark areas); 0: plain area rule", "1",
        ParamKind::Number, 0, 1},
       {"calibrate", "rounds of tone calibration: render, compare with the image through an eye filter, resize marks",
-       "0", ParamKind::Number, 0, 5},
+       calibrateDefault, ParamKind::Number, 0, 5},
       {"ink", "colour of a one-layer drawing: #rrggbb or a name (black, red, ...); default: the layer's ink", "",
        ParamKind::Text},
       {"pen", "pen width in mm for --plotter output", "0.3", ParamKind::Number, 0.01, 10},

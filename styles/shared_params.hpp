@@ -9,8 +9,15 @@
 namespace stipple {
 
 // The style's own parameters followed by the shared ones. `modulateDefault`
-// lets a style scale its marks by importance out of the box (glyphs do).
-std::vector<ParamSpec> withSharedParams(std::vector<ParamSpec> own, const std::string& modulateDefault = "0");
+// lets a style scale its marks by importance out of the box (glyphs do);
+// `calibrateDefault` calibrates its tone out of the box (marks that overlap
+// unlike the tone rule's dots: ellipses, strokes, glyphs).
+std::vector<ParamSpec> withSharedParams(std::vector<ParamSpec> own, const std::string& modulateDefault = "0",
+                                        const std::string& calibrateDefault = "0");
+
+// Default rounds of tone calibration for marks the tone rule's overlap table
+// (measured for dots) does not fit (docs/styles.md has the measurements).
+inline const std::string kMarkCalibrationRounds = "2";
 
 // a followed by b, for styles assembling their table from shared groups.
 std::vector<ParamSpec> joined(std::vector<ParamSpec> a, const std::vector<ParamSpec>& b);

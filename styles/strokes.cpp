@@ -41,7 +41,8 @@ StyleInfo strokesStyle() {
                   {"width", "line width in map pixels; 0: from the tone rule and aspect", "0", ParamKind::Number, 0,
                    1000},
               },
-              orientationParams("edge", "45"))),
+              orientationParams("edge", "45")),
+              "0", kMarkCalibrationRounds),
           styleFrom(strokeMarks)};
 }
 

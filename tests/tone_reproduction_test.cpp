@@ -4,10 +4,15 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
 
 #include "io/image_input.hpp"
 #include "io/importance_source.hpp"
 #include "pipeline/stipple_job.hpp"
+#include "styles/style.hpp"
 #include "test_support.hpp"
 #include "tests/drawing_fixtures.hpp"
 
@@ -28,10 +33,10 @@ constexpr double kRelaxedTolerance = 0.015;  // measured worst: 0.007
 
 // The last 3 rows of a flat patch against the patch, as the main command draws
 // it (EveryBorderCarriesItsShareOfInk; measured worst with the default of 3
-// relaxation iterations: the bottom, 0.091 light at 8000 points; 0.084 with 5).
-// With the table alone (--relax 0) the edges are 0.08-0.35 light: the raw
-// tiling's rows of points and dots cut by the border, not met (issue 10).
-constexpr double kBorderTolerance = 0.10;
+// relaxation iterations: the left, 0.064 light at 8000 points; 0.091 before
+// the tiling was turned off the image axes). With the table alone (--relax 0)
+// the edges are 0.12-0.21 light (0.08-0.35 before), not met (issue 10).
+constexpr double kBorderTolerance = 0.07;
 
 class ToneReproduction : public ::testing::TestWithParam<std::tuple<size_t, bool>> {};
 
@@ -74,6 +79,86 @@ TEST(ToneCalibration, DISABLED_PrintCoverageOfDots) {
     std::printf("%s x %.1f coverage %.4f\n", relaxed ? "relaxed" : "raw", x, coverage);
   }
 }
+
+// Every style's default keeps the input's tone as a viewer sees it: the PNG
+// (two pixels per map pixel, so that small marks are resolved) read in linear
+// light and averaged back to map pixels, blurred by an eye filter of two mark
+// spacings, against the clipped importance blurred alike; away from the
+// border, where the blur sees outside. The bounds are what dots meet: measured
+// bias +0.0009 and mean |error| 0.0088 for dots; the worst style, strokes,
+// -0.0078 and 0.0100. Ellipses, strokes and glyphs overlap unlike the tone
+// rule's dots and drew 0.017-0.053 light before their default calibrate=2
+// (docs/styles.md); the plotter's filled pen dots -0.0094 and 0.0118.
+constexpr double kStyleToneBias = 0.015;  // mean of blurred drawing − blurred input
+constexpr double kStyleToneError = 0.02;  // mean |blurred drawing − blurred input|
+
+// A PNG of `map` (at any resolution) as a viewer sees it against the map:
+// read in linear light, averaged back to map pixels, both blurred by an eye
+// filter of two mark spacings, compared away from the border.
+struct BlurredTone {
+  double bias = 0;   // mean of blurred drawing − blurred input
+  double error = 0;  // mean |blurred drawing − blurred input|
+};
+
+BlurredTone blurredToneAgainstMap(const std::string& path, const ImportanceMap& map, size_t marks) {
+  cv::Mat darkness = fixtures::readDarkness(path);
+  EXPECT_FALSE(darkness.empty()) << path;
+  if (darkness.empty()) return {1, 1};
+  cv::resize(darkness, darkness, map.values.size(), 0, 0, cv::INTER_AREA);  // the mean of the light
+  const double sigma = 2 * std::sqrt(static_cast<double>(map.width()) * map.height() / static_cast<double>(marks));
+  cv::Mat seen, wanted;
+  cv::GaussianBlur(darkness, seen, cv::Size(0, 0), sigma);
+  cv::GaussianBlur(cv::min(map.values, 1.0f), wanted, cv::Size(0, 0), sigma);
+  const int margin = static_cast<int>(std::ceil(2 * sigma));
+  const cv::Rect inner(margin, margin, map.width() - 2 * margin, map.height() - 2 * margin);
+  const cv::Mat difference = seen(inner) - wanted(inner);
+  return {cv::mean(difference)[0], cv::mean(cv::abs(difference))[0]};
+}
+
+class StyleTone : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(StyleTone, DefaultKeepsTheInputsTone) {
+  const ImportanceMap map = fixtures::photoLikeMap(400, 300);
+  constexpr size_t kMarks = 6000;
+  OutputOptions o;
+  o.style = GetParam();
+  o.dpi = 2 * 96.0;
+  const std::string path = fixtures::temporaryPath("style-tone.png");
+  writeDrawing(fixtures::drawingOf(map, kMarks, true), path, o);
+  const BlurredTone tone = blurredToneAgainstMap(path, map, kMarks);
+  std::printf("%-9s blurred tone: bias %+.4f, mean |error| %.4f\n", GetParam().c_str(), tone.bias, tone.error);
+  EXPECT_NEAR(tone.bias, 0, kStyleToneBias);
+  EXPECT_LT(tone.error, kStyleToneError);
+}
+
+// Pen-plotter output (dots filled with concentric loops a pen width apart)
+// keeps the map's tone, judged as StyleTone judges a style: 200 mm wide at
+// 300 dpi, pen 0.3 mm, dots 0.4-1.2 mm across (PngPlotter compares it with
+// the filled drawing; this with the map).
+TEST(ToneReproduction, PlottedDotsKeepTheMapsTone) {
+  const ImportanceMap map = fixtures::photoLikeMap(400, 300);
+  constexpr size_t kMarks = 6000;
+  OutputOptions o;
+  o.widthMm = 200;
+  o.dpi = 300;
+  o.plotter = true;
+  o.plotterSeconds = 0.2;
+  const std::string path = fixtures::temporaryPath("plotted-tone.png");
+  writeDrawing(fixtures::drawingOf(map, kMarks, true), path, o);
+  const BlurredTone tone = blurredToneAgainstMap(path, map, kMarks);
+  std::printf("plotted dots, blurred tone: bias %+.4f, mean |error| %.4f\n", tone.bias, tone.error);
+  EXPECT_NEAR(tone.bias, 0, kStyleToneBias);
+  EXPECT_LT(tone.error, kStyleToneError);
+}
+
+std::vector<std::string> styleNames() {
+  std::vector<std::string> names;
+  for (const StyleInfo& info : styleCatalogue()) names.push_back(info.name);
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryStyle, StyleTone, ::testing::ValuesIn(styleNames()),
+                         [](const auto& info) { return info.param; });
 
 // From 10^3 to 10^6 dots on a 512^2 image (10^6: four dots a pixel, radius
 // 0.3 px) the default PNG, read in linear light as a viewer shows it, keeps the
