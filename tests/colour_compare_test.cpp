@@ -82,6 +82,9 @@ TEST(ColourCompare, ColourMethodsKeepThePicturesColour) {
   EXPECT_EQ(rows[3].marks, 3000u);
   EXPECT_LT(rows[0].error.meanDeltaE, rows[2].error.meanDeltaE) << "one mark per pixel per ink is finer";
   EXPECT_GT(rows[3].error.psnr, rows[2].error.psnr - 2) << "cmyk near rgb";
+  // Black first, colour inks where it left the paper white: 0.4 dB behind rgb
+  // here (each ink diffused alone lost 3-10 dB on photos, docs/colour.md).
+  EXPECT_GT(rows[1].error.psnr, rows[0].error.psnr - 1) << "fs-cmyk near fs-rgb";
 }
 
 }  // namespace

@@ -60,6 +60,23 @@ TEST(ErrorDiffusion, LocalMeanFollowsARamp) {
   }
 }
 
+// A colour ink diffused where black already is: no dot goes on a dark pixel,
+// and dark pixels count as full darkness, so dots and black together keep the
+// mean (not the mean plus black's share) and the dots fall only where needed.
+TEST(ErrorDiffusion, PixelsAlreadyDarkGetNoDotAndCountAsDark) {
+  const int w = 64, h = 48;
+  const cv::Mat grey(h, w, CV_32FC1, cv::Scalar(0.6));
+  cv::Mat black(h, w, CV_32FC1, cv::Scalar(0));
+  for (int y = 0; y < h; ++y)
+    for (int x = (y % 2) * 2; x < w; x += 4) black.at<float>(y, x) = 1;  // a quarter of the pixels
+  DiffusionOptions options;
+  options.alreadyDark = &black;
+  const cv::Mat dots = diffuseError(grey, findDiffusionKernel("floyd-steinberg"), options);
+  EXPECT_EQ(cv::countNonZero(dots.mul(black)), 0) << "no dot on black";
+  const double dark = (cv::sum(dots)[0] + cv::sum(black)[0]) / (w * h);
+  EXPECT_NEAR(dark, 0.6, 2.0 / (w * h));  // the last pixels' error has nowhere to go
+}
+
 TEST(ErrorDiffusion, WhiteAndBlackStayPure) {
   for (const DiffusionKernel& k : diffusionKernels()) {
     EXPECT_EQ(cv::countNonZero(diffuseError(cv::Mat(20, 20, CV_32FC1, cv::Scalar(0)), k)), 0) << k.name;

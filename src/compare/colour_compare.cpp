@@ -54,15 +54,35 @@ auto timed(int runs, double& medianSeconds, const Method& method) {
   return result;
 }
 
+// One binary layer per ink. A black ink (the last of cmyk) goes first, and
+// each colour ink is diffused on its channel's whole darkness,
+// 1 − (1 − colour)(1 − black), where black has left the paper white: diffused
+// alone, a colour layer's pattern multiplies black's, and the product of two
+// binary patterns has error at low frequencies, which the eye filter keeps
+// (3-10 dB below rgb, 11 on a dark photo: docs/colour.md).
+std::vector<cv::Mat> halftoneLayers(const std::vector<ImportanceMap>& inks, const DiffusionKernel& kernel) {
+  const bool black = inks.back().name == "black";
+  const size_t colours = black ? inks.size() - 1 : inks.size();
+  std::vector<cv::Mat> layers(inks.size());
+  DiffusionOptions options;
+  if (black) {
+    layers.back() = diffuseError(inks.back().values, kernel);
+    options.alreadyDark = &layers.back();
+  }
+  for (size_t i = 0; i < colours; ++i) {
+    const cv::Mat darkness = black ? 1.0 - (1.0 - inks[i].values).mul(1.0 - inks.back().values) : inks[i].values;
+    layers[i] = diffuseError(darkness, kernel, options);
+  }
+  return layers;
+}
+
 ColourRow floydSteinberg(const ColourInput& input, const std::vector<ImportanceMap>& inks, const std::string& name,
                          double sigma, int runs) {
-  ColourRow row{name, "kernel=floyd-steinberg per ink", 0, 0, {}, {}};
+  const bool black = inks.back().name == "black";
+  ColourRow row{name, black ? "kernel=floyd-steinberg per ink, black first" : "kernel=floyd-steinberg per ink", 0, 0,
+                {}, {}};
   const DiffusionKernel& kernel = findDiffusionKernel("floyd-steinberg");
-  const std::vector<cv::Mat> halftones = timed(runs, row.medianSeconds, [&] {
-    std::vector<cv::Mat> layers;
-    for (const ImportanceMap& ink : inks) layers.push_back(diffuseError(ink.values, kernel));
-    return layers;
-  });
+  const std::vector<cv::Mat> halftones = timed(runs, row.medianSeconds, [&] { return halftoneLayers(inks, kernel); });
   for (const cv::Mat& h : halftones) row.marks += static_cast<size_t>(cv::countNonZero(h));
   row.light = composedHalftones(halftones, inks);
   row.error = compareColours(input.light, row.light, sigma);

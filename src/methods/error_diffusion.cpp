@@ -156,6 +156,8 @@ DiffusionKernel parseDiffusionKernel(const std::string& json, const std::string&
 
 cv::Mat diffuseError(const cv::Mat& darkness, const DiffusionKernel& kernel, const DiffusionOptions& options) {
   CV_Assert(darkness.type() == CV_32FC1);
+  const cv::Mat* dark = options.alreadyDark;
+  CV_Assert(dark == nullptr || (dark->type() == CV_32FC1 && dark->size() == darkness.size()));
   cv::Mat work;
   darkness.convertTo(work, CV_64F);  // double: the error sums stay exact enough to keep the mean
   cv::Mat dots(darkness.size(), CV_32FC1, cv::Scalar(0));
@@ -165,9 +167,10 @@ cv::Mat diffuseError(const cv::Mat& darkness, const DiffusionKernel& kernel, con
     for (int i = 0; i < work.cols; ++i) {
       const int x = reverse ? work.cols - 1 - i : i;
       const double value = work.at<double>(y, x);
-      const float dot = value >= 0.5 ? 1.0f : 0.0f;
+      const bool covered = dark != nullptr && dark->at<float>(y, x) >= 0.5f;
+      const float dot = !covered && value >= 0.5 ? 1.0f : 0.0f;
       dots.at<float>(y, x) = dot;
-      spreadError(work, taps, x, y, reverse ? -1 : 1, value - dot);
+      spreadError(work, taps, x, y, reverse ? -1 : 1, value - (covered ? 1.0f : dot));
     }
   }
   return dots;

@@ -30,6 +30,10 @@ DiffusionKernel parseDiffusionKernel(const std::string& json, const std::string&
 
 struct DiffusionOptions {
   bool serpentine = false;  // alternate the scan direction every row, mirroring the kernel
+  // Pixels another ink has already made dark (CV_32FC1, 1 = dark; the map's
+  // size), or none: no dot goes there, and they count as darkness 1 for the
+  // error (a colour ink diffused on the light a black layer leaves).
+  const cv::Mat* alreadyDark = nullptr;
 };
 
 // Binary halftone (CV_32FC1, 1 = dot) of a darkness map (CV_32FC1 in [0, 1]).
