@@ -44,6 +44,7 @@ pkg_check_modules(LCMS2 REQUIRED IMPORTED_TARGET lcms2)  # CIEDE2000 colour diff
 pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)  # is the glyph style's font installed?
 find_package(Threads REQUIRED)
 find_package(pugixml REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED cpp-httplib)  # stipple preview's server (src/preview)
 
 # The core: tiling, F-codes, sampler, lookup table, point sets, metrics. No I/O libraries.
 file(GLOB STIPPLE_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
@@ -55,7 +56,7 @@ target_compile_options(stipple_core PRIVATE $<$<CONFIG:Release>:-O3>)
 # The adapters: image input, filters, methods, drawing, command line.
 file(GLOB STIPPLE_ADAPTER_SOURCES CONFIGURE_DEPENDS
   src/util/*.cpp src/io/*.cpp src/methods/*.cpp src/render/*.cpp src/pipeline/*.cpp src/cli/*.cpp src/lights/*.cpp src/compare/*.cpp
-  filters/*.cpp styles/*.cpp)
+  src/preview/*.cpp filters/*.cpp styles/*.cpp)
 list(FILTER STIPPLE_ADAPTER_SOURCES EXCLUDE REGEX "src/cli/main\\.cpp$")
 # The code that calls OpenImageIO, whose Debian build loads ~200 shared libraries
 # (io/image_codec.hpp): not in the adapters, but in the module the binary opens on first use.
@@ -70,6 +71,16 @@ target_include_directories(stipple_adapters SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS}
   $<TARGET_PROPERTY:OpenImageIO::OpenImageIO,INTERFACE_INCLUDE_DIRECTORIES>)
 
 target_compile_definitions(stipple_adapters PRIVATE STIPPLE_VERSION="${PROJECT_VERSION}")
+# cpp-httplib's flags (its build's OpenSSL, zlib, brotli support) only where its header is read.
+target_link_libraries(stipple_adapters PRIVATE ${HTTPLIB_LINK_LIBRARIES})
+set_source_files_properties(src/preview/preview_server.cpp tests/preview_server_test.cpp bench/preview_bench.cpp
+  PROPERTIES COMPILE_OPTIONS "${HTTPLIB_CFLAGS_OTHER}")
+# The preview's page, embedded in the binary (no file is served from the disk).
+file(READ src/preview/preview_page.html STIPPLE_PREVIEW_PAGE)
+configure_file(cmake/preview_page.inc.in ${CMAKE_CURRENT_BINARY_DIR}/generated/preview_page.inc @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS src/preview/preview_page.html)
+set_source_files_properties(src/preview/preview_server.cpp PROPERTIES
+  INCLUDE_DIRECTORIES ${CMAKE_CURRENT_BINARY_DIR}/generated)
 include(GNUInstallDirs)
 set(STIPPLE_MODULE_DIR ${CMAKE_INSTALL_FULL_LIBDIR}/stipple)
 file(RELATIVE_PATH STIPPLE_MODULE_FROM_BIN ${CMAKE_INSTALL_FULL_BINDIR} ${STIPPLE_MODULE_DIR})

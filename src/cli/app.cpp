@@ -20,6 +20,7 @@
 #include "cli/compare_command.hpp"
 #include "cli/option_checks.hpp"
 #include "cli/lights_command.hpp"
+#include "cli/preview_command.hpp"
 #include "cli/list_command.hpp"
 #include "cli/lut_command.hpp"
 #include "pipeline/stipple_job.hpp"
@@ -308,6 +309,27 @@ int runStipple(CommandLine& c) {
 
 }  // namespace
 
+void parseStippleArguments(const std::vector<std::string>& arguments, StippleArguments& parsed) {
+  CLI::App app;
+  CommandLine c;
+  addOptions(app, c);
+  requireFiniteNumbers(app);
+  std::vector<std::string> reversed(arguments.rbegin(), arguments.rend());  // CLI11 takes them last first
+  app.parse(reversed);
+  parsed.inputs = c.inputs;
+  parsed.output = c.output;
+  parsed.threads = c.threads;
+  parsed.batchOptions = c.recursive || !c.shard.empty() || c.skipExisting;
+  parsed.job = jobFrom(c);
+  parsed.table = std::move(c.table);
+  parsed.job.correction = resolveCorrectionTable(parsed.table);
+}
+
+std::string commandLineMessage(const std::exception& error, const std::vector<std::string>& arguments) {
+  const std::string line = messageLine(error.what(), arguments);
+  return dynamic_cast<const CLI::ParseError*>(&error) ? line + " (see 'stipple --help')" : line;
+}
+
 int runCommandLine(int argc, char** argv) {
   CLI::App app{"stipple: blue-noise stippling of images by Penrose-tiling importance sampling\n"
                "(Ostromoukhov, Donohue and Jodoin, SIGGRAPH 2004), drawn to SVG, PDF or PNG."};
@@ -317,6 +339,7 @@ int runCommandLine(int argc, char** argv) {
   registerListCommand(app);
   registerCompareCommand(app);
   registerLutCommand(app);
+  registerPreviewCommand(app);
   app.footer(kExamples);  // after the subcommands, which would inherit it
   requireFiniteNumbers(app);
   const std::vector<std::string> arguments(argv + 1, argv + argc);  // file names escaped in messages
@@ -327,10 +350,10 @@ int runCommandLine(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help
     if (dynamic_cast<const CLI::RuntimeError*>(&e)) return e.get_exit_code();  // a subcommand already said why
-    std::cerr << "stipple: " << messageLine(e.what(), arguments) << " (see 'stipple --help')\n";
+    std::cerr << "stipple: " << commandLineMessage(e, arguments) << '\n';
     return e.get_exit_code();
   } catch (const std::exception& e) {
-    std::cerr << "stipple: " << messageLine(e.what(), arguments) << '\n';
+    std::cerr << "stipple: " << commandLineMessage(e, arguments) << '\n';
     return 1;
   }
 }
