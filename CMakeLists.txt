@@ -145,6 +145,16 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/stipple_tests_include.cmake
   "else()\n  add_test(stipple_tests_NOT_BUILT stipple_tests_NOT_BUILT)\nendif()\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/stipple_tests_include.cmake)
 
+# `stipple preview` in a real browser (Debian's chromium, chromium-driver, python3-selenium,
+# hence Debian's python3): exit 77, a skip, when they are missing. Screenshots go to
+# $STIPPLE_SCREENSHOTS when set; docs/preview.md's latency figures come from a longer run.
+find_program(STIPPLE_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(STIPPLE_SYSTEM_PYTHON)
+  add_test(NAME preview_browser COMMAND ${STIPPLE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tests/preview_browser_test.py
+    --stipple $<TARGET_FILE:stipple> --image ${CMAKE_CURRENT_SOURCE_DIR}/samples/camera.png --latency-runs 3)
+  set_tests_properties(preview_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+endif()
+
 if(STIPPLE_PYTHON)
   add_subdirectory(python)
 endif()
