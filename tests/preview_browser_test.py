@@ -190,11 +190,19 @@ def set_points(driver, points):
     """, points)
 
 
-def measure_latency(driver, points, picture, runs):
-    from selenium.webdriver.support.ui import Select
+def set_relax(driver, iterations):
     count = renders(driver)
-    Select(driver.find_element("id", "display-format")).select_by_value(picture)
-    wait_for_render(driver, count, "the %s picture" % picture)
+    box = driver.find_element("name", "relax-value")
+    box.clear()
+    box.send_keys("%d\n" % iterations)
+    wait_for_render(driver, count, "the drawing with --relax %d" % iterations)
+
+
+def measure_latency(driver, points, picture, runs, relax=3):
+    from selenium.webdriver.support.ui import Select
+    if relax != 3:
+        set_relax(driver, relax)
+    Select(driver.find_element("id", "display-format")).select_by_value(picture)  # its request is overtaken
     page, server = [], []
     for i in range(runs):
         wanted = round(10 ** (math.log10(points) + (0.001 if i % 2 else -0.001)))
@@ -205,10 +213,12 @@ def measure_latency(driver, points, picture, runs):
         page.append(last["ms"])
         server.append(report["load_ms"] + report["sample_ms"] + report["relax_ms"] + report["draw_ms"] +
                       report["read_ms"])
-    result = {"points": points, "picture": picture, "runs": runs, "median_ms": statistics.median(page),
+    if relax != 3:
+        set_relax(driver, 3)
+    result = {"points": points, "picture": picture, "relax": relax, "runs": runs, "median_ms": statistics.median(page),
               "min_ms": min(page), "max_ms": max(page), "server_median_ms": statistics.median(server)}
-    print("latency %s %d points: median %.0f ms (min %.0f, max %.0f) from slider change to picture; "
-          "server's job %.0f ms" % (picture, points, result["median_ms"], result["min_ms"], result["max_ms"],
+    print("latency %s %d points, relax %d: median %.0f ms (min %.0f, max %.0f) from slider change to picture; "
+          "server's job %.0f ms" % (picture, points, relax, result["median_ms"], result["min_ms"], result["max_ms"],
                                     result["server_median_ms"]))
     return result
 
@@ -241,10 +251,13 @@ def main():
         driver.set_script_timeout(120)
         driver.get(url)
         wait_for_render(driver, 0, "the first drawing")
+        screenshot(driver, args.screenshots, "preview-drawing.png")
+        from selenium.webdriver.support.ui import Select
+        Select(driver.find_element("id", "display-format")).select_by_value("svg")  # the marks, as text
+        wait_for_render(driver, 1, "the first drawing as SVG")
         first = drawing_text(driver)
         if marks(first) != 20000:
             fail("the first drawing has %d marks, not the default 20000" % marks(first))
-        screenshot(driver, args.screenshots, "preview-drawing.png")
         check_slider(driver)
         check_style(driver)
         check_export(driver, stipple, work, downloads)
@@ -254,10 +267,12 @@ def main():
         screenshot(driver, args.screenshots, "preview-importance.png")
         driver.find_element("css selector", "input[name=view][value=drawing]").click()
         check_error_messages(driver, stipple, work, args.screenshots)
-        from selenium.webdriver.support.ui import Select
         Select(driver.find_element("name", "style")).select_by_value("dots")
-        latency = [measure_latency(driver, points, picture, args.latency_runs)
-                   for points in (20000, 200000) for picture in ("svg", "png")]
+        # Fewer changes at 200 000 points: the SVG picture takes the browser tens of seconds.
+        latency = [measure_latency(driver, points, picture, args.latency_runs if points < 10 ** 5 else
+                                   max(3, args.latency_runs // 3))
+                   for points in (20000, 200000) for picture in ("png", "svg")]
+        latency.append(measure_latency(driver, 20000, "svg", args.latency_runs, relax=0))
         if args.latency_out:
             with open(args.latency_out, "w") as f:
                 json.dump(latency, f, indent=1)

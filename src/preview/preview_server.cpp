@@ -58,8 +58,10 @@ DrawingRequest parseDrawingRequest(const std::string& body) {
 // (a DNS rebinding page) is refused.
 bool hostIsOurs(const httplib::Request& req, int port) {
   const std::string host = req.get_header_value("Host");
-  const std::string suffix = ":" + std::to_string(port);
-  return host == "127.0.0.1" + suffix || host == "localhost" + suffix;
+  const size_t colon = host.rfind(':');
+  if (colon == std::string::npos || host.substr(colon + 1) != std::to_string(port)) return false;
+  const std::string name = host.substr(0, colon);
+  return name == "127.0.0.1" || name == "localhost";
 }
 
 }  // namespace
@@ -133,7 +135,12 @@ int PreviewServer::bind(int port) {
   return bound;
 }
 
-std::string PreviewServer::address() const { return "http://127.0.0.1:" + std::to_string(port_) + "/"; }
+std::string PreviewServer::address() const {
+  std::string address = "http://127.0.0.1:";
+  address += std::to_string(port_);
+  address += '/';
+  return address;
+}
 
 void PreviewServer::run() { server_->listen_after_bind(); }
 
