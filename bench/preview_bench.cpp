@@ -12,7 +12,7 @@
 namespace stipple {
 namespace {
 
-void BM_PreviewRequest(benchmark::State& state, const char* format) {
+void BM_PreviewRequest(benchmark::State& state, const char* format, const char* relax) {
   PreviewServer server(std::string(STIPPLE_SOURCE_DIR) + "/samples/camera.png");
   const int port = server.bind(0);
   std::thread serving([&server] { server.run(); });
@@ -22,7 +22,7 @@ void BM_PreviewRequest(benchmark::State& state, const char* format) {
   size_t bytes = 0;
   for (auto _ : state) {
     const nlohmann::json request{{"argv", {"stipple", std::string(STIPPLE_SOURCE_DIR) + "/samples/camera.png", "-n",
-                                           std::to_string(state.range(0))}},
+                                           std::to_string(state.range(0)), "--relax", relax}},
                                  {"format", format},
                                  {"id", ++id}};
     const httplib::Result r = client.Post("/api/render", request.dump(), "application/json");
@@ -36,8 +36,9 @@ void BM_PreviewRequest(benchmark::State& state, const char* format) {
   server.stop();
   serving.join();
 }
-BENCHMARK_CAPTURE(BM_PreviewRequest, svg, "svg")->Arg(20'000)->Arg(200'000)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_PreviewRequest, png, "png")->Arg(20'000)->Arg(200'000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PreviewRequest, svg, "svg", "3")->Arg(20'000)->Arg(200'000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PreviewRequest, png, "png", "3")->Arg(20'000)->Arg(200'000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PreviewRequest, png_relax0, "png", "0")->Arg(20'000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace stipple

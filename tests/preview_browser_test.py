@@ -268,11 +268,10 @@ def main():
         driver.find_element("css selector", "input[name=view][value=drawing]").click()
         check_error_messages(driver, stipple, work, args.screenshots)
         Select(driver.find_element("name", "style")).select_by_value("dots")
-        # Fewer changes at 200 000 points: the SVG picture takes the browser tens of seconds.
-        latency = [measure_latency(driver, points, picture, args.latency_runs if points < 10 ** 5 else
-                                   max(3, args.latency_runs // 3))
-                   for points in (20000, 200000) for picture in ("png", "svg")]
-        latency.append(measure_latency(driver, 20000, "svg", args.latency_runs, relax=0))
+        # 200 000 points as an SVG picture took the browser more than 120 s (docs/preview.md): PNG only.
+        latency = [measure_latency(driver, 20000, picture, args.latency_runs) for picture in ("png", "svg")]
+        latency.append(measure_latency(driver, 200000, "png", max(3, args.latency_runs // 3)))
+        latency.append(measure_latency(driver, 20000, "png", args.latency_runs, relax=0))
         if args.latency_out:
             with open(args.latency_out, "w") as f:
                 json.dump(latency, f, indent=1)
