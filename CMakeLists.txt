@@ -133,6 +133,9 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/stipple_tests_include.cmake
   "if(EXISTS [==[${STIPPLE_SUITES_FILE}]==])\n  include([==[${STIPPLE_SUITES_FILE}]==])\n"
   "else()\n  add_test(stipple_tests_NOT_BUILT stipple_tests_NOT_BUILT)\nendif()\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/stipple_tests_include.cmake)
+# docs/cluster.md's recipes run by GNU parallel on localhost (tests/cluster_recipes_test.sh).
+add_test(NAME cluster_recipes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cluster_recipes_test.sh
+  $<TARGET_FILE:stipple> ${CMAKE_CURRENT_SOURCE_DIR})
 
 if(STIPPLE_PYTHON)
   add_subdirectory(python)

@@ -43,6 +43,7 @@ namespace {
 // importance itself, N · I / ∫I, so this area is ∫I / N; where I > 1 it is
 // scaled by 1 / I (densityFactor), so the ink there is full darkness, not more.
 double toneArea(const StyleInput& input) {
+  if (const auto& totals = input.layer.totals) return totals->points ? totals->importanceSum / static_cast<double>(totals->points) : 0;
   const size_t n = input.layer.points.size();
   if (n == 0) return 0;
   if (!input.layer.map) return kPi * 0.25;  // no map: one-pixel dots

@@ -22,7 +22,10 @@
 #include "cli/lights_command.hpp"
 #include "cli/list_command.hpp"
 #include "cli/lut_command.hpp"
+#include "cli/merge_command.hpp"
+#include "cli/stream_options.hpp"
 #include "pipeline/stipple_job.hpp"
+#include "pipeline/streamed_job.hpp"
 #include "render/drawing.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
@@ -61,6 +64,8 @@ struct CommandLine {
   bool recursive = false;
   std::string shard;
   bool skipExisting = false;
+  StreamOptions stream;
+  std::string tile;
 };
 
 const char* kExamples = R"(
@@ -163,6 +168,7 @@ void addOptions(CLI::App& app, CommandLine& c) {
       ->group("Batch");
   app.add_flag("--skip-existing", c.skipExisting, "In batch runs, leave inputs whose output already exists")
       ->group("Batch");
+  addStreamOptions(app, c.stream.bandRows, c.tile, c.stream.planPath);
   app.add_flag("-q,--quiet", c.quiet, "Only errors on stderr");
   app.add_flag("-v,--verbose", c.verbosity, "Report counts and timings per image on stderr");
 }
@@ -248,10 +254,30 @@ void reportJob(const std::string& input, const std::string& output, const Stippl
   std::cerr << "\n";
 }
 
+// One image band by band (--band-rows, --tile: pipeline/streamed_job.hpp).
+int runStreamed(CommandLine& c, StippleJob& job) {
+  if (c.inputs.size() != 1 || fs::is_directory(c.inputs[0]) || !c.shard.empty())
+    throw UserError("--band-rows and --tile take one image (for folders use --shard)");
+  if (c.stream.bandRows <= 0) throw UserError("--tile needs --band-rows R: the tiles are made of whole bands");
+  if (!c.tile.empty()) c.stream.tile = parseTile(c.tile);
+  const std::string output = outputPaths(c, expandInputs(c.inputs, false), false).front();
+  if (c.skipExisting && fs::exists(output)) return 0;
+  refuseOverwritingInputs({output}, {c.inputs[0]});
+  job.samplerThreads = c.threads ? c.threads : defaultThreadCount();
+  const StippleReport r = runStreamedJob(c.inputs[0], output, job, c.stream);
+  if (!c.quiet)
+    for (const std::string& w : r.warnings) std::cerr << "stipple: warning: " << w << '\n';
+  if (!c.quiet && c.verbosity > 0)
+    for (const std::string& note : r.notes) std::cerr << "stipple: " << note << '\n';
+  reportJob(c.inputs[0], output, r, c.quiet ? 0 : c.verbosity);
+  return 0;
+}
+
 int runStipple(CommandLine& c) {
   if (c.inputs.empty()) throw UserError("no input image given (try 'stipple --help')");
   StippleJob job = jobFrom(c);
   job.correction = resolveCorrectionTable(c.table);
+  if (c.stream.bandRows > 0 || !c.tile.empty()) return runStreamed(c, job);
   const bool batch = c.inputs.size() > 1 || fs::is_directory(c.inputs[0]) || !c.shard.empty() ||
                      (!c.output.empty() && (fs::is_directory(c.output) || c.output.back() == '/'));
   std::vector<BatchItem> items = expandInputs(c.inputs, c.recursive);
@@ -317,6 +343,7 @@ int runCommandLine(int argc, char** argv) {
   registerListCommand(app);
   registerCompareCommand(app);
   registerLutCommand(app);
+  registerMergeCommand(app);
   app.footer(kExamples);  // after the subcommands, which would inherit it
   requireFiniteNumbers(app);
   const std::vector<std::string> arguments(argv + 1, argv + argc);  // file names escaped in messages

@@ -87,4 +87,8 @@ LinearImage readLinearImage(const std::string& path, const ReadOptions& options)
   return imageCodec().read(path, options, pixelLimit());
 }
 
+std::unique_ptr<ImageBands> openImageBands(const std::string& path, const ReadOptions& options, int bandRows) {
+  return imageCodec().openBands(path, options, pixelLimit(), bandRows);
+}
+
 }  // namespace stipple

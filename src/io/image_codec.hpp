@@ -5,6 +5,7 @@
 // (image_input.cpp, oiio_codec.cpp) is built into the module stipple_oiio.so, opened on
 // the first image read or written. Targets that link that code themselves (the tests,
 // the benchmarks, the fuzz targets) use it in place, without the module.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,9 @@ class ImageCodec {
   virtual ~ImageCodec() = default;
   // readLinearImage's work (image_input.hpp), with the pixel limit to hold to.
   virtual LinearImage read(const std::string& path, const ReadOptions& options, double pixelLimit) const = 0;
+  // openImageBands's work (image_input.hpp), with the pixel limit a band holds to.
+  virtual std::unique_ptr<ImageBands> openBands(const std::string& path, const ReadOptions& options, double pixelLimit,
+                                                int bandRows) const = 0;
   // Encodes `image` for `path` (format: an OpenImageIO format name, or "" for the one
   // its extension names) into `encoded`. False when the format's writer cannot write
   // to memory: then writeTo writes it to `file` itself. Both throw UserError naming `path`.
@@ -38,6 +42,8 @@ const ImageCodec& imageCodec();
 
 // The OpenImageIO reader itself (image_input.cpp), as the codec calls it.
 LinearImage readLinearImageThroughOiio(const std::string& path, const ReadOptions& options, double pixelLimit);
+std::unique_ptr<ImageBands> openImageBandsThroughOiio(const std::string& path, const ReadOptions& options,
+                                                      double pixelLimit, int bandRows);
 
 }  // namespace stipple
 

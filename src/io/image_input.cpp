@@ -13,6 +13,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <stdexcept>
 
 #include "io/image_codec.hpp"
 #include "io/image_input_exr_guard.hpp"
@@ -390,30 +391,51 @@ void checkPixelCount(const OIIO::ImageSpec& spec, const std::string& path, doubl
                     " x " + std::to_string(spec.tile_depth) + " are not supported");
 }
 
-// The image at `file`, named `path` in every message.
-LinearImage readImageFile(const std::string& file, const std::string& path, const ReadOptions& options,
-                          double pixelLimit) {
+// An opened file, its header read and checked: what every region of it is read with.
+struct OpenedImage {
+  std::unique_ptr<OIIO::ImageInput> in;
+  Layout layout;
+  LinearImage header;  // every field but pixels, region, peak and warnings
+};
+
+// `limitRows`: the pixel limit holds for the whole picture (0), or for bands of this many
+// rows of it (a streamed read).
+OpenedImage openImageFile(const std::string& file, const std::string& path, double pixelLimit, int limitRows = 0) {
   checkExrHeaderSizes(file, path);
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);  // OIIO would premultiply in sRGB-encoded values
-  auto in = OIIO::ImageInput::open(file, &config);
-  if (!in) throw UserError(path + ": not a readable image (" + firstLine(OIIO::geterror()) + ")");
-  const OIIO::ImageSpec& spec = in->spec();
+  OpenedImage opened;
+  opened.in = OIIO::ImageInput::open(file, &config);
+  if (!opened.in) throw UserError(path + ": not a readable image (" + firstLine(OIIO::geterror()) + ")");
+  const OIIO::ImageSpec& spec = opened.in->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) throw UserError(path + ": image has no pixels");
-  checkPixelCount(spec, path, pixelLimit);
-  const Layout layout = layoutOf(spec);
-  LinearImage image;
+  if (limitRows <= 0) {
+    checkPixelCount(spec, path, pixelLimit);
+  } else {  // the band, and the rows of tiles it touches, instead of the picture
+    OIIO::ImageSpec band = spec;
+    band.height = std::min(spec.height, limitRows + std::max(0, spec.tile_height));
+    band.width = std::max(spec.width, spec.height);  // either side may be the displayed width
+    checkPixelCount(band, path, pixelLimit);
+  }
+  opened.layout = layoutOf(spec);
+  LinearImage& image = opened.header;
   image.floatingPoint = isFloatFormat(spec.format);
-  if (image.floatingPoint && layout.inks) throw UserError(path + ": float CMYK is not supported (convert it to RGB)");
+  if (image.floatingPoint && opened.layout.inks) throw UserError(path + ": float CMYK is not supported (convert it to RGB)");
   image.bitsPerSample = static_cast<int>(spec.format.size() * 8);
   image.colorSpace = spec.get_string_attribute("oiio:ColorSpace");
   image.orientation = spec.get_int_attribute("Orientation", 1);
   if (image.orientation < 1 || image.orientation > 8) image.orientation = 1;
   image.displayedSize = displayedSizeOf(spec, image.orientation);
-  image.region = options.region ? options.region(image.displayedSize, image.floatingPoint)
-                                : cv::Rect({0, 0}, image.displayedSize);
-  image.pixels.create(image.region.size(), CV_32FC(outputChannels(layout, options)));
-  StripReader reader(*in, layout, options, image.orientation, image.region, path);
+  return opened;
+}
+
+// The rectangle `region` of the picture as displayed.
+LinearImage readRegion(OpenedImage& opened, const ReadOptions& options, const cv::Rect& region, const std::string& path) {
+  LinearImage image = opened.header;
+  image.region = region;
+  image.pixels.create(image.region.size(), CV_32FC(outputChannels(opened.layout, options)));
+  const OIIO::ImageSpec& spec = opened.in->spec();
+  StripReader reader(*opened.in, opened.layout, options, image.orientation, image.region, path);
   if (image.floatingPoint) {
     image.decoding = "linear";
     reader.readFloat(image.pixels, image.warnings);
@@ -429,7 +451,44 @@ LinearImage readImageFile(const std::string& file, const std::string& path, cons
   return image;
 }
 
+// The image at `file`, named `path` in every message.
+LinearImage readImageFile(const std::string& file, const std::string& path, const ReadOptions& options,
+                          double pixelLimit) {
+  OpenedImage opened = openImageFile(file, path, pixelLimit);
+  const cv::Size shown = opened.header.displayedSize;
+  const cv::Rect region =
+      options.region ? options.region(shown, opened.header.floatingPoint) : cv::Rect({0, 0}, shown);
+  return readRegion(opened, options, region, path);
+}
+
+class OiioBands final : public ImageBands {
+ public:
+  OiioBands(OpenedImage opened, const ReadOptions& options, const std::string& path)
+      : opened_(std::move(opened)), options_(options), path_(path) {}
+  cv::Size size() const override { return opened_.header.displayedSize; }
+  LinearImage rows(int y0, int y1) override {
+    const cv::Size shown = size();
+    if (!(0 <= y0 && y0 < y1 && y1 <= shown.height))
+      throw std::logic_error("ImageBands::rows: rows out of the picture");
+    return readRegion(opened_, options_, {0, y0, shown.width, y1 - y0}, path_);
+  }
+
+ private:
+  OpenedImage opened_;
+  ReadOptions options_;
+  std::string path_;
+};
+
 }  // namespace
+
+std::unique_ptr<ImageBands> openImageBandsThroughOiio(const std::string& path, const ReadOptions& options,
+                                                      double pixelLimit, int bandRows) {
+  if (checkReadable(path))
+    throw UserError(path + ": a streamed run reads the file several times: give a regular file, not a named pipe");
+  if (options.region) throw std::logic_error("openImageBands: a band reader reads whole rows");
+  if (bandRows <= 0) throw std::logic_error("openImageBands: bands of no rows");
+  return std::make_unique<OiioBands>(openImageFile(path, path, pixelLimit, bandRows), options, path);
+}
 
 LinearImage readLinearImageThroughOiio(const std::string& path, const ReadOptions& options, double pixelLimit) {
   if (!checkReadable(path)) return readImageFile(path, path, options, pixelLimit);

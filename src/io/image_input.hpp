@@ -17,6 +17,7 @@
 
 #include <array>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -64,6 +65,21 @@ struct LinearImage {
 // larger than pixelLimit(), or not a readable image. A named pipe is read into memory
 // first (at most 16 bytes a pixel of the limit, waiting at most pipeWaitSeconds()).
 LinearImage readLinearImage(const std::string& path, const ReadOptions& options = {});
+
+// One picture read a band of whole rows at a time, for pictures larger than memory
+// (pipeline/streamed_job.hpp). Each band is decoded as readLinearImage decodes the
+// picture, except that a float file's +Inf becomes the largest finite value of the band.
+class ImageBands {
+ public:
+  virtual ~ImageBands() = default;
+  virtual cv::Size size() const = 0;  // of the picture as displayed
+  // Rows [y0, y1) of the displayed picture, every column (region = those rows).
+  virtual LinearImage rows(int y0, int y1) = 0;
+};
+
+// Opens `path` (a regular file; options.region unset) for bands of at most `bandRows`
+// rows: pixelLimit() holds for a band, not for the picture. Throws UserError naming the file.
+std::unique_ptr<ImageBands> openImageBands(const std::string& path, const ReadOptions& options, int bandRows);
 
 // The sRGB transfer function, decoded (IEC 61966-2-1).
 float srgbToLinear(float encoded);

@@ -105,15 +105,6 @@ void runSteps(const std::vector<FilterStep>& steps, FilterImage& image, const st
   }
 }
 
-// Darkness of one channel of light, in place: 1 - clamp(light, 0, 1), or for
-// Tone::Perceptual 1 - its sRGB encoding.
-cv::Mat darknessOf(cv::Mat light, Tone tone) {
-  clampValues(light, 0, 1);
-  if (tone == Tone::Perceptual) light.forEach<float>([](float& v, const int*) { v = static_cast<float>(linearToSrgb(v)); });
-  cv::subtract(1.0, light, light);
-  return light;
-}
-
 ImportanceMap inkMap(cv::Mat values, const SamplingDomain& domain, const Ink& ink) {
   ImportanceMap map;
   map.values = std::move(values);
@@ -198,6 +189,13 @@ void finish(ImportanceMap& map) {
 }
 
 }  // namespace
+
+cv::Mat darknessOf(cv::Mat light, Tone tone) {
+  clampValues(light, 0, 1);
+  if (tone == Tone::Perceptual) light.forEach<float>([](float& v, const int*) { v = static_cast<float>(linearToSrgb(v)); });
+  cv::subtract(1.0, light, light);
+  return light;
+}
 
 std::vector<Ink> inksOf(ColorMode mode) {
   const Ink cyan{"cyan", {0, 1, 1}}, magenta{"magenta", {1, 0, 1}}, yellow{"yellow", {1, 1, 0}};

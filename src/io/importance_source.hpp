@@ -27,6 +27,10 @@ std::vector<std::string> inkNames(ColorMode mode);
 // value (the pixel values as they are, as StippleGen uses them: 55 % ink there).
 enum class Tone { Linear, Perceptual };
 
+// Darkness of one channel of light, in place: 1 - clamp(light, 0, 1), or for
+// Tone::Perceptual 1 - its sRGB encoding.
+cv::Mat darknessOf(cv::Mat light, Tone tone);
+
 struct ImportanceOptions {
   // Filter specs in the order given, e.g. {"tonemap=reinhard", "gamma=1.8"}.
   // {"none"} turns every default step off: importance = 1 - linear luminance exactly.

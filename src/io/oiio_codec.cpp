@@ -32,6 +32,11 @@ class OiioCodec final : public ImageCodec {
     return readLinearImageThroughOiio(path, options, pixelLimit);
   }
 
+  std::unique_ptr<ImageBands> openBands(const std::string& path, const ReadOptions& options, double pixelLimit,
+                                        int bandRows) const override {
+    return openImageBandsThroughOiio(path, options, pixelLimit, bandRows);
+  }
+
   bool encode(const std::string& path, const std::string& format, const ImageToWrite& image,
               std::vector<unsigned char>& encoded) const override {
     auto out = create(path, format);

@@ -20,6 +20,14 @@ struct Layer {
   const ImportanceMap* map = nullptr;  // for styles that look at image structure
   std::vector<Stipple> points;
   bool relaxed = false;  // moved by the relaxation table: such points overlap less (the tone rule)
+  // Set when `points` are one band of a layer drawn band by band (a streamed run): the
+  // whole layer's sum of importance and point count, which the tone rule's mark area
+  // needs (toneArea) and the band alone cannot give.
+  struct Totals {
+    double importanceSum = 0;
+    size_t points = 0;
+  };
+  std::optional<Totals> totals;
 };
 
 struct Drawing {

@@ -1,0 +1,17 @@
+#pragma once
+#include <CLI/CLI.hpp>
+
+#include <string>
+#include <vector>
+
+namespace stipple {
+
+// `stipple merge TILE... -o OUT`: the outputs of `stipple IMAGE --tile K/N` (all N of
+// them, SVG or CSV) joined into the bytes one streamed run of IMAGE writes.
+void registerMergeCommand(CLI::App& app);
+
+// The merged text of `tiles` (their paths, in order for CSV; SVG tiles are put in
+// order by the tile line each carries). Throws UserError naming the file at fault.
+std::string mergedTiles(const std::vector<std::string>& tiles, bool svg);
+
+}  // namespace stipple

@@ -1,0 +1,376 @@
+#include "pipeline/streamed_job.hpp"
+
+#include <sys/resource.h>
+
+#include <OpenImageIO/strutil.h>
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include "core/max_pyramid.hpp"
+#include "core/sampler.hpp"
+#include "filters/luminance.hpp"
+#include "io/image_input.hpp"
+#include "render/streamed_drawing.hpp"
+#include "util/atomic_file.hpp"
+#include "util/error.hpp"
+#include "util/read_file.hpp"
+
+namespace stipple {
+
+namespace {
+
+// Rows read above and below a band at first, for the table's look at the importance
+// around each point (two tile scales): more are read when a point needs them.
+constexpr int kFirstHaloRows = 64;
+
+// Candidates of -n ranked as the in-memory run ranks them (correction_table.cpp's RatioKey).
+struct RankKey {
+  double ratio;
+  uint64_t value;
+  bool operator<(const RankKey& o) const { return ratio < o.ratio || (ratio == o.ratio && value < o.value); }
+};
+RankKey rankOf(const Sample& s) { return {static_cast<double>(s.value) / s.importance, s.value}; }
+
+// One band's importance: rows [top, bottom) of the picture, the band itself rows [y0, y1).
+struct BandMap {
+  cv::Mat values;
+  int top = 0, y0 = 0, y1 = 0;
+  int width() const { return values.cols; }
+  ImportanceView core() const {
+    return {values.ptr<float>(y0 - top), values.cols, y1 - y0, static_cast<std::ptrdiff_t>(values.step1())};
+  }
+  // The picture's frame, `height` rows, of which only [top, bottom) may be looked at:
+  // the table's probes in image coordinates, with the image's edges where it has them.
+  ImportanceView inImageFrame(int height) const {
+    const auto stride = static_cast<std::ptrdiff_t>(values.step1());
+    return {values.ptr<float>(0) - static_cast<std::ptrdiff_t>(top) * stride, values.cols, height, stride};
+  }
+  SamplingDomain domain(int height) const {
+    return {static_cast<double>(std::max(values.cols, height)), {0, static_cast<double>(y0)}};
+  }
+};
+
+class BandSource {
+ public:
+  BandSource(const std::string& input, const StippleJob& job, int bandRows, std::vector<std::string>& warnings)
+      : input_(input), tone_(job.importance.tone), warnings_(warnings) {
+    ReadOptions options;
+    options.transfer = job.importance.transfer;
+    options.luminanceWeights = kRec709Weights;
+    defaultsOff_ = job.importance.filters == std::vector<std::string>{"none"};
+    bands_ = openImageBands(input, options, bandRows + 2 * kFirstHaloRows);
+  }
+  int width() const { return bands_->size().width; }
+  int height() const { return bands_->size().height; }
+
+  BandMap read(int y0, int y1, int halo) {
+    BandMap band;
+    band.y0 = y0, band.y1 = y1;
+    band.top = std::max(0, y0 - halo);
+    LinearImage light = bands_->rows(band.top, std::min(height(), y1 + halo));
+    for (const std::string& w : light.warnings)
+      if (std::find(warnings_.begin(), warnings_.end(), w) == warnings_.end()) warnings_.push_back(w);
+    if (light.floatingPoint && light.peak > 1 && !defaultsOff_)
+      throw UserError(input_ + ": high dynamic range (values up to " + shortNumber(static_cast<float>(light.peak)) +
+                      "): a streamed run cannot tone map the whole picture; give --filter none or tone map it first");
+    band.values = darknessOf(light.pixels, tone_);
+    return band;
+  }
+
+ private:
+  std::string input_;
+  Tone tone_;
+  bool defaultsOff_ = false;
+  std::vector<std::string>& warnings_;
+  std::unique_ptr<ImageBands> bands_;
+};
+
+int bandCount(int height, int bandRows) { return (height + bandRows - 1) / bandRows; }
+
+std::pair<int, int> rowsOf(int band, int bandRows, int height) {
+  return {band * bandRows, std::min(height, (band + 1) * bandRows)};
+}
+
+// Σ I as MaxPyramid sums it (row by row, rows added in order), carried across bands.
+void addRows(const ImportanceView& view, double& sum) {
+  for (int y = 0; y < view.height; ++y) {
+    double row = 0;
+    for (int x = 0; x < view.width; ++x) row += view.at(x, y);
+    sum += row;
+  }
+}
+
+std::string requestOf(const StippleJob& job) {
+  const std::string tone = job.importance.tone == Tone::Perceptual ? " tone=perceptual" : "";
+  if (job.magnitude) return OIIO::Strutil::fmt::format("m={:.17g}{}", *job.magnitude, tone);
+  return "n=" + std::to_string(job.points.value_or(kDefaultPoints)) + tone;
+}
+
+// -m: one look at every band, for the count and the integral.
+void planMagnitude(BandSource& source, const StippleJob& job, unsigned threads, StreamPlan& plan) {
+  plan.magnitude = *job.magnitude;
+  for (int b = 0; b < bandCount(plan.height, plan.bandRows); ++b) {
+    const auto [y0, y1] = rowsOf(b, plan.bandRows, plan.height);
+    const BandMap band = source.read(y0, y1, 0);
+    const MaxPyramid pyramid(band.core());
+    addRows(band.core(), plan.integral);
+    plan.points += sampleByMagnitude(pyramid, plan.magnitude, band.domain(plan.height), threads).samples.size();
+    if (plan.points > kMaxPoints)
+      throw UserError(OIIO::Strutil::fmt::format("-m {:g} gives more than the limit of {} points: lower -m",
+                                                 plan.magnitude, kMaxPoints));
+  }
+}
+
+// -n: the integral, then the candidates' ranks at a magnitude that gives more than N,
+// as sampleCount and sampleCountCorrected choose it: the N smallest (ratio, value) are kept.
+void planCount(BandSource& source, const StippleJob& job, unsigned threads, StreamPlan& plan) {
+  const size_t count = job.points.value_or(kDefaultPoints);
+  const int bands = bandCount(plan.height, plan.bandRows);
+  for (int b = 0; b < bands; ++b) {
+    const auto [y0, y1] = rowsOf(b, plan.bandRows, plan.height);
+    addRows(source.read(y0, y1, 0).core(), plan.integral);
+  }
+  if (count == 0 || !(plan.integral > 0)) return;
+  const SamplingDomain whole = SamplingDomain::forImage(plan.width, plan.height);
+  const double margin = 1.03 + 4 / std::sqrt(static_cast<double>(count));
+  double magnitude = magnitudeForCount(plan.integral, static_cast<double>(count), whole) * margin;
+  std::vector<RankKey> keys;
+  for (int pass = 0;; ++pass) {
+    keys.clear();
+    bool exhausted = pass >= 63;
+    for (int b = 0; b < bands; ++b) {
+      const auto [y0, y1] = rowsOf(b, plan.bandRows, plan.height);
+      const BandMap band = source.read(y0, y1, 0);
+      const SampleSet set = sampleByMagnitude(MaxPyramid(band.core()), magnitude, band.domain(plan.height), threads);
+      exhausted = exhausted || set.stats.depthLimitReached;
+      for (const Sample& s : set.samples) keys.push_back(rankOf(s));
+    }
+    if (keys.size() > count || exhausted) break;
+    const double have = static_cast<double>(std::max<size_t>(keys.size(), 1));
+    magnitude *= std::clamp(1.2 * static_cast<double>(count + 1) / have, 1.5, 1e6);
+  }
+  plan.magnitude = magnitude;
+  plan.points = std::min(count, keys.size());
+  if (keys.size() <= count) return;
+  const auto nth = keys.begin() + static_cast<std::ptrdiff_t>(count);
+  std::nth_element(keys.begin(), nth, keys.end());
+  plan.cut = true;
+  plan.cutRatio = nth->ratio;
+  plan.cutValue = nth->value;
+}
+
+// The rows the table looks at around the band's points (two tile scales each), or 0
+// when the rows read cover them.
+int haloShortfall(const std::vector<Sample>& samples, double magnitude, double rootScale, const BandMap& band,
+                  int height) {
+  const int bottom = band.top + band.values.rows;
+  double need = 0;
+  for (const Sample& s : samples) {
+    const double reach = 2 * localFrame(s, magnitude, rootScale).scale + 2;
+    if (band.top > 0) need = std::max(need, band.top - (s.position.y - reach));
+    if (bottom < height) need = std::max(need, s.position.y + reach - bottom);
+  }
+  return need > 0 ? static_cast<int>(std::ceil(need)) : 0;
+}
+
+// The band's points as the in-memory run places them: sampled in image coordinates,
+// the -n rank cut, then the table (with its look at the importance around each point).
+std::vector<Sample> placeBand(BandSource& source, int y0, int y1, const StippleJob& job, unsigned threads,
+                              const StreamPlan& plan, StippleReport& report) {
+  for (int halo = job.correction ? kFirstHaloRows : 0;;) {
+    const BandMap band = source.read(y0, y1, halo);
+    const MaxPyramid pyramid(band.core());
+    SampleSet set = sampleByMagnitude(pyramid, plan.magnitude, band.domain(plan.height), threads);
+    size_t kept = 0;
+    const RankKey cut{plan.cutRatio, plan.cutValue};
+    for (Sample s : set.samples) {
+      if (plan.cut && !(rankOf(s) < cut)) continue;
+      s.position.y += y0;  // exact: the sampler subtracted it
+      set.samples[kept++] = s;
+    }
+    set.samples.resize(kept);
+    if (plan.cut) set.magnitude = plan.cutRatio;
+    if (!job.correction) return std::move(set.samples);
+    if (const int more = haloShortfall(set.samples, set.magnitude, set.rootScale, band, plan.height)) {
+      halo += more;
+      continue;
+    }
+    const ImportanceView frame = band.inImageFrame(plan.height);
+    CorrectedSet corrected = correctEvery(std::move(set), *job.correction, plan.width, plan.height, &frame);
+    report.dropped += corrected.dropped;
+    return std::move(corrected.samples);
+  }
+}
+
+void checkStreamable(const StippleJob& job, const StreamOptions& stream) {
+  if (stream.bandRows <= 0) throw UserError("--band-rows must be at least 1");
+  if (job.importance.colorMode != ColorMode::Luminance)
+    throw UserError("a streamed run (--band-rows) draws one ink: leave --color at luminance");
+  if (!job.importance.filters.empty() && job.importance.filters != std::vector<std::string>{"none"})
+    throw UserError("a streamed run (--band-rows) takes the plain darkness of each band: no --filter, --gamma or "
+                    "--invert (filters such as blur need the rows around a band)");
+  if (job.relaxIterations != 0)
+    throw UserError("a streamed run (--band-rows) does not relax across bands yet: give --relax 0 "
+                    "(the relaxation table still moves the points)");
+  if (!job.saveImportancePath.empty()) throw UserError("--save-importance needs the whole map: not with --band-rows");
+  if (job.output.style != "dots") throw UserError("a streamed run (--band-rows) draws --style dots only");
+  for (const std::string& option : job.output.styleOptions)
+    if (option.rfind("calibrate=", 0) == 0 || option.rfind("modulate=", 0) == 0)
+      throw UserError("--style-opt " + option + " needs every mark of the drawing: not with --band-rows");
+}
+
+StreamPlan planFor(BandSource& source, const StippleJob& job, const StreamOptions& stream) {
+  StreamPlan plan;
+  plan.width = source.width();
+  plan.height = source.height();
+  plan.bandRows = stream.bandRows;
+  plan.request = requestOf(job);
+  if (!stream.planPath.empty() && std::filesystem::exists(stream.planPath)) {
+    const StreamPlan read = parseStreamPlan(readSmallFile(stream.planPath, "stream plan"), stream.planPath);
+    if (read.width != plan.width || read.height != plan.height || read.bandRows != plan.bandRows ||
+        read.request != plan.request)
+      throw UserError(stream.planPath + ": a plan for another image or request (" + std::to_string(read.width) + " x " +
+                      std::to_string(read.height) + ", " + std::to_string(read.bandRows) + " rows a band, " +
+                      read.request + "): remove it to compute a new one");
+    return read;
+  }
+  if (job.magnitude)
+    planMagnitude(source, job, job.samplerThreads, plan);
+  else
+    planCount(source, job, job.samplerThreads, plan);
+  if (!stream.planPath.empty()) writeFileAtomically(stream.planPath, formatStreamPlan(plan));
+  return plan;
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+TileChoice parseTile(const std::string& text) {
+  const auto whole = [](std::string_view t, int& value) {
+    const auto [end, error] = std::from_chars(t.data(), t.data() + t.size(), value);
+    return !t.empty() && error == std::errc() && end == t.data() + t.size();
+  };
+  const size_t slash = text.find('/');
+  TileChoice tile;
+  if (slash == std::string::npos || !whole(std::string_view(text).substr(0, slash), tile.index) ||
+      !whole(std::string_view(text).substr(slash + 1), tile.count) || tile.count < 1 || tile.index < 1 ||
+      tile.index > tile.count || tile.count > 1000000)
+    throw UserError("bad --tile '" + text + "': want K/N with 1 <= K <= N, e.g. 3/8");
+  return tile;
+}
+
+std::pair<int, int> tileBands(int bands, TileChoice tile) {
+  const auto edge = [&](int k) { return static_cast<int>(static_cast<long long>(bands) * k / tile.count); };
+  return {edge(tile.index - 1), edge(tile.index)};
+}
+
+std::string formatStreamPlan(const StreamPlan& p) {
+  return OIIO::Strutil::fmt::format(
+      "stipple stream plan 1\nwidth {}\nheight {}\nband_rows {}\nrequest {}\nintegral {:.17g}\nmagnitude {:.17g}\n"
+      "cut {}\ncut_ratio {:.17g}\ncut_value {}\npoints {}\n",
+      p.width, p.height, p.bandRows, p.request, p.integral, p.magnitude, p.cut ? 1 : 0, p.cutRatio, p.cutValue,
+      p.points);
+}
+
+StreamPlan parseStreamPlan(const std::string& text, const std::string& path) {
+  std::istringstream in(text);
+  std::string line;
+  if (!std::getline(in, line) || line != "stipple stream plan 1") throw UserError(path + ": not a stipple stream plan");
+  std::map<std::string, std::string> fields;
+  while (std::getline(in, line)) {
+    const size_t space = line.find(' ');
+    if (space == std::string::npos) throw UserError(path + ": bad line '" + line + "'");
+    fields[line.substr(0, space)] = line.substr(space + 1);
+  }
+  const auto field = [&](const char* name) {
+    const auto it = fields.find(name);
+    if (it == fields.end()) throw UserError(path + ": no " + name + " line");
+    return it->second;
+  };
+  const auto number = [&](const char* name) {
+    const std::string t = field(name);
+    double v = 0;
+    const auto [end, error] = std::from_chars(t.data(), t.data() + t.size(), v);
+    if (error != std::errc() || end != t.data() + t.size() || !std::isfinite(v) || v < 0)
+      throw UserError(path + ": bad " + name + " '" + t + "'");
+    return v;
+  };
+  const auto integer = [&](const char* name) {
+    const std::string t = field(name);
+    uint64_t v = 0;
+    const auto [end, error] = std::from_chars(t.data(), t.data() + t.size(), v);
+    if (error != std::errc() || end != t.data() + t.size()) throw UserError(path + ": bad " + name + " '" + t + "'");
+    return v;
+  };
+  StreamPlan p;
+  const uint64_t width = integer("width"), height = integer("height"), rows = integer("band_rows");
+  if (width < 1 || height < 1 || rows < 1 || width > 1u << 30 || height > 1u << 30 || rows > 1u << 30)
+    throw UserError(path + ": bad size");
+  p.width = static_cast<int>(width), p.height = static_cast<int>(height), p.bandRows = static_cast<int>(rows);
+  p.request = field("request");
+  p.integral = number("integral");
+  p.magnitude = number("magnitude");
+  p.cut = integer("cut") != 0;
+  p.cutRatio = number("cut_ratio");
+  p.cutValue = integer("cut_value");
+  p.points = integer("points");
+  return p;
+}
+
+StippleReport runStreamedJob(const std::string& input, const std::string& output, const StippleJob& job,
+                             const StreamOptions& stream) {
+  checkStreamable(job, stream);
+  checkOutput(output, job.output);
+  checkStyle(job.output);
+  StippleReport report;
+  auto start = std::chrono::steady_clock::now();
+  BandSource source(input, job, stream.bandRows, report.warnings);
+  const StreamPlan plan = planFor(source, job, stream);
+  report.loadSeconds = secondsSince(start);
+  report.magnitude = plan.cut ? plan.cutRatio : plan.magnitude;
+  report.countKept = !job.magnitude;
+
+  start = std::chrono::steady_clock::now();
+  OutputGroup outputs;
+  const std::string note = stream.tile.count > 1 ? OIIO::Strutil::fmt::format("<!-- stipple tile {}/{} -->",
+                                                                               stream.tile.index, stream.tile.count)
+                                                 : "";
+  StreamedDrawing drawing(output, job.output, plan.width, plan.height, job.invert, note);
+  const auto [first, last] = tileBands(bandCount(plan.height, plan.bandRows), stream.tile);
+  for (int b = first; b < last; ++b) {
+    const auto [y0, y1] = rowsOf(b, plan.bandRows, plan.height);
+    const std::vector<Sample> samples = placeBand(source, y0, y1, job, job.samplerThreads, plan, report);
+    Layer layer;
+    layer.relaxed = job.correction != nullptr;
+    layer.totals = Layer::Totals{plan.integral, plan.points};
+    layer.points.reserve(samples.size());
+    for (const Sample& s : samples) layer.points.push_back({s.position, s.importance});
+    drawing.addBand(layer);
+    report.points += samples.size();
+  }
+  drawing.finish();
+  outputs.commitAll();
+  report.sampleSeconds = secondsSince(start);
+  if (report.points == 0 && plan.points == 0 && !(job.points == size_t{0}))
+    report.warnings.push_back(input + ": importance is zero everywhere: no points");
+  rusage usage{};
+  if (getrusage(RUSAGE_SELF, &usage) == 0) report.loadPeakMegabytes = usage.ru_maxrss / 1024.0;
+  report.notes.push_back(OIIO::Strutil::fmt::format(
+      "streamed {} x {} in bands of {} rows (bands {}..{} of {}): {} points; peak memory {:.0f} MB", plan.width,
+      plan.height, plan.bandRows, first + 1, last, bandCount(plan.height, plan.bandRows), report.points,
+      report.loadPeakMegabytes));
+  return report;
+}
+
+}  // namespace stipple

@@ -1,0 +1,256 @@
+// Streamed runs (--band-rows, --tile, stipple merge): the same points as the in-memory
+// run, tiles that merge into the single run's bytes, memory bounded by the band.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+
+#include "io/image_input.hpp"
+#include "pipeline/streamed_job.hpp"
+#include "test_support.hpp"
+#include "util/error.hpp"
+
+namespace stipple {
+namespace {
+
+using testing::readFile;
+using testing::runStipple;
+using testing::samplePath;
+using testing::TempDir;
+
+struct CsvPoint {
+  std::string x, y;  // as printed: compared exactly
+  double radius;
+  bool operator<(const CsvPoint& o) const { return std::tie(x, y) < std::tie(o.x, o.y); }
+};
+
+std::vector<CsvPoint> sortedPoints(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::vector<CsvPoint> points;
+  while (std::getline(in, line)) {
+    const size_t a = line.find(','), b = line.find(',', a + 1);
+    points.push_back({line.substr(0, a), line.substr(a + 1, b - a - 1), std::stod(line.substr(b + 1))});
+  }
+  std::sort(points.begin(), points.end());
+  return points;
+}
+
+// The streamed run and the in-memory run of the same request: every point at the same
+// printed position; radii from the same tone rule (∫I summed in another order: 1e-4).
+void expectSamePoints(const std::string& request) {
+  TempDir dir;
+  const std::string image = testing::quoted(samplePath("camera.png"));
+  ASSERT_EQ(runStipple(image + " " + request + " --relax 0 -o " + testing::quoted(dir / "memory.csv")).exitCode, 0);
+  const auto r = runStipple(image + " " + request + " --relax 0 --band-rows 37 -o " + testing::quoted(dir / "streamed.csv"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto memory = sortedPoints(readFile(dir / "memory.csv"));
+  const auto streamed = sortedPoints(readFile(dir / "streamed.csv"));
+  ASSERT_GT(memory.size(), 1000u);
+  ASSERT_EQ(streamed.size(), memory.size()) << request;
+  size_t differ = 0;
+  for (size_t i = 0; i < memory.size(); ++i) {
+    differ += streamed[i].x != memory[i].x || streamed[i].y != memory[i].y;
+    EXPECT_NEAR(streamed[i].radius, memory[i].radius, 1e-4);
+  }
+  EXPECT_EQ(differ, 0u) << request;
+}
+
+TEST(StreamedJob, MagnitudeWithTheTableEqualsTheInMemoryRun) { expectSamePoints("-m 1.2e5"); }
+TEST(StreamedJob, CountWithTheTableEqualsTheInMemoryRun) { expectSamePoints("-n 6000"); }
+TEST(StreamedJob, RawCountEqualsTheInMemoryRun) { expectSamePoints("-n 6000 --no-lut"); }
+
+TEST(StreamedJob, OutputDoesNotDependOnThreads) {
+  TempDir dir;
+  const std::string run = testing::quoted(samplePath("camera.png")) + " -n 5000 --relax 0 --band-rows 50 ";
+  ASSERT_EQ(runStipple(run + "-j 1 -o " + testing::quoted(dir / "a.svg")).exitCode, 0);
+  ASSERT_EQ(runStipple(run + "-j 3 -o " + testing::quoted(dir / "b.svg")).exitCode, 0);
+  EXPECT_EQ(readFile(dir / "a.svg"), readFile(dir / "b.svg"));
+}
+
+// The tiles, merged, are the single streamed run byte for byte, in SVG (tiles given in
+// any order) and CSV (tiles in order); with a shared plan file or each computing its own.
+TEST(StreamedJob, MergedTilesEqualTheSingleRunByteForByte) {
+  TempDir dir;
+  const std::string run = testing::quoted(samplePath("camera.png")) + " -n 7000 --relax 0 --band-rows 40 ";
+  for (const std::string ext : {"svg", "csv"}) {
+    ASSERT_EQ(runStipple(run + "-o " + testing::quoted(dir / ("single." + ext))).exitCode, 0);
+    std::vector<std::string> tiles;
+    for (int k = 1; k <= 4; ++k) {
+      tiles.push_back(dir / ("tile" + std::to_string(k) + "." + ext));
+      const std::string plan = k % 2 ? "--stream-plan " + testing::quoted(dir / "plan.txt") + " " : "";
+      const auto r = runStipple(run + plan + "--tile " + std::to_string(k) + "/4 -o " + testing::quoted(tiles.back()));
+      ASSERT_EQ(r.exitCode, 0) << r.err;
+    }
+    std::string args;
+    const std::vector<int> order = ext == "svg" ? std::vector{3, 1, 0, 2} : std::vector{0, 1, 2, 3};
+    for (int i : order) args += testing::quoted(tiles[static_cast<size_t>(i)]) + " ";
+    const auto merged = runStipple("merge " + args + "-o " + testing::quoted(dir / ("merged." + ext)));
+    ASSERT_EQ(merged.exitCode, 0) << merged.err;
+    const std::string single = readFile(dir / ("single." + ext));
+    EXPECT_GT(testing::lineCount(single), 7000);
+    EXPECT_EQ(readFile(dir / ("merged." + ext)), single) << ext;
+    EXPECT_NE(readFile(tiles[0]), single);
+  }
+  // A missing SVG tile is named, and nothing is written.
+  const auto r = runStipple("merge " + testing::quoted(dir / "tile1.svg") + " " + testing::quoted(dir / "tile3.svg") + " -o " +
+                            testing::quoted(dir / "partial.svg"));
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.err.find("tile 2/4 is missing"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "partial.svg"));
+}
+
+TEST(StreamedJob, APlanForAnotherRequestIsRefused) {
+  TempDir dir;
+  const std::string run = testing::quoted(samplePath("camera.png")) + " --relax 0 --band-rows 64 --stream-plan " +
+                          testing::quoted(dir / "plan.txt");
+  ASSERT_EQ(runStipple(run + " -n 3000 -o " + testing::quoted(dir / "a.csv")).exitCode, 0);
+  const auto r = runStipple(run + " -n 4000 -o " + testing::quoted(dir / "b.csv"));
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.err.find("plan for another image or request"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "b.csv"));
+}
+
+TEST(StreamedJob, RefusesWhatItCannotStreamInOneLine) {
+  TempDir dir;
+  const std::string image = testing::quoted(samplePath("camera.png")) + " --band-rows 64 ";
+  for (const auto& [args, says] : std::vector<std::pair<std::string, std::string>>{
+           {"-o " + testing::quoted(dir / "a.svg"), "--relax 0"},
+           {"--relax 0 -o " + testing::quoted(dir / "a.pdf"), "writes .svg or .csv"},
+           {"--relax 0 --filter blur=2 -o " + testing::quoted(dir / "a.svg"), "no --filter"},
+           {"--relax 0 --color cmyk -o " + testing::quoted(dir / "a.svg"), "one ink"},
+           {"--relax 0 --tile 3/2 -o " + testing::quoted(dir / "a.svg"), "bad --tile '3/2'"}}) {
+    const auto r = runStipple(image + args);
+    EXPECT_NE(r.exitCode, 0) << args;
+    EXPECT_NE(r.err.find(says), std::string::npos) << args << ": " << r.err;
+    EXPECT_EQ(testing::lineCount(r.err), 1) << r.err;
+  }
+  EXPECT_TRUE(dir.files().empty());
+}
+
+// A grey gradient with circles, `w` x `h`, 8-bit, written as a tiled TIFF a row of
+// tiles at a time: the test never holds the picture either.
+void writeLargeTiff(const std::string& path, int w, int h) {
+  constexpr int kTile = 256;
+  auto out = OIIO::ImageOutput::create(path);
+  ASSERT_TRUE(out);
+  OIIO::ImageSpec spec(w, h, 1, OIIO::TypeDesc::UINT8);
+  spec.tile_width = spec.tile_height = kTile;
+  spec.attribute("compression", "zip");
+  ASSERT_TRUE(out->open(path, spec)) << out->geterror();
+  std::vector<unsigned char> rows(static_cast<size_t>(w) * kTile);
+  for (int y0 = 0; y0 < h; y0 += kTile) {
+    const int y1 = std::min(h, y0 + kTile);
+    for (int y = y0; y < y1; ++y)
+      for (int x = 0; x < w; ++x) {
+        const double ring = 0.5 + 0.5 * std::cos(std::hypot(x - w / 2.0, y - h / 2.0) / 300.0);
+        rows[static_cast<size_t>(y - y0) * w + x] = static_cast<unsigned char>(40 + 200 * ring * x / w);
+      }
+    ASSERT_TRUE(out->write_tiles(0, w, y0, y1, 0, 1, OIIO::TypeDesc::UINT8, rows.data())) << out->geterror();
+  }
+  ASSERT_TRUE(out->close()) << out->geterror();
+}
+
+// 12000 x 9000 (108 megapixels): the in-memory run's float map alone is 432 MB. Under an
+// address-space limit (ulimit -v) of 750 MB, of which the process takes about 550 MB
+// before it reads a pixel (the image module's ~200 libraries mapped, OpenImageIO's
+// threads: a 512 x 512 run needs 600 MB, measured), the in-memory run fails and the
+// streamed run succeeds, with every point asked for.
+TEST(StreamedJob, StipplesAnImageLargerThanTheMemoryItIsAllowed) {
+  TempDir dir;
+  const std::string image = dir / "large.tif";
+  writeLargeTiff(image, 12000, 9000);
+  const std::string limit = "ulimit -v 750000; ";
+  const std::string run = testing::quoted(image) + " -n 200000 --relax 0 -j 1 -o ";
+  const auto memory = testing::runCommand(limit + testing::quoted(STIPPLE_EXE) + " " + run + testing::quoted(dir / "memory.csv"));
+  EXPECT_NE(memory.exitCode, 0) << "the limit does not bind: the in-memory run succeeded";
+  const auto streamed = testing::runCommand(limit + testing::quoted(STIPPLE_EXE) + " " + run + testing::quoted(dir / "streamed.csv") +
+                                            " --band-rows 512 -v");
+  ASSERT_EQ(streamed.exitCode, 0) << streamed.err;
+  EXPECT_EQ(testing::lineCount(readFile(dir / "streamed.csv")), 200001);
+  std::cerr << streamed.err;
+}
+
+// Not a test: scripts/bench-streamed.sh's way to write its 40000 x 30000 image
+// (STIPPLE_BENCH_IMAGE=path, STIPPLE_BENCH_SIZE=WxH) without holding it.
+TEST(StreamedJob, DISABLED_WriteBenchImage) {
+  const char* path = std::getenv("STIPPLE_BENCH_IMAGE");
+  const char* size = std::getenv("STIPPLE_BENCH_SIZE");
+  ASSERT_TRUE(path && size) << "set STIPPLE_BENCH_IMAGE and STIPPLE_BENCH_SIZE=WxH";
+  int w = 0, h = 0;
+  ASSERT_EQ(std::sscanf(size, "%dx%d", &w, &h), 2);
+  writeLargeTiff(path, w, h);
+}
+
+// The band reader gives exactly the rows the whole read gives: a tiled TIFF (bands not
+// on tile rows) and a scanline file shown turned (EXIF orientation 6: a band of rows
+// is a band of the file's columns).
+TEST(ImageBands, RowsEqualTheWholeReadsRows) {
+  TempDir dir;
+  const std::string tiled = dir / "tiled.tif";
+  writeLargeTiff(tiled, 700, 530);
+  const std::string turned = dir / "turned.tif";
+  {
+    std::vector<float> pixels(300 * 200 * 3);
+    for (size_t i = 0; i < pixels.size(); ++i) pixels[i] = static_cast<float>((i * 7919) % 251) / 250.0f;
+    auto out = OIIO::ImageOutput::create(turned);
+    OIIO::ImageSpec spec(300, 200, 3, OIIO::TypeDesc::UINT16);
+    spec.attribute("Orientation", 6);
+    ASSERT_TRUE(out->open(turned, spec) && out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) && out->close());
+  }
+  for (const std::string& path : {tiled, turned}) {
+    ReadOptions options;
+    options.luminanceWeights = std::array<float, 3>{0.2126f, 0.7152f, 0.0722f};
+    const LinearImage whole = readLinearImage(path, options);
+    const auto bands = openImageBands(path, options, 97);
+    ASSERT_EQ(bands->size(), whole.displayedSize);
+    for (int y0 = 0; y0 < whole.displayedSize.height; y0 += 97) {
+      const int y1 = std::min(whole.displayedSize.height, y0 + 97);
+      const LinearImage band = bands->rows(y0, y1);
+      ASSERT_EQ(band.pixels.size(), cv::Size(whole.displayedSize.width, y1 - y0));
+      EXPECT_EQ(cv::norm(band.pixels, whole.pixels.rowRange(y0, y1), cv::NORM_INF), 0) << path << " rows " << y0;
+    }
+  }
+  setPixelLimit(250000);  // a band of 97 rows and the row of tiles it touches fit (700 x 353); the picture does not
+  EXPECT_THROW(readLinearImage(tiled), UserError);
+  EXPECT_NO_THROW(openImageBands(tiled, {}, 97)->rows(0, 97));
+  EXPECT_THROW(openImageBands(tiled, {}, 400), UserError);
+  setPixelLimit(kDefaultPixelLimit);
+}
+
+TEST(StreamedJob, TilesCoverEveryBandOnce) {
+  for (int bands : {1, 7, 100})
+    for (int n : {1, 3, 8}) {
+      int next = 0;
+      for (int k = 1; k <= n; ++k) {
+        const auto [first, last] = tileBands(bands, {k, n});
+        EXPECT_EQ(first, next);
+        EXPECT_LE(first, last);
+        next = last;
+      }
+      EXPECT_EQ(next, bands);
+    }
+  EXPECT_THROW(parseTile("0/3"), UserError);
+  EXPECT_THROW(parseTile("2/x"), UserError);
+  EXPECT_EQ(parseTile("2/3").index, 2);
+}
+
+TEST(StreamedJob, PlanRoundTripsExactly) {
+  StreamPlan p;
+  p.width = 40000, p.height = 30000, p.bandRows = 512, p.request = "n=1000000";
+  p.integral = 1.0 / 3 * 1e9, p.magnitude = 1e300 / 7, p.cut = true, p.cutRatio = 2.0 / 3, p.cutValue = 1234567890123;
+  p.points = 1000000;
+  const StreamPlan q = parseStreamPlan(formatStreamPlan(p), "plan");
+  EXPECT_EQ(formatStreamPlan(q), formatStreamPlan(p));
+  EXPECT_EQ(q.integral, p.integral);
+  EXPECT_EQ(q.cutRatio, p.cutRatio);
+  EXPECT_THROW(parseStreamPlan("stipple stream plan 1\nwidth 3\n", "plan"), UserError);
+}
+
+}  // namespace
+}  // namespace stipple
