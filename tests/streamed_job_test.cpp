@@ -157,9 +157,9 @@ void writeLargeTiff(const std::string& path, int w, int h) {
 }
 
 // 12000 x 9000 (108 megapixels): the in-memory run's float map alone is 432 MB. Under an
-// address-space limit (ulimit -v) of 750 MB, of which the process takes about 550 MB
+// address-space limit (ulimit -v) of 750 MB, of which the process takes 500 to 600 MB
 // before it reads a pixel (the image module's ~200 libraries mapped, OpenImageIO's
-// threads: a 512 x 512 run needs 600 MB, measured), the in-memory run fails and the
+// threads: a streamed 512 x 512 run fails at 500 MB, passes at 600), the in-memory run fails and the
 // streamed run succeeds, with every point asked for.
 TEST(StreamedJob, StipplesAnImageLargerThanTheMemoryItIsAllowed) {
   TempDir dir;
