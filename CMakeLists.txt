@@ -44,6 +44,8 @@ pkg_check_modules(LCMS2 REQUIRED IMPORTED_TARGET lcms2)  # CIEDE2000 colour diff
 pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)  # is the glyph style's font installed?
 find_package(Threads REQUIRED)
 find_package(pugixml REQUIRED)
+find_package(PNG REQUIRED)   # PNG and JPEG read without the OpenImageIO module (io/direct_readers.hpp)
+find_package(JPEG REQUIRED)
 
 # The core: tiling, F-codes, sampler, lookup table, point sets, metrics. No I/O libraries.
 file(GLOB STIPPLE_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
@@ -65,7 +67,7 @@ add_library(stipple_adapters STATIC ${STIPPLE_ADAPTER_SOURCES})
 target_include_directories(stipple_adapters PUBLIC src ${CMAKE_CURRENT_SOURCE_DIR})
 # OpenImageIO's headers only (its bundled fmt is header-only); its libraries are the module's.
 target_link_libraries(stipple_adapters PUBLIC stipple_core ${OpenCV_LIBS} ${CMAKE_DL_LIBS}
-  PkgConfig::CAIRO PkgConfig::LCMS2 PkgConfig::FONTCONFIG CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads pugixml::pugixml)
+  PkgConfig::CAIRO PkgConfig::LCMS2 PkgConfig::FONTCONFIG CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads pugixml::pugixml PNG::PNG JPEG::JPEG)
 target_include_directories(stipple_adapters SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS}
   $<TARGET_PROPERTY:OpenImageIO::OpenImageIO,INTERFACE_INCLUDE_DIRECTORIES>)
 
@@ -86,7 +88,7 @@ target_link_libraries(stipple_oiio_objects PUBLIC OpenImageIO::OpenImageIO openc
 
 # stipple_oiio.so, beside the binary (and installed in STIPPLE_MODULE_DIR). It carries its
 # own copy of the few helpers the reader shares with the binary.
-add_library(stipple_oiio MODULE src/io/linear_light.cpp src/util/error.cpp src/util/memory_file.cpp src/util/read_file.cpp)
+add_library(stipple_oiio MODULE src/io/linear_light.cpp src/io/sample_decoding.cpp src/util/error.cpp src/util/memory_file.cpp src/util/read_file.cpp)
 target_link_libraries(stipple_oiio PRIVATE stipple_oiio_objects)
 if(NOT STIPPLE_SANITIZE AND NOT STIPPLE_FUZZ)  # clang's static sanitizer runtime is the binary's
   target_link_options(stipple_oiio PRIVATE LINKER:--no-undefined)
@@ -115,13 +117,14 @@ find_package(GTest REQUIRED)
 find_package(ZLIB REQUIRED)  # the palette PNG test writes its chunks itself
 file(GLOB STIPPLE_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
 add_executable(stipple_tests ${STIPPLE_TEST_SOURCES})
-target_link_libraries(stipple_tests PRIVATE stipple_oiio_objects stipple_adapters GTest::gtest_main GTest::gmock ZLIB::ZLIB)
+target_link_libraries(stipple_tests PRIVATE stipple_oiio_objects stipple_adapters GTest::gtest_main GTest::gmock ZLIB::ZLIB
+  PNG::PNG JPEG::JPEG)  # the direct readers' tests write their files with libpng and libjpeg
 target_compile_definitions(stipple_tests PRIVATE
   STIPPLE_EXE="$<TARGET_FILE:stipple>" STIPPLE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   STIPPLE_MODULE_DIR="${STIPPLE_MODULE_DIR}")
 add_dependencies(stipple_tests stipple)
-# One ctest entry per suite (`--gtest_filter=Suite.*`), listed after each build of the
-# test binary: a process per test paid ~380 start-ups.
+# A few ctest entries, each a GoogleTest shard of the test binary (cmake/discover_test_suites.cmake),
+# listed after each build of it: a process per suite paid 90 start-ups of 0.6 s.
 set(STIPPLE_SUITES_FILE ${CMAKE_CURRENT_BINARY_DIR}/stipple_tests_suites.cmake)
 add_custom_command(TARGET stipple_tests POST_BUILD
   COMMAND ${CMAKE_COMMAND} -DTEST_EXECUTABLE=$<TARGET_FILE:stipple_tests> -DOUTPUT=${STIPPLE_SUITES_FILE}
@@ -156,11 +159,13 @@ if(STIPPLE_FUZZ)
   # stipple_oiio_codec, only weakly referenced, is linked in (from an archive it was not,
   # and every input failed to find the image module).
   file(GLOB STIPPLE_FUZZ_REACH CONFIGURE_DEPENDS src/util/*.cpp filters/*.cpp
-  src/io/image_codec.cpp src/io/linear_light.cpp)
+  src/io/image_codec.cpp src/io/linear_light.cpp src/io/sample_decoding.cpp src/io/direct_readers.cpp
+  src/io/png_reader.cpp src/io/jpeg_reader.cpp)
   add_library(stipple_fuzz_reach STATIC ${STIPPLE_FUZZ_REACH})
   target_include_directories(stipple_fuzz_reach PUBLIC src ${CMAKE_CURRENT_SOURCE_DIR})
   target_include_directories(stipple_fuzz_reach SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
-  target_link_libraries(stipple_fuzz_reach PUBLIC stipple_core ${OpenCV_LIBS} OpenImageIO::OpenImageIO Threads::Threads)
+  target_link_libraries(stipple_fuzz_reach PUBLIC stipple_core ${OpenCV_LIBS} OpenImageIO::OpenImageIO Threads::Threads
+    PNG::PNG JPEG::JPEG)
   foreach(source ${STIPPLE_FUZZ_SOURCES})
     get_filename_component(name ${source} NAME_WE)
     add_executable(${name} ${source})

@@ -3,6 +3,7 @@
 
 #include "render/plotter_order.hpp"
 #include "tests/drawing_fixtures.hpp"
+#include "tests/test_support.hpp"
 
 namespace stipple {
 namespace {
@@ -20,7 +21,7 @@ const Drawing& benchDrawing() {
 }
 
 void writeDots(benchmark::State& state, const std::string& extension, const OutputOptions& options = {}) {
-  const std::string path = fixtures::temporaryPath("bench" + extension);
+  const std::string path = testing::temporaryPath("bench" + extension);
   for (auto _ : state) writeDrawing(benchDrawing(), path, options);
   state.counters["dots"] = static_cast<double>(benchDrawing().layers[0].points.size());
   state.counters["bytes"] = static_cast<double>(std::filesystem::file_size(path));

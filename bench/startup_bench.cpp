@@ -1,11 +1,13 @@
 // Start-up as a user meets it: a fresh process running `stipple --version` (and `list`),
-// spawned and waited for in the loop. Counters: "child_cpu_ms", the child's user + system
+// spawned and waited for in the loop; and an image run that reads the sample PNG, or the
+// same picture as a JPEG, and writes 10 points as CSV (BM_StartupPng, BM_StartupJpeg). Counters: "child_cpu_ms", the child's user + system
 // time a run (what the wall time is on an idle machine, less the waits for the disk);
 // "libraries", what the dynamic loader initialised in one run (LD_DEBUG=files).
 //
 // To compare with another build side by side in the same run, name its binary in
 // STIPPLE_STARTUP_OTHER (e.g. STIPPLE_STARTUP_OTHER=/tmp/old/stipple): it is measured too,
 // as BM_Startup*/other.
+#include <OpenImageIO/imageio.h>
 #include <benchmark/benchmark.h>
 #include <fcntl.h>
 #include <spawn.h>
@@ -76,11 +78,48 @@ void startup(benchmark::State& state, const std::string& exe, const std::vector<
   state.counters["libraries"] = librariesLoaded(exe, args);
 }
 
+// The sample as a JPEG (quality 90) and a place for the points, in a folder of this process.
+struct ImageRunFiles {
+  std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                              ("stipple-startup-images-" + std::to_string(getpid()));
+  std::string png = std::string(STIPPLE_SOURCE_DIR) + "/samples/camera.png";
+  std::string jpeg = (dir / "camera.jpg").string(), points = (dir / "points.csv").string();
+  ImageRunFiles() {
+    std::filesystem::create_directories(dir);
+    auto in = OIIO::ImageInput::open(png);
+    std::vector<unsigned char> pixels;
+    if (in) pixels.resize(static_cast<size_t>(in->spec().width) * in->spec().height * in->spec().nchannels);
+    // A bare header: no Exif (which the binary's JPEG reader leaves to the module).
+    OIIO::ImageSpec spec = in ? OIIO::ImageSpec(in->spec().width, in->spec().height, in->spec().nchannels,
+                                                OIIO::TypeDesc::UINT8)
+                              : OIIO::ImageSpec();
+    spec.attribute("Compression", "jpeg:90");
+    auto out = OIIO::ImageOutput::create(jpeg);
+    if (!in || !in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, pixels.data()) || !out ||
+        !out->open(jpeg, spec) || !out->write_image(OIIO::TypeDesc::UINT8, pixels.data()) || !out->close())
+      jpeg.clear();
+  }
+  ~ImageRunFiles() {
+    std::error_code ignored;
+    std::filesystem::remove_all(dir, ignored);
+  }
+};
+
+const ImageRunFiles& imageRunFiles() {
+  static const ImageRunFiles files;
+  return files;
+}
+
 void registerFor(const std::string& label, const std::string& exe) {
   benchmark::RegisterBenchmark(("BM_StartupVersion/" + label).c_str(), startup, exe, std::vector<std::string>{"--version"})
       ->Unit(benchmark::kMillisecond)->UseRealTime();
   benchmark::RegisterBenchmark(("BM_StartupList/" + label).c_str(), startup, exe, std::vector<std::string>{"list"})
       ->Unit(benchmark::kMillisecond)->UseRealTime();
+  const ImageRunFiles& files = imageRunFiles();
+  for (const auto& [name, input] : {std::pair{"BM_StartupPng/", files.png}, std::pair{"BM_StartupJpeg/", files.jpeg}})
+    benchmark::RegisterBenchmark((name + label).c_str(), startup, exe,
+                                 std::vector<std::string>{input, "-n", "10", "-o", files.points})
+        ->Unit(benchmark::kMillisecond)->UseRealTime();
 }
 
 const bool registered = [] {

@@ -31,7 +31,8 @@ inline void expectOneLineErrorNaming(const RunResult& r, const std::string& name
 
 TEST(Cli, MissingInputIsAOneLineErrorAndWritesNothing) {
   TempDir dir;
-  const RunResult r = runStipple(quoted(dir / "nope.png") + " -o " + quoted(dir / "out.svg"));
+  // As a user sees it: the process's exit status and stderr.
+  const RunResult r = runStippleProcess(quoted(dir / "nope.png") + " -o " + quoted(dir / "out.svg"));
   expectOneLineErrorNaming(r, "nope.png");
   EXPECT_TRUE(dir.files().empty());
 }
@@ -276,8 +277,9 @@ TEST(CliImportance, BrokenInputsAreOneLineErrors) {
   }
   for (const std::string name : {"cut.png", "header.png", "empty.jpg"}) {
     const std::string before = readFile(dir / name);
-    const RunResult r = runStipple(quoted(dir / name) + " -o " + quoted(dir / "out.svg"));
-    expectOneLineErrorNaming(r, name);  // libpng's own "libpng error:" lines are not passed on
+    // In a process: libpng's own "libpng error:" lines are not passed on to its stderr.
+    const RunResult r = runStippleProcess(quoted(dir / name) + " -o " + quoted(dir / "out.svg"));
+    expectOneLineErrorNaming(r, name);
     EXPECT_FALSE(fs::exists(dir / "out.svg")) << name;
     EXPECT_EQ(readFile(dir / name), before) << name;
   }

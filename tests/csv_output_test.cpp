@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "tests/drawing_fixtures.hpp"
+#include "tests/test_support.hpp"
 
 namespace stipple {
 namespace {
@@ -18,7 +19,7 @@ std::vector<std::string> lines(const std::string& path) {
 TEST(CsvOutput, RowPerMarkInPixelsOrMillimetresOnTheSheet) {
   const ImportanceMap map = fixtures::photoLikeMap(100, 50);
   const Drawing drawing = fixtures::drawingOf(map, 300);
-  const std::string path = fixtures::temporaryPath("marks.csv");
+  const std::string path = testing::temporaryPath("marks.csv");
   writeDrawing(drawing, path, {});
   std::vector<std::string> rows = lines(path);
   ASSERT_EQ(rows.size(), drawing.layers[0].points.size() + 1);

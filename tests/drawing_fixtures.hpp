@@ -1,9 +1,7 @@
 #pragma once
-// Importance maps and sampled drawings for the render tests and benchmarks.
-#include <unistd.h>
-
+// Importance maps and sampled drawings for the render tests and benchmarks (which use
+// tests/test_support.hpp for everything else).
 #include <cmath>
-#include <filesystem>
 #include <string>
 
 #include <OpenImageIO/imageio.h>
@@ -100,24 +98,5 @@ inline cv::Mat readDarkness(const std::string& path) {
   if (light.channels() == 3) cv::transform(light, light, cv::Matx13f(0.2126f, 0.7152f, 0.0722f));
   return 1.0f - light;
 }
-
-// A file path under the system's temporary folder, in a folder of this
-// process: CTest runs tests in parallel processes that reuse names.
-inline std::filesystem::path temporaryFolder() {
-  return std::filesystem::temp_directory_path() / ("stipple-render-tests-" + std::to_string(getpid()));
-}
-
-inline std::string temporaryPath(const std::string& name) {
-  std::filesystem::create_directories(temporaryFolder());
-  return (temporaryFolder() / name).string();
-}
-
-// Removes this process's folder when the test or benchmark binary exits.
-inline const struct TemporaryFolderCleanup {
-  ~TemporaryFolderCleanup() {
-    std::error_code ignored;
-    std::filesystem::remove_all(temporaryFolder(), ignored);
-  }
-} temporaryFolderCleanup;
 
 }  // namespace stipple::fixtures

@@ -7,6 +7,7 @@
 
 #include "render/drawing.hpp"
 #include "tests/drawing_fixtures.hpp"
+#include "tests/test_support.hpp"
 
 namespace stipple {
 namespace {
@@ -65,7 +66,7 @@ TEST(DrawingLight, IsThePngsLightAtTheMapsResolution) {
   Drawing drawing;
   drawing.width = 200, drawing.height = 150;
   drawing.layers = {fixtures::sampledLayer(cyan, 3000, true), fixtures::sampledLayer(yellow, 3000, true)};
-  const std::string path = fixtures::temporaryPath("light.png");
+  const std::string path = testing::temporaryPath("light.png");
   writeDrawing(drawing, path, {});
   const cv::Scalar png = cv::mean(fixtures::readLinearLight(path));
   const cv::Scalar light = cv::mean(drawingLight(drawing, {}));

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "tests/filter_test_support.hpp"
+#include "tests/test_support.hpp"
 #include "util/error.hpp"
 
 namespace stipple {

@@ -5,7 +5,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/photo.hpp>
 
-#include "tests/filter_test_support.hpp"
+#include "tests/test_support.hpp"
 
 namespace stipple {
 namespace {

@@ -11,7 +11,7 @@
 #include <iterator>
 #include <limits>
 
-#include "tests/filter_test_support.hpp"
+#include "tests/test_support.hpp"
 #include "util/error.hpp"
 
 namespace stipple {
@@ -28,8 +28,8 @@ TEST(SrgbDecoding, HalfDecodesToAbout0214) {
 
 TEST(ImageInput, EightBitGreyIsSrgbDecoded) {
   TempDir dir;
-  writeImage(dir.file("g.png"), 2, 1, 1, OIIO::TypeDesc::UINT8, {0.0f, 128 / 255.0f});
-  const LinearImage image = readLinearImage(dir.file("g.png"));
+  writeImage(dir / "g.png", 2, 1, 1, {0.0f, 128 / 255.0f}, OIIO::TypeDesc::UINT8);
+  const LinearImage image = readLinearImage(dir / "g.png");
   EXPECT_FALSE(image.floatingPoint);
   EXPECT_EQ(image.decoding, "sRGB");
   EXPECT_FLOAT_EQ(image.pixels.at<float>(0, 0), 0.0f);
@@ -38,12 +38,12 @@ TEST(ImageInput, EightBitGreyIsSrgbDecoded) {
 
 TEST(ImageInput, ReducesColourWhileReadingWhenAskedTo) {
   TempDir dir;
-  writeImage(dir.file("c.png"), 1, 1, 3, OIIO::TypeDesc::UINT8, {1.0f, 0.0f, 0.0f});
-  const LinearImage colour = readLinearImage(dir.file("c.png"));
+  writeImage(dir / "c.png", 1, 1, 3, {1.0f, 0.0f, 0.0f}, OIIO::TypeDesc::UINT8);
+  const LinearImage colour = readLinearImage(dir / "c.png");
   EXPECT_EQ(colour.pixels.channels(), 3);
   ReadOptions reduce;
   reduce.luminanceWeights = std::array<float, 3>{0.25f, 0.5f, 0.25f};
-  const LinearImage grey = readLinearImage(dir.file("c.png"), reduce);
+  const LinearImage grey = readLinearImage(dir / "c.png", reduce);
   EXPECT_EQ(grey.pixels.channels(), 1);
   EXPECT_NEAR(grey.pixels.at<float>(0, 0), 0.25f, 1e-6f);
 }
@@ -51,25 +51,25 @@ TEST(ImageInput, ReducesColourWhileReadingWhenAskedTo) {
 TEST(ImageInput, AlphaIsCompositedOverWhiteInLinearLight) {
   TempDir dir;
   // Black at half coverage, and a fully transparent black pixel.
-  writeImage(dir.file("a.png"), 2, 1, 4, OIIO::TypeDesc::UINT8, {0, 0, 0, 1, 0, 0, 0, 0});
-  const LinearImage image = readLinearImage(dir.file("a.png"));
+  writeImage(dir / "a.png", 2, 1, 4, {0, 0, 0, 1, 0, 0, 0, 0}, OIIO::TypeDesc::UINT8);
+  const LinearImage image = readLinearImage(dir / "a.png");
   ASSERT_EQ(image.pixels.channels(), 3);
   EXPECT_NEAR(image.pixels.at<cv::Vec3f>(0, 0)[1], 0.0f, 1e-6f);
   EXPECT_NEAR(image.pixels.at<cv::Vec3f>(0, 1)[1], 1.0f, 1e-6f);
-  writeImage(dir.file("h.png"), 1, 1, 2, OIIO::TypeDesc::UINT8, {0, 128 / 255.0f});  // grey + alpha
-  EXPECT_NEAR(readLinearImage(dir.file("h.png")).pixels.at<float>(0, 0), 1 - 128 / 255.0f, 1e-6f);
+  writeImage(dir / "h.png", 1, 1, 2, {0, 128 / 255.0f}, OIIO::TypeDesc::UINT8);  // grey + alpha
+  EXPECT_NEAR(readLinearImage(dir / "h.png").pixels.at<float>(0, 0), 1 - 128 / 255.0f, 1e-6f);
 }
 
 TEST(ImageInput, SixteenBitTiffIsSrgbDecodedAtFullPrecision) {
   TempDir dir;
-  writeImage(dir.file("s.tif"), 1, 1, 1, OIIO::TypeDesc::UINT16, {30000 / 65535.0f});
-  EXPECT_NEAR(readLinearImage(dir.file("s.tif")).pixels.at<float>(0, 0), srgbToLinear(30000 / 65535.0f), 1e-6f);
+  writeImage(dir / "s.tif", 1, 1, 1, {30000 / 65535.0f}, OIIO::TypeDesc::UINT16);
+  EXPECT_NEAR(readLinearImage(dir / "s.tif").pixels.at<float>(0, 0), srgbToLinear(30000 / 65535.0f), 1e-6f);
 }
 
 TEST(ImageInput, FloatFilesAreTakenAsLinear) {
   TempDir dir;
-  writeImage(dir.file("f.exr"), 2, 1, 1, OIIO::TypeDesc::FLOAT, {0.5f, 7.0f});
-  const LinearImage image = readLinearImage(dir.file("f.exr"));
+  writeImage(dir / "f.exr", 2, 1, 1, {0.5f, 7.0f}, OIIO::TypeDesc::FLOAT);
+  const LinearImage image = readLinearImage(dir / "f.exr");
   EXPECT_TRUE(image.floatingPoint);
   EXPECT_FLOAT_EQ(image.pixels.at<float>(0, 0), 0.5f);
   EXPECT_FLOAT_EQ(image.peak, 7.0f);
@@ -78,8 +78,8 @@ TEST(ImageInput, FloatFilesAreTakenAsLinear) {
 TEST(ImageInput, BadFloatsAreCountedLocatedAndReplacedByTheRule) {
   TempDir dir;
   const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
-  writeImage(dir.file("bad.exr"), 4, 2, 1, OIIO::TypeDesc::FLOAT, {0.5f, nan, 4.0f, -inf, -2.0f, inf, nan, 0.25f});
-  const LinearImage image = readLinearImage(dir.file("bad.exr"));
+  writeImage(dir / "bad.exr", 4, 2, 1, {0.5f, nan, 4.0f, -inf, -2.0f, inf, nan, 0.25f}, OIIO::TypeDesc::FLOAT);
+  const LinearImage image = readLinearImage(dir / "bad.exr");
   EXPECT_FLOAT_EQ(image.pixels.at<float>(0, 1), 0.0f);  // NaN -> 0
   EXPECT_FLOAT_EQ(image.pixels.at<float>(1, 1), 4.0f);  // +Inf -> largest finite
   EXPECT_FLOAT_EQ(image.pixels.at<float>(1, 0), 0.0f);  // negative -> 0
@@ -100,17 +100,17 @@ TEST(ImageInput, BadFloatsAreCountedLocatedAndReplacedByTheRule) {
 TEST(ImageInput, InfinityTakesTheLargestValueOverAllColourChannels) {
   TempDir dir;
   const float inf = std::numeric_limits<float>::infinity();
-  writeImage(dir.file("rgb.exr"), 2, 1, 3, OIIO::TypeDesc::FLOAT, {inf, 0.5f, 0.5f, 0.25f, 6.0f, 0.5f});
-  const cv::Vec3f repaired = readLinearImage(dir.file("rgb.exr")).pixels.at<cv::Vec3f>(0, 0);
+  writeImage(dir / "rgb.exr", 2, 1, 3, {inf, 0.5f, 0.5f, 0.25f, 6.0f, 0.5f}, OIIO::TypeDesc::FLOAT);
+  const cv::Vec3f repaired = readLinearImage(dir / "rgb.exr").pixels.at<cv::Vec3f>(0, 0);
   EXPECT_FLOAT_EQ(repaired[0], 6.0f);  // the red channel's own largest would be 0.25
   EXPECT_FLOAT_EQ(repaired[1], 0.5f);
-  auto out = OIIO::ImageOutput::create(dir.file("a.exr"));
+  auto out = OIIO::ImageOutput::create(dir / "a.exr");
   OIIO::ImageSpec spec(2, 1, 2, OIIO::TypeDesc::FLOAT);
   spec.channelnames = {"Y", "A"};
   spec.alpha_channel = 1;
   const float pixels[4] = {0.5f, inf, 0.5f, 0.5f};  // associated alpha, as OpenEXR defines it
-  ASSERT_TRUE(out->open(dir.file("a.exr"), spec) && out->write_image(OIIO::TypeDesc::FLOAT, pixels) && out->close());
-  const LinearImage alpha = readLinearImage(dir.file("a.exr"));
+  ASSERT_TRUE(out->open(dir / "a.exr", spec) && out->write_image(OIIO::TypeDesc::FLOAT, pixels) && out->close());
+  const LinearImage alpha = readLinearImage(dir / "a.exr");
   EXPECT_FLOAT_EQ(alpha.pixels.at<float>(0, 0), 0.5f);  // opaque: no white mixed in
   EXPECT_FLOAT_EQ(alpha.pixels.at<float>(0, 1), 1.0f);  // 0.5 + (1 - 0.5)
 }
@@ -118,13 +118,13 @@ TEST(ImageInput, InfinityTakesTheLargestValueOverAllColourChannels) {
 TEST(ImageInput, IntegerFilesTaggedLinearOrGammaAreDecodedSo) {
   TempDir dir;
   const auto write = [&](const std::string& name, const std::string& colorSpace, float gamma) {
-    auto out = OIIO::ImageOutput::create(dir.file(name));
+    auto out = OIIO::ImageOutput::create(dir / name);
     OIIO::ImageSpec spec(1, 1, 1, OIIO::TypeDesc::UINT16);
     spec.attribute("oiio:ColorSpace", colorSpace);
     if (gamma > 0) spec.attribute("oiio:Gamma", gamma);
     const float v = 0.5f;
-    EXPECT_TRUE(out->open(dir.file(name), spec) && out->write_image(OIIO::TypeDesc::FLOAT, &v) && out->close());
-    return dir.file(name);
+    EXPECT_TRUE(out->open(dir / name, spec) && out->write_image(OIIO::TypeDesc::FLOAT, &v) && out->close());
+    return (dir / name);
   };
   const float half = 32768 / 65535.0f;
   // A PNG gAMA chunk of 1.0, as OpenImageIO writes and reports it ("linear", oiio:Gamma 1).
@@ -147,7 +147,7 @@ TEST(ImageInput, RawCmykTiffInksAreTurnedIntoRgb) {
   TempDir dir;
   {  // OpenImageIO writes CMYK TIFF with 8 bits whatever it is asked
     const OIIO::TypeDesc type = OIIO::TypeDesc::UINT8;
-    const std::string path = dir.file("cmyk.tif");
+    const std::string path = (dir / "cmyk.tif");
     auto out = OIIO::ImageOutput::create(path);
     OIIO::ImageSpec spec(3, 1, 4, type);
     spec.attribute("tiff:ColorSpace", "CMYK");
@@ -171,27 +171,27 @@ TEST(ImageInput, RawCmykTiffInksAreTurnedIntoRgb) {
 TEST(ImageInput, TheUsersTransferOverrulesTheFile) {
   TempDir dir;
   const float v = 30000 / 65535.0f;
-  writeImage(dir.file("scan.tif"), 1, 1, 1, OIIO::TypeDesc::UINT16, {v});
+  writeImage(dir / "scan.tif", 1, 1, 1, {v}, OIIO::TypeDesc::UINT16);
   const auto read = [&](const std::string& path, const std::string& transfer) {
     ReadOptions options;
     options.transfer = parseInputTransfer(transfer);
     return readLinearImage(path, options);
   };
-  EXPECT_NEAR(read(dir.file("scan.tif"), "auto").pixels.at<float>(0, 0), srgbToLinear(v), 1e-6f);
-  const LinearImage linear = read(dir.file("scan.tif"), "linear");
+  EXPECT_NEAR(read(dir / "scan.tif", "auto").pixels.at<float>(0, 0), srgbToLinear(v), 1e-6f);
+  const LinearImage linear = read(dir / "scan.tif", "linear");
   EXPECT_EQ(linear.decoding, "linear");
   EXPECT_FLOAT_EQ(linear.pixels.at<float>(0, 0), v);
-  EXPECT_NEAR(read(dir.file("scan.tif"), "1.8").pixels.at<float>(0, 0), std::pow(v, 1.8f), 1e-6f);
+  EXPECT_NEAR(read(dir / "scan.tif", "1.8").pixels.at<float>(0, 0), std::pow(v, 1.8f), 1e-6f);
   // A PNG tagged linear, read as sRGB because the user says its tag is wrong.
-  auto out = OIIO::ImageOutput::create(dir.file("tagged.png"));
+  auto out = OIIO::ImageOutput::create(dir / "tagged.png");
   OIIO::ImageSpec spec(1, 1, 1, OIIO::TypeDesc::UINT16);
   spec.attribute("oiio:ColorSpace", "linear");
-  ASSERT_TRUE(out->open(dir.file("tagged.png"), spec) && out->write_image(OIIO::TypeDesc::FLOAT, &v) && out->close());
-  EXPECT_FLOAT_EQ(read(dir.file("tagged.png"), "auto").pixels.at<float>(0, 0), 30000 / 65535.0f);
-  EXPECT_NEAR(read(dir.file("tagged.png"), "SRGB").pixels.at<float>(0, 0), srgbToLinear(v), 1e-6f);
+  ASSERT_TRUE(out->open(dir / "tagged.png", spec) && out->write_image(OIIO::TypeDesc::FLOAT, &v) && out->close());
+  EXPECT_FLOAT_EQ(read(dir / "tagged.png", "auto").pixels.at<float>(0, 0), 30000 / 65535.0f);
+  EXPECT_NEAR(read(dir / "tagged.png", "SRGB").pixels.at<float>(0, 0), srgbToLinear(v), 1e-6f);
   // Float files are linear light whatever is asked.
-  writeImage(dir.file("f.exr"), 1, 1, 1, OIIO::TypeDesc::FLOAT, {0.5f});
-  EXPECT_FLOAT_EQ(read(dir.file("f.exr"), "srgb").pixels.at<float>(0, 0), 0.5f);
+  writeImage(dir / "f.exr", 1, 1, 1, {0.5f}, OIIO::TypeDesc::FLOAT);
+  EXPECT_FLOAT_EQ(read(dir / "f.exr", "srgb").pixels.at<float>(0, 0), 0.5f);
 }
 
 TEST(ImageInput, ABadTransferIsAUserErrorNamingIt) {
@@ -222,8 +222,8 @@ TEST(ImageInput, EveryOrientationIsApplied) {
     const float scale = type == OIIO::TypeDesc::FLOAT ? 1.0f : 1 / 255.0f;
     const std::vector<float> v{0, scale, 2 * scale, 10 * scale, 11 * scale, 12 * scale};
     for (int orientation = 1; orientation <= 8; ++orientation) {
-      const std::string path = dir.file(std::to_string(orientation) + ".tif");
-      writeImage(path, 3, 2, 1, type, v, {{"Orientation", orientation}});
+      const std::string path = (dir / std::to_string(orientation) + ".tif");
+      writeImage(path, 3, 2, 1, v, type, {{"Orientation", orientation}});
       const LinearImage image = readLinearImage(path);
       EXPECT_EQ(image.orientation, orientation);
       const auto& expected = shown[orientation - 1];
@@ -248,12 +248,12 @@ TEST(ImageInput, OrientationPlacesEveryStripOfATallImage) {
   std::vector<float> v(w * h);
   for (int i = 0; i < w * h; ++i) v[i] = static_cast<float>(i % 251) / 251;
   v[137 * w + 3] = std::numeric_limits<float>::infinity();
-  writeImage(dir.file("o1.exr"), w, h, 1, OIIO::TypeDesc::FLOAT, v, {{"Orientation", 1}});
-  const cv::Mat upright = readLinearImage(dir.file("o1.exr")).pixels;
+  writeImage(dir / "o1.exr", w, h, 1, v, OIIO::TypeDesc::FLOAT, {{"Orientation", 1}});
+  const cv::Mat upright = readLinearImage(dir / "o1.exr").pixels;
   EXPECT_FLOAT_EQ(upright.at<float>(137, 3), 250.0f / 251);
   for (int orientation = 2; orientation <= 8; ++orientation) {
-    const std::string path = dir.file(std::to_string(orientation) + ".exr");
-    writeImage(path, w, h, 1, OIIO::TypeDesc::FLOAT, v, {{"Orientation", orientation}});
+    const std::string path = (dir / std::to_string(orientation) + ".exr");
+    writeImage(path, w, h, 1, v, OIIO::TypeDesc::FLOAT, {{"Orientation", orientation}});
     EXPECT_EQ(cv::norm(readLinearImage(path).pixels, orientedForDisplay(upright, orientation), cv::NORM_INF), 0)
         << orientation;
   }
@@ -288,8 +288,8 @@ TEST(ImageInput, TiledFilesReadAsTheirUntiledTwin) {
   for (const auto& [ext, type] : kinds)
     for (int orientation = 1; orientation <= 8; ++orientation) {
       const std::string name = ext + std::string(type.c_str()) + "-" + std::to_string(orientation);
-      const std::string flat = dir.file(name + "." + ext), tiled = dir.file(name + "-tiled." + ext);
-      writeImage(flat, w, h, channels, type, v, {{"Orientation", orientation}});
+      const std::string flat = (dir / name + "." + ext), tiled = (dir / name + "-tiled." + ext);
+      writeImage(flat, w, h, channels, v, type, {{"Orientation", orientation}});
       writeTiled(tiled, w, h, channels, type, v, orientation);
       OIIO::ImageSpec config;
       ASSERT_GT(OIIO::ImageInput::open(tiled, &config)->spec().tile_width, 0) << name;
@@ -306,19 +306,19 @@ TEST(ImageInput, DamagedTiledTiffIsAUserError) {
   TempDir dir;
   std::vector<float> v(64 * 64, 0.5f);
   for (size_t i = 0; i < v.size(); ++i) v[i] = static_cast<float>(i % 97) / 96;
-  writeTiled(dir.file("t.tif"), 64, 64, 1, OIIO::TypeDesc::UINT8, v, 1);
+  writeTiled(dir / "t.tif", 64, 64, 1, OIIO::TypeDesc::UINT8, v, 1);
   std::string bytes;
   {
-    std::ifstream in(dir.file("t.tif"), std::ios::binary);
+    std::ifstream in(dir / "t.tif", std::ios::binary);
     bytes.assign(std::istreambuf_iterator<char>(in), {});
   }
   for (const size_t at : {bytes.size() / 3, bytes.size() / 2}) {
     std::string damaged = bytes;  // compressed tile data overwritten, the directory intact
     for (size_t i = at; i < at + 64; ++i) damaged[i] = static_cast<char>(0xff);
-    std::ofstream(dir.file("bad.tif"), std::ios::binary) << damaged;
-    EXPECT_THROW(readLinearImage(dir.file("bad.tif")), UserError) << at;
-    std::ofstream(dir.file("cut.tif"), std::ios::binary) << bytes.substr(0, at);
-    EXPECT_THROW(readLinearImage(dir.file("cut.tif")), UserError) << at;
+    std::ofstream(dir / "bad.tif", std::ios::binary) << damaged;
+    EXPECT_THROW(readLinearImage(dir / "bad.tif"), UserError) << at;
+    std::ofstream(dir / "cut.tif", std::ios::binary) << bytes.substr(0, at);
+    EXPECT_THROW(readLinearImage(dir / "cut.tif"), UserError) << at;
   }
 }
 
@@ -326,22 +326,22 @@ TEST(ImageInput, DamagedTiledTiffIsAUserError) {
 // make the picture a quarter opaque.
 TEST(ImageInput, ExtraChannelsAreNotTakenForAlpha) {
   TempDir dir;
-  auto out = OIIO::ImageOutput::create(dir.file("z.exr"));
+  auto out = OIIO::ImageOutput::create(dir / "z.exr");
   OIIO::ImageSpec spec(1, 1, 4, OIIO::TypeDesc::FLOAT);
   spec.channelnames = {"R", "G", "B", "Z"};
   spec.alpha_channel = -1;
   spec.z_channel = 3;
   const float pixel[4] = {0.2f, 0.2f, 0.2f, 0.25f};
-  ASSERT_TRUE(out->open(dir.file("z.exr"), spec) && out->write_image(OIIO::TypeDesc::FLOAT, pixel) && out->close());
-  EXPECT_FLOAT_EQ(readLinearImage(dir.file("z.exr")).pixels.at<cv::Vec3f>(0, 0)[0], 0.2f);
+  ASSERT_TRUE(out->open(dir / "z.exr", spec) && out->write_image(OIIO::TypeDesc::FLOAT, pixel) && out->close());
+  EXPECT_FLOAT_EQ(readLinearImage(dir / "z.exr").pixels.at<cv::Vec3f>(0, 0)[0], 0.2f);
 }
 
 // OpenImageIO's GIF reader reports alpha as channel 4 of 4; reading "channel 4" took
 // the next pixel's red for alpha.
 TEST(ImageInput, GifIsReadWithItsAlpha) {
   TempDir dir;
-  writeImage(dir.file("g.gif"), 3, 1, 3, OIIO::TypeDesc::UINT8, {0, 0, 0, 1, 1, 1, 0, 0, 0});
-  const LinearImage image = readLinearImage(dir.file("g.gif"));
+  writeImage(dir / "g.gif", 3, 1, 3, {0, 0, 0, 1, 1, 1, 0, 0, 0}, OIIO::TypeDesc::UINT8);
+  const LinearImage image = readLinearImage(dir / "g.gif");
   ASSERT_EQ(image.pixels.channels(), 3);
   EXPECT_FLOAT_EQ(image.pixels.at<cv::Vec3f>(0, 0)[0], 0.0f);
   EXPECT_FLOAT_EQ(image.pixels.at<cv::Vec3f>(0, 1)[0], 1.0f);
@@ -380,8 +380,8 @@ TEST(ImageInput, PaletteFilesAreExpandedAndDecoded) {
   TempDir dir;
   // black, red, mid grey, white; index 3 (white) twice.
   const std::vector<uint8_t> palette{0, 0, 0, 255, 0, 0, 128, 128, 128, 255, 255, 255};
-  std::ofstream(dir.file("p.png"), std::ios::binary) << palettePng({0, 1, 2, 3}, palette, {});
-  const LinearImage image = readLinearImage(dir.file("p.png"));
+  std::ofstream(dir / "p.png", std::ios::binary) << palettePng({0, 1, 2, 3}, palette, {});
+  const LinearImage image = readLinearImage(dir / "p.png");
   ASSERT_EQ(image.pixels.cols, 4);
   ASSERT_EQ(image.pixels.channels(), 3);
   EXPECT_EQ(image.pixels.at<cv::Vec3f>(0, 0), cv::Vec3f(0, 0, 0));
@@ -389,8 +389,8 @@ TEST(ImageInput, PaletteFilesAreExpandedAndDecoded) {
   EXPECT_NEAR(image.pixels.at<cv::Vec3f>(0, 2)[1], srgbToLinear(128 / 255.0f), 1e-6f);
   EXPECT_EQ(image.pixels.at<cv::Vec3f>(0, 3), cv::Vec3f(1, 1, 1));
   // Entry 0 (black) fully transparent through tRNS: paper, so white.
-  std::ofstream(dir.file("t.png"), std::ios::binary) << palettePng({0, 1}, palette, {0, 255});
-  const LinearImage transparent = readLinearImage(dir.file("t.png"));
+  std::ofstream(dir / "t.png", std::ios::binary) << palettePng({0, 1}, palette, {0, 255});
+  const LinearImage transparent = readLinearImage(dir / "t.png");
   EXPECT_EQ(transparent.pixels.at<cv::Vec3f>(0, 0), cv::Vec3f(1, 1, 1));
   EXPECT_EQ(transparent.pixels.at<cv::Vec3f>(0, 1), cv::Vec3f(1, 0, 0));
 }
@@ -410,23 +410,23 @@ void expectUserError(const std::string& path, const std::string& problem) {
 
 TEST(ImageInput, MissingEmptyTruncatedAndNonImageFilesAreUserErrors) {
   TempDir dir;
-  expectUserError(dir.file("missing.png"), "no such file");
-  std::ofstream(dir.file("junk.png")) << "not an image";
-  expectUserError(dir.file("junk.png"), "not a readable image");
-  std::ofstream(dir.file("empty.png")).flush();
-  expectUserError(dir.file("empty.png"), "empty file");
-  std::filesystem::create_directory(dir.file("folder.png"));
-  expectUserError(dir.file("folder.png"), "folder");
+  expectUserError(dir / "missing.png", "no such file");
+  std::ofstream(dir / "junk.png") << "not an image";
+  expectUserError(dir / "junk.png", "not a readable image");
+  std::ofstream(dir / "empty.png").flush();
+  expectUserError(dir / "empty.png", "empty file");
+  std::filesystem::create_directory(dir / "folder.png");
+  expectUserError(dir / "folder.png", "folder");
   // Noise does not compress: cutting off the last quarter cuts the pixel data.
   std::vector<float> noise(96 * 96 * 3);
   cv::Mat(1, static_cast<int>(noise.size()), CV_32F, noise.data()) = testing::randomMap(static_cast<int>(noise.size()), 1);
   for (const std::string name : {"noise.png", "noise.jpg"}) {
-    writeImage(dir.file(name), 96, 96, 3, OIIO::TypeDesc::UINT8, noise);
-    std::ifstream in(dir.file(name), std::ios::binary);
+    writeImage(dir / name, 96, 96, 3, noise, OIIO::TypeDesc::UINT8);
+    std::ifstream in(dir / name, std::ios::binary);
     const std::string whole((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    std::ofstream(dir.file("cut-" + name), std::ios::binary) << whole.substr(0, whole.size() * 3 / 4);
+    std::ofstream(dir / "cut-" + name, std::ios::binary) << whole.substr(0, whole.size() * 3 / 4);
     // OpenImageIO's JPEG reader decodes while opening; its own words name the problem.
-    expectUserError(dir.file("cut-" + name), name == "noise.png" ? "truncated or corrupt" : "Premature end of JPEG file");
+    expectUserError(dir / "cut-" + name, name == "noise.png" ? "truncated or corrupt" : "Premature end of JPEG file");
   }
 }
 
@@ -441,8 +441,8 @@ TEST(ImageInput, ExrHeaderClaimingMoreThanTheFileIsRefusedQuickly) {
   TempDir dir;
   std::vector<float> ramp(20 * 10 * 3);
   for (size_t i = 0; i < ramp.size(); ++i) ramp[i] = static_cast<float>(i) / ramp.size();
-  writeImage(dir.file("f.exr"), 20, 10, 3, OIIO::TypeDesc::FLOAT, ramp);
-  EXPECT_EQ(readLinearImage(dir.file("f.exr")).pixels.size(), cv::Size(20, 10));
+  writeImage(dir / "f.exr", 20, 10, 3, ramp, OIIO::TypeDesc::FLOAT);
+  EXPECT_EQ(readLinearImage(dir / "f.exr").pixels.size(), cv::Size(20, 10));
   EXPECT_EQ(readLinearImage(std::string(STIPPLE_SOURCE_DIR) + "/fuzz/corpus/image_input_fuzz/tiled-half.exr").pixels.size(),
             cv::Size(9, 7));
 }

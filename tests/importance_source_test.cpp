@@ -13,7 +13,7 @@
 #include "core/sampler.hpp"
 #include "filters/tonemap.hpp"
 #include "io/image_input.hpp"
-#include "tests/filter_test_support.hpp"
+#include "tests/test_support.hpp"
 #include "util/error.hpp"
 
 namespace stipple {
@@ -55,7 +55,7 @@ struct Format {
 void writeRamp(const std::string& path, const Format& f) {
   std::vector<float> rgb;
   for (float v : f.encoded ? srgbEncoded(kLinearRamp) : kLinearRamp) rgb.insert(rgb.end(), {v, v, v});
-  writeImage(path, 4, 2, 3, f.type, rgb);
+  writeImage(path, 4, 2, 3, rgb, f.type);
 }
 
 class EveryFormat : public ::testing::TestWithParam<Format> {};
@@ -63,9 +63,9 @@ class EveryFormat : public ::testing::TestWithParam<Format> {};
 TEST_P(EveryFormat, GivesTheDarknessOfTheLinearLight) {
   const Format f = GetParam();
   TempDir dir;
-  writeRamp(dir.file(f.file), f);
+  writeRamp(dir / f.file, f);
   ImportanceReport report;
-  const std::vector<ImportanceMap> maps = load(dir.file(f.file), {}, ColorMode::Luminance, &report);
+  const std::vector<ImportanceMap> maps = load(dir / f.file, {}, ColorMode::Luminance, &report);
   ASSERT_EQ(maps.size(), 1u);
   expectDarkness(maps[0].values, kLinearRamp, f.tolerance);
   EXPECT_FALSE(report.highDynamicRange);
@@ -77,11 +77,12 @@ TEST_P(EveryFormat, GivesTheDarknessOfTheLinearLight) {
 TEST_P(EveryFormat, TheBinarySavesTheSameImportance) {
   const Format f = GetParam();
   TempDir dir;
-  writeRamp(dir.file(f.file), f);
-  const std::string command = std::string(STIPPLE_EXE) + " -q " + dir.file(f.file) + " -o " + dir.file("out.csv") +
-                              " -n 10 --save-importance " + dir.file("saved.exr");
-  ASSERT_EQ(std::system(command.c_str()), 0) << command;
-  const LinearImage saved = readLinearImage(dir.file("saved.exr"));
+  writeRamp(dir / f.file, f);
+  const testing::RunResult run = testing::runStipple("-q " + testing::quoted(dir / f.file) + " -o " +
+                                                     testing::quoted(dir / "out.csv") + " -n 10 --save-importance " +
+                                                     testing::quoted(dir / "saved.exr"));
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  const LinearImage saved = readLinearImage(dir / "saved.exr");
   expectDarkness(saved.pixels, kLinearRamp, f.tolerance);
 }
 
@@ -111,8 +112,8 @@ std::string writeHdrScene(const TempDir& dir, const std::string& name) {
   std::vector<float> grey;
   for (int y = 0; y < 8; ++y)
     for (int x = 0; x < 32; ++x) grey.push_back(x >= 28 && y < 4 ? 1000.0f : 0.01f * std::pow(1000.0f, x / 31.0f));
-  writeImage(dir.file(name), 32, 8, 1, OIIO::TypeDesc::FLOAT, grey);
-  return dir.file(name);
+  writeImage(dir / name, 32, 8, 1, grey, OIIO::TypeDesc::FLOAT);
+  return (dir / name);
 }
 
 TEST(HdrRule, AFloatFileAboveOneIsToneMappedAutomaticallyAndSaysSo) {
@@ -143,10 +144,9 @@ TEST(HdrRule, NoneGivesExactlyTheClampedDarkness) {
 // 1 - (0.2126 R + 0.7152 G + 0.0722 B), clamped: worked out by hand for each pixel.
 TEST(HdrRule, NoneGivesExactlyOneMinusLinearLuminance) {
   TempDir dir;
-  writeImage(dir.file("c.exr"), 4, 1, 3, OIIO::TypeDesc::FLOAT,
-             {0.2f, 0.5f, 0.9f, 1, 0, 0, 0, 0, 1, 3000, 2, 5});
+  writeImage(dir / "c.exr", 4, 1, 3, {0.2f, 0.5f, 0.9f, 1, 0, 0, 0, 0, 1, 3000, 2, 5}, OIIO::TypeDesc::FLOAT);
   ImportanceReport report;
-  const cv::Mat values = load(dir.file("c.exr"), {"none"}, ColorMode::Luminance, &report)[0].values;
+  const cv::Mat values = load(dir / "c.exr", {"none"}, ColorMode::Luminance, &report)[0].values;
   EXPECT_TRUE(report.highDynamicRange);
   EXPECT_TRUE(report.warnings.empty()) << "none: no automatic tone mapping";
   EXPECT_NEAR(values.at<float>(0, 0), 1 - 0.4651f, 1e-6f);
@@ -157,17 +157,17 @@ TEST(HdrRule, NoneGivesExactlyOneMinusLinearLuminance) {
 
 TEST(InputTransfer, ALinearScanGivesOneMinusItsNumbers) {
   TempDir dir;
-  writeImage(dir.file("scan.tif"), 2, 1, 1, OIIO::TypeDesc::UINT16, {0.25f, 0.75f});
+  writeImage(dir / "scan.tif", 2, 1, 1, {0.25f, 0.75f}, OIIO::TypeDesc::UINT16);
   ImportanceOptions options;
   options.filters = {"none"};
   options.transfer = parseInputTransfer("linear");
   ImportanceReport report;
-  const cv::Mat values = loadImportance(dir.file("scan.tif"), options, &report)[0].values;
+  const cv::Mat values = loadImportance(dir / "scan.tif", options, &report)[0].values;
   EXPECT_NEAR(values.at<float>(0, 0), 0.75f, 1e-4f);
   EXPECT_NEAR(values.at<float>(0, 1), 0.25f, 1e-4f);
   EXPECT_NE(report.steps[0].find("decoded linear"), std::string::npos) << report.steps[0];
   // Without it the same file is sRGB: much darker midtones, so more importance.
-  EXPECT_GT(load(dir.file("scan.tif"), {"none"})[0].values.at<float>(0, 0), 0.9f);
+  EXPECT_GT(load(dir / "scan.tif", {"none"})[0].values.at<float>(0, 0), 0.9f);
 }
 
 TEST(HdrRule, NoneCombinesWithOtherFilters) {
@@ -190,18 +190,18 @@ TEST(HdrRule, ANamedExposureReplacesTheDefault) {
 
 TEST(HdrRule, EightBitFilesNeverReachToneMapping) {
   TempDir dir;
-  writeImage(dir.file("w.png"), 2, 2, 3, OIIO::TypeDesc::UINT8, std::vector<float>(12, 1.0f));
+  writeImage(dir / "w.png", 2, 2, 3, std::vector<float>(12, 1.0f), OIIO::TypeDesc::UINT8);
   const long before = toneMappingRuns();
   ImportanceReport report;
-  load(dir.file("w.png"), {"gamma=2", "blur=1"}, ColorMode::Luminance, &report);
-  load(dir.file("w.png"), {}, ColorMode::Rgb);
+  load(dir / "w.png", {"gamma=2", "blur=1"}, ColorMode::Luminance, &report);
+  load(dir / "w.png", {}, ColorMode::Rgb);
   EXPECT_EQ(toneMappingRuns(), before);
   EXPECT_EQ(report.steps, (std::vector<std::string>{"read 8-bit integer, decoded sRGB", "gamma=2", "blur=1"}));
   // Nor 16-bit files, nor float files within [0, 1]; an HDR file does, which shows the counter counts.
-  writeImage(dir.file("w.tif"), 2, 2, 1, OIIO::TypeDesc::UINT16, std::vector<float>(4, 1.0f));
-  writeImage(dir.file("w.exr"), 2, 2, 1, OIIO::TypeDesc::FLOAT, {0.0f, 0.5f, 1.0f, 1.0f});
-  load(dir.file("w.tif"));
-  load(dir.file("w.exr"));
+  writeImage(dir / "w.tif", 2, 2, 1, std::vector<float>(4, 1.0f), OIIO::TypeDesc::UINT16);
+  writeImage(dir / "w.exr", 2, 2, 1, {0.0f, 0.5f, 1.0f, 1.0f}, OIIO::TypeDesc::FLOAT);
+  load(dir / "w.tif");
+  load(dir / "w.exr");
   EXPECT_EQ(toneMappingRuns(), before);
   load(writeHdrScene(dir, "sun.exr"));
   EXPECT_EQ(toneMappingRuns(), before + 1);
@@ -209,9 +209,9 @@ TEST(HdrRule, EightBitFilesNeverReachToneMapping) {
 
 TEST(Orientation, TheMapAndItsDomainAreThePictureAsShown) {
   TempDir dir;
-  writeImage(dir.file("r.tif"), 6, 2, 1, OIIO::TypeDesc::FLOAT, std::vector<float>(12, 0.5f), {{"Orientation", 8}});
+  writeImage(dir / "r.tif", 6, 2, 1, std::vector<float>(12, 0.5f), OIIO::TypeDesc::FLOAT, {{"Orientation", 8}});
   ImportanceReport report;
-  const ImportanceMap map = load(dir.file("r.tif"), {}, ColorMode::Luminance, &report)[0];
+  const ImportanceMap map = load(dir / "r.tif", {}, ColorMode::Luminance, &report)[0];
   EXPECT_EQ(map.width(), 2);
   EXPECT_EQ(map.height(), 6);
   EXPECT_EQ(report.sourceHeight, 6);
@@ -220,34 +220,34 @@ TEST(Orientation, TheMapAndItsDomainAreThePictureAsShown) {
 
 TEST(Chain, RunsOnlyWhatItNamesInTheGivenOrder) {
   TempDir dir;
-  writeImage(dir.file("g.exr"), 1, 1, 1, OIIO::TypeDesc::FLOAT, {0.5f});
+  writeImage(dir / "g.exr", 1, 1, 1, {0.5f}, OIIO::TypeDesc::FLOAT);
   // darkness 0.5 -> gamma 2 -> 0.25 -> invert -> 0.75; the other order: 0.5 -> 0.5 -> 0.25.
-  EXPECT_NEAR(load(dir.file("g.exr"), {"gamma=2", "invert"})[0].values.at<float>(0, 0), 0.75f, 1e-6f);
-  EXPECT_NEAR(load(dir.file("g.exr"), {"invert", "gamma=2"})[0].values.at<float>(0, 0), 0.25f, 1e-6f);
+  EXPECT_NEAR(load(dir / "g.exr", {"gamma=2", "invert"})[0].values.at<float>(0, 0), 0.75f, 1e-6f);
+  EXPECT_NEAR(load(dir / "g.exr", {"invert", "gamma=2"})[0].values.at<float>(0, 0), 0.25f, 1e-6f);
 }
 
 TEST(Chain, AFilterThatDoesNotFitTheImageNamesTheFile) {
   TempDir dir;
-  writeImage(dir.file("g.exr"), 4, 4, 1, OIIO::TypeDesc::FLOAT, std::vector<float>(16, 0.5f));
+  writeImage(dir / "g.exr", 4, 4, 1, std::vector<float>(16, 0.5f), OIIO::TypeDesc::FLOAT);
   try {
-    load(dir.file("g.exr"), {"crop=x:9"});
+    load(dir / "g.exr", {"crop=x:9"});
     FAIL() << "no error";
   } catch (const UserError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind(dir.file("g.exr") + ": filter crop:", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind((dir / "g.exr") + ": filter crop:", 0), 0u) << e.what();
   }
 }
 
 TEST(Chain, ALightFilterAfterAnImportanceFilterIsAUserError) {
   TempDir dir;
-  writeImage(dir.file("g.exr"), 1, 1, 1, OIIO::TypeDesc::FLOAT, {0.5f});
-  EXPECT_THROW(load(dir.file("g.exr"), {"gamma=2", "exposure=1"}), UserError);
-  EXPECT_THROW(load(dir.file("g.exr"), {"blurr"}), UserError);
+  writeImage(dir / "g.exr", 1, 1, 1, {0.5f}, OIIO::TypeDesc::FLOAT);
+  EXPECT_THROW(load(dir / "g.exr", {"gamma=2", "exposure=1"}), UserError);
+  EXPECT_THROW(load(dir / "g.exr", {"blurr"}), UserError);
 }
 
 TEST(Inks, RgbGivesCyanMagentaYellowFromTheChannels) {
   TempDir dir;
-  writeImage(dir.file("c.exr"), 1, 1, 3, OIIO::TypeDesc::FLOAT, {0.2f, 0.5f, 0.9f});
-  const std::vector<ImportanceMap> maps = load(dir.file("c.exr"), {"gamma=1"}, ColorMode::Rgb);
+  writeImage(dir / "c.exr", 1, 1, 3, {0.2f, 0.5f, 0.9f}, OIIO::TypeDesc::FLOAT);
+  const std::vector<ImportanceMap> maps = load(dir / "c.exr", {"gamma=1"}, ColorMode::Rgb);
   ASSERT_EQ(maps.size(), 3u);
   EXPECT_EQ(maps[0].name, "cyan");
   EXPECT_EQ(maps[2].name, "yellow");
@@ -262,9 +262,9 @@ TEST(Inks, RgbGivesCyanMagentaYellowFromTheChannels) {
 // which the main command also names the --save-importance files by.
 TEST(Inks, MapsAreNamedAndColouredByTheModesInks) {
   TempDir dir;
-  writeImage(dir.file("c.exr"), 1, 1, 3, OIIO::TypeDesc::FLOAT, {0.2f, 0.5f, 0.9f});
+  writeImage(dir / "c.exr", 1, 1, 3, {0.2f, 0.5f, 0.9f}, OIIO::TypeDesc::FLOAT);
   for (ColorMode mode : {ColorMode::Luminance, ColorMode::Rgb, ColorMode::Cmyk}) {
-    const std::vector<ImportanceMap> maps = load(dir.file("c.exr"), {}, mode);
+    const std::vector<ImportanceMap> maps = load(dir / "c.exr", {}, mode);
     const std::vector<Ink> inks = inksOf(mode);
     const std::vector<std::string> names = inkNames(mode);
     ASSERT_EQ(maps.size(), inks.size());
@@ -284,8 +284,8 @@ TEST(Inks, MapsAreNamedAndColouredByTheModesInks) {
 TEST(Inks, CmykPutsTheGreyPartIntoBlack) {
   TempDir dir;
   const float light[3] = {0.2f, 0.5f, 0.9f};
-  writeImage(dir.file("c.exr"), 1, 1, 3, OIIO::TypeDesc::FLOAT, {light[0], light[1], light[2]});
-  const std::vector<ImportanceMap> maps = load(dir.file("c.exr"), {}, ColorMode::Cmyk);
+  writeImage(dir / "c.exr", 1, 1, 3, {light[0], light[1], light[2]}, OIIO::TypeDesc::FLOAT);
+  const std::vector<ImportanceMap> maps = load(dir / "c.exr", {}, ColorMode::Cmyk);
   ASSERT_EQ(maps.size(), 4u);
   EXPECT_EQ(maps[3].name, "black");
   const float black = maps[3].values.at<float>(0, 0);
@@ -301,18 +301,15 @@ TEST(Inks, CmykPutsTheGreyPartIntoBlack) {
 
 TEST(ZeroImportance, AWhiteImageGivesAZeroMapNotACrash) {
   TempDir dir;
-  writeImage(dir.file("w.png"), 8, 8, 1, OIIO::TypeDesc::UINT8, std::vector<float>(64, 1.0f));
-  const std::vector<ImportanceMap> maps = load(dir.file("w.png"), {"blur=2", "unsharp=1", "gamma=2", "dog"});
+  writeImage(dir / "w.png", 8, 8, 1, std::vector<float>(64, 1.0f), OIIO::TypeDesc::UINT8);
+  const std::vector<ImportanceMap> maps = load(dir / "w.png", {"blur=2", "unsharp=1", "gamma=2", "dog"});
   EXPECT_EQ(cv::countNonZero(maps[0].values), 0);
-  saveImportance(maps[0], dir.file("zero.png"));
-  EXPECT_EQ(cv::norm(readLinearImage(dir.file("zero.png")).pixels, cv::NORM_INF), 0);
-  saveImportance(maps[0], dir.file("zero.exr"));
-  EXPECT_EQ(cv::norm(readLinearImage(dir.file("zero.exr")).pixels, cv::NORM_INF), 0);
-  const std::string command = std::string(STIPPLE_EXE) + " " + dir.file("w.png") + " -o " + dir.file("w.csv") +
-                              " 2> " + dir.file("err.txt");
-  std::system(command.c_str());
-  std::ifstream err(dir.file("err.txt"));
-  const std::string message((std::istreambuf_iterator<char>(err)), {});
+  saveImportance(maps[0], dir / "zero.png");
+  EXPECT_EQ(cv::norm(readLinearImage(dir / "zero.png").pixels, cv::NORM_INF), 0);
+  saveImportance(maps[0], dir / "zero.exr");
+  EXPECT_EQ(cv::norm(readLinearImage(dir / "zero.exr").pixels, cv::NORM_INF), 0);
+  const std::string message =
+      testing::runStipple(testing::quoted(dir / "w.png") + " -o " + testing::quoted(dir / "w.csv")).err;
   EXPECT_NE(message.find("importance is zero everywhere"), std::string::npos) << message;
 }
 
@@ -339,8 +336,8 @@ cv::Mat readBack(const std::string& path, std::string* description = nullptr) {
 TEST(SaveImportance, ExrKeepsTheFloatsExactly) {
   TempDir dir;
   const ImportanceMap map = knownMap({0.0f, 0.123456789f, 0.5f, 1.0f, 2.75f, 1e-7f}, 3);
-  saveImportance(map, dir.file("m.exr"));
-  EXPECT_EQ(cv::norm(readBack(dir.file("m.exr")), map.values, cv::NORM_INF), 0);
+  saveImportance(map, dir / "m.exr");
+  EXPECT_EQ(cv::norm(readBack(dir / "m.exr"), map.values, cv::NORM_INF), 0);
 }
 
 // 16-bit linear: every value within half a step of 1/65535, and tagged linear so that
@@ -348,11 +345,11 @@ TEST(SaveImportance, ExrKeepsTheFloatsExactly) {
 TEST(SaveImportance, PngIsSixteenBitLinear) {
   TempDir dir;
   const ImportanceMap map = knownMap({0.0f, 0.123456789f, 0.5f, 1.0f, 0.75f, 1e-3f}, 3);
-  saveImportance(map, dir.file("m.png"));
+  saveImportance(map, dir / "m.png");
   std::string description;
-  EXPECT_LE(cv::norm(readBack(dir.file("m.png"), &description), map.values, cv::NORM_INF), 0.5 / 65535 + 1e-7);
+  EXPECT_LE(cv::norm(readBack(dir / "m.png", &description), map.values, cv::NORM_INF), 0.5 / 65535 + 1e-7);
   EXPECT_EQ(description, "stipple importance map: value = importance * 1");
-  const LinearImage again = readLinearImage(dir.file("m.png"));
+  const LinearImage again = readLinearImage(dir / "m.png");
   EXPECT_EQ(again.decoding, "linear");
   EXPECT_EQ(again.bitsPerSample, 16);
 }
@@ -360,9 +357,9 @@ TEST(SaveImportance, PngIsSixteenBitLinear) {
 TEST(SaveImportance, PngScalesAMapAboveOneAndSaysBy) {
   TempDir dir;
   const ImportanceMap map = knownMap({0.0f, 1.0f, 4.0f, 2.0f}, 2);
-  saveImportance(map, dir.file("m.png"));
+  saveImportance(map, dir / "m.png");
   std::string description;
-  const cv::Mat saved = readBack(dir.file("m.png"), &description);
+  const cv::Mat saved = readBack(dir / "m.png", &description);
   EXPECT_LE(cv::norm(saved, map.values / 4, cv::NORM_INF), 0.5 / 65535 + 1e-7);
   EXPECT_EQ(description, "stipple importance map: value = importance * 0.25");
   EXPECT_EQ(map.values.at<float>(1, 0), 4.0f) << "the map itself, which is then sampled, stays as it was";
@@ -372,12 +369,12 @@ TEST(SaveImportance, OtherExtensionsAreRefusedAndNothingIsLeft) {
   TempDir dir;
   const ImportanceMap map = knownMap({0.5f}, 1);
   for (const std::string name : {"m.tif", "m.jpg", "m", "m.exr.txt"}) {
-    EXPECT_THROW(saveImportance(map, dir.file(name)), UserError) << name;
-    EXPECT_THROW(importanceFileType(dir.file(name)), UserError) << name;
+    EXPECT_THROW(saveImportance(map, dir / name), UserError) << name;
+    EXPECT_THROW(importanceFileType(dir / name), UserError) << name;
   }
-  EXPECT_EQ(importanceFileType(dir.file("M.EXR")), ImportanceFileType::Exr);
-  EXPECT_EQ(importanceFileType(dir.file("m.Png")), ImportanceFileType::Png);
-  EXPECT_TRUE(std::filesystem::is_empty(dir.file("")));
+  EXPECT_EQ(importanceFileType(dir / "M.EXR"), ImportanceFileType::Exr);
+  EXPECT_EQ(importanceFileType(dir / "m.Png"), ImportanceFileType::Png);
+  EXPECT_TRUE(std::filesystem::is_empty(dir / ""));
 }
 
 // A crop first in the chain is done by the reader (no full-size buffer); it must give
@@ -390,8 +387,8 @@ TEST(Chain, ALeadingCropReadDirectlyEqualsTheCropFilter) {
   const std::string crop = "crop=x:7,y:20,width:40,height:45";
   for (int orientation = 1; orientation <= 8; ++orientation) {
     for (const OIIO::TypeDesc type : {OIIO::TypeDesc::UINT8, OIIO::TypeDesc::FLOAT}) {
-      const std::string path = dir.file(std::to_string(orientation) + (type == OIIO::TypeDesc::FLOAT ? ".exr" : ".tif"));
-      writeImage(path, 70, 150, 1, type, noise, {{"Orientation", orientation}});
+      const std::string path = (dir / std::to_string(orientation) + (type == OIIO::TypeDesc::FLOAT ? ".exr" : ".tif"));
+      writeImage(path, 70, 150, 1, noise, type, {{"Orientation", orientation}});
       ImportanceReport direct, filtered;
       const ImportanceMap a = load(path, {"none", crop}, ColorMode::Luminance, &direct)[0];
       const ImportanceMap b = load(path, {"none", "luminance", crop}, ColorMode::Luminance, &filtered)[0];
@@ -406,10 +403,10 @@ TEST(Chain, ALeadingCropReadDirectlyEqualsTheCropFilter) {
     }
   }
   try {
-    load(dir.file("1.tif"), {"crop=x:70"});
+    load(dir / "1.tif", {"crop=x:70"});
     FAIL() << "no error";
   } catch (const UserError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind(dir.file("1.tif") + ": filter crop:", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind((dir / "1.tif") + ": filter crop:", 0), 0u) << e.what();
   }
 }
 
@@ -432,11 +429,11 @@ TEST_P(CropInvariance, TheCropSeesTheFullImagesPoints) {
   TempDir dir;
   std::vector<float> noise(64 * 48);
   cv::Mat(48, 64, CV_32FC1, noise.data()) = testing::randomMap(64, 48, 7);
-  writeImage(dir.file("n.exr"), 64, 48, 1, OIIO::TypeDesc::FLOAT, noise);
+  writeImage(dir / "n.exr", 64, 48, 1, noise, OIIO::TypeDesc::FLOAT);
   std::vector<std::string> cropped = c.before;
   cropped.push_back(cropSpec(c));
-  const ImportanceMap full = load(dir.file("n.exr"), c.before)[0];
-  const ImportanceMap crop = load(dir.file("n.exr"), cropped)[0];
+  const ImportanceMap full = load(dir / "n.exr", c.before)[0];
+  const ImportanceMap crop = load(dir / "n.exr", cropped)[0];
   EXPECT_DOUBLE_EQ(crop.domain.origin.x, full.domain.origin.x + c.x);
   const SampleSet all = sampleByMagnitude(MaxPyramid(full.view()), 20000, full.domain);
   const SampleSet part = sampleByMagnitude(MaxPyramid(crop.view()), 20000, crop.domain);
@@ -459,18 +456,18 @@ TEST(ImportanceSource, PerceptualToneIsOneMinusTheSrgbValue) {
   const std::vector<float> encoded{0.0f, 0.2f, 0.45f, 0.7f, 1.0f, 0.45f, 0.3f, 0.9f};
   std::vector<float> rgb;
   for (float v : encoded) rgb.insert(rgb.end(), {v, v, v});
-  writeImage(dir.file("grey.png"), 4, 2, 3, OIIO::TypeDesc::UINT16, rgb);
+  writeImage(dir / "grey.png", 4, 2, 3, rgb, OIIO::TypeDesc::UINT16);
   ImportanceOptions options;
   options.tone = Tone::Perceptual;
-  const cv::Mat perceptual = loadImportance(dir.file("grey.png"), options).front().values;
-  const cv::Mat linear = load(dir.file("grey.png")).front().values;
+  const cv::Mat perceptual = loadImportance(dir / "grey.png", options).front().values;
+  const cv::Mat linear = load(dir / "grey.png").front().values;
   for (int i = 0; i < 8; ++i) {
     EXPECT_NEAR(perceptual.at<float>(i / 4, i % 4), 1 - encoded[i], 1e-3) << "pixel " << i;
     EXPECT_NEAR(linear.at<float>(i / 4, i % 4), 1 - srgbToLinear(encoded[i]), 1e-3) << "pixel " << i;
   }
   EXPECT_NEAR(linear.at<float>(0, 2), 0.83, 0.01);
   options.colorMode = ColorMode::Rgb;
-  const std::vector<ImportanceMap> inks = loadImportance(dir.file("grey.png"), options);
+  const std::vector<ImportanceMap> inks = loadImportance(dir / "grey.png", options);
   ASSERT_EQ(inks.size(), 3u);
   for (const ImportanceMap& ink : inks) EXPECT_NEAR(ink.values.at<float>(0, 2), 0.55, 1e-3) << ink.name;
 }

@@ -6,10 +6,11 @@
 
 #include <random>
 
-#include "random_points.hpp"
+#include "test_support.hpp"
 
 namespace stipple {
 namespace {
+using testing::whiteNoise;
 
 
 bool insideConvex(const Polygon& poly, Vec2 p) {

@@ -32,9 +32,11 @@ std::set<std::string> loadedBy(const std::string& executable, const std::string&
 std::set<std::string> loadedBy(const std::string& args, RunResult& r) { return loadedBy(STIPPLE_EXE, args, r); }
 
 // Libraries no command needs until it reads or writes an image; prefixes of file names.
+// (libpng and libjpeg, without dependencies of their own, are the binary's: it reads PNG
+// and JPEG itself, io/direct_readers.hpp; Cairo loads libpng anyway.)
 const char* const kImageOnly[] = {"libOpenImageIO", "stipple_oiio", "libgdal", "libgst", "libavcodec", "libavformat",
                                   "libavutil", "libswscale", "libhdf5", "libpoppler", "libopencv_videoio",
-                                  "libopencv_imgcodecs", "libOpenEXR", "libtiff", "libjpeg", "libheif", "libraw"};
+                                  "libopencv_imgcodecs", "libOpenEXR", "libtiff", "libheif", "libraw"};
 
 std::string listed(const std::set<std::string>& names) {
   std::string out;
@@ -62,31 +64,47 @@ TEST(LoadedLibraries, HelpLoadsNoImageLibrary) { expectNoImageLibraries("--help"
 
 TEST(LoadedLibraries, ListLoadsNoImageLibrary) { expectNoImageLibraries("list"); }
 
-TEST(LoadedLibraries, PngRunOpensTheModuleAndOpenImageIO) {
+bool anyStartsWith(const std::set<std::string>& names, const std::string& prefix) {
+  return std::any_of(names.begin(), names.end(), [&](const std::string& n) { return n.rfind(prefix, 0) == 0; });
+}
+
+// A PNG is read without the module; other formats (TIFF here) open it. (JPEGs too are
+// read without it, DirectJpeg.*, unless they carry Exif, as OpenImageIO's own writer's do.)
+TEST(LoadedLibraries, PngRunOpensNoModuleOtherFormatsDo) {
   TempDir dir;
+  writeImage(dir / "in.tif", 40, 30, 1, std::vector<float>(40 * 30, 0.4f));
+  {
+    RunResult r;
+    const std::set<std::string> loaded =
+        loadedBy(quoted(samplePath("camera.png")) + " -n 100 -o " + quoted(dir / "points.csv"), r);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(loaded.count("stipple_oiio.so"), 0u) << listed(loaded);
+    EXPECT_FALSE(anyStartsWith(loaded, "libOpenImageIO")) << listed(loaded);
+    EXPECT_LT(loaded.size(), 100u) << listed(loaded);
+  }
   RunResult r;
-  const std::set<std::string> loaded =
-      loadedBy(quoted(samplePath("camera.png")) + " -n 100 -o " + quoted(dir / "points.csv"), r);
+  const std::set<std::string> loaded = loadedBy(quoted(dir / "in.tif") + " -n 100 -o " + quoted(dir / "points.csv"), r);
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(loaded.count("stipple_oiio.so"), 1u) << listed(loaded);
-  EXPECT_TRUE(std::any_of(loaded.begin(), loaded.end(),
-                          [](const std::string& n) { return n.rfind("libOpenImageIO.so", 0) == 0; }))
-      << listed(loaded);
+  EXPECT_TRUE(anyStartsWith(loaded, "libOpenImageIO.so")) << listed(loaded);
 }
 
 // The binary alone, without the module beside it: one line naming the module, no output.
 TEST(LoadedLibraries, MissingModuleIsAOneLineError) {
   if (fs::exists(fs::path(STIPPLE_MODULE_DIR) / "stipple_oiio.so")) GTEST_SKIP() << "an installed module would be found";
-  TempDir dir;
+  TempDir dir, input;
   fs::copy_file(STIPPLE_EXE, dir / "stipple");
+  writeImage(input / "in.tif", 40, 30, 1, std::vector<float>(40 * 30, 0.4f));
   const RunResult r =
-      runCommand(quoted(dir / "stipple") + " " + quoted(samplePath("camera.png")) + " -o " + quoted(dir / "out.svg"));
+      runCommand(quoted(dir / "stipple") + " " + quoted(input / "in.tif") + " -o " + quoted(dir / "out.svg"));
   EXPECT_NE(r.exitCode, 0);
   EXPECT_EQ(lineCount(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("stipple_oiio.so"), std::string::npos) << r.err;
   EXPECT_EQ(dir.files(), std::vector<std::string>{"stipple"});
-  // Commands that read no image still work.
+  // Commands that read no image, or a PNG, still work.
   EXPECT_EQ(runCommand(quoted(dir / "stipple") + " --version").exitCode, 0);
+  EXPECT_EQ(runCommand(quoted(dir / "stipple") + " " + quoted(samplePath("camera.png")) + " -n 50 -o " +
+                       quoted(input / "out.csv")).exitCode, 0);
 }
 
 }  // namespace

@@ -6,10 +6,11 @@
 #include <gtest/gtest.h>
 
 #include "core/default_correction_table.hpp"
-#include "random_points.hpp"
+#include "test_support.hpp"
 
 namespace stipple {
 namespace {
+using testing::whiteNoise;
 
 TEST(LutLearning, PatchSitsInItsBinWithAboutTheAskedPoints) {
   for (int bins : {8, 21})

@@ -6,10 +6,11 @@
 
 #include <random>
 
-#include "random_points.hpp"
+#include "test_support.hpp"
 
 namespace stipple {
 namespace {
+using testing::whiteNoise;
 
 // A hexagonal lattice of spacing a filling the rectangle.
 std::vector<Vec2> hexagonalLattice(Rect r, double a) {

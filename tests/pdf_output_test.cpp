@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "tests/drawing_fixtures.hpp"
+#include "tests/test_support.hpp"
 #include "util/error.hpp"
 
 namespace stipple {
@@ -33,7 +34,7 @@ MediaBox mediaBoxOf(const std::string& pdf) {
 }
 
 MediaBox pageOf(const Drawing& drawing, const OutputOptions& options) {
-  const std::string path = fixtures::temporaryPath("page.pdf");
+  const std::string path = testing::temporaryPath("page.pdf");
   writeDrawing(drawing, path, options);
   const std::string pdf = fileText(path);
   EXPECT_EQ(pdf.rfind("%PDF-", 0), 0u);
@@ -77,7 +78,7 @@ TEST(PdfOutput, PagesBeyondThePdfLimitAreRefused) {
   o.widthMm = 5080;  // 200 in: the largest page PDF readers must accept
   EXPECT_NEAR(pageOf(fixtures::drawingOf(map, 100), o).width, 14400, 0.01);
   o.widthMm = 5100;
-  const std::string path = fixtures::temporaryPath("huge.pdf");
+  const std::string path = testing::temporaryPath("huge.pdf");
   EXPECT_THROW(writeDrawing(fixtures::drawingOf(map, 100), path, o), UserError);
   EXPECT_FALSE(std::filesystem::exists(path));
 }
@@ -85,7 +86,7 @@ TEST(PdfOutput, PagesBeyondThePdfLimitAreRefused) {
 TEST(PdfOutput, TheSameDrawingIsTheSameBytesWithNoCreationDate) {
   const ImportanceMap map = fixtures::photoLikeMap(200, 150);
   const Drawing drawing = fixtures::drawingOf(map, 800);
-  const std::string first = fixtures::temporaryPath("first.pdf"), second = fixtures::temporaryPath("second.pdf");
+  const std::string first = testing::temporaryPath("first.pdf"), second = testing::temporaryPath("second.pdf");
   writeDrawing(drawing, first, OutputOptions{});
   writeDrawing(drawing, second, OutputOptions{});
   const std::string a = fileText(first), b = fileText(second);
@@ -97,7 +98,7 @@ TEST(PdfOutput, TheSameDrawingIsTheSameBytesWithNoCreationDate) {
 // The first page as poppler's pdftoppm rasterises it at `dpi`, as darkness:
 // a reader other than the Cairo code that wrote it.
 cv::Mat popplerPage(const std::string& pdf, int dpi) {
-  const std::string prefix = fixtures::temporaryPath("poppler");
+  const std::string prefix = testing::temporaryPath("poppler");
   const std::string command = "pdftoppm -r " + std::to_string(dpi) + " -gray -png -singlefile '" + pdf + "' '" +
                               prefix + "'";
   EXPECT_EQ(std::system(command.c_str()), 0) << command;
@@ -109,7 +110,7 @@ TEST(PdfOutput, A4PageWithTheDrawingFittedInsideTheMarginsAndCentred) {
   OutputOptions a4;
   a4.page = PageSizeMm{210, 297};  // default margin 10 mm: a 190 x 142.5 mm drawing
   a4.styleOptions = {"radius=10"};
-  const std::string path = fixtures::temporaryPath("a4.pdf");
+  const std::string path = testing::temporaryPath("a4.pdf");
   writeDrawing(fixtures::cornerDots(map), path, a4);
   const MediaBox box = mediaBoxOf(fileText(path));
   EXPECT_NEAR(box.width, 595.276, 0.001);
@@ -133,7 +134,7 @@ TEST(PdfOutput, WidthSizesTheDrawingOnThePageAndMustFit) {
   o.marginMm = 20;
   o.widthMm = 100;
   o.styleOptions = {"radius=10"};
-  const std::string path = fixtures::temporaryPath("width-on-page.pdf");
+  const std::string path = testing::temporaryPath("width-on-page.pdf");
   writeDrawing(fixtures::cornerDots(map), path, o);
   EXPECT_NEAR(mediaBoxOf(fileText(path)).width, 297 * kPointsPerMm, 0.001);
   const cv::Rect ink = fixtures::inkBox(popplerPage(path, 100));
@@ -142,7 +143,7 @@ TEST(PdfOutput, WidthSizesTheDrawingOnThePageAndMustFit) {
   EXPECT_NEAR(ink.width, 100 * pxPerMm, 2);
   EXPECT_NEAR(ink.y, (210 - 75) / 2.0 * pxPerMm, 1.5);
   // Inside the margins: 257 x 170 mm.
-  const std::string tooLarge = fixtures::temporaryPath("too-large.pdf");
+  const std::string tooLarge = testing::temporaryPath("too-large.pdf");
   o.widthMm = 258;
   EXPECT_THROW(writeDrawing(fixtures::cornerDots(map), tooLarge, o), UserError);
   o.widthMm.reset();

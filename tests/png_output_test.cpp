@@ -8,6 +8,7 @@
 #include "compare/colour_difference.hpp"
 #include "io/image_input.hpp"
 #include "tests/drawing_fixtures.hpp"
+#include "tests/test_support.hpp"
 #include "util/error.hpp"
 
 namespace stipple {
@@ -18,11 +19,11 @@ cv::Size pngSize(const std::string& path) {
   return in ? cv::Size(in->spec().width, in->spec().height) : cv::Size();
 }
 
-class PngOutput : public testing::Test {
+class PngOutput : public ::testing::Test {
  protected:
   ImportanceMap map = fixtures::photoLikeMap(400, 300);
   Drawing drawing = fixtures::drawingOf(map, 6000);
-  std::string path = fixtures::temporaryPath("out.png");
+  std::string path = testing::temporaryPath("out.png");
 };
 
 TEST_F(PngOutput, DefaultIsTheMapsPixelSize) {
@@ -153,7 +154,7 @@ TEST(PngColour, InkLayersMixLikeInksOnPaper) {
   }
   OutputOptions o;
   o.styleOptions = {"radius=5"};
-  const std::string path = fixtures::temporaryPath("cm.png");
+  const std::string path = testing::temporaryPath("cm.png");
   writeDrawing(drawing, path, o);
   auto in = OIIO::ImageInput::open(path);
   ASSERT_TRUE(in);
@@ -174,7 +175,7 @@ TEST(PngTone, FlatGreyReflectsThePatchsLightInLinearLight) {
   const double reflectance = srgbToLinear(120 / 255.0f);
   const ImportanceMap map = fixtures::constantMap(300, 300, static_cast<float>(1 - reflectance));
   for (size_t count : {2000u, 6000u, 20000u}) {
-    const std::string path = fixtures::temporaryPath("grey120.png");
+    const std::string path = testing::temporaryPath("grey120.png");
     writeDrawing(fixtures::drawingOf(map, count, true), path, {});
     cv::Mat light = fixtures::readLinearLight(path), seen;
     ASSERT_EQ(light.type(), CV_32FC1) << "black ink makes a grey PNG";
@@ -200,7 +201,7 @@ TEST(PngTone, HalfCoveredPixelIsHalfTheLight) {
   layer.points = {{{-999.5, 0.5}, 1}};  // a huge dot whose edge is the pixel's vertical centre line
   OutputOptions o;
   o.styleOptions = {"radius=1000"};
-  const std::string path = fixtures::temporaryPath("half.png");
+  const std::string path = testing::temporaryPath("half.png");
   writeDrawing(d, path, o);
   const cv::Mat light = fixtures::readLinearLight(path);
   ASSERT_EQ(light.total(), 1u);
@@ -216,7 +217,7 @@ TEST(PngPlotter, FilledPenDotsCarryTheInkOfTheDrawing) {
   OutputOptions o;
   o.widthMm = 200;
   o.dpi = 300;
-  const std::string path = fixtures::temporaryPath("plotter.png");
+  const std::string path = testing::temporaryPath("plotter.png");
   writeDrawing(drawing, path, o);
   const double filled = cv::mean(fixtures::readDarkness(path))[0];
   o.plotter = true;

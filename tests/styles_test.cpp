@@ -10,6 +10,7 @@
 #include "styles/glyph_outline.hpp"
 #include "styles/style.hpp"
 #include "tests/drawing_fixtures.hpp"
+#include "tests/test_support.hpp"
 #include "util/error.hpp"
 
 namespace stipple {
@@ -52,7 +53,7 @@ TEST(Styles, EveryStyleRendersOneMarkPerPointToEveryFormat) {
     for (const char* ext : {".svg", ".pdf", ".png", ".csv"}) {
       OutputOptions options;
       options.style = info.name;
-      const std::string path = fixtures::temporaryPath("style-" + info.name + ext);
+      const std::string path = testing::temporaryPath("style-" + info.name + ext);
       EXPECT_EQ(writeDrawing(drawing, path, options).marks, drawing.layers[0].points.size()) << info.name << ext;
       EXPECT_GT(std::filesystem::file_size(path), 100u) << info.name << ext;
     }
@@ -114,7 +115,7 @@ TEST(Styles, OrientedMarksFollowTheStructureTensor) {
 TEST(Styles, OptionsAreCheckedStrictly) {
   const ImportanceMap map = fixtures::constantMap(32, 32, 0.5f);
   const Drawing drawing = fixtures::drawingOf(map, 50);
-  const std::string path = fixtures::temporaryPath("strict.svg");
+  const std::string path = testing::temporaryPath("strict.svg");
   const auto fails = [&](const std::string& style, std::vector<std::string> opts, const std::string& needle) {
     OutputOptions o;
     o.style = style;
@@ -138,7 +139,7 @@ TEST(Styles, OptionsAreCheckedStrictly) {
 }
 
 TEST(Styles, PresetsSetTheStyleAndCommandLineOptionsWin) {
-  const std::string preset = fixtures::temporaryPath("mine.txt");
+  const std::string preset = testing::temporaryPath("mine.txt");
   writeText(preset, "# my look\nstyle=ellipses\naspect = 4\nink=#ff0000\n");
   const ResolvedStyle resolved = resolveStyle(preset, {"aspect=2"});
   EXPECT_EQ(resolved.info->name, "ellipses");
@@ -163,7 +164,7 @@ TEST(Styles, GlyphsFromACharacterAndFromAnSvgFile) {
   const Glyph star = characterGlyph("\u2605", "DejaVu Sans");
   EXPECT_GT(star.inkArea, 0.5);
   EXPECT_LT(star.inkArea, 4);
-  const std::string svg = fixtures::temporaryPath("glyph.svg");
+  const std::string svg = testing::temporaryPath("glyph.svg");
   // A square with a square hole, drawn in opposite windings: the ink is 4 · (1 − 1/4).
   writeText(svg, R"(<svg xmlns="http://www.w3.org/2000/svg"><path d="M0 0 H10 V10 H0 Z m2.5 2.5 v5 h5 v-5 z"/></svg>)");
   EXPECT_NEAR(svgGlyph(svg).inkArea, 3, 0.05);
@@ -182,7 +183,7 @@ TEST(Styles, ADitheredRasterIsDrawnAsDotsWithItsTone) {
   drawing.width = drawing.height = 64;
   drawing.layers.push_back(rasterLayer(checker, &map));
   EXPECT_EQ(drawing.layers[0].points.size(), 64u * 32u);
-  const std::string path = fixtures::temporaryPath("dither.png");
+  const std::string path = testing::temporaryPath("dither.png");
   OutputOptions options;
   options.dpi = 4 * 96.0;  // 4 output pixels per map pixel: the dots are resolved
   writeDrawing(drawing, path, options);
@@ -218,26 +219,19 @@ TEST(Styles, DocsCatalogueMatchesTheTables) {
 namespace stipple {
 namespace {
 
-int runStipple(const std::string& arguments, std::string* errors = nullptr) {
-  const std::string stderrPath = fixtures::temporaryPath("stderr.txt");
-  const int status = std::system((std::string(STIPPLE_EXE) + " " + arguments + " 2>" + stderrPath).c_str());
-  if (errors) {
-    std::ifstream in(stderrPath);
-    *errors = std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  }
-  return status;
-}
+using testing::runStipple;
 
 // Through the command line: style options reach the style, and a misspelt one is a one-line error.
 TEST(Styles, CommandLineSelectsAndChecksStyles) {
   const std::string input = std::string(STIPPLE_SOURCE_DIR) + "/samples/camera.png";
-  const std::string output = fixtures::temporaryPath("cli.svg");
-  ASSERT_EQ(runStipple(input + " -n 500 -o " + output + " --style ellipses --style-opt aspect=3"), 0);
+  const std::string output = testing::temporaryPath("cli.svg");
+  ASSERT_EQ(runStipple(input + " -n 500 -o " + output + " --style ellipses --style-opt aspect=3").exitCode, 0);
   pugi::xml_document doc;
   ASSERT_TRUE(doc.load_file(output.c_str()));
   EXPECT_EQ(doc.select_nodes("//ellipse").size(), 500u);
-  std::string errors;
-  EXPECT_NE(runStipple(input + " -n 500 -o " + output + " --style-opt radios=2", &errors), 0);
+  const testing::RunResult misspelt = runStipple(input + " -n 500 -o " + output + " --style-opt radios=2");
+  const std::string& errors = misspelt.err;
+  EXPECT_NE(misspelt.exitCode, 0);
   EXPECT_NE(errors.find("no option 'radios'"), std::string::npos) << errors;
   EXPECT_EQ(std::count(errors.begin(), errors.end(), '\n'), 1) << errors;
 }
@@ -251,8 +245,8 @@ TEST(Styles, AnEmptyLayerDrawsAnEmptyPage) {
       OutputOptions o;
       o.style = info.name;
       o.plotter = plotter;
-      EXPECT_EQ(writeDrawing(drawing, fixtures::temporaryPath("empty.svg"), o).marks, 0u);
-      EXPECT_NO_THROW(writeDrawing(drawing, fixtures::temporaryPath("empty.png"), o));
+      EXPECT_EQ(writeDrawing(drawing, testing::temporaryPath("empty.svg"), o).marks, 0u);
+      EXPECT_NO_THROW(writeDrawing(drawing, testing::temporaryPath("empty.png"), o));
     }
 }
 

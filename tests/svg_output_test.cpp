@@ -10,12 +10,13 @@
 
 #include "styles/style.hpp"
 #include "tests/drawing_fixtures.hpp"
+#include "tests/test_support.hpp"
 
 namespace stipple {
 namespace {
 
 pugi::xml_document writeAndParse(const Drawing& drawing, const OutputOptions& options, const std::string& name) {
-  const std::string path = fixtures::temporaryPath(name);
+  const std::string path = testing::temporaryPath(name);
   writeDrawing(drawing, path, options);
   pugi::xml_document doc;
   EXPECT_TRUE(doc.load_file(path.c_str())) << path;
@@ -32,7 +33,7 @@ OutputOptions withStyle(const std::string& style) {
   return o;
 }
 
-class SvgOutput : public testing::Test {
+class SvgOutput : public ::testing::Test {
  protected:
   ImportanceMap map = fixtures::photoLikeMap(300, 200);
   Drawing drawing = fixtures::drawingOf(map, 3000);
@@ -137,7 +138,7 @@ TEST_F(SvgOutput, PlotterPathsAreStrokedOutlinesOnePerMark) {
   OutputOptions o;
   o.plotter = true;
   o.widthMm = 100;
-  const std::string path = fixtures::temporaryPath("plot.svg");
+  const std::string path = testing::temporaryPath("plot.svg");
   const DrawingReport report = writeDrawing(drawing, path, o);
   ASSERT_TRUE(report.plotter.has_value());
   EXPECT_EQ(report.plotter->marks, points());
@@ -201,7 +202,7 @@ TEST_F(SvgOutput, PlotterTravelIsFromTheSheetsCornerInMillimetres) {
   o.plotter = true;
   o.page = PageSizeMm{200, 300};  // the 180 mm drawing's centre is the sheet's: (100, 150) mm
   o.styleOptions = {"pendots=tick"};
-  const DrawingReport report = writeDrawing(one, fixtures::temporaryPath("one.svg"), o);
+  const DrawingReport report = writeDrawing(one, testing::temporaryPath("one.svg"), o);
   ASSERT_TRUE(report.plotter);
   EXPECT_NEAR(report.plotter->travelAfterMm, 2 * std::hypot(100, 150), 1);
 }
@@ -228,7 +229,7 @@ cv::Mat rasteriseCircles(const pugi::xml_document& doc, int w, int h) {
 
 TEST_F(SvgOutput, RenderedBackItMatchesThePng) {
   const cv::Mat fromSvg = rasteriseCircles(writeAndParse(drawing, {}, "back.svg"), 300, 200);
-  const std::string png = fixtures::temporaryPath("back.png");
+  const std::string png = testing::temporaryPath("back.png");
   writeDrawing(drawing, png, {});
   const cv::Mat fromPng = fixtures::readDarkness(png);
   ASSERT_EQ(fromPng.size(), fromSvg.size());

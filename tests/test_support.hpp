@@ -1,29 +1,50 @@
 #pragma once
-// Shared helpers of the tests: temporary folders, running the built binary,
-// writing synthetic images with OpenImageIO.
+// The tests' one helper header: temporary folders, running the command line (in this
+// process, or as the built binary in a shell where the process is the point), writing
+// synthetic images with OpenImageIO, small maps for the filter tests, random points.
+// (tests/drawing_fixtures.hpp holds the drawings the render tests and benchmarks share.)
 #include <OpenImageIO/imageio.h>
+#include <fcntl.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "cli/program.hpp"
+#include "core/geometry.hpp"
+#include "filters/filter.hpp"
+#include "util/pixel_limit.hpp"
+#include "util/read_file.hpp"
 
 namespace stipple::testing {
 
 namespace fs = std::filesystem;
 
-// A fresh folder, removed with its contents at the end of the scope.
+// A fresh folder, removed with its contents at the end of the scope. Its name holds the
+// process id and a counter: ctest runs suites in parallel processes.
 class TempDir {
  public:
   TempDir() {
+    static std::atomic<unsigned> count{0};
     std::random_device rd;
-    path_ = fs::temp_directory_path() / ("stipple-test-" + std::to_string(rd()) + std::to_string(rd()));
+    path_ = fs::temp_directory_path() / ("stipple-test-" + std::to_string(getpid()) + "-" + std::to_string(count++) +
+                                         "-" + std::to_string(rd()));
     fs::create_directories(path_);
   }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
   ~TempDir() {
     std::error_code ec;
     fs::remove_all(path_, ec);
@@ -40,10 +61,11 @@ class TempDir {
   fs::path path_;
 };
 
-struct RunResult {
-  int exitCode = -1;
-  std::string out, err;
-};
+// A path in a folder of this process, removed when the test or benchmark binary exits.
+inline std::string temporaryPath(const std::string& name) {
+  static const TempDir folder;
+  return folder / name;
+}
 
 inline std::string readFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -52,7 +74,28 @@ inline std::string readFile(const std::string& path) {
   return s.str();
 }
 
-// Runs a shell command line, capturing its output and errors.
+inline int lineCount(const std::string& text) {
+  int n = 0;
+  for (char c : text) n += c == '\n';
+  return n;
+}
+
+// A path as one shell word. (Built by appending: GCC 12 warns falsely on "'" + s.)
+inline std::string quoted(const std::string& s) {
+  std::string q = "'";
+  q += s;
+  q += "'";
+  return q;
+}
+
+struct RunResult {
+  int exitCode = -1;
+  std::string out, err;
+};
+
+// A shell command line run by /bin/sh, its output and errors captured, stdin /dev/null.
+// For what only a process shows: signals, a closed or full stdout, the working folder,
+// environment variables, the loaded libraries, pipes with a writer.
 inline RunResult runCommand(const std::string& commandLine) {
   TempDir capture;
   const std::string command = commandLine + " >'" + (capture / "out") + "' 2>'" + (capture / "err") + "' </dev/null";
@@ -64,35 +107,145 @@ inline RunResult runCommand(const std::string& commandLine) {
   return r;
 }
 
-// Runs the built stipple binary with `args` (a shell-quoted string).
-inline RunResult runStipple(const std::string& args) {
+// The built stipple binary with `args` (shell words), as a user runs it.
+inline RunResult runStippleProcess(const std::string& args) {
   return runCommand(std::string("'") + STIPPLE_EXE + "' " + args);
 }
 
-// A path as one shell word. (Built by appending: GCC 12 warns falsely on "'" + s.)
-inline std::string quoted(const std::string& s) {
-  std::string q = "'";
-  q += s;
-  q += "'";
-  return q;
+// `text` split into words as /bin/sh splits them: blanks, '...' and "..." quoting,
+// backslash escapes. Anything else the shell would interpret is refused (the command
+// then belongs in runStippleProcess).
+inline std::vector<std::string> shellWords(const std::string& text) {
+  std::vector<std::string> words;
+  std::string word;
+  bool inWord = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    const bool wordStart = !inWord;
+    if (c == ' ' || c == '\t') {
+      if (inWord) words.push_back(word), word.clear(), inWord = false;
+      continue;
+    }
+    inWord = true;
+    if (c == '\'') {
+      const size_t end = text.find('\'', i + 1);
+      if (end == std::string::npos) throw std::invalid_argument("unterminated ' in: " + text);
+      word += text.substr(i + 1, end - i - 1);
+      i = end;
+    } else if (c == '"') {
+      for (++i; i < text.size() && text[i] != '"'; ++i) {
+        if (text[i] == '\\' && i + 1 < text.size() && std::string("\"\\$`").find(text[i + 1]) != std::string::npos) ++i;
+        else if (text[i] == '$' || text[i] == '`') throw std::invalid_argument("expansion in: " + text);
+        word += text[i];
+      }
+      if (i >= text.size()) throw std::invalid_argument("unterminated \" in: " + text);
+    } else if (c == '\\' && i + 1 < text.size()) {
+      word += text[++i];
+    } else if (std::string("|&;<>()$`*?[\n").find(c) != std::string::npos || (wordStart && (c == '#' || c == '~'))) {
+      throw std::invalid_argument(std::string("shell syntax '") + c + "' in: " + text + " (use runStippleProcess)");
+    } else {
+      word += c;
+    }
+  }
+  if (inWord) words.push_back(word);
+  return words;
 }
 
-inline int lineCount(const std::string& text) {
-  int n = 0;
-  for (char c : text) n += c == '\n';
-  return n;
+// Points file descriptor `fd` at `path` until the end of the scope.
+class RedirectedFd {
+ public:
+  RedirectedFd(int fd, const std::string& path, int flags) : fd_(fd), saved_(dup(fd)) {
+    const int file = open(path.c_str(), flags, 0600);
+    if (saved_ < 0 || file < 0 || dup2(file, fd) < 0) throw std::runtime_error("cannot redirect to " + path);
+    close(file);
+  }
+  RedirectedFd(const RedirectedFd&) = delete;
+  RedirectedFd& operator=(const RedirectedFd&) = delete;
+  ~RedirectedFd() {
+    dup2(saved_, fd_);
+    close(saved_);
+  }
+
+ private:
+  int fd_, saved_;
+};
+
+// The command line `args` (shell words) run in this process, as main() runs it
+// (cli/program.hpp): standard output and errors captured, stdin /dev/null, the exit code
+// as the shell would see it. The settings a run leaves in globals are restored after.
+inline RunResult runStipple(const std::string& args) {
+  std::vector<std::string> words = shellWords(args);
+  words.insert(words.begin(), "stipple");
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  const double limit = pixelLimit(), wait = pipeWaitSeconds();
+  TempDir capture;
+  RunResult r;
+  std::cout.flush(), std::fflush(stdout), std::fflush(stderr);
+  {
+    const RedirectedFd in(STDIN_FILENO, "/dev/null", O_RDONLY);
+    const RedirectedFd out(STDOUT_FILENO, capture / "out", O_WRONLY | O_CREAT | O_TRUNC);
+    const RedirectedFd err(STDERR_FILENO, capture / "err", O_WRONLY | O_CREAT | O_TRUNC);
+    r.exitCode = runProgram(static_cast<int>(words.size()), argv.data()) & 0xff;
+    std::cout.flush(), std::cerr.flush(), std::fflush(stdout), std::fflush(stderr);
+  }
+  std::cout.clear(), std::cerr.clear(), std::clearerr(stdout), std::clearerr(stdin);
+  setPixelLimit(limit), setPipeWaitSeconds(wait);
+  r.out = readFile(capture / "out");
+  r.err = readFile(capture / "err");
+  return r;
 }
 
-// Writes pixels (row-major, `channels` interleaved floats) in the file's own format.
+// Writes samples (row-major, `channels` interleaved, given as floats) with OpenImageIO,
+// in the format the extension names, stored as `format`, with integer attributes.
 inline void writeImage(const std::string& path, int w, int h, int channels, const std::vector<float>& pixels,
-                       OIIO::TypeDesc format = OIIO::TypeDesc::UINT8) {
+                       OIIO::TypeDesc format = OIIO::TypeDesc::UINT8,
+                       const std::vector<std::pair<std::string, int>>& intAttributes = {}) {
   auto out = OIIO::ImageOutput::create(path);
-  if (!out) throw std::runtime_error("cannot create " + path);
+  if (!out) throw std::runtime_error("cannot create " + path + ": " + OIIO::geterror());
   OIIO::ImageSpec spec(w, h, channels, format);
+  for (const auto& [name, value] : intAttributes) spec.attribute(name, value);
   if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) || !out->close())
     throw std::runtime_error("cannot write " + path + ": " + out->geterror());
 }
 
 inline std::string samplePath(const std::string& name) { return std::string(STIPPLE_SOURCE_DIR) + "/samples/" + name; }
+
+// Small maps for the filter and importance tests.
+inline FilterImage filtered(const std::string& spec, cv::Mat pixels) {
+  FilterImage image;
+  image.domain = SamplingDomain::forImage(pixels.cols, pixels.rows);
+  image.pixels = std::move(pixels);
+  parseFilterSpec(spec).run(image);
+  return image;
+}
+
+inline cv::Mat constant(int width, int height, float value) { return cv::Mat(height, width, CV_32FC1, cv::Scalar(value)); }
+
+inline cv::Mat randomMap(int width, int height, uint64_t seed = 1) {
+  cv::Mat m(height, width, CV_32FC1);
+  cv::RNG rng(seed);
+  rng.fill(m, cv::RNG::UNIFORM, 0.0, 1.0);
+  return m;
+}
+
+// Left half `left`, right half `right`: a vertical step edge.
+inline cv::Mat stepEdge(int width, int height, float left, float right) {
+  cv::Mat m = constant(width, height, left);
+  m.colRange(width / 2, width).setTo(right);
+  return m;
+}
+
+inline float at(const FilterImage& image, int x, int y) { return image.pixels.at<float>(y, x); }
+
+// Uniform random (white-noise) points, reproducible by seed.
+inline std::vector<Vec2> whiteNoise(size_t n, Rect r, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> ux(r.x0, r.x1), uy(r.y0, r.y1);
+  std::vector<Vec2> points(n);
+  for (Vec2& p : points) p = {ux(rng), uy(rng)};
+  return points;
+}
 
 }  // namespace stipple::testing

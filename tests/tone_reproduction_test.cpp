@@ -42,7 +42,7 @@ TEST_P(ToneReproduction, DefaultDotsFollowTheInputGrey) {
     const float g = 0.1f * static_cast<float>(step);
     const ImportanceMap map = fixtures::constantMap(800, 800, g);
     const Drawing drawing = fixtures::drawingOf(map, count, relaxed);
-    const std::string path = fixtures::temporaryPath("tone.png");
+    const std::string path = testing::temporaryPath("tone.png");
     writeDrawing(drawing, path, {});
     const double rendered = meanDarknessOfPng(path);
     worst = std::max(worst, std::abs(rendered - g));
@@ -55,26 +55,6 @@ TEST_P(ToneReproduction, DefaultDotsFollowTheInputGrey) {
 INSTANTIATE_TEST_SUITE_P(DotCounts, ToneReproduction,
                          ::testing::Combine(::testing::Values(size_t{5000}, size_t{20000}), ::testing::Bool()));
 
-// How the coverage table of styles/shared_params.cpp is measured: equal dots of
-// the plain area rule (overlap=0) at x = density · dot area, on 800² patches of
-// raw and of relaxed points, 5000 and 20000 dots averaged. Run with
-// --gtest_also_run_disabled_tests --gtest_filter='*PrintCoverage*'.
-TEST(ToneCalibration, DISABLED_PrintCoverageOfDots) {
-  for (bool relaxed : {false, true})
-  for (double x : {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2, 1.4, 1.6, 1.8}) {
-    double coverage = 0;
-    for (size_t n : {5000u, 20000u}) {
-      const ImportanceMap map = fixtures::constantMap(800, 800, static_cast<float>(std::min(x, 1.0)));
-      OutputOptions o;
-      o.styleOptions = {"overlap=0", "size=" + std::to_string(std::max(x, 1.0))};
-      const std::string path = fixtures::temporaryPath("calibration.png");
-      writeDrawing(fixtures::drawingOf(map, n, relaxed), path, o);
-      coverage += meanDarknessOfPng(path) / 2;
-    }
-    std::printf("%s x %.1f coverage %.4f\n", relaxed ? "relaxed" : "raw", x, coverage);
-  }
-}
-
 // From 10^3 to 10^6 dots on a 512^2 image (10^6: four dots a pixel, radius
 // 0.3 px) the default PNG, read in linear light as a viewer shows it, keeps the
 // tone of a flat sRGB 120 patch: sub-pixel dots are drawn with subpixels (they
@@ -83,7 +63,7 @@ TEST(ToneReproduction, PngKeepsTheToneFromAThousandToAMillionDots) {
   const double reflectance = srgbToLinear(120 / 255.0f);
   const ImportanceMap map = fixtures::constantMap(512, 512, static_cast<float>(1 - reflectance));
   for (size_t count : {1000u, 10000u, 100000u, 1000000u}) {
-    const std::string path = fixtures::temporaryPath("million.png");
+    const std::string path = testing::temporaryPath("million.png");
     writeDrawing(fixtures::drawingOf(map, count, true), path, {});
     const cv::Mat light = fixtures::readLinearLight(path);
     ASSERT_EQ(light.size(), cv::Size(512, 512)) << "the PNG keeps its size";
@@ -118,7 +98,7 @@ TEST(ToneReproduction, FiltersThatOvershootKeepTheClippedTone) {
     double peak = 0;
     cv::minMaxLoc(map.values, nullptr, &peak);
     const double wanted = cv::mean(cv::min(map.values, 1.0f))[0];
-    const std::string path = fixtures::temporaryPath("overshoot.png");
+    const std::string path = testing::temporaryPath("overshoot.png");
     writeDrawing(fixtures::drawingOf(map, 20000, true), path, {});
     const double rendered = meanDarknessOfPng(path);
     const std::string name = chain.empty() ? "no filter" : chain.front();

@@ -6,8 +6,10 @@
 #include <atomic>
 #include <filesystem>
 #include <mutex>
+#include <optional>
 #include <system_error>
 
+#include "io/direct_readers.hpp"
 #include "util/error.hpp"
 #include "util/pixel_limit.hpp"
 
@@ -84,6 +86,8 @@ const ImageCodec& imageCodec() {
 }
 
 LinearImage readLinearImage(const std::string& path, const ReadOptions& options) {
+  // PNG and JPEG without the module where the binary's own readers take them.
+  if (std::optional<LinearImage> image = readDirectly(path, options, pixelLimit())) return std::move(*image);
   return imageCodec().read(path, options, pixelLimit());
 }
 

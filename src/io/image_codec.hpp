@@ -3,7 +3,8 @@
 // with it (GDAL, GStreamer, FFmpeg, HDF5, Poppler, OpenCV videoio, ...), whose loading
 // took 0.7 s of every run, --help included. So the binary does not link it: its code
 // (image_input.cpp, oiio_codec.cpp) is built into the module stipple_oiio.so, opened on
-// the first image read or written. Targets that link that code themselves (the tests,
+// the first image read or written (PNG and JPEG are read without it where they can be:
+// io/direct_readers.hpp). Targets that link that code themselves (the tests,
 // the benchmarks, the fuzz targets) use it in place, without the module.
 #include <string>
 #include <vector>

@@ -16,6 +16,7 @@
 
 #include "io/image_codec.hpp"
 #include "io/image_input_exr_guard.hpp"
+#include "io/sample_decoding.hpp"
 #include "util/error.hpp"
 #include "util/memory_file.hpp"
 #include "util/read_file.hpp"
@@ -30,15 +31,6 @@ bool isFloatFormat(const OIIO::TypeDesc& t) {
   return t.basetype == OIIO::TypeDesc::FLOAT || t.basetype == OIIO::TypeDesc::HALF ||
          t.basetype == OIIO::TypeDesc::DOUBLE;
 }
-
-// Which channels hold colour and alpha, and how alpha is stored.
-struct Layout {
-  int channels = 0;        // read from the file: 0 .. channels-1 (colour, up to alpha)
-  int colour = 1;          // 1 (grey) or 3 (RGB): channels 0..colour-1
-  int alpha = -1;          // channel index, -1 for none
-  bool associated = false; // colour already multiplied by alpha (EXR)
-  bool inks = false;       // channels 0-3 are C, M, Y, K: turned into RGB before decoding
-};
 
 // The layout of a row once inks are RGB: colour 0-2, then alpha.
 Layout rgbRowLayout(const Layout& l) {
@@ -75,63 +67,12 @@ Layout layoutOf(const OIIO::ImageSpec& spec) {
   return l;
 }
 
-// Colour-space names that mean "the numbers are linear light" (OpenImageIO's, OCIO's).
-bool namesLinear(const std::string& cs) {
-  for (const char* name : {"linear", "scene_linear", "lin_srgb", "lin_rec709", "srgb_linear", "Linear Rec.709 (sRGB)",
-                           "ACEScg", "ACES2065-1"})
-    if (iequals(cs, name)) return true;
-  return false;
-}
-
-// The transfer the file declares: "Gamma2.2" (a PNG gAMA chunk; older OpenImageIO:
-// "GammaCorrected2.2") with oiio:Gamma = 2.2, a linear name, or else sRGB.
-InputTransfer declaredTransfer(const OIIO::ImageSpec& spec) {
-  const std::string cs = spec.get_string_attribute("oiio:ColorSpace");
-  float gamma = OIIO::Strutil::istarts_with(cs, "gamma") ? spec.get_float_attribute("oiio:Gamma", 0.0f) : 0.0f;
-  if (gamma <= 0 && OIIO::Strutil::istarts_with(cs, "gamma") && cs.find_first_of("0123456789") != std::string::npos)
-    gamma = std::strtof(cs.c_str() + cs.find_first_of("0123456789"), nullptr);
-  if (namesLinear(cs)) return {InputTransfer::Kind::Linear};
-  if (gamma > 0) return {InputTransfer::Kind::Gamma, gamma};
-  return {InputTransfer::Kind::Srgb};
-}
-
 // The transfer function to undo for integer files: the user's, else the file's.
 std::function<float(float)> decoderFor(const OIIO::ImageSpec& spec, const InputTransfer& asked,
                                        std::string& description) {
-  const InputTransfer t = asked.kind == InputTransfer::Kind::Auto ? declaredTransfer(spec) : asked;
-  const float gamma = t.kind == InputTransfer::Kind::Gamma ? t.gamma : 0.0f;
-  if (t.kind == InputTransfer::Kind::Linear || std::abs(gamma - 1) < 1e-3f) {
-    description = "linear";
-    return [](float v) { return v; };
-  }
-  if (gamma > 0) {
-    description = "gamma " + OIIO::Strutil::fmt::format("{:g}", gamma);
-    return [gamma](float v) { return std::pow(v, gamma); };
-  }
-  description = "sRGB";
-  return srgbToLinear;
-}
-
-// One output row from one row of linear samples (the read channels):
-// alpha composited over white, then kept as colour or reduced to luminance.
-void composeRow(const float* in, float* out, int width, const Layout& l, const ReadOptions& options) {
-  for (int x = 0; x < width; ++x, in += l.channels) {
-    const float a = l.alpha >= 0 ? std::clamp(in[l.alpha], 0.0f, 1.0f) : 1.0f;
-    float c[3];
-    for (int k = 0; k < l.colour; ++k) c[k] = (l.associated ? in[k] : in[k] * a) + (1.0f - a);
-    if (l.colour == 1) {
-      *out++ = c[0];
-    } else if (options.luminanceWeights) {
-      const auto& w = *options.luminanceWeights;
-      *out++ = w[0] * c[0] + w[1] * c[1] + w[2] * c[2];
-    } else {
-      *out++ = c[0], *out++ = c[1], *out++ = c[2];
-    }
-  }
-}
-
-int outputChannels(const Layout& l, const ReadOptions& options) {
-  return l.colour == 3 && !options.luminanceWeights ? 3 : 1;
+  const InputTransfer declared = declaredTransfer(spec.get_string_attribute("oiio:ColorSpace"),
+                                                  spec.get_float_attribute("oiio:Gamma", 0.0f));
+  return decoderOf(asked.kind == InputTransfer::Kind::Auto ? declared : asked, description);
 }
 
 // Where file pixel (x, y) is shown, for EXIF orientation 1-8 (the file is `w` x `h`).
@@ -234,8 +175,7 @@ class StripReader {
   template <typename Raw>
   void readInteger(const std::function<float(float)>& decode, cv::Mat& out) {
     constexpr int kLevels = std::numeric_limits<Raw>::max() + 1;
-    std::vector<float> decoded(kLevels);
-    for (int i = 0; i < kLevels; ++i) decoded[i] = decode(static_cast<float>(i) / (kLevels - 1));
+    const std::vector<float> decoded = decodingTable(kLevels, decode);
     const OIIO::TypeDesc type = sizeof(Raw) == 1 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16;
     std::vector<Raw> raw(static_cast<size_t>(strip_) * rowSamples());
     const Layout rowLayout = rgbRowLayout(l_);
