@@ -4,7 +4,6 @@
 #include <opencv2/core/utils/logger.hpp>
 #include <opencv2/photo.hpp>
 
-#include <atomic>
 #include <cmath>
 
 #include "util/error.hpp"
@@ -12,8 +11,6 @@
 namespace stipple {
 
 namespace {
-
-std::atomic<long> g_toneMappingRuns{0};
 
 cv::Ptr<cv::Tonemap> openCvOperator(const FilterArgs& args) {
   const std::string& op = args.choice("op");
@@ -50,7 +47,6 @@ void toneMapLog(cv::Mat& light, double peak) {
 }
 
 void applyTonemap(FilterImage& image, const FilterArgs& args) {
-  ++g_toneMappingRuns;
   double peak = 0;
   cv::minMaxLoc(image.pixels.reshape(1), nullptr, &peak);
   if (!(peak > 0)) return;  // all black: nothing to compress, and the operators would divide by 0
@@ -71,7 +67,6 @@ void applyTonemap(FilterImage& image, const FilterArgs& args) {
 
 }  // namespace
 
-long toneMappingRuns() { return g_toneMappingRuns.load(); }
 
 FilterInfo tonemapFilter() {
   return {"tonemap",

@@ -93,11 +93,5 @@ TEST(TonemapFilter, RunsTheNamedOpenCvOperator) {
   }
 }
 
-TEST(TonemapFilter, CountsItsRuns) {
-  const long before = toneMappingRuns();
-  testing::filtered("tonemap=log", testing::constant(2, 2, 3.0f));
-  EXPECT_EQ(toneMappingRuns(), before + 1);
-}
-
 }  // namespace
 }  // namespace stipple

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -11,7 +12,6 @@
 
 #include "core/max_pyramid.hpp"
 #include "core/sampler.hpp"
-#include "filters/tonemap.hpp"
 #include "io/image_input.hpp"
 #include "tests/filter_test_support.hpp"
 #include "util/error.hpp"
@@ -188,23 +188,38 @@ TEST(HdrRule, ANamedExposureReplacesTheDefault) {
   EXPECT_TRUE(report.warnings.empty());
 }
 
+// Tone mapping shows in the steps a run reports and in the map it makes, each
+// against the same chain with defaults off ("none"): an 8-bit, 16-bit or
+// [0, 1] float file gets neither, an HDR file both.
+bool toneMapped(const std::string& path, const std::vector<std::string>& filters, ColorMode mode) {
+  ImportanceReport report;
+  const std::vector<ImportanceMap> maps = load(path, filters, mode, &report);
+  std::vector<std::string> defaultsOff{"none"};
+  defaultsOff.insert(defaultsOff.end(), filters.begin(), filters.end());
+  const std::vector<ImportanceMap> plain = load(path, defaultsOff, mode);
+  const bool logged = std::any_of(report.steps.begin(), report.steps.end(),
+                                  [](const std::string& step) { return step.find("tonemap") != std::string::npos; });
+  double change = 0;
+  for (size_t i = 0; i < maps.size(); ++i) change = std::max(change, cv::norm(maps[i].values, plain[i].values, cv::NORM_INF));
+  EXPECT_EQ(logged, change > 1e-6) << path << ": a tone-mapping step is logged iff the map changes";
+  return logged;
+}
+
 TEST(HdrRule, EightBitFilesNeverReachToneMapping) {
   TempDir dir;
-  writeImage(dir.file("w.png"), 2, 2, 3, OIIO::TypeDesc::UINT8, std::vector<float>(12, 1.0f));
-  const long before = toneMappingRuns();
+  const std::vector<float> ramp{0.05f, 0.2f, 0.35f, 0.5f, 0.65f, 0.8f, 0.95f, 1.0f, 0.1f, 0.4f, 0.7f, 0.9f};
+  writeImage(dir.file("w.png"), 2, 2, 3, OIIO::TypeDesc::UINT8, ramp);
   ImportanceReport report;
   load(dir.file("w.png"), {"gamma=2", "blur=1"}, ColorMode::Luminance, &report);
-  load(dir.file("w.png"), {}, ColorMode::Rgb);
-  EXPECT_EQ(toneMappingRuns(), before);
   EXPECT_EQ(report.steps, (std::vector<std::string>{"read 8-bit integer, decoded sRGB", "gamma=2", "blur=1"}));
-  // Nor 16-bit files, nor float files within [0, 1]; an HDR file does, which shows the counter counts.
-  writeImage(dir.file("w.tif"), 2, 2, 1, OIIO::TypeDesc::UINT16, std::vector<float>(4, 1.0f));
+  EXPECT_FALSE(toneMapped(dir.file("w.png"), {"gamma=2", "blur=1"}, ColorMode::Luminance));
+  EXPECT_FALSE(toneMapped(dir.file("w.png"), {}, ColorMode::Rgb));
+  // Nor 16-bit files, nor float files within [0, 1]; an HDR file does, which shows the check can see it.
+  writeImage(dir.file("w.tif"), 2, 2, 1, OIIO::TypeDesc::UINT16, {0.1f, 0.4f, 0.7f, 1.0f});
   writeImage(dir.file("w.exr"), 2, 2, 1, OIIO::TypeDesc::FLOAT, {0.0f, 0.5f, 1.0f, 1.0f});
-  load(dir.file("w.tif"));
-  load(dir.file("w.exr"));
-  EXPECT_EQ(toneMappingRuns(), before);
-  load(writeHdrScene(dir, "sun.exr"));
-  EXPECT_EQ(toneMappingRuns(), before + 1);
+  EXPECT_FALSE(toneMapped(dir.file("w.tif"), {}, ColorMode::Luminance));
+  EXPECT_FALSE(toneMapped(dir.file("w.exr"), {}, ColorMode::Luminance));
+  EXPECT_TRUE(toneMapped(writeHdrScene(dir, "sun.exr"), {}, ColorMode::Luminance));
 }
 
 TEST(Orientation, TheMapAndItsDomainAreThePictureAsShown) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/max_pyramid.hpp"
+#include "io/importance_map.hpp"
 #include "methods/blue_noise_matrix.hpp"
 #include "methods/cdf_sampling.hpp"
 #include "methods/lloyd.hpp"
@@ -18,10 +19,6 @@ constexpr const char* kTableName = "penrose-table";
 constexpr const char* kTableSummary =
     "Penrose sampling with the corrective-vector lookup table (section 6): the built-in table, or --lut FILE";
 
-ImportanceView viewOf(const cv::Mat& darkness) {
-  return {darkness.ptr<float>(0), darkness.cols, darkness.rows, static_cast<std::ptrdiff_t>(darkness.step1())};
-}
-
 MethodOutput raster(cv::Mat halftone) { return {{}, std::move(halftone)}; }
 
 std::vector<Vec2> positionsOf(const std::vector<Sample>& samples) {
@@ -32,18 +29,18 @@ std::vector<Vec2> positionsOf(const std::vector<Sample>& samples) {
 }
 
 std::vector<Vec2> penrosePoints(const MethodInput& in) {
-  const MaxPyramid pyramid(viewOf(in.darkness));
+  const MaxPyramid pyramid(importanceViewOf(in.darkness));
   return positionsOf(sampleCount(pyramid, in.points, in.domain).samples);
 }
 
 std::vector<Vec2> correctedPenrosePoints(const MethodInput& in, const CorrectionTable& table) {
-  const MaxPyramid pyramid(viewOf(in.darkness));
+  const MaxPyramid pyramid(importanceViewOf(in.darkness));
   return positionsOf(sampleCountCorrected(pyramid, in.points, in.domain, &table).samples);
 }
 
 // As the main command places them (table, then fast Lloyd), on its default threads.
 std::vector<Vec2> placedPoints(const MethodInput& in, const CorrectionTable* table, int relaxIterations) {
-  const ImportanceView view = viewOf(in.darkness);
+  const ImportanceView view = importanceViewOf(in.darkness);
   const MaxPyramid pyramid(view);
   return positionsOf(
       placePoints(pyramid, view, in.points, in.domain, table, relaxIterations, defaultThreadCount()).set.samples);
@@ -65,7 +62,7 @@ MethodOutput stippleOutput(std::vector<Vec2> points, bool relaxed = false) {
 
 std::vector<Vec2> lloydPoints(const MethodInput& in, int iterations, bool fromRandom, uint32_t seed) {
   std::vector<Vec2> points = fromRandom ? cdfPoints(in, whiteNoiseCdfPoints, seed) : penrosePoints(in);
-  if (points.size() > 1) LloydRelaxation(viewOf(in.darkness)).relax(points, iterations);
+  if (points.size() > 1) LloydRelaxation(importanceViewOf(in.darkness)).relax(points, iterations);
   return points;
 }
 

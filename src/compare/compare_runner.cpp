@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "compare/dot_raster.hpp"
+#include "io/importance_map.hpp"
 #include "render/drawing.hpp"
 
 namespace stipple {
@@ -45,9 +46,7 @@ MethodRow rowFor(const CompareMethod& method, const MethodInput& input, const Ru
   row.marks = output.isStipple() ? output.points.size() : static_cast<size_t>(cv::countNonZero(output.halftone));
   if (output.isStipple()) {
     row.dotRadius = coverageMatchedRadius(integralOf(input.darkness), output.points.size());
-    const ImportanceView darkness{input.darkness.ptr<float>(0), input.darkness.cols, input.darkness.rows,
-                                  static_cast<std::ptrdiff_t>(input.darkness.step1())};
-    row.closePairs = closePairsWhereDensityChanges(output.points, darkness);
+    row.closePairs = closePairsWhereDensityChanges(output.points, importanceViewOf(input.darkness));
   }
   row.error = compareImages(input.darkness, row.halftone, settings.sigma);
   if (settings.toneCurve) {

@@ -2,6 +2,8 @@
 
 #include <string_view>
 
+#include "core/correction_table_text.hpp"
+
 namespace stipple {
 
 namespace {

@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
-#include <thread>
 
+#include "core/exact_count.hpp"
+#include "core/fresh_memory.hpp"
+#include "core/parallel_for.hpp"
 #include "core/tiling.hpp"
 
 namespace stipple {
@@ -38,13 +39,70 @@ struct DescendantValues {
   static double belowPointChild(const Tile& t) { return static_cast<double>(t.value + kF2L4[t.level]); }
 };
 
+// The prune decision: what a triangle's bound says about its descendants.
+struct PruneDecision {
+  enum Verdict { Prune, PointChildOnly, Subdivide };
+  double magnitude;
+
+  Verdict operator()(const Tile& t, float bound) const {
+    const double reach = magnitude * bound;
+    if (reach < DescendantValues::anyPoint(t)) return Prune;
+    if (reach < DescendantValues::belowPointChild(t)) return PointChildOnly;
+    return Subdivide;
+  }
+};
+
+// Points whose pixel is on its way to the cache: sparse points miss the cache
+// on every pixel, so each waits in a short queue, its pixel prefetched, while
+// the traversal goes on. First in, first out, so the output order is unchanged.
+class PrefetchQueue {
+ public:
+  struct WaitingPoint {
+    Vec2 position;
+    const float* pixel;
+    uint64_t value;
+    uint8_t level, dir;
+    uint16_t digits;
+  };
+
+  // Queues `w`, deciding the point that waited longest once the queue is full.
+  template <class Decide>
+  void push(const WaitingPoint& w, Decide&& decide) {
+    __builtin_prefetch(w.pixel);
+    WaitingPoint& slot = queue_[queued_ % kQueue];
+    if (queued_ >= kQueue) decide(slot);
+    slot = w;
+    ++queued_;
+  }
+
+  template <class Decide>
+  void drain(Decide&& decide) {
+    for (size_t i = queued_ - std::min(queued_, kQueue); i < queued_; ++i) decide(queue_[i % kQueue]);
+    queued_ = 0;
+  }
+
+ private:
+  static constexpr size_t kQueue = 16;
+  std::array<WaitingPoint, kQueue> queue_{};
+  size_t queued_ = 0;  // points ever queued; those decided are queued - min(queued, kQueue)
+};
+
+// One band's depth-first traversal: the prune decision on every triangle, the
+// prefetch queue on every point that needs its pixel.
 struct Traversal {
+  Traversal(const MaxPyramid& map, double m, Vec2 mapOrigin, double top, double bottom, std::vector<Sample>& output,
+            SamplingStats& counters)
+      : importance(map), magnitude(m), origin(mapOrigin), bandTop(top), bandBottom(bottom), out(output),
+        stats(counters), prune{m} {}
+
   const MaxPyramid& importance;
   double magnitude;
   Vec2 origin;
   double bandTop, bandBottom;  // rows [bandTop, bandBottom) of the map: this traversal's share
   std::vector<Sample>& out;
   SamplingStats& stats;
+  PruneDecision prune;
+  PrefetchQueue waiting;
 
   struct Pending {
     Tile tile;      // its p1 is the first corner
@@ -58,13 +116,13 @@ struct Traversal {
   // subdivided. A child's bound never exceeds its parent's, so the parent's
   // bound rejects most deepest-level children before any geometry is computed.
   bool worthSubdividing(const Tile& t, float parentBound, Pending& pending) {
-    const double parentReach = magnitude * parentBound;
-    if (parentReach < DescendantValues::anyPoint(t)) return false;
+    const PruneDecision::Verdict byParent = prune(t, parentBound);
+    if (byParent == PruneDecision::Prune) return false;
     if (t.level >= kDeepestLevel) {
       stats.depthLimitReached = true;
       return false;
     }
-    if (parentReach < DescendantValues::belowPointChild(t)) {
+    if (byParent == PruneDecision::PointChildOnly) {
       // The point child at most: its pixel decides, so t's own bound is not needed.
       testPointChildOnly(t, parentBound);
       return false;
@@ -77,11 +135,10 @@ struct Traversal {
     if (!(y0 < bandBottom && y1 >= bandTop)) return false;
     // Rows are whole: bandBottom - 1 lies in the band's last row.
     const float bound = importance.maxOver(x0, std::max(y0, bandTop), x1, std::min(y1, bandBottom - 1));
-    const double reach = magnitude * bound;
-    if (reach < DescendantValues::anyPoint(t)) return false;
-    if (reach < DescendantValues::belowPointChild(t)) {
-      testPointChildOnly(t, bound);
-      return false;
+    switch (prune(t, bound)) {
+      case PruneDecision::Prune: return false;
+      case PruneDecision::PointChildOnly: testPointChildOnly(t, bound); return false;
+      case PruneDecision::Subdivide: break;
     }
     pending.tile = t;
     pending.p2 = v.p2;
@@ -99,35 +156,16 @@ struct Traversal {
     if (pointChild(t, point)) emitIfBelowThreshold(point, bound);
   }
 
-  // A point whose pixel is on its way to the cache: sparse points miss the
-  // cache on every pixel, so each waits in a short queue, its pixel
-  // prefetched, while the traversal goes on (first in, first out, so the
-  // output order is unchanged).
-  struct WaitingPoint {
-    Vec2 position;
-    const float* pixel;
-    uint64_t value;
-    uint8_t level, dir;
-    uint16_t digits;
-  };
-  static constexpr size_t kQueue = 16;
-  std::array<WaitingPoint, kQueue> queue{};
-  size_t queued = 0;  // points ever queued; those decided are queued - min(queued, kQueue)
-
   void emitIfBelowThreshold(const Tile& point, float parentBound) {
     if (static_cast<double>(point.value) >= magnitude * parentBound) return;  // no pixel lookup needed
     const Vec2 p = point.p1 - origin;
     if (!(p.y >= bandTop && p.y < bandBottom)) return;
     const float* pixel = importance.pixelAt(p);
     if (pixel == nullptr) return;  // outside the map: importance 0
-    __builtin_prefetch(pixel);
-    WaitingPoint& slot = queue[queued % kQueue];
-    if (queued >= kQueue) decide(slot);
-    slot = {p, pixel, point.value, point.level, point.dir, point.recentDigits};
-    ++queued;
+    waiting.push({p, pixel, point.value, point.level, point.dir, point.recentDigits}, [this](const auto& w) { decide(w); });
   }
 
-  void decide(const WaitingPoint& w) {
+  void decide(const PrefetchQueue::WaitingPoint& w) {
     const float value = *w.pixel;
     // Strict <, so that zero importance never emits (the 2004 prototype used >=
     // on integer importance).
@@ -135,11 +173,6 @@ struct Traversal {
       out.push_back({w.position, w.value, value, w.level, w.dir, w.digits});
       stats.deepestLevel = std::max<int>(stats.deepestLevel, w.level);
     }
-  }
-
-  void decideTheRest() {
-    for (size_t i = queued - std::min(queued, kQueue); i < queued; ++i) decide(queue[i % kQueue]);
-    queued = 0;
   }
 
   void run(const Tile& root) {
@@ -159,18 +192,11 @@ struct Traversal {
           ++top;
       }
     }
-    decideTheRest();
+    waiting.drain([this](const auto& w) { decide(w); });
   }
 };
 
 }  // namespace
-
-double surelyAdmittedRatio(size_t candidates, size_t count, double magnitude) {
-  if (candidates == 0 || count == 0) return 0;
-  const double n = static_cast<double>(count);
-  // 4 standard deviations of a Poisson count below the expected place, and 1 %.
-  return std::max(0.0, magnitude * n / static_cast<double>(candidates) * (1 - 0.01 - 4 / std::sqrt(n)));
-}
 
 double expectedCount(double importanceIntegral, double magnitude, const SamplingDomain& domain) {
   return magnitude * importanceIntegral / (2 * rootArea(domain));
@@ -215,36 +241,29 @@ SampleSet sampleByMagnitude(const MaxPyramid& importance, double magnitude, cons
   const unsigned workers = std::min<unsigned>(threads, static_cast<unsigned>(bands));
   if (workers <= 1) {
     // One thread: the bands in order, straight into the result (no copy).
-    set.samples.reserve(static_cast<size_t>(std::min(1e8, 1.1 * expected + 16)));
+    reserveFresh(set.samples, static_cast<size_t>(std::min(1e8, 1.1 * expected + 16)));
     for (int b = 0; b < bands; ++b) {
       const auto [top, bottom] = bandRows(b);
       Traversal{importance, magnitude, domain.origin, top, bottom, set.samples, stats[static_cast<size_t>(b)]}.run(root);
     }
   } else {
     std::vector<std::vector<Sample>> parts(static_cast<size_t>(bands));
-    std::atomic<int> nextBand{0};
-    auto work = [&] {
-      for (int b; (b = nextBand++) < bands;) {
-        const auto [top, bottom] = bandRows(b);
-        // The output and the counters on this thread's own stack while it runs:
-        // neighbouring elements of parts and stats share cache lines, and
-        // writing them from two threads (on every point and every triangle)
-        // made two threads slower than one.
-        std::vector<Sample> out;
-        out.reserve(static_cast<size_t>(std::min(1e8, 1.1 * expected / bands + 16)));
-        SamplingStats bandStats;
-        Traversal{importance, magnitude, domain.origin, top, bottom, out, bandStats}.run(root);
-        parts[static_cast<size_t>(b)] = std::move(out);
-        stats[static_cast<size_t>(b)] = bandStats;
-      }
-    };
-    std::vector<std::thread> pool;
-    for (unsigned t = 1; t < workers; ++t) pool.emplace_back(work);
-    work();
-    for (std::thread& t : pool) t.join();
+    parallelFor(static_cast<size_t>(bands), workers, [&](size_t b) {
+      const auto [top, bottom] = bandRows(static_cast<int>(b));
+      // The output and the counters on this thread's own stack while it runs:
+      // neighbouring elements of parts and stats share cache lines, and
+      // writing them from two threads (on every point and every triangle)
+      // made two threads slower than one.
+      std::vector<Sample> out;
+      reserveFresh(out, static_cast<size_t>(std::min(1e8, 1.1 * expected / bands + 16)));
+      SamplingStats bandStats;
+      Traversal{importance, magnitude, domain.origin, top, bottom, out, bandStats}.run(root);
+      parts[b] = std::move(out);
+      stats[b] = bandStats;
+    });
     size_t total = 0;
     for (const auto& part : parts) total += part.size();
-    set.samples.reserve(total);
+    reserveFresh(set.samples, total);
     for (const auto& part : parts) set.samples.insert(set.samples.end(), part.begin(), part.end());
   }
   for (const SamplingStats& part : stats) mergeStats(set.stats, part);
@@ -253,74 +272,11 @@ SampleSet sampleByMagnitude(const MaxPyramid& importance, double magnitude, cons
   return set;
 }
 
-namespace {
-
-// Keeps, in their original order, the `count` samples of smallest value / I
-// (ties at the boundary broken by order, so the result is deterministic).
-// Returns the magnitude of the kept set: the smallest rejected ratio.
-// Two passes over the samples and no array of all ratios: the samples do not
-// fit in cache, so each pass over them costs more than the arithmetic.
-double keepSmallestRatios(std::vector<Sample>& samples, size_t count, double candidateMagnitude) {
-  if (samples.size() <= count) return candidateMagnitude;
-  auto ratioOf = [](const Sample& s) { return static_cast<double>(s.value) / s.importance; };
-  // Only the few ratios above the cut compete for the last places.
-  double cut = surelyAdmittedRatio(samples.size(), count, candidateMagnitude);
-  std::vector<double> contenders;
-  contenders.reserve(samples.size() - std::min(samples.size(), count) + count / 16 + 16);
-  size_t surelyKept = 0;
-  for (const Sample& s : samples) {
-    const double r = ratioOf(s);
-    if (r < cut)
-      ++surelyKept;
-    else
-      contenders.push_back(r);
-  }
-  if (surelyKept > count) {  // the cut was too high: every ratio contends
-    cut = 0;
-    surelyKept = 0;
-    contenders.clear();
-    for (const Sample& s : samples) contenders.push_back(ratioOf(s));
-  }
-  // The (count+1)-th smallest of all is the (count - surelyKept + 1)-th of the contenders.
-  const auto place = contenders.begin() + static_cast<std::ptrdiff_t>(count - surelyKept);
-  std::nth_element(contenders.begin(), place, contenders.end());
-  const double firstRejected = *place;
-  const size_t below =
-      surelyKept + static_cast<size_t>(std::count_if(contenders.begin(), place, [&](double r) { return r < firstRejected; }));
-  size_t tiesToKeep = count - below, kept = 0;
-  for (size_t i = 0; i < samples.size(); ++i) {
-    // The same division as above, so the same double.
-    const double ratio = ratioOf(samples[i]);
-    const bool keep = ratio < firstRejected || (ratio == firstRejected && tiesToKeep > 0 && tiesToKeep--);
-    if (keep) samples[kept++] = samples[i];
-  }
-  samples.resize(kept);
-  return firstRejected;
-}
-
-}  // namespace
-
 SampleSet sampleCount(const MaxPyramid& importance, size_t count, const SamplingDomain& domain, unsigned threads) {
-  const double integral = importance.sum();
-  if (count == 0 || !(integral > 0)) {
-    SampleSet empty;
-    empty.rootScale = rootTile(domain.referenceSize).scale;
-    return empty;
-  }
-  // A little more than the expected magnitude, so one pass nearly always suffices.
-  const double margin = 1.03 + 4 / std::sqrt(static_cast<double>(count));
-  double magnitude = magnitudeForCount(integral, static_cast<double>(count), domain) * margin;
-  SampleSet set;
-  int passes = 0;
-  for (;;) {
-    set = sampleByMagnitude(importance, magnitude, domain, threads);
-    ++passes;
-    if (set.samples.size() > count || set.stats.depthLimitReached || passes >= 64) break;
-    const double have = static_cast<double>(std::max<size_t>(set.samples.size(), 1));
-    magnitude *= std::clamp(1.2 * static_cast<double>(count + 1) / have, 1.5, 1e6);
-  }
-  set.stats.passes = passes;
-  set.magnitude = keepSmallestRatios(set.samples, count, set.magnitude);
+  SampleSet set = sampleCandidates(importance, count, domain, threads);
+  ExactCountRule rule(set.samples, count, set.magnitude);
+  keepAdmitted(set.samples, rule, [](Sample&) {});
+  set.magnitude = rule.magnitude();
   return set;
 }
 

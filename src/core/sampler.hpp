@@ -54,17 +54,11 @@ SampleSet sampleByMagnitude(const MaxPyramid& importance, double magnitude, cons
                             unsigned threads = 1);
 
 // Exactly `count` points (fewer only when the map cannot give that many): the
-// `count` smallest ratios value / I(p) among the candidates of a generous
-// magnitude, which is the set of one exact magnitude, since sets are nested in m.
+// first `count` candidates of a generous magnitude in admission order (the
+// smallest ratios value / I(p), ties by F-code value: core/exact_count.hpp),
+// which is the set of one exact magnitude, since sets are nested in m.
 SampleSet sampleCount(const MaxPyramid& importance, size_t count, const SamplingDomain& domain,
                       unsigned threads = 1);
-
-// For choosing the `count` smallest ratios value / I among `candidates` points
-// of magnitude m: a ratio below which a candidate is all but surely among them
-// (sets are nested in m and grow about linearly with it, so the count-th ratio
-// lies near m · count / candidates). Callers check that at most `count` fall
-// below it, and select among all otherwise; it only saves work.
-double surelyAdmittedRatio(size_t candidates, size_t count, double magnitude);
 
 // Expected number of points: m · ∫I dA / (2 · area(root)) (section 5).
 double expectedCount(double importanceIntegral, double magnitude, const SamplingDomain& domain);

@@ -2,12 +2,11 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
 #include <sstream>
-#include <thread>
 
 #include "core/metrics.hpp"
+#include "core/parallel_for.hpp"
 #include "core/tiling.hpp"
 #include "methods/lloyd.hpp"
 
@@ -199,20 +198,15 @@ std::vector<std::vector<LearningRound>> learnAllBins(int outer, const LutLearnin
   const int bins = settings.importanceBins;
   std::vector<std::vector<LearningRound>> reports(static_cast<size_t>(bins));
   std::vector<CorrectionTable> copies(static_cast<size_t>(bins), table);
-  std::atomic<int> nextBin{0};
-  auto worker = [&] {
-    for (int bin = nextBin++; bin < bins; bin = nextBin++)
-      for (int inner = 0; inner < settings.innerRounds; ++inner) {
-        LearningRound r = learnBinRound(bin, outer * settings.innerRounds + inner, settings, copies[static_cast<size_t>(bin)]);
-        r.outer = outer;
-        r.inner = inner;
-        reports[static_cast<size_t>(bin)].push_back(r);
-      }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::max(1, settings.threads); ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
+  parallelFor(static_cast<size_t>(bins), static_cast<unsigned>(std::max(1, settings.threads)), [&](size_t task) {
+    const int bin = static_cast<int>(task);
+    for (int inner = 0; inner < settings.innerRounds; ++inner) {
+      LearningRound r = learnBinRound(bin, outer * settings.innerRounds + inner, settings, copies[task]);
+      r.outer = outer;
+      r.inner = inner;
+      reports[task].push_back(r);
+    }
+  });
   for (int bin = 0; bin < bins; ++bin)
     for (int is = 0; is < table.structuralClasses(); ++is) {
       const size_t k = table.indexOf(bin, is);

@@ -1,12 +1,11 @@
 #include "methods/lut_refinement.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <sstream>
-#include <thread>
 
 #include "core/metrics.hpp"
+#include "core/parallel_for.hpp"
 #include "core/tiling.hpp"
 #include "methods/lloyd.hpp"
 #include "methods/lut_learning.hpp"
@@ -204,17 +203,10 @@ PatchGradient patchGradient(const TrainingPatch& patch, const CorrectionTable& t
 std::vector<PatchGradient> allGradients(std::vector<TrainingPatch>& patches, const CorrectionTable& table,
                                         const SeparationSettings& settings, bool refresh) {
   std::vector<PatchGradient> out(patches.size());
-  std::atomic<size_t> next{0};
-  auto worker = [&] {
-    for (size_t k = next++; k < patches.size(); k = next++) {
-      if (refresh) refreshCentroids(patches[k], table);
-      out[k] = patchGradient(patches[k], table, settings);
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::max(1, settings.threads); ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
+  parallelFor(patches.size(), static_cast<unsigned>(std::max(1, settings.threads)), [&](size_t k) {
+    if (refresh) refreshCentroids(patches[k], table);
+    out[k] = patchGradient(patches[k], table, settings);
+  });
   return out;
 }
 

@@ -1,0 +1,33 @@
+#pragma once
+// Sampled points moved by the correction table: all of a set (-m), or exactly
+// N (-n) by the sampler's own selection rule (core/exact_count.hpp).
+#include <cstddef>
+#include <vector>
+
+#include "core/corrector.hpp"
+#include "core/importance_view.hpp"
+#include "core/max_pyramid.hpp"
+#include "core/sampler.hpp"
+
+namespace stipple {
+
+struct CorrectedSet {
+  std::vector<Sample> samples;  // positions corrected, all inside [0,width) x [0,height)
+  double magnitude = 0;
+  size_t dropped = 0;           // points the table would move out of the image, kept where sampled
+};
+
+// Every point of `set` moved by the table at the set's magnitude; one that
+// the table would move out of [0,width) x [0,height) keeps its sampled
+// position and is counted in `dropped` (for `-m`). With `map`, damped where
+// the importance changes, as sampleCountCorrected does (Corrector::neighbourhoodWeight).
+CorrectedSet correctEvery(SampleSet set, const CorrectionTable& table, int width, int height,
+                          const ImportanceView* map = nullptr);
+
+// Exactly `count` corrected points inside the map (fewer only when it cannot
+// give that many): sampleCount's set, each point moved by the table unless
+// that would take it out of the map; table == nullptr samples without correction.
+CorrectedSet sampleCountCorrected(const MaxPyramid& importance, size_t count, const SamplingDomain& domain,
+                                  const CorrectionTable* table, unsigned threads = 1);
+
+}  // namespace stipple

@@ -1,0 +1,42 @@
+#pragma once
+// One parallel-for for the whole tool: tasks 0 .. count-1 handed out in order
+// to `threads` threads (the caller's among them), each taking the next task
+// when it finishes one, so uneven tasks balance. Results that must not depend
+// on the thread count go into per-task slots, never into shared accumulators.
+#include <algorithm>
+#include <atomic>
+#include <cstddef>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace stipple {
+
+// Runs work(task) for every task. The first exception a task throws stops
+// the handing out of tasks and is rethrown here once every thread is done.
+template <class Work>
+void parallelFor(size_t count, unsigned threads, Work&& work) {
+  std::atomic<size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex failureLock;
+  auto worker = [&] {
+    for (size_t task; (task = next++) < count;) {
+      try {
+        work(task);
+      } catch (...) {
+        const std::lock_guard lock(failureLock);
+        if (!failure) failure = std::current_exception();
+        next = count;
+      }
+    }
+  };
+  const size_t workers = std::clamp<size_t>(threads, 1, std::max<size_t>(count, 1));
+  std::vector<std::thread> pool;
+  for (size_t t = 1; t < workers; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+}  // namespace stipple
