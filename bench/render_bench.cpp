@@ -2,6 +2,9 @@
 #include <benchmark/benchmark.h>
 
 #include "render/plotter_order.hpp"
+#include "render/scene.hpp"
+#include "util/atomic_file.hpp"
+#include "util/text_sink.hpp"
 #include "tests/drawing_fixtures.hpp"
 
 namespace stipple {
@@ -27,6 +30,30 @@ void writeDots(benchmark::State& state, const std::string& extension, const Outp
 }
 
 void BM_DotsToSvg(benchmark::State& state) { writeDots(state, ".svg"); }
+void BM_DotsToCsv(benchmark::State& state) { writeDots(state, ".csv"); }
+
+// The writers alone: 10^6 circles spread over a 4000 x 3000 map, to a file.
+const Scene& millionDots() {
+  static const Scene scene = [] {
+    Scene s;
+    s.page = {4000, 3000, 1058.333, 793.75, 0.2645833333, {0, 0}, false};
+    MarkLayer& layer = s.layers.emplace_back();
+    uint64_t state = 1;
+    const auto next = [&state] { return static_cast<double>((state = state * 6364136223846793005u + 1442695040888963407u) >> 11) / 9007199254740992.0; };
+    for (int i = 0; i < 1'000'000; ++i) layer.marks.push_back({{4000 * next(), 3000 * next()}, 0.5 + next()});
+    return s;
+  }();
+  return scene;
+}
+
+void writeMillion(benchmark::State& state, void (*write)(const Scene&, TextSink&), const char* extension) {
+  const std::string path = fixtures::temporaryPath(std::string("million") + extension);
+  for (auto _ : state) writeTextAtomically(path, [&](TextSink& out) { write(millionDots(), out); });
+  state.counters["points_per_s"] = benchmark::Counter(1e6, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["bytes"] = static_cast<double>(std::filesystem::file_size(path));
+}
+void BM_WriteCsv(benchmark::State& state) { writeMillion(state, writeCsv, ".csv"); }
+void BM_WriteSvg(benchmark::State& state) { writeMillion(state, writeSvg, ".svg"); }
 void BM_DotsToPdf(benchmark::State& state) { writeDots(state, ".pdf"); }
 void BM_DotsToPng(benchmark::State& state) { writeDots(state, ".png"); }
 void BM_DotsToPng300dpi(benchmark::State& state) {
@@ -63,6 +90,9 @@ void BM_PlotterOrder(benchmark::State& state) {
 }
 
 BENCHMARK(BM_DotsToSvg)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_DotsToCsv)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_WriteCsv)->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_WriteSvg)->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_DotsToPdf)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_DotsToPng)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_DotsToPng300dpi)->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true);

@@ -1,7 +1,11 @@
 // Speed of the sampler alone (points per second), constant and photo importance.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/sampler.hpp"
@@ -70,7 +74,27 @@ void BM_SamplePhotoTwoThreads(benchmark::State& state) {
 }
 BENCHMARK(BM_SamplePhotoTwoThreads)->Arg(1'000'000)->Arg(10'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The child of BM_FreshSampler (fresh_process_bench.cpp): one sampleCount call on
+// the synthetic photo in this fresh process, its seconds printed on stdout.
+int freshSample(size_t count) {
+  const std::vector<float> photo = syntheticPhoto(2048, 1536);
+  const MaxPyramid pyramid(ImportanceView{photo.data(), 2048, 1536, 2048});
+  const auto start = std::chrono::steady_clock::now();
+  const SampleSet set = sampleCount(pyramid, count, SamplingDomain::forImage(2048, 1536));
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (set.samples.size() != count) return 1;
+  std::printf("%.6f\n", seconds);
+  return 0;
+}
+
 }  // namespace
 }  // namespace stipple
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  if (argc == 3 && std::string_view(argv[1]) == "--fresh-sample") return stipple::freshSample(std::stoul(argv[2]));
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

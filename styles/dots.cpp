@@ -1,6 +1,7 @@
 // Round dots: the classic stipple, and the default style.
 #include <cmath>
 
+#include "core/fresh_memory.hpp"
 #include "styles/shared_params.hpp"
 #include "styles/style_list.hpp"
 
@@ -13,6 +14,7 @@ MarkLayer dotMarks(const StyleInput& input, const StyleOptions& options) {
   out.shape = MarkShape::Circle;
   const double fixed = options.number("radius");
   const std::vector<double> areas = markAreas(input, options);
+  reserveFresh(out.marks, areas.size());
   for (size_t i = 0; i < areas.size(); ++i)
     out.marks.push_back({input.layer.points[i].position, fixed > 0 ? fixed : std::sqrt(areas[i] / kPi)});
   return out;

@@ -30,6 +30,24 @@ TEST_F(PngOutput, DefaultIsTheMapsPixelSize) {
   EXPECT_EQ(pngSize(path), cv::Size(400, 300));
 }
 
+// --png-level: the same pixels at every zlib level, and the file the size the level chose.
+TEST_F(PngOutput, TheCompressionLevelChangesTheBytesNotThePixels) {
+  std::vector<uintmax_t> bytes;
+  cv::Mat first;
+  for (int level : {0, 1, 9}) {
+    OutputOptions o;
+    o.pngLevel = level;
+    writeDrawing(drawing, path, o);
+    bytes.push_back(std::filesystem::file_size(path));
+    const cv::Mat pixels = fixtures::readDarkness(path);
+    if (first.empty()) first = pixels;
+    EXPECT_EQ(cv::norm(pixels, first, cv::NORM_INF), 0) << level;
+  }
+  EXPECT_GT(bytes[0], bytes[1]);  // stored is largest
+  EXPECT_GT(bytes[1], bytes[2]);  // level 9 smallest
+  EXPECT_EQ(OutputOptions{}.pngLevel, 1);
+}
+
 TEST_F(PngOutput, SizeIsPhysicalWidthTimesDpi) {
   OutputOptions o;
   o.widthMm = 50.8;  // 2 in

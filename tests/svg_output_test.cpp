@@ -5,9 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <pugixml.hpp>
+#include <charconv>
+#include <random>
 #include <regex>
 #include <sstream>
 
+#include "render/scene.hpp"
 #include "styles/style.hpp"
 #include "tests/drawing_fixtures.hpp"
 
@@ -236,6 +239,40 @@ TEST_F(SvgOutput, RenderedBackItMatchesThePng) {
   cv::absdiff(fromSvg, fromPng, difference);
   EXPECT_LT(cv::mean(difference)[0], 0.02);  // antialiasing and 2-decimal rounding only
   EXPECT_NEAR(cv::mean(fromSvg)[0], cv::mean(fromPng)[0], 0.005);
+}
+
+// A number as the writer formatted it before it streamed (std::to_chars into a
+// 64-character buffer, trailing zeros dropped, "-0" as "0").
+std::string numberAsBefore(double x, int decimals) {
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x, std::chars_format::fixed, decimals);
+  if (result.ec != std::errc()) return "0";
+  char* end = result.ptr;
+  if (decimals > 0) {
+    while (end[-1] == '0') --end;
+    if (end[-1] == '.') --end;
+  }
+  std::string text(buffer, end);
+  return text == "-0" ? "0" : text;
+}
+
+TEST(SvgNumbers, MarksByteForByteAsBeforeTheStreamedWriter) {
+  std::mt19937_64 random(5);
+  std::uniform_real_distribution<double> coordinate(-2, 3000);
+  Scene scene;
+  scene.page = {3000, 2000, 793.75, 529.1666, 0.2645833333, {0, 0}, false};
+  MarkLayer& layer = scene.layers.emplace_back();
+  for (int i = 0; i < 20000; ++i) layer.marks.push_back({{coordinate(random), coordinate(random)}, coordinate(random) / 500});
+  for (double v : {0.125, 0.005, -0.004, -0.0, 1.995, 2.675, 1e70, -1e70})  // halves, "-0", beyond 10^60
+    layer.marks.push_back({{v, v}, v});
+  std::string expected;
+  for (const Mark& m : layer.marks)
+    expected += "<circle cx=\"" + numberAsBefore(m.center.x, 2) + "\" cy=\"" + numberAsBefore(m.center.y, 2) + "\" r=\"" +
+                numberAsBefore(m.radius, 2) + "\"/>\n";
+  const std::string svg = svgText(scene);
+  const size_t first = svg.find("<circle"), last = svg.find("</g>");
+  ASSERT_NE(first, std::string::npos);
+  EXPECT_EQ(svg.substr(first, last - first), expected);
 }
 
 }  // namespace

@@ -14,10 +14,10 @@
 #include <optional>
 #include <set>
 #include <sstream>
-#include <thread>
 
 #include "cli/batch.hpp"
 #include "cli/compare_command.hpp"
+#include "core/parallel_for.hpp"
 #include "cli/option_checks.hpp"
 #include "cli/lights_command.hpp"
 #include "cli/list_command.hpp"
@@ -51,6 +51,7 @@ struct CommandLine {
   std::string inputTransfer = "auto";
   std::string width, height, page, margin;
   double dpi = 96;
+  int pngLevel = OutputOptions{}.pngLevel;
   std::string style = "dots";
   std::vector<std::string> styleOptions;
   bool plotter = false;
@@ -131,6 +132,10 @@ void addOptions(CLI::App& app, CommandLine& c) {
   app.add_option("--dpi", c.dpi, "PNG pixels per inch, and the size of the px unit; an unsized drawing is the image's pixels at 96 dpi")
       ->check(numberWithin(1, 100000))
       ->group("Output");
+  app.add_option("--png-level", c.pngLevel, "zlib level of PNG output, 0-9: 1 (default) is the fastest that "
+                                            "compresses, 9 the smallest file")
+      ->check(CLI::Range(0, 9))
+      ->group("Output");
   app.add_option("--style", c.style, "Drawing style NAME (dots, squares, ellipses, strokes, glyph; see 'stipple list "
                                      "styles'), or a preset FILE.txt of style= and key=value lines (copy one from "
                                      "styles/presets/)")
@@ -185,6 +190,7 @@ StippleJob jobFrom(CommandLine& c) {
   job.output.style = c.style;
   job.output.styleOptions = c.styleOptions;
   job.output.dpi = c.dpi;
+  job.output.pngLevel = c.pngLevel;
   job.output.plotter = c.plotter;
   if (!c.width.empty()) job.output.widthMm = parseLengthMm(c.width, c.dpi);
   if (!c.height.empty()) job.output.heightMm = parseLengthMm(c.height, c.dpi);
@@ -265,40 +271,34 @@ int runStipple(CommandLine& c) {
   const unsigned threads = std::max(1u, std::min<unsigned>(requested, static_cast<unsigned>(items.size())));
   job.samplerThreads = batch ? 1 : requested;
   const bool progress = !c.quiet && batch && isatty(STDERR_FILENO);
-  std::atomic<size_t> next{0}, done{0}, failed{0}, skipped{0};
+  std::atomic<size_t> done{0}, failed{0}, skipped{0};
   std::mutex stderrLock;
-  auto worker = [&] {
-    for (size_t i; (i = next++) < items.size();) {
-      std::error_code ec;  // a path that cannot be looked at (a link loop) is not skipped: the job reports it
-      if (c.skipExisting && batch && fs::exists(outputs[i], ec)) {
-        ++skipped;
-      } else {
-        try {
-          const StippleReport r = runStippleJob(items[i].input, outputs[i], job);
-          std::lock_guard lock(stderrLock);
-          if (!c.quiet)
-            for (const std::string& w : r.warnings) std::cerr << "stipple: warning: " << w << '\n';
-          if (!c.quiet)
-            for (const std::string& note : r.notes) std::cerr << "stipple: " << note << '\n';
-          reportJob(items[i].input, outputs[i], r, c.quiet ? 0 : c.verbosity);
-        } catch (const std::exception& e) {
-          ++failed;
-          std::lock_guard lock(stderrLock);
-          std::cerr << (progress ? "\r" : "") << "stipple: " << messageLine(e.what(), {items[i].input, outputs[i]})
-                    << '\n';
-        }
-      }
-      ++done;
-      if (progress) {
+  parallelFor(items.size(), threads, [&](size_t i) {
+    std::error_code ec;  // a path that cannot be looked at (a link loop) is not skipped: the job reports it
+    if (c.skipExisting && batch && fs::exists(outputs[i], ec)) {
+      ++skipped;
+    } else {
+      try {
+        const StippleReport r = runStippleJob(items[i].input, outputs[i], job);
         std::lock_guard lock(stderrLock);
-        std::cerr << "\r[" << done << "/" << items.size() << "] " << items[i].relativeName << "\033[K" << std::flush;
+        if (!c.quiet)
+          for (const std::string& w : r.warnings) std::cerr << "stipple: warning: " << w << '\n';
+        if (!c.quiet)
+          for (const std::string& note : r.notes) std::cerr << "stipple: " << note << '\n';
+        reportJob(items[i].input, outputs[i], r, c.quiet ? 0 : c.verbosity);
+      } catch (const std::exception& e) {
+        ++failed;
+        std::lock_guard lock(stderrLock);
+        std::cerr << (progress ? "\r" : "") << "stipple: " << messageLine(e.what(), {items[i].input, outputs[i]})
+                  << '\n';
       }
     }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
+    ++done;
+    if (progress) {
+      std::lock_guard lock(stderrLock);
+      std::cerr << "\r[" << done << "/" << items.size() << "] " << items[i].relativeName << "\033[K" << std::flush;
+    }
+  });
   if (progress) std::cerr << '\n';
   if (batch && !c.quiet && (c.verbosity > 0 || failed || skipped))
     std::cerr << "stipple: " << items.size() - failed - skipped << " written, " << skipped << " skipped, " << failed

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "core/fresh_memory.hpp"
 #include "core/max_pyramid.hpp"
 #include "core/sampler.hpp"
 #include "io/image_input.hpp"
@@ -76,7 +77,7 @@ Layer sampleLayer(const ImportanceMap& map, size_t count, const StippleJob& job,
   Layer layer;
   layer.map = &map;
   layer.relaxed = job.correction != nullptr || job.relaxIterations > 0;
-  layer.points.reserve(samples.size());
+  reserveFresh(layer.points, samples.size());
   for (const Sample& s : samples) layer.points.push_back({s.position, s.importance});
   report.points += layer.points.size();
   return layer;

@@ -249,11 +249,12 @@ int subpixelsPerPixel(const Scene& scene, double dpi, int w, int h, double maxPi
 // Through OpenImageIO rather than cairo_surface_write_to_png, for the zlib
 // level and grey files: stipples are noise to a compressor, and level 2 wrote
 // the camera gallery image 20% smaller than Cairo's writer and in less time
-// (levels 4 and 6 were larger still, measured 2026-12).
-void writePngFile(const std::vector<unsigned char>& pixels, int w, int h, int channels, const std::string& path) {
+// (levels 4 and 6 were larger still, measured 2026-12). The level is --png-level.
+void writePngFile(const std::vector<unsigned char>& pixels, int w, int h, int channels, const std::string& path,
+                  int zlibLevel) {
   ImageToWrite image;
   image.width = w, image.height = h, image.channels = channels, image.pixels = pixels.data();
-  image.intAttributes = {{"png:compressionLevel", 2}};
+  image.intAttributes = {{"png:compressionLevel", zlibLevel}};
   image.stringAttributes = {{"oiio:ColorSpace", "sRGB"}};
   writeImageFile(path, "png", image);
 }
@@ -295,7 +296,7 @@ void writePdf(const Scene& scene, const std::string& path) {
   check(status, path);
 }
 
-void writePng(const Scene& scene, const std::string& path, double dpi) {
+void writePng(const Scene& scene, const std::string& path, double dpi, int zlibLevel) {
   // Sides in double first: an int would overflow for --width 1e9mm and slip past the check.
   const double wide = std::max(1.0, std::round(scene.page.widthMm / 25.4 * dpi));
   const double high = std::max(1.0, std::round(scene.page.heightMm / 25.4 * dpi));
@@ -314,7 +315,7 @@ void writePng(const Scene& scene, const std::string& path, double dpi) {
     drawLayerCoverage(*masks.back(), scene, i, dpi * k, path);
   }
   const int channels = isGrey(scene) ? 1 : 3;
-  writePngFile(composedPixels(scene, masks, w, h, channels, k), w, h, channels, path);
+  writePngFile(composedPixels(scene, masks, w, h, channels, k), w, h, channels, path, zlibLevel);
 }
 
 }  // namespace stipple

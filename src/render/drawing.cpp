@@ -17,6 +17,7 @@
 #include "styles/style.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
+#include "util/text_sink.hpp"
 
 namespace stipple {
 
@@ -38,14 +39,18 @@ void writeViaTemporary(const std::string& path, const auto& writeTo) {
 }
 
 const OutputFormat kFormats[] = {
-    {".svg", [](const Scene& s, const std::string& path, const OutputOptions&) { writeFileAtomically(path, svgText(s)); }},
+    {".svg", [](const Scene& s, const std::string& path, const OutputOptions&) {
+       writeTextAtomically(path, [&](TextSink& out) { writeSvg(s, out); });
+     }},
     {".pdf", [](const Scene& s, const std::string& path, const OutputOptions&) {
        writeViaTemporary(path, [&](const std::string& tmp) { writePdf(s, tmp); });
      }},
     {".png", [](const Scene& s, const std::string& path, const OutputOptions& o) {
-       writeViaTemporary(path, [&](const std::string& tmp) { writePng(s, tmp, o.dpi); });
+       writeViaTemporary(path, [&](const std::string& tmp) { writePng(s, tmp, o.dpi, o.pngLevel); });
      }},
-    {".csv", [](const Scene& s, const std::string& path, const OutputOptions&) { writeFileAtomically(path, csvText(s)); }},
+    {".csv", [](const Scene& s, const std::string& path, const OutputOptions&) {
+       writeTextAtomically(path, [&](TextSink& out) { writeCsv(s, out); });
+     }},
 };
 
 std::string extensionOf(const std::string& path) {

@@ -47,6 +47,7 @@ struct OutputOptions {
   std::optional<PageSizeMm> page;    // the sheet (--page)
   std::optional<double> marginMm;    // blank border; default kDefaultMarginMm with a page, else 0
   double dpi = 96;
+  int pngLevel = 1;      // zlib level of PNG output: 1 is the fastest that compresses, 9 the smallest
   bool plotter = false;  // pen-plotter paths in a travel-optimised order (SVG)
   double plotterSeconds = 4;  // time limit of the tour improvement
 };

@@ -67,11 +67,15 @@ inline double keptFraction(double coverage, double inkLinear, bool invert) {
   return 1 - coverage * (invert ? inkLinear : 1 - inkLinear);
 }
 
+class TextSink;
+// SVG and CSV, streamed through `out` (and whole, as a string, for tests).
+void writeSvg(const Scene& scene, TextSink& out);
+void writeCsv(const Scene& scene, TextSink& out);
 std::string svgText(const Scene& scene);
 // The layer's ink coverage in [0, 1] per map pixel (CV_32FC1), drawn by the PNG code.
 cv::Mat coverageOf(const MarkLayer& layer, int width, int height);
 std::string csvText(const Scene& scene);
 void writePdf(const Scene& scene, const std::string& path);
-void writePng(const Scene& scene, const std::string& path, double dpi);
+void writePng(const Scene& scene, const std::string& path, double dpi, int zlibLevel);
 
 }  // namespace stipple

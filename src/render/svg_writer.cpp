@@ -3,12 +3,12 @@
 // coordinates at two decimals (1/100 map pixel is far below what any print
 // or plotter resolves). Cairo's SVG surface would repeat a style per path.
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <string_view>
 
 #include "render/scene.hpp"
+#include "util/text_sink.hpp"
 
 namespace stipple {
 
@@ -16,29 +16,34 @@ namespace {
 
 class SvgText {
  public:
-  std::string& str() { return out_; }
+  explicit SvgText(TextSink& out) : out_(out) {}
 
   SvgText& operator<<(const char* s) {
-    out_ += s;
+    out_ << std::string_view(s);
     return *this;
   }
   SvgText& operator<<(const std::string& s) {
-    out_ += s;
+    out_ << std::string_view(s);
     return *this;
   }
   // A number with at most `decimals` decimals, trailing zeros dropped.
   SvgText& num(double x, int decimals = 2) {
-    char buffer[64];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, x, std::chars_format::fixed, decimals);
-    if (result.ec != std::errc()) return *this << "0";  // beyond 10^60: no coordinate of a drawing
-    char* end = result.ptr;
+    char* const start = out_.room(kMaxFixedChars);
+    char* end = writeFixed(start, x, decimals);
+    if (end - start > 64) {  // beyond 10^60: no coordinate of a drawing (what a 64-character buffer refused)
+      *start = '0';
+      out_.advance(start + 1);
+      return *this;
+    }
     if (decimals > 0) {
       while (end[-1] == '0') --end;
       if (end[-1] == '.') --end;
     }
-    std::string_view text(buffer, static_cast<size_t>(end - buffer));
-    if (text == "-0") text = "0";
-    out_.append(text);
+    if (end - start == 2 && start[0] == '-' && start[1] == '0') {  // "-0" is "0"
+      *start = '0';
+      end = start + 1;
+    }
+    out_.advance(end);
     return *this;
   }
   SvgText& attr(const char* name, double x, int decimals = 2) {
@@ -48,7 +53,7 @@ class SvgText {
   }
 
  private:
-  std::string out_;
+  TextSink& out_;
 };
 
 std::string escapedXml(const std::string& text) {
@@ -158,8 +163,8 @@ void openLayer(SvgText& svg, const Scene& scene, const MarkLayer& layer, size_t 
 
 }  // namespace
 
-std::string svgText(const Scene& scene) {
-  SvgText svg;
+void writeSvg(const Scene& scene, TextSink& out) {
+  SvgText svg(out);
   const Page& page = scene.page;
   svg << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       << "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" "
@@ -200,7 +205,10 @@ std::string svgText(const Scene& scene) {
     svg << "</g>\n";
   }
   svg << "</svg>\n";
-  return std::move(svg.str());
+}
+
+std::string svgText(const Scene& scene) {
+  return textOf([&](TextSink& out) { writeSvg(scene, out); });
 }
 
 }  // namespace stipple

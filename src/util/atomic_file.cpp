@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "util/error.hpp"
+#include "util/text_sink.hpp"
 
 namespace stipple {
 
@@ -178,23 +179,31 @@ void createOutputFolder(const fs::path& folder) {
   if (!fs::is_directory(folder, ec)) throw UserError("cannot create output folder " + folder.string() + ": not a folder");
 }
 
-void writeFileAtomically(const std::string& target, std::string_view bytes) {
+void writeTextAtomically(const std::string& target, const std::function<void(TextSink&)>& produce) {
   if (target == "-") {
     std::fflush(stdout);
-    writeAll(STDOUT_FILENO, bytes, "standard output");
+    TextSink sink([](std::string_view piece) { writeAll(STDOUT_FILENO, piece, "standard output"); });
+    produce(sink);
+    sink.finish();
     return;
   }
   AtomicFile file(target);
   const int fd = open(file.temporaryPath().c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd < 0) throw UserError(withReason("cannot write " + target, errno));
   try {
-    writeAll(fd, bytes, target);
+    TextSink sink([&](std::string_view piece) { writeAll(fd, piece, target); });
+    produce(sink);
+    sink.finish();
   } catch (...) {
     close(fd);
     throw;
   }
   if (close(fd) != 0) throw UserError(withReason("cannot write " + target, errno));
   file.commit();
+}
+
+void writeFileAtomically(const std::string& target, std::string_view bytes) {
+  writeTextAtomically(target, [&](TextSink& out) { out << bytes; });  // larger than the buffer: written directly
 }
 
 void installTemporaryCleanup() {

@@ -8,11 +8,14 @@
 // thread, commit() hands the temporary to the group, and the files appear together
 // when the group commits, so that a run that fails part way leaves nothing it made.
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace stipple {
+
+class TextSink;
 
 class AtomicFile {
  public:
@@ -62,6 +65,8 @@ void createOutputFolder(const std::filesystem::path& folder);
 // Writes `bytes` to `target` atomically; "-" writes to standard output. Every write,
 // the flush and the close are checked (a full disk, a closed stdout are errors).
 void writeFileAtomically(const std::string& target, std::string_view bytes);
+// The same for text made by `produce` through a buffer (TextSink), never held whole.
+void writeTextAtomically(const std::string& target, const std::function<void(TextSink&)>& produce);
 
 // Removes the registered temporaries when the process gets SIGINT, SIGTERM or SIGHUP,
 // then dies of the signal. Signals the process ignores (nohup) stay ignored.
