@@ -9,10 +9,18 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(STIPPLE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(STIPPLE_BENCHMARKS "Build the Google Benchmark target" ON)
+option(STIPPLE_BUILD_TESTS "Build the tests (stipple_tests, the layering and install checks)" ON)
+option(STIPPLE_BUILD_BENCHMARKS "Build the Google Benchmark target" ON)
+if(DEFINED STIPPLE_BENCHMARKS)  # its former name
+  set(STIPPLE_BUILD_BENCHMARKS ${STIPPLE_BENCHMARKS})
+endif()
+option(STIPPLE_WERROR "Make compiler warnings errors (CI)" OFF)
 option(STIPPLE_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang++)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
+if(STIPPLE_WERROR)
+  add_compile_options(-Werror)
+endif()
 if(STIPPLE_SANITIZE OR STIPPLE_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   # GCC 12 with ASan reports libstdc++'s own std::regex states as maybe uninitialized.
@@ -45,32 +53,56 @@ pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)  # is the glyp
 find_package(Threads REQUIRED)
 find_package(pugixml REQUIRED)
 
-# The core: tiling, F-codes, sampler, lookup table, point sets, metrics. No I/O libraries.
-file(GLOB STIPPLE_CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
-add_library(stipple_core STATIC ${STIPPLE_CORE_SOURCES})
-target_include_directories(stipple_core PUBLIC src)
+include(GNUInstallDirs)
+include(cmake/stipple_layers.cmake)
+set(STIPPLE_OIIO_INCLUDES $<TARGET_PROPERTY:OpenImageIO::OpenImageIO,INTERFACE_INCLUDE_DIRECTORIES>)
+
+# The layers, lowest first (docs: cmake/stipple_layers.cmake; checked by ctest's layering test).
+# The core: tiling, F-codes, sampler, lookup table, point sets, metrics. The standard library only.
+stipple_layer(core FOLDER src/core LIBS_PRIVATE Threads::Threads)
 # The sampler's inner loop gains from -O3's inlining (measured: ~12 % fewer instructions).
 target_compile_options(stipple_core PRIVATE $<$<CONFIG:Release>:-O3>)
-
-# The adapters: image input, filters, methods, drawing, command line.
-file(GLOB STIPPLE_ADAPTER_SOURCES CONFIGURE_DEPENDS
-  src/util/*.cpp src/io/*.cpp src/methods/*.cpp src/render/*.cpp src/pipeline/*.cpp src/cli/*.cpp src/lights/*.cpp src/compare/*.cpp
-  filters/*.cpp styles/*.cpp)
-list(FILTER STIPPLE_ADAPTER_SOURCES EXCLUDE REGEX "src/cli/main\\.cpp$")
+stipple_layer(util FOLDER src/util PUBLIC core)
+# The data passed between the stages: the importance map, the points, the marks, the drawing.
+stipple_layer(model FOLDER src/model HEADER_ONLY PUBLIC core LIBS_PUBLIC opencv_core)
+stipple_layer(filters FOLDER filters PUBLIC core PRIVATE util LIBS_PUBLIC opencv_core LIBS_PRIVATE opencv_imgproc opencv_photo)
 # The code that calls OpenImageIO, whose Debian build loads ~200 shared libraries
-# (io/image_codec.hpp): not in the adapters, but in the module the binary opens on first use.
-set(STIPPLE_OIIO_SOURCES src/io/image_input.cpp src/io/image_input_exr_guard.cpp src/io/oiio_codec.cpp)
-list(FILTER STIPPLE_ADAPTER_SOURCES EXCLUDE REGEX "src/io/(image_input|image_input_exr_guard|oiio_codec)\\.cpp$")
-add_library(stipple_adapters STATIC ${STIPPLE_ADAPTER_SOURCES})
-target_include_directories(stipple_adapters PUBLIC src ${CMAKE_CURRENT_SOURCE_DIR})
-# OpenImageIO's headers only (its bundled fmt is header-only); its libraries are the module's.
-target_link_libraries(stipple_adapters PUBLIC stipple_core ${OpenCV_LIBS} ${CMAKE_DL_LIBS}
-  PkgConfig::CAIRO PkgConfig::LCMS2 PkgConfig::FONTCONFIG CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads pugixml::pugixml)
-target_include_directories(stipple_adapters SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS}
-  $<TARGET_PROPERTY:OpenImageIO::OpenImageIO,INTERFACE_INCLUDE_DIRECTORIES>)
+# (io/image_codec.hpp): not in stipple_io, but in the module the binary opens on first use.
+stipple_layer(io FOLDER src/io PUBLIC model util
+  LIBS_PUBLIC opencv_core LIBS_PRIVATE opencv_imgproc ${CMAKE_DL_LIBS}
+  EXCLUDE "src/io/(image_input|image_input_exr_guard|oiio_codec)\\.cpp$")
+# OpenImageIO's headers only, for the version it was built against.
+target_include_directories(stipple_io SYSTEM PRIVATE ${STIPPLE_OIIO_INCLUDES})
+stipple_layer(render FOLDER src/render PUBLIC model util PRIVATE core
+  LIBS_PUBLIC opencv_core LIBS_PRIVATE PkgConfig::CAIRO opencv_imgproc)
+stipple_layer(styles FOLDER styles PUBLIC model PRIVATE util core
+  LIBS_PRIVATE opencv_imgproc PkgConfig::CAIRO PkgConfig::FONTCONFIG pugixml::pugixml)
+stipple_layer(methods FOLDER src/methods PUBLIC core PRIVATE util
+  LIBS_PUBLIC opencv_core LIBS_PRIVATE opencv_imgproc opencv_flann nlohmann_json::nlohmann_json Threads::Threads)
+stipple_layer(lights FOLDER src/lights PUBLIC core LIBS_PUBLIC opencv_core LIBS_PRIVATE opencv_imgproc)
+stipple_layer(pipeline FOLDER src/pipeline PUBLIC core model io render styles PRIVATE util filters
+  LIBS_PUBLIC opencv_core LIBS_PRIVATE opencv_imgproc Threads::Threads)
+target_include_directories(stipple_pipeline SYSTEM PRIVATE ${STIPPLE_OIIO_INCLUDES})  # fmt, header-only
+stipple_layer(compare FOLDER src/compare PUBLIC core model methods pipeline io render PRIVATE util styles
+  LIBS_PUBLIC opencv_core LIBS_PRIVATE opencv_imgproc PkgConfig::CAIRO PkgConfig::LCMS2 nlohmann_json::nlohmann_json
+  Threads::Threads)
+stipple_layer(cli FOLDER src/cli PRIVATE core util model filters io render styles methods lights pipeline compare
+  LIBS_PRIVATE opencv_core PkgConfig::CAIRO CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads
+  EXCLUDE "src/cli/main\\.cpp$")
+target_compile_definitions(stipple_cli PRIVATE STIPPLE_VERSION="${PROJECT_VERSION}")
+stipple_write_layer_table()
 
-target_compile_definitions(stipple_adapters PRIVATE STIPPLE_VERSION="${PROJECT_VERSION}")
-include(GNUInstallDirs)
+# Everything but the OpenImageIO code, for the tests, the benchmarks and the Python module.
+add_library(stipple_adapters INTERFACE)
+target_link_libraries(stipple_adapters INTERFACE stipple_cli stipple_compare stipple_pipeline stipple_lights
+  stipple_methods stipple_styles stipple_render stipple_io stipple_filters stipple_model stipple_util stipple_core
+  ${OpenCV_LIBS} ${CMAKE_DL_LIBS} PkgConfig::CAIRO PkgConfig::LCMS2 PkgConfig::FONTCONFIG CLI11::CLI11
+  nlohmann_json::nlohmann_json Threads::Threads pugixml::pugixml)
+target_include_directories(stipple_adapters SYSTEM INTERFACE ${OpenCV_INCLUDE_DIRS} ${STIPPLE_OIIO_INCLUDES})
+foreach(layer core util filters io render styles methods lights pipeline compare cli)
+  target_include_directories(stipple_${layer} SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+endforeach()
+
 set(STIPPLE_MODULE_DIR ${CMAKE_INSTALL_FULL_LIBDIR}/stipple)
 file(RELATIVE_PATH STIPPLE_MODULE_FROM_BIN ${CMAKE_INSTALL_FULL_BINDIR} ${STIPPLE_MODULE_DIR})
 set_property(SOURCE src/io/image_codec.cpp APPEND PROPERTY COMPILE_DEFINITIONS
@@ -78,6 +110,7 @@ set_property(SOURCE src/io/image_codec.cpp APPEND PROPERTY COMPILE_DEFINITIONS
 
 # The OpenImageIO code as objects: built into the module, and linked directly into the
 # tests, benchmarks and fuzz targets (which then use it without the module).
+set(STIPPLE_OIIO_SOURCES src/io/image_input.cpp src/io/image_input_exr_guard.cpp src/io/oiio_codec.cpp)
 add_library(stipple_oiio_objects OBJECT ${STIPPLE_OIIO_SOURCES})
 set_target_properties(stipple_oiio_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(stipple_oiio_objects PUBLIC src)
@@ -86,7 +119,8 @@ target_link_libraries(stipple_oiio_objects PUBLIC OpenImageIO::OpenImageIO openc
 
 # stipple_oiio.so, beside the binary (and installed in STIPPLE_MODULE_DIR). It carries its
 # own copy of the few helpers the reader shares with the binary.
-add_library(stipple_oiio MODULE src/io/linear_light.cpp src/util/error.cpp src/util/memory_file.cpp src/util/read_file.cpp)
+add_library(stipple_oiio MODULE src/io/linear_light.cpp src/util/error.cpp src/util/memory_file.cpp src/util/read_file.cpp
+  src/util/srgb.cpp)
 target_link_libraries(stipple_oiio PRIVATE stipple_oiio_objects)
 if(NOT STIPPLE_SANITIZE AND NOT STIPPLE_FUZZ)  # clang's static sanitizer runtime is the binary's
   target_link_options(stipple_oiio PRIVATE LINKER:--no-undefined)
@@ -94,10 +128,11 @@ endif()
 set_target_properties(stipple_oiio PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 add_executable(stipple src/cli/main.cpp)
-target_link_libraries(stipple PRIVATE stipple_adapters)
+target_link_libraries(stipple PRIVATE stipple_cli stipple_util)
 add_dependencies(stipple stipple_oiio)
+
 install(TARGETS stipple RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS stipple_oiio LIBRARY DESTINATION ${STIPPLE_MODULE_DIR})
+install(TARGETS stipple_oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/stipple)
 
 # The Python module (python/, docs/python.md): on where Debian's pybind11-dev is installed
 # (not in sanitized builds: a plain python3 cannot load an ASan extension).
@@ -108,8 +143,8 @@ if(STIPPLE_PYBIND11_INCLUDE AND NOT STIPPLE_SANITIZE AND NOT STIPPLE_FUZZ)
   set(STIPPLE_PYTHON_DEFAULT ON)
 endif()
 option(STIPPLE_PYTHON "Build the Python module 'stipple' (needs pybind11-dev)" ${STIPPLE_PYTHON_DEFAULT})
-set_target_properties(stipple_core stipple_adapters PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+if(STIPPLE_BUILD_TESTS)
 enable_testing()
 find_package(GTest REQUIRED)
 find_package(ZLIB REQUIRED)  # the palette PNG test writes its chunks itself
@@ -134,11 +169,21 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/stipple_tests_include.cmake
   "else()\n  add_test(stipple_tests_NOT_BUILT stipple_tests_NOT_BUILT)\nendif()\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/stipple_tests_include.cmake)
 
+
+# The layers (cmake/stipple_layers.cmake): every #include within the table, no cycle;
+# and the check itself on made-up trees with a wrong include or a cycle.
+find_program(STIPPLE_PYTHON3 NAMES python3 REQUIRED)
+add_test(NAME layering COMMAND ${STIPPLE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layers.py
+  ${CMAKE_BINARY_DIR}/stipple_layers.txt ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME layering_checker COMMAND ${STIPPLE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layers_test.py)
+
+endif()
+
 if(STIPPLE_PYTHON)
   add_subdirectory(python)
 endif()
 
-if(STIPPLE_BENCHMARKS)
+if(STIPPLE_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   file(GLOB STIPPLE_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
   add_executable(stipple_bench ${STIPPLE_BENCH_SOURCES})

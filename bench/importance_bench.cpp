@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "io/importance_source.hpp"
+#include "pipeline/importance_source.hpp"
 
 namespace stipple {
 namespace {

@@ -9,7 +9,7 @@
 #include "core/correction_table.hpp"
 #include "core/max_pyramid.hpp"
 #include "core/pixel_lloyd.hpp"
-#include "io/importance_source.hpp"
+#include "pipeline/importance_source.hpp"
 
 namespace stipple {
 namespace {

@@ -14,7 +14,7 @@
 #include <string_view>
 #include <vector>
 
-#include "core/sampler.hpp"
+#include "core/sampling_domain.hpp"
 
 namespace stipple {
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/geometry.hpp"
-#include "io/importance_map.hpp"
+#include "model/importance_map.hpp"
 
 namespace stipple::python {
 

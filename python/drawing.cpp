@@ -5,7 +5,7 @@
 
 #include "arrays.hpp"
 #include "bindings.hpp"
-#include "render/drawing.hpp"
+#include "pipeline/drawing_output.hpp"
 #include "util/error.hpp"
 #include "util/units.hpp"
 

@@ -17,7 +17,7 @@ if ! command -v clang++ >/dev/null; then
   [ "$(id -u)" = 0 ] || { echo "fuzz: needs clang++ (apt-get install clang)"; exit 1; }
   apt-get install -y clang >/dev/null
 fi
-CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTIPPLE_FUZZ=ON -DSTIPPLE_BENCHMARKS=OFF >/dev/null
+CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTIPPLE_FUZZ=ON -DSTIPPLE_BUILD_BENCHMARKS=OFF >/dev/null
 targets=${*:-$(ls fuzz/*_fuzz.cpp | xargs -n1 basename | sed 's/\.cpp$//')}
 cmake --build build-fuzz -j2 --target $targets
 summary=build-fuzz/fuzz-summary.txt

@@ -8,7 +8,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 filter=${1:-'Fibonacci|Tiling|Sampler|ExtremeCases|CorrectionTable|Metrics|Cli|PlotterOrder|Numbers|Limits|NamedPipes|ReadFile|PixelLimit'}
-cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTIPPLE_SANITIZE=ON -DSTIPPLE_BENCHMARKS=OFF >/dev/null
+cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTIPPLE_SANITIZE=ON -DSTIPPLE_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build build-sanitize -j2
 # Leak checking is off: OpenCV and OpenImageIO keep caches alive until exit.
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \

@@ -3,7 +3,7 @@
 // small user-supplied SVG file, normalised to the unit square [-1, 1]².
 #include <string>
 
-#include "render/marks.hpp"
+#include "model/marks.hpp"
 
 namespace stipple {
 

@@ -9,8 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "render/drawing.hpp"
-#include "render/marks.hpp"
+#include "model/drawing.hpp"
 
 namespace stipple {
 

@@ -12,7 +12,7 @@
 #include "core/default_correction_table.hpp"
 #include "core/metrics.hpp"
 #include "core/tiling.hpp"
-#include "io/importance_source.hpp"
+#include "pipeline/importance_source.hpp"
 #include "methods/lut_learning.hpp"
 #include "util/error.hpp"
 

@@ -13,7 +13,7 @@
 #include "core/max_pyramid.hpp"
 #include "core/sampler.hpp"
 #include "io/image_input.hpp"
-#include "render/drawing.hpp"
+#include "pipeline/drawing_output.hpp"
 
 namespace stipple::fixtures {
 

@@ -5,7 +5,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "render/drawing.hpp"
+#include "pipeline/drawing_output.hpp"
 #include "tests/drawing_fixtures.hpp"
 
 namespace stipple {

@@ -1,6 +1,6 @@
 // File to importance maps end to end (src/io/importance_source.cpp): every input
 // format written by OpenImageIO in the test, the chain model, the HDR rule, inks.
-#include "io/importance_source.hpp"
+#include "pipeline/importance_source.hpp"
 
 #include <gtest/gtest.h>
 

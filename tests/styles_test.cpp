@@ -6,7 +6,7 @@
 #include <fstream>
 #include <pugixml.hpp>
 
-#include "render/marks.hpp"
+#include "render/mark_outlines.hpp"
 #include "styles/glyph_outline.hpp"
 #include "styles/style.hpp"
 #include "tests/drawing_fixtures.hpp"

@@ -6,7 +6,7 @@
 #include <array>
 
 #include "io/image_input.hpp"
-#include "io/importance_source.hpp"
+#include "pipeline/importance_source.hpp"
 #include "pipeline/stipple_job.hpp"
 #include "test_support.hpp"
 #include "tests/drawing_fixtures.hpp"

@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
-#include <OpenImageIO/oiioversion.h>
 #include <cairo.h>
 #include <opencv2/core/utility.hpp>
 #include <atomic>
@@ -22,8 +21,8 @@
 #include "cli/lights_command.hpp"
 #include "cli/list_command.hpp"
 #include "cli/lut_command.hpp"
+#include "io/image_input.hpp"
 #include "pipeline/stipple_job.hpp"
-#include "render/drawing.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
 #include "util/units.hpp"
@@ -82,7 +81,7 @@ Examples:
 // and opening it here would cost --version the start-up it saves.
 std::string versionText() {
   return std::string("stipple ") + STIPPLE_VERSION + "\nOpenCV " + cv::getVersionString() + "\nOpenImageIO " +
-         OIIO_VERSION_STRING + " (built against; opened for the first image)\nCairo " + cairo_version_string();
+         openImageIoBuiltVersion() + " (built against; opened for the first image)\nCairo " + cairo_version_string();
 }
 
 void addOptions(CLI::App& app, CommandLine& c) {
@@ -259,6 +258,7 @@ int runStipple(CommandLine& c) {
   const std::vector<std::string> outputs = outputPaths(c, items, batch);
   checkOutputs(c, job, items, outputs);
   checkOutput(outputs.front(), job.output);  // one format for all: refused once, before any work
+  const PreparedStyle style(job.output);     // and one style: its preset and glyph read once
   if (batch) createOutputFolders(outputs);  // only once the run is known to go ahead
   const unsigned requested = c.threads ? c.threads : defaultThreadCount();
   // Images in parallel in batch runs; bands of one image's sampling otherwise.
@@ -274,7 +274,7 @@ int runStipple(CommandLine& c) {
         ++skipped;
       } else {
         try {
-          const StippleReport r = runStippleJob(items[i].input, outputs[i], job);
+          const StippleReport r = runStippleJob(items[i].input, outputs[i], job, style);
           std::lock_guard lock(stderrLock);
           if (!c.quiet)
             for (const std::string& w : r.warnings) std::cerr << "stipple: warning: " << w << '\n';

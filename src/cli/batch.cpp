@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <set>
 
-#include "io/image_codec.hpp"
+#include "io/image_input.hpp"
 #include "util/error.hpp"
 #include "util/text.hpp"
 
@@ -17,28 +17,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr size_t kMaxShards = 1'000'000;
-
-// OpenImageIO's "extension_list": "tiff:tif,tiff;openexr:exr;...".
-const std::set<std::string>& readableExtensions() {
-  static const std::set<std::string> extensions = [] {
-    std::set<std::string> out;
-    const std::string list = imageCodec().extensionList();
-    for (size_t pos = 0; pos < list.size();) {
-      const size_t end = std::min(list.find(';', pos), list.size());
-      const std::string entry = list.substr(pos, end - pos);
-      const size_t colon = entry.find(':');
-      std::string exts = colon == std::string::npos ? entry : entry.substr(colon + 1);
-      for (size_t p = 0; p <= exts.size();) {
-        const size_t comma = std::min(exts.find(',', p), exts.size());
-        if (comma > p) out.insert(lowercase(exts.substr(p, comma - p)).insert(0, 1, '.'));
-        p = comma + 1;
-      }
-      pos = end + 1;
-    }
-    return out;
-  }();
-  return extensions;
-}
 
 void addFolder(const fs::path& folder, bool recursive, std::vector<BatchItem>& items) {
   std::vector<fs::path> found;
@@ -65,7 +43,7 @@ void addFolder(const fs::path& folder, bool recursive, std::vector<BatchItem>& i
 }  // namespace
 
 bool isReadableImageExtension(const std::string& extension) {
-  return readableExtensions().count(lowercase(extension)) > 0;
+  return readableImageExtensions().count(lowercase(extension)) > 0;
 }
 
 std::vector<BatchItem> expandInputs(const std::vector<std::string>& arguments, bool recursive) {

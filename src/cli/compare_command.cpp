@@ -14,7 +14,7 @@
 #include "compare/compare_report.hpp"
 #include "compare/error_plot.hpp"
 #include "compare/styled_renderings.hpp"
-#include "io/importance_source.hpp"
+#include "pipeline/importance_source.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
 #include "util/read_file.hpp"

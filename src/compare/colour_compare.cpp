@@ -10,10 +10,10 @@
 #include "compare/compare_report.hpp"
 #include "compare/image_error.hpp"
 #include "core/max_pyramid.hpp"
-#include "io/importance_source.hpp"
+#include "pipeline/importance_source.hpp"
 #include "methods/error_diffusion.hpp"
 #include "pipeline/stipple_job.hpp"
-#include "render/drawing.hpp"
+#include "pipeline/drawing_output.hpp"
 
 namespace stipple {
 

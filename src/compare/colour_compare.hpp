@@ -11,7 +11,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "io/importance_map.hpp"
+#include "model/importance_map.hpp"
 
 namespace stipple {
 

@@ -6,7 +6,7 @@
 #include <numbers>
 
 #include "compare/dot_raster.hpp"
-#include "render/drawing.hpp"
+#include "pipeline/drawing_output.hpp"
 
 namespace stipple {
 
@@ -89,7 +89,8 @@ cv::Mat renderedDarkness(const MethodOutput& output, const MethodInput& input) {
   ImportanceMap map;
   map.values = input.darkness;
   map.domain = input.domain;
-  return drawingDarkness(methodDrawing(output, map), {});
+  static const PreparedStyle defaultStyle{OutputOptions{}};  // resolved once, not per rendering
+  return drawingDarkness(methodDrawing(output, map), defaultStyle);
 }
 
 double toneCurveDeviation(const CompareMethod& method, double dotRadius) {

@@ -10,7 +10,7 @@
 #include "compare/compare_methods.hpp"
 #include "compare/image_error.hpp"
 #include "core/metrics.hpp"
-#include "render/drawing.hpp"
+#include "pipeline/drawing_output.hpp"
 
 namespace stipple {
 

@@ -42,8 +42,9 @@ void writeStyledRenderings(const std::vector<MethodRow>& rows, const MethodInput
   map.values = input.darkness;
   map.domain = input.domain;
   const OutputOptions options = drawingOptions(styled, input.darkness.cols, input.darkness.rows);
+  const PreparedStyle style(options);  // once for every method's drawing
   for (const MethodRow& row : rows)
-    writeDrawing(methodDrawing(row.output, map), (dir / (row.name + "." + styled.format)).string(), options);
+    writeStyled(style.apply(methodDrawing(row.output, map)), (dir / (row.name + "." + styled.format)).string(), options);
 }
 
 }  // namespace stipple

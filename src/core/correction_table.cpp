@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "core/tiling.hpp"
-#include "util/error.hpp"
+#include "core/user_error.hpp"
 
 namespace stipple {
 

@@ -2,14 +2,18 @@
 
 #include <dlfcn.h>
 
+#include <OpenImageIO/oiioversion.h>
+
 #include <algorithm>
 #include <atomic>
 #include <filesystem>
 #include <mutex>
+#include <set>
 #include <system_error>
 
 #include "util/error.hpp"
 #include "util/pixel_limit.hpp"
+#include "util/text.hpp"
 
 // Defined when this program links the codec's code itself (oiio_codec.cpp); null in the
 // binary, which opens the module instead.
@@ -86,5 +90,29 @@ const ImageCodec& imageCodec() {
 LinearImage readLinearImage(const std::string& path, const ReadOptions& options) {
   return imageCodec().read(path, options, pixelLimit());
 }
+
+// OpenImageIO's "extension_list": "tiff:tif,tiff;openexr:exr;...".
+const std::set<std::string>& readableImageExtensions() {
+  static const std::set<std::string> extensions = [] {
+    std::set<std::string> out;
+    const std::string list = imageCodec().extensionList();
+    for (size_t pos = 0; pos < list.size();) {
+      const size_t end = std::min(list.find(';', pos), list.size());
+      const std::string entry = list.substr(pos, end - pos);
+      const size_t colon = entry.find(':');
+      std::string exts = colon == std::string::npos ? entry : entry.substr(colon + 1);
+      for (size_t p = 0; p <= exts.size();) {
+        const size_t comma = std::min(exts.find(',', p), exts.size());
+        if (comma > p) out.insert(lowercase(exts.substr(p, comma - p)).insert(0, 1, '.'));
+        p = comma + 1;
+      }
+      pos = end + 1;
+    }
+    return out;
+  }();
+  return extensions;
+}
+
+const char* openImageIoBuiltVersion() { return OIIO_VERSION_STRING; }
 
 }  // namespace stipple

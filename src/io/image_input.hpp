@@ -18,10 +18,12 @@
 #include <array>
 #include <functional>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "util/pixel_limit.hpp"  // the limit readLinearImage checks
+#include "util/srgb.hpp"         // the curve the decoding applies
 
 namespace stipple {
 
@@ -65,10 +67,13 @@ struct LinearImage {
 // first (at most 16 bytes a pixel of the limit, waiting at most pipeWaitSeconds()).
 LinearImage readLinearImage(const std::string& path, const ReadOptions& options = {});
 
-// The sRGB transfer function, decoded (IEC 61966-2-1).
-float srgbToLinear(float encoded);
-// Its inverse, for linear light clamped to [0, 1]: what a PNG stores.
-double linearToSrgb(double linear);
+// The file extensions (".png", lower case) the installed OpenImageIO reads: opens the
+// image module (io/image_codec.hpp) on the first call.
+const std::set<std::string>& readableImageExtensions();
+
+// The OpenImageIO version the module was built against ("2.4.7"), without opening it.
+const char* openImageIoBuiltVersion();
+
 
 // Rotates/flips `pixels` from file order to display order for EXIF orientation 1-8.
 cv::Mat orientedForDisplay(const cv::Mat& pixels, int orientation);

@@ -28,4 +28,8 @@ struct ImageToWrite {
 // the extension names), atomically. Throws UserError naming `path` and the reason.
 void writeImageFile(const std::string& path, const std::string& format, const ImageToWrite& image);
 
+// A drawing's PNG: 8-bit sRGB pixels (grey or RGB, rows top first, no padding),
+// tagged sRGB, at the zlib level that suits stipples. Atomic, as writeImageFile.
+void writeSrgbPng(const std::string& path, int width, int height, int channels, const unsigned char* pixels);
+
 }  // namespace stipple

@@ -1,4 +1,4 @@
-// The parts of image input that need no OpenImageIO: the transfer functions, the
+// The parts of image input that need no OpenImageIO: the transfer option (the sRGB curve is util/srgb), the
 // --input-transfer option and the EXIF orientations. In the binary and in the module.
 #include <algorithm>
 #include <cmath>
@@ -11,15 +11,6 @@
 #include "util/text.hpp"
 
 namespace stipple {
-
-float srgbToLinear(float v) {
-  return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
-}
-
-double linearToSrgb(double v) {
-  v = std::clamp(v, 0.0, 1.0);
-  return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1 / 2.4) - 0.055;
-}
 
 InputTransfer parseInputTransfer(const std::string& text) {
   const std::string name = lowercase(text);

@@ -159,7 +159,12 @@ std::vector<std::string> jobOutputs(const std::string& output, const StippleJob&
 
 StippleReport runStippleJob(const std::string& input, const std::string& output, const StippleJob& job) {
   checkOutput(output, job.output);
-  checkStyle(job.output);  // before the image is loaded and sampled
+  const PreparedStyle style(job.output);  // before the image is loaded and sampled
+  return runStippleJob(input, output, job, style);
+}
+
+StippleReport runStippleJob(const std::string& input, const std::string& output, const StippleJob& job,
+                            const PreparedStyle& style) {
   if (!job.saveImportancePath.empty()) importanceFileType(job.saveImportancePath);  // refused before any work
   OutputGroup outputs;  // the drawing and the importance maps appear together or not at all
   StippleReport report;
@@ -191,7 +196,7 @@ StippleReport runStippleJob(const std::string& input, const std::string& output,
   if (report.points == 0 && !askedForNone) report.warnings.push_back(input + ": importance is zero everywhere: no points");
 
   start = std::chrono::steady_clock::now();
-  const DrawingReport drawn = writeDrawing(drawing, output, job.output);
+  const DrawingReport drawn = writeStyled(style.apply(drawing), output, job.output);
   if (drawn.plotter) report.notes.push_back(describe(*drawn.plotter));
   outputs.commitAll();
   report.drawSeconds = secondsSince(start);

@@ -8,8 +8,8 @@
 
 #include "core/correction_table.hpp"
 #include "core/pixel_lloyd.hpp"
-#include "io/importance_source.hpp"
-#include "render/drawing.hpp"
+#include "pipeline/importance_source.hpp"
+#include "pipeline/drawing_output.hpp"
 
 namespace stipple {
 
@@ -101,6 +101,13 @@ std::vector<size_t> pointsPerInk(const std::vector<ImportanceMap>& maps, size_t 
 // Every file a job writes: the drawing, then the importance maps (one per ink).
 std::vector<std::string> jobOutputs(const std::string& output, const StippleJob& job);
 
+// The stages in order: decode and importance with the filter chain (loadImportance),
+// sample and relax (placeSamples), style (PreparedStyle::apply), render and write
+// (writeStyled). Checks the output and resolves job.output's style first.
 StippleReport runStippleJob(const std::string& input, const std::string& output, const StippleJob& job);
+// The same with the style resolved once for a run of many images, and `output`'s
+// format checked by the caller (checkOutput, render/drawing.hpp).
+StippleReport runStippleJob(const std::string& input, const std::string& output, const StippleJob& job,
+                            const PreparedStyle& style);
 
 }  // namespace stipple

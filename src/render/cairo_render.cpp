@@ -2,19 +2,18 @@
 #include <cairo-pdf.h>
 #include <cairo.h>
 
-#include <OpenImageIO/strutil.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <memory>
 #include <cstdint>
+#include <cstdio>
 #include <vector>
 
-#include "io/image_input.hpp"
-#include "io/image_output.hpp"
 #include "render/scene.hpp"
 #include "util/error.hpp"
+#include "util/srgb.hpp"
 
 namespace stipple {
 
@@ -246,16 +245,11 @@ int subpixelsPerPixel(const Scene& scene, double dpi, int w, int h, double maxPi
   return k;
 }
 
-// Through OpenImageIO rather than cairo_surface_write_to_png, for the zlib
-// level and grey files: stipples are noise to a compressor, and level 2 wrote
-// the camera gallery image 20% smaller than Cairo's writer and in less time
-// (levels 4 and 6 were larger still, measured 2026-12).
-void writePngFile(const std::vector<unsigned char>& pixels, int w, int h, int channels, const std::string& path) {
-  ImageToWrite image;
-  image.width = w, image.height = h, image.channels = channels, image.pixels = pixels.data();
-  image.intAttributes = {{"png:compressionLevel", 2}};
-  image.stringAttributes = {{"oiio:ColorSpace", "sRGB"}};
-  writeImageFile(path, "png", image);
+// "{:g} x {:g}" of a size too large to draw.
+std::string sizeText(double wide, double high) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%g x %g", wide, high);
+  return text;
 }
 
 }  // namespace
@@ -295,7 +289,7 @@ void writePdf(const Scene& scene, const std::string& path) {
   check(status, path);
 }
 
-void writePng(const Scene& scene, const std::string& path, double dpi) {
+void writePng(const Scene& scene, const std::string& path, double dpi, const RasterWriter& writeRaster) {
   // Sides in double first: an int would overflow for --width 1e9mm and slip past the check.
   const double wide = std::max(1.0, std::round(scene.page.widthMm / 25.4 * dpi));
   const double high = std::max(1.0, std::round(scene.page.heightMm / 25.4 * dpi));
@@ -303,7 +297,7 @@ void writePng(const Scene& scene, const std::string& path, double dpi) {
   // 2^28 pixels: a byte of coverage per layer and pixel plus the pixels handed to the PNG writer.
   constexpr double kMaxPixels = 268435456;
   if (!(wide <= kCairoLimit && high <= kCairoLimit && wide * high <= kMaxPixels))
-    throw UserError(path + ": a PNG of " + OIIO::Strutil::fmt::format("{:g} x {:g}", wide, high) +
+    throw UserError(path + ": a PNG of " + sizeText(wide, high) +
                     " pixels is too large (at most 32767 a side and 268 million in all): lower --dpi or the "
                     "size, or write PDF or SVG");
   const int w = static_cast<int>(wide), h = static_cast<int>(high);
@@ -314,7 +308,8 @@ void writePng(const Scene& scene, const std::string& path, double dpi) {
     drawLayerCoverage(*masks.back(), scene, i, dpi * k, path);
   }
   const int channels = isGrey(scene) ? 1 : 3;
-  writePngFile(composedPixels(scene, masks, w, h, channels, k), w, h, channels, path);
+  const std::vector<unsigned char> pixels = composedPixels(scene, masks, w, h, channels, k);
+  writeRaster(path, {w, h, channels, pixels.data()});
 }
 
 }  // namespace stipple

@@ -1,32 +1,16 @@
 #pragma once
-// What the styles draw: the relaxed points of each ink layer, in map pixels.
+// The back ends: a styled drawing (model/drawing.hpp) written as SVG, PDF, PNG or CSV.
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "core/geometry.hpp"
-#include "io/importance_map.hpp"
-#include "render/marks.hpp"
+#include <opencv2/core.hpp>
+
+#include "model/drawing.hpp"
 #include "util/units.hpp"
 
 namespace stipple {
-
-struct Stipple {
-  Vec2 position;     // map pixel coordinates
-  float importance;  // I at the point, in the map's own units
-};
-
-struct Layer {
-  const ImportanceMap* map = nullptr;  // for styles that look at image structure
-  std::vector<Stipple> points;
-  bool relaxed = false;  // moved by the relaxation table: such points overlap less (the tone rule)
-};
-
-struct Drawing {
-  int width = 0, height = 0;  // map size in pixels: the drawing's coordinate frame
-  std::vector<Layer> layers;
-  bool invert = false;        // white marks on black paper
-};
 
 // A raster halftone (any method of the comparisons) as a layer of points:
 // one point at the centre of every pixel of `dots` (CV_8UC1) that is not 0,
@@ -70,35 +54,35 @@ struct DrawingReport {
 // One line for stderr, e.g. "plotter: 20000 marks, pen-up travel 51234 mm -> 8123 mm (0.4 s)".
 std::string describe(const PlotterReport& report);
 
-// Draws to path by extension: .svg .pdf .png, or .csv (x,y,radius per mark);
-// "-" writes SVG to stdout. Written atomically. Throws UserError on bad options.
-// options.style is a style name or a preset FILE.txt (see styles/style.hpp).
-DrawingReport writeDrawing(const Drawing& drawing, const std::string& path, const OutputOptions& options);
+// A PNG's pixels as the back end draws them (8-bit sRGB, grey or RGB, rows top
+// first): writing them to a file is the I/O layer's (io/image_output.hpp).
+struct RasterPixels {
+  int width = 0, height = 0, channels = 0;
+  const unsigned char* pixels = nullptr;
+};
+using RasterWriter = std::function<void(const std::string& path, const RasterPixels& pixels)>;
 
-// The marks writeDrawing draws, one MarkLayer per layer (map pixels): what
-// the CSV lists, for callers that want them as numbers (the Python module).
-std::vector<MarkLayer> drawingMarks(const Drawing& drawing, const OutputOptions& options);
+// Draws to path by extension: .svg .pdf .png (its pixels handed to writeRaster), or
+// .csv (x,y,radius per mark); "-" writes SVG to stdout. Written atomically. Throws
+// UserError on bad options.
+DrawingReport writeStyledDrawing(const StyledDrawing& drawing, const std::string& path, const OutputOptions& options,
+                                 const RasterWriter& writeRaster);
 
 // The drawing as seen, at the map's resolution: the linear light each map
 // pixel reflects (CV_32FC3, R G B in [0, 1]), from the same marks every output
 // draws, antialiased, each ink with its own colour, layers composed as the PNG
-// composes them (inks on paper multiply in linear light). For comparisons of
-// methods and for tests.
-cv::Mat drawingLight(const Drawing& drawing, const OutputOptions& options);
+// composes them (inks on paper multiply in linear light).
+cv::Mat styledLight(const StyledDrawing& drawing);
 
-// 1 − the Rec. 709 luminance of drawingLight (CV_32FC1): for black ink, the
-// coverage; for coloured inks, how dark the drawing looks, not how much ink.
-cv::Mat drawingDarkness(const Drawing& drawing, const OutputOptions& options);
-
-// Throws UserError for an unknown style or preset, a bad style option or ink,
-// or a glyph file that cannot be read: checks to run before long work.
-void checkStyle(const OutputOptions& options);
-
-// The output formats writeDrawing accepts, for early checks of -o.
+// The output formats writeStyledDrawing accepts, for early checks of -o.
 bool isSupportedOutput(const std::string& path);
 
-// Throws UserError for an output writeDrawing would refuse: an unknown
+// Throws UserError for an output writeStyledDrawing would refuse: an unknown
 // format, or --plotter with a CSV (which has no paths).
 void checkOutput(const std::string& path, const OutputOptions& options);
+
+// The layer's ink coverage in [0, 1] per map pixel (CV_32FC1), as the PNG draws it:
+// what tone calibration compares with the map.
+cv::Mat coverageOf(const MarkLayer& layer, int width, int height);
 
 }  // namespace stipple

@@ -1,4 +1,4 @@
-#include "render/marks.hpp"
+#include "render/mark_outlines.hpp"
 
 #include <algorithm>
 #include <cmath>

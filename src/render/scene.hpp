@@ -7,7 +7,7 @@
 #include <opencv2/core.hpp>
 
 #include "render/drawing.hpp"
-#include "render/marks.hpp"
+#include "render/mark_outlines.hpp"
 
 namespace stipple {
 
@@ -46,7 +46,8 @@ struct Scene {
   std::vector<MarkLayer> layers;
   bool plotter = false;
   double penWidth = 1;  // map pixels
-  enum class PenDots { Auto, Loop, Tick } penDots = PenDots::Auto;
+  using PenDots = stipple::PenDots;
+  PenDots penDots = PenDots::Auto;
   std::vector<PenLayer> pen;  // one per layer when plotter
 
   RGB paper() const { return invert ? RGB{0, 0, 0} : RGB{1, 1, 1}; }
@@ -68,10 +69,8 @@ inline double keptFraction(double coverage, double inkLinear, bool invert) {
 }
 
 std::string svgText(const Scene& scene);
-// The layer's ink coverage in [0, 1] per map pixel (CV_32FC1), drawn by the PNG code.
-cv::Mat coverageOf(const MarkLayer& layer, int width, int height);
 std::string csvText(const Scene& scene);
 void writePdf(const Scene& scene, const std::string& path);
-void writePng(const Scene& scene, const std::string& path, double dpi);
+void writePng(const Scene& scene, const std::string& path, double dpi, const RasterWriter& writeRaster);
 
 }  // namespace stipple

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "io/image_input.hpp"
-#include "io/importance_map.hpp"
+#include "model/importance_map.hpp"
 
 namespace stipple {
 

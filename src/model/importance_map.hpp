@@ -1,11 +1,11 @@
 #pragma once
-// The importance map handed from the adapters to the core sampler.
+// The importance map handed from the adapters to the core sampler (a view of it: view()).
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
 #include "core/importance_view.hpp"
-#include "core/sampler.hpp"
+#include "core/sampling_domain.hpp"
 
 namespace stipple {
 

@@ -3,7 +3,7 @@
 // measured for dots; other shapes overlap differently. Each round renders the
 // layer's marks, compares their coverage with the layer's darkness through
 // the same Gaussian eye filter, and scales each mark's area by the local ratio.
-#include "render/scene.hpp"
+#include "model/drawing.hpp"
 
 namespace stipple {
 

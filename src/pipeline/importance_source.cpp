@@ -1,4 +1,4 @@
-#include "io/importance_source.hpp"
+#include "pipeline/importance_source.hpp"
 
 #include <OpenImageIO/strutil.h>
 

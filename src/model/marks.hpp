@@ -39,11 +39,4 @@ struct MarkLayer {
   std::shared_ptr<const Glyph> glyph;  // Glyph: the shared outline
 };
 
-// Area a mark of this shape covers, for the tone rule.
-double markArea(const MarkLayer& layer, const Mark& mark);
-
-// The mark's filled outline(s) as closed polygons (for Stroke: the open
-// centre line), with segments no longer than `maxSegment` map pixels.
-std::vector<Polyline> markOutlines(const MarkLayer& layer, const Mark& mark, double maxSegment);
-
 }  // namespace stipple

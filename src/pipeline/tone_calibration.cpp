@@ -1,10 +1,10 @@
-#include "render/tone_calibration.hpp"
+#include "pipeline/tone_calibration.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
-#include "styles/shared_params.hpp"
+#include "render/drawing.hpp"
 
 namespace stipple {
 

@@ -1,0 +1,41 @@
+#pragma once
+// The points a style draws and the marks it turns them into: what passes from
+// the sample and relax stages to the style stage, and from it to the back ends.
+#include <vector>
+
+#include "core/geometry.hpp"
+#include "model/importance_map.hpp"
+#include "model/marks.hpp"
+
+namespace stipple {
+
+struct Stipple {
+  Vec2 position;     // map pixel coordinates
+  float importance;  // I at the point, in the map's own units
+};
+
+struct Layer {
+  const ImportanceMap* map = nullptr;  // for styles that look at image structure
+  std::vector<Stipple> points;
+  bool relaxed = false;  // moved by the relaxation table: such points overlap less (the tone rule)
+};
+
+struct Drawing {
+  int width = 0, height = 0;  // map size in pixels: the drawing's coordinate frame
+  std::vector<Layer> layers;
+  bool invert = false;        // white marks on black paper
+};
+
+// How --plotter draws a dot: as the style option pendots= says.
+enum class PenDots { Auto, Loop, Tick };
+
+// A drawing after the style stage: one MarkLayer per layer, inks filled in.
+struct StyledDrawing {
+  int width = 0, height = 0;  // map pixels, the marks' frame
+  bool invert = false;
+  std::vector<MarkLayer> layers;
+  double penMm = 0;  // pen width of --plotter paths (pen=)
+  PenDots penDots = PenDots::Auto;
+};
+
+}  // namespace stipple
