@@ -131,8 +131,29 @@ add_executable(stipple src/cli/main.cpp)
 target_link_libraries(stipple PRIVATE stipple_cli stipple_util)
 add_dependencies(stipple stipple_oiio)
 
+# cmake --install: the binary, its image module where the binary looks for it
+# (bin/../lib/stipple, io/image_codec.cpp), and the core library for other projects:
+# its headers, find_package(stipple) giving stipple::core, and stipple.pc.
 install(TARGETS stipple RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS stipple_oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/stipple)
+set_target_properties(stipple_core PROPERTIES EXPORT_NAME core)
+target_include_directories(stipple_core INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/stipple>)
+install(TARGETS stipple_core EXPORT stippleTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY src/core/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/stipple/core FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT stippleTargets NAMESPACE stipple:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/stipple)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/stippleConfig.cmake.in ${CMAKE_BINARY_DIR}/stippleConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/stipple)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/stippleConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/stippleConfig.cmake ${CMAKE_BINARY_DIR}/stippleConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/stipple)
+# The .pc file names the prefix: written at install time, so that --prefix moves it along.
+install(CODE "set(CMAKE_INSTALL_PREFIX \"\${CMAKE_INSTALL_PREFIX}\")
+  set(CMAKE_INSTALL_LIBDIR \"${CMAKE_INSTALL_LIBDIR}\")
+  set(CMAKE_INSTALL_INCLUDEDIR \"${CMAKE_INSTALL_INCLUDEDIR}\")
+  set(PROJECT_VERSION \"${PROJECT_VERSION}\")
+  configure_file(\"${CMAKE_CURRENT_SOURCE_DIR}/cmake/stipple.pc.in\"
+    \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/pkgconfig/stipple.pc\" @ONLY)")
 
 # The Python module (python/, docs/python.md): on where Debian's pybind11-dev is installed
 # (not in sanitized builds: a plain python3 cannot load an ASan extension).
@@ -177,6 +198,13 @@ add_test(NAME layering COMMAND ${STIPPLE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cm
   ${CMAKE_BINARY_DIR}/stipple_layers.txt ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME layering_checker COMMAND ${STIPPLE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layers_test.py)
 
+# Install into a scratch prefix, then build examples/find_package against it twice:
+# with find_package(stipple), and with pkg-config's flags; run both.
+add_test(NAME install_find_package COMMAND ${CMAKE_COMMAND}
+  -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+  -DSCRATCH=${CMAKE_BINARY_DIR}/install-package-test -DCXX=${CMAKE_CXX_COMPILER}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/install_test.cmake)
+set_tests_properties(install_find_package PROPERTIES TIMEOUT 600 RUN_SERIAL ON)
 endif()
 
 if(STIPPLE_PYTHON)
