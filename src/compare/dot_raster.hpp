@@ -1,6 +1,6 @@
 #pragma once
 // The nominal dot size of a stipple, for the report and for choosing N.
-// (Stipples are drawn back to darkness by render/drawing.hpp's drawingDarkness.)
+// (Stipples are drawn back to darkness by pipeline/drawing_output.hpp's drawingDarkness.)
 #include <cstddef>
 
 namespace stipple {
