@@ -7,7 +7,7 @@
 
 #include <thread>
 
-#include "preview/preview_server.hpp"
+#include "cli/preview_server.hpp"
 
 namespace stipple {
 namespace {

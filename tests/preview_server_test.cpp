@@ -1,7 +1,7 @@
 // The preview server's request handling, in-process over loopback (httplib::Client):
 // drawings equal the command line's, its messages are the command line's, bad requests
 // get an error answer and the server stays up.
-#include "preview/preview_server.hpp"
+#include "cli/preview_server.hpp"
 
 #include <gtest/gtest.h>
 #include <httplib.h>

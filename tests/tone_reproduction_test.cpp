@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "io/image_input.hpp"
-#include "io/importance_source.hpp"
+#include "pipeline/importance_source.hpp"
 #include "pipeline/stipple_job.hpp"
 #include "styles/style.hpp"
 #include "test_support.hpp"

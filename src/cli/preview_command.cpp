@@ -5,7 +5,7 @@
 #include <memory>
 #include <thread>
 
-#include "preview/preview_server.hpp"
+#include "cli/preview_server.hpp"
 
 namespace stipple {
 

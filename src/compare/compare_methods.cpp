@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "core/max_pyramid.hpp"
-#include "io/importance_map.hpp"
+#include "model/importance_map.hpp"
 #include "methods/blue_noise_matrix.hpp"
 #include "methods/cdf_sampling.hpp"
 #include "methods/lloyd.hpp"

@@ -6,8 +6,8 @@
 #include <numbers>
 
 #include "compare/dot_raster.hpp"
-#include "io/importance_map.hpp"
-#include "render/drawing.hpp"
+#include "model/importance_map.hpp"
+#include "pipeline/drawing_output.hpp"
 
 namespace stipple {
 
@@ -88,7 +88,8 @@ cv::Mat renderedDarkness(const MethodOutput& output, const MethodInput& input) {
   ImportanceMap map;
   map.values = input.darkness;
   map.domain = input.domain;
-  return drawingDarkness(methodDrawing(output, map), {});
+  static const PreparedStyle defaultStyle{OutputOptions{}};  // resolved once, not per rendering
+  return drawingDarkness(methodDrawing(output, map), defaultStyle);
 }
 
 double toneCurveDeviation(const CompareMethod& method, double dotRadius) {

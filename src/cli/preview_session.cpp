@@ -1,4 +1,4 @@
-#include "preview/preview_session.hpp"
+#include "cli/preview_session.hpp"
 
 #include <stdlib.h>
 

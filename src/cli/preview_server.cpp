@@ -1,18 +1,18 @@
-#include "preview/preview_server.hpp"
+#include "cli/preview_server.hpp"
 
 #include <httplib.h>
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
 
-#include "preview/preview_controls.hpp"
+#include "cli/preview_controls.hpp"
 #include "util/error.hpp"
 
 namespace stipple {
 
 namespace {
 
-// The page: src/preview/preview_page.html, embedded at build time (cmake/preview_page.inc.in).
+// The page: src/cli/preview_page.html, embedded at build time (cmake/preview_page.inc.in).
 const char* const kPage =
 #include "preview_page.inc"
     ;

@@ -4,7 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "preview/preview_session.hpp"
+#include "cli/preview_session.hpp"
 
 namespace httplib {
 class Server;

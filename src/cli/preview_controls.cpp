@@ -1,4 +1,4 @@
-#include "preview/preview_controls.hpp"
+#include "cli/preview_controls.hpp"
 
 #include <nlohmann/json.hpp>
 
