@@ -54,7 +54,7 @@ target_compile_options(stipple_core PRIVATE $<$<CONFIG:Release>:-O3>)
 
 # The adapters: image input, filters, methods, drawing, command line.
 file(GLOB STIPPLE_ADAPTER_SOURCES CONFIGURE_DEPENDS
-  src/util/*.cpp src/io/*.cpp src/methods/*.cpp src/render/*.cpp src/pipeline/*.cpp src/cli/*.cpp src/lights/*.cpp src/compare/*.cpp
+  src/util/*.cpp src/params/*.cpp src/io/*.cpp src/methods/*.cpp src/render/*.cpp src/pipeline/*.cpp src/cli/*.cpp src/lights/*.cpp src/compare/*.cpp
   filters/*.cpp styles/*.cpp)
 list(FILTER STIPPLE_ADAPTER_SOURCES EXCLUDE REGEX "src/cli/main\\.cpp$")
 # The code that calls OpenImageIO, whose Debian build loads ~200 shared libraries
@@ -155,7 +155,7 @@ if(STIPPLE_FUZZ)
   # The reader comes as stipple_oiio_objects: an object library, so that oiio_codec.cpp's
   # stipple_oiio_codec, only weakly referenced, is linked in (from an archive it was not,
   # and every input failed to find the image module).
-  file(GLOB STIPPLE_FUZZ_REACH CONFIGURE_DEPENDS src/util/*.cpp filters/*.cpp
+  file(GLOB STIPPLE_FUZZ_REACH CONFIGURE_DEPENDS src/util/*.cpp src/params/param.cpp filters/*.cpp
   src/io/image_codec.cpp src/io/linear_light.cpp)
   add_library(stipple_fuzz_reach STATIC ${STIPPLE_FUZZ_REACH})
   target_include_directories(stipple_fuzz_reach PUBLIC src ${CMAKE_CURRENT_SOURCE_DIR})

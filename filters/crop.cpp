@@ -36,10 +36,10 @@ FilterInfo cropFilter() {
           "Keeps a rectangle of the image. The sampling domain moves with it, so the crop gets exactly the "
           "points the full image has inside it. Width and height default to the rest of the image.",
           FilterStage::Either,
-          {wholeParam("x", "left edge, pixels", 0, 0, 1e6),
-           wholeParam("y", "top edge, pixels", 0, 0, 1e6),
-           wholeParam("width", "pixels", 0, 1, 1e6),
-           wholeParam("height", "pixels", 0, 1, 1e6)},
+          {integerParam("x", "left edge, pixels", 0, 0, 1e6),
+           integerParam("y", "top edge, pixels", 0, 0, 1e6),
+           integerParam("width", "pixels", 0, 1, 1e6).notSet(),
+           integerParam("height", "pixels", 0, 1, 1e6).notSet()},
           applyCrop};
 }
 

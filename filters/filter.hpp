@@ -10,25 +10,19 @@
 // blur, ...) act on each map. Geometry filters (crop, resize) work in either stage.
 #include <opencv2/core.hpp>
 #include <string>
-#include <string>
 #include <string_view>
 #include <vector>
 
 #include "core/sampler.hpp"
+#include "params/param.hpp"
 
 namespace stipple {
 
 enum class FilterStage { Light, Importance, Either };
+const char* stageName(FilterStage stage);  // "light", "importance", "either"
 
-struct FilterParam {
-  std::string name;
-  std::string help;
-  double defaultValue = 0;  // for a choice: the index of the default choice
-  double min = 0, max = 0;  // inclusive range of a number
-  bool integer = false;
-  std::vector<std::string> choices;  // non-empty: the value names one of these
-  std::string onlyFor;               // non-empty: only valid when the first (choice) parameter is this
-};
+// A filter's parameters are the parameter model's (params/param.hpp).
+using FilterParam = Param;
 
 // The image a filter transforms. Light stage: CV_32FC1 or CV_32FC3 (RGB) linear
 // light. Importance stage: CV_32FC1 importance, finite and >= 0 after each filter.
@@ -37,12 +31,6 @@ struct FilterImage {
   cv::Mat pixels;
   SamplingDomain domain;
 };
-
-// Table rows: a number in [min, max], a whole number, a choice (default: the first).
-FilterParam numberParam(std::string name, std::string help, double defaultValue, double min, double max,
-                        std::string onlyFor = {});
-FilterParam wholeParam(std::string name, std::string help, double defaultValue, double min, double max);
-FilterParam choiceParam(std::string name, std::string help, std::vector<std::string> choices);
 
 class FilterArgs;
 using FilterFn = void (*)(FilterImage&, const FilterArgs&);
@@ -55,23 +43,12 @@ struct FilterInfo {
   FilterFn apply = nullptr;
 };
 
-// Parameter values of one filter step, each checked against its FilterParam.
-class FilterArgs {
+// Parameter values of one filter step, each checked against its declaration.
+class FilterArgs : public ParamValues {
  public:
   FilterArgs() = default;
-  explicit FilterArgs(const FilterInfo& info);
-  double number(std::string_view name) const;
-  int integer(std::string_view name) const { return static_cast<int>(number(name)); }
-  const std::string& choice(std::string_view name) const;
-  bool given(std::string_view name) const;
-  void set(std::string_view name, double value);  // marks the parameter as given
-
- private:
-  const FilterParam& param(std::string_view name) const;
-  size_t index(std::string_view name) const;
-  const FilterInfo* info_ = nullptr;
-  std::vector<double> values_;
-  std::vector<bool> given_;
+  explicit FilterArgs(const FilterInfo& info) : ParamValues(info.params, "filter " + info.name) {}
+  const std::string& choice(std::string_view name) const { return text(name); }
 };
 
 // One parsed `--filter` argument, ready to run.

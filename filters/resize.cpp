@@ -47,8 +47,8 @@ FilterInfo resizeFilter() {
           "before or after still sees the same points. Area averaging when shrinking.",
           FilterStage::Either,
           {numberParam("scale", "size factor", 1, 0.001, 16),
-           wholeParam("width", "new width in pixels instead of scale", 0, 1, 100000),
-           wholeParam("height", "new height in pixels instead of scale", 0, 1, 100000)},
+           integerParam("width", "new width in pixels instead of scale", 0, 1, 100000).notSet(),
+           integerParam("height", "new height in pixels instead of scale", 0, 1, 100000).notSet()},
           applyResize};
 }
 

@@ -8,16 +8,6 @@ namespace stipple {
 
 namespace {
 
-std::string allowedValues(const ParamSpec& p) {
-  if (p.kind == ParamKind::Number) return shortNumber(p.min) + " .. " + shortNumber(p.max);
-  if (p.choices.empty()) return "text";
-  std::string values;
-  for (const std::string& c : p.choices) values += (values.empty() ? "" : ", ") + c;
-  return values;
-}
-
-std::string shownDefault(const ParamSpec& p) { return p.defaultValue.empty() ? "(none)" : p.defaultValue; }
-
 // The options every style takes, as declared (with the first style's defaults).
 std::vector<ParamSpec> sharedParams(const std::vector<StyleInfo>& catalogue) {
   std::vector<ParamSpec> shared;
@@ -36,16 +26,6 @@ std::string ownDefaults(const StyleInfo& info, const std::vector<ParamSpec>& sha
   return text;
 }
 
-void textRow(std::ostringstream& out, const ParamSpec& p) {
-  out << "  " << p.name << "=" << shownDefault(p) << "  [" << allowedValues(p) << "]  " << p.help << "\n";
-}
-
-void markdownRow(std::ostringstream& out, const ParamSpec& p) {
-  out << "| `" << p.name << "` | `" << shownDefault(p) << "` | " << allowedValues(p) << " | " << p.help << " |\n";
-}
-
-const char* kMarkdownHeader = "| option | default | range | meaning |\n|---|---|---|---|\n";
-
 }  // namespace
 
 std::string styleCatalogueText() {
@@ -53,13 +33,13 @@ std::string styleCatalogueText() {
   const std::vector<ParamSpec> shared = sharedParams(catalogue);
   std::ostringstream out;
   for (const StyleInfo& info : catalogue) {
-    out << info.name << ": " << info.summary << "\n";
+    out << "  " << info.name << " - " << info.summary << "\n";
     for (const ParamSpec& p : info.params)
-      if (!p.shared) textRow(out, p);
-    if (const std::string own = ownDefaults(info, shared); !own.empty()) out << "  (defaults: " << own << ")\n";
+      if (!p.shared) out << paramTextLine(p);
+    if (const std::string own = ownDefaults(info, shared); !own.empty()) out << "      (defaults: " << own << ")\n";
   }
-  out << "every style:\n";
-  for (const ParamSpec& p : shared) textRow(out, p);
+  out << "  every style:\n";
+  for (const ParamSpec& p : shared) out << paramTextLine(p);
   out << "Use: --style NAME --style-opt KEY=VALUE ..., or --style PRESET.txt (see styles/presets/)\n";
   return out.str();
 }
@@ -72,18 +52,12 @@ std::string styleCatalogueMarkdown() {
     out << "### " << info.name << "\n\n" << info.summary << ".";
     if (const std::string own = ownDefaults(info, shared); !own.empty()) out << " Defaults of shared options: " << own << ".";
     out << "\n\n";
-    bool any = false;
+    std::vector<ParamSpec> own;
     for (const ParamSpec& p : info.params)
-      if (!p.shared) {
-        if (!any) out << kMarkdownHeader;
-        any = true;
-        markdownRow(out, p);
-      }
-    if (any) out << "\n";
+      if (!p.shared) own.push_back(p);
+    if (!own.empty()) out << paramMarkdownTable(own, "option") << "\n";
   }
-  out << "### Options every style takes\n\n" << kMarkdownHeader;
-  for (const ParamSpec& p : shared) markdownRow(out, p);
-  out << "\n";
+  out << "### Options every style takes\n\n" << paramMarkdownTable(shared, "option") << "\n";
   return out.str();
 }
 

@@ -22,10 +22,8 @@ MarkLayer dotMarks(const StyleInput& input, const StyleOptions& options) {
 
 StyleInfo dotsStyle() {
   return {"dots", "round dots; by default sized so that their ink reproduces the image's tone",
-          withSharedParams({
-              {"radius", "fixed radius in map pixels for every dot; 0: from the tone rule or min/max", "0",
-               ParamKind::Number, 0, 1000},
-          }),
+          withSharedParams({numberParam("radius", "fixed radius in map pixels for every dot; 0: from the tone rule or "
+                                        "min/max", 0, 0, 1000)}),
           styleFrom(dotMarks)};
 }
 

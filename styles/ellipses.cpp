@@ -27,8 +27,8 @@ MarkLayer ellipseMarks(const StyleInput& input, const StyleOptions& options) {
 
 StyleInfo ellipsesStyle() {
   return {"ellipses", "ellipses of the tone-reproducing area, long axis along the image structure",
-          withSharedParams(joined({{"aspect", "long axis / short axis", "2.5", ParamKind::Number, 1, 50}},
-                                  orientationParams("edge", "45"))),
+          withSharedParams(joined({numberParam("aspect", "long axis / short axis", 2.5, 1, 50)},
+                                  orientationParams("edge", 45))),
           styleFrom(ellipseMarks)};
 }
 

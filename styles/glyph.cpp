@@ -42,12 +42,12 @@ StyleInfo glyphStyle() {
   return {"glyph", "a character or a small SVG shape per point, scaled by importance",
           withSharedParams(joined(
                                {
-                                   {"char", "the character to draw (UTF-8)", "\u2605", ParamKind::Text},
-                                   {"font", "font family for char", "DejaVu Sans", ParamKind::Text},
-                                   {"svg", "an SVG file whose filled shapes replace char", "", ParamKind::Text},
+                                   textParam("char", "the character to draw (UTF-8)", "\u2605"),
+                                   textParam("font", "font family for char", "DejaVu Sans"),
+                                   textParam("svg", "an SVG file whose filled shapes replace char"),
                                },
-                               orientationParams("fixed", "0")),
-                           "0.7"),
+                               orientationParams("fixed", 0)),
+                           0.7),
           [](const StyleOptions& o) { return std::make_unique<GlyphStyle>(o); }};
 }
 

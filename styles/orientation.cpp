@@ -6,14 +6,13 @@
 
 namespace stipple {
 
-std::vector<ParamSpec> orientationParams(const std::string& orientDefault, const std::string& angleDefault) {
+std::vector<ParamSpec> orientationParams(const std::string& orientDefault, double angleDefault) {
   return {
-      {"orient", "edge: marks along contours; gradient: across them; fixed: all at 'angle'", orientDefault,
-       ParamKind::Text, 0, 0, {"edge", "gradient", "fixed"}},
-      {"angle", "degrees: the direction for orient=fixed and where the image is flat", angleDefault, ParamKind::Number,
-       -360, 360},
-      {"sigma", "smoothing of the structure tensor, map pixels (larger: calmer directions)", "3",
-       ParamKind::Number, 0.5, 100},
+      choiceParam("orient", "edge: marks along contours; gradient: across them; fixed: all at 'angle'",
+                  {"edge", "gradient", "fixed"}, orientDefault),
+      numberParam("angle", "degrees: the direction for orient=fixed and where the image is flat", angleDefault, -360,
+                  360),
+      numberParam("sigma", "smoothing of the structure tensor, map pixels (larger: calmer directions)", 3, 0.5, 100),
   };
 }
 

@@ -9,7 +9,7 @@
 namespace stipple {
 
 // orient (edge | gradient | fixed), angle, sigma.
-std::vector<ParamSpec> orientationParams(const std::string& orientDefault, const std::string& angleDefault);
+std::vector<ParamSpec> orientationParams(const std::string& orientDefault, double angleDefault);
 
 // Angle of each point's mark, radians. Computed from the map once per call,
 // and only when `orient` asks for it. Flat regions fall back to `angle`.

@@ -6,24 +6,25 @@
 
 namespace stipple {
 
-std::vector<ParamSpec> withSharedParams(std::vector<ParamSpec> own, const std::string& modulateDefault) {
+std::vector<ParamSpec> withSharedParams(std::vector<ParamSpec> own, double modulateDefault) {
   std::vector<ParamSpec> shared = {
-      {"size", "mark area as a multiple of the tone-reproducing area", "1", ParamKind::Number, 0.01, 100},
-      {"modulate", "0: equal marks; 1: mark area proportional to importance (same total ink)", modulateDefault,
-       ParamKind::Number, 0, 1},
-      {"min", "radius (map px) of the equal-area circle at importance 0; with max, replaces the tone rule", "0",
-       ParamKind::Number, 0, 1000},
-      {"max", "radius (map px) of the equal-area circle at importance 1; 0: use the tone rule", "0",
-       ParamKind::Number, 0, 1000},
-      {"overlap", "1: enlarge marks where the tone needs them to overlap (dark areas); 0: plain area rule", "1",
-       ParamKind::Number, 0, 1},
-      {"calibrate", "rounds of tone calibration: render, compare with the image through an eye filter, resize marks",
-       "0", ParamKind::Number, 0, 5},
-      {"ink", "colour of a one-layer drawing: #rrggbb or a name (black, red, ...); default: the layer's ink", "",
-       ParamKind::Text},
-      {"pen", "pen width in mm for --plotter output", "0.3", ParamKind::Number, 0.01, 10},
-      {"pendots", "--plotter dots: auto (filled with concentric loops a pen width apart; a tick if narrower than the pen), loop (one closed path inside the dot: a ring) or tick (short pen-down mark)",
-       "auto", ParamKind::Text, 0, 0, {"auto", "loop", "tick"}},
+      numberParam("size", "mark area as a multiple of the tone-reproducing area", 1, 0.01, 100),
+      numberParam("modulate", "0: equal marks; 1: mark area proportional to importance (same total ink)",
+                  modulateDefault, 0, 1),
+      numberParam("min", "radius (map px) of the equal-area circle at importance 0; with max, replaces the tone rule",
+                  0, 0, 1000),
+      numberParam("max", "radius (map px) of the equal-area circle at importance 1; 0: use the tone rule", 0, 0, 1000),
+      numberParam("overlap", "1: enlarge marks where the tone needs them to overlap (dark areas); 0: plain area rule",
+                  1, 0, 1),
+      numberParam("calibrate",
+                  "rounds of tone calibration: render, compare with the image through an eye filter, resize marks", 0,
+                  0, 5),
+      textParam("ink", "colour of a one-layer drawing: #rrggbb or a name (black, red, ...); default: the layer's ink"),
+      numberParam("pen", "pen width in mm for --plotter output", 0.3, 0.01, 10),
+      choiceParam("pendots",
+                  "--plotter dots: auto (filled with concentric loops a pen width apart; a tick if narrower than the "
+                  "pen), loop (one closed path inside the dot: a ring) or tick (short pen-down mark)",
+                  {"auto", "loop", "tick"}),
   };
   for (ParamSpec& p : shared) p.shared = true;
   return joined(std::move(own), shared);

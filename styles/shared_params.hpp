@@ -10,7 +10,7 @@ namespace stipple {
 
 // The style's own parameters followed by the shared ones. `modulateDefault`
 // lets a style scale its marks by importance out of the box (glyphs do).
-std::vector<ParamSpec> withSharedParams(std::vector<ParamSpec> own, const std::string& modulateDefault = "0");
+std::vector<ParamSpec> withSharedParams(std::vector<ParamSpec> own, double modulateDefault = 0);
 
 // a followed by b, for styles assembling their table from shared groups.
 std::vector<ParamSpec> joined(std::vector<ParamSpec> a, const std::vector<ParamSpec>& b);

@@ -36,12 +36,10 @@ StyleInfo strokesStyle() {
   return {"strokes", "short line strokes along the image structure, one line width per layer",
           withSharedParams(joined(
               {
-                  {"aspect", "length / width of the mean stroke (when width is automatic)", "5", ParamKind::Number,
-                   1, 100},
-                  {"width", "line width in map pixels; 0: from the tone rule and aspect", "0", ParamKind::Number, 0,
-                   1000},
+                  numberParam("aspect", "length / width of the mean stroke (when width is automatic)", 5, 1, 100),
+                  numberParam("width", "line width in map pixels; 0: from the tone rule and aspect", 0, 0, 1000),
               },
-              orientationParams("edge", "45"))),
+              orientationParams("edge", 45))),
           styleFrom(strokeMarks)};
 }
 

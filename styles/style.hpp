@@ -4,42 +4,26 @@
 // range) and a factory; styles/registry.cpp lists them. `stipple list`, the
 // option checks and docs/styles.md all come from those tables.
 #include <functional>
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "render/drawing.hpp"
+#include "params/param.hpp"
 #include "render/marks.hpp"
 
 namespace stipple {
 
-enum class ParamKind { Number, Text };
-
-struct ParamSpec {
-  std::string name;
-  std::string help;
-  std::string defaultValue;  // as the user would type it
-  ParamKind kind = ParamKind::Number;
-  double min = 0, max = 0;  // inclusive range of a Number
-  std::vector<std::string> choices = {};  // allowed values of a Text; empty: any
-  bool shared = false;                    // one of the options every style takes (listed once)
-};
+// A style's options are the parameter model's (params/param.hpp).
+using ParamSpec = Param;
 
 // Option values checked against a style's table: an unknown key, a value that
 // is not a number or out of range is a UserError naming the style and key.
-class StyleOptions {
+class StyleOptions : public ParamValues {
  public:
   StyleOptions(const std::string& style, const std::vector<ParamSpec>& params,
                const std::vector<std::string>& keyValues);
-  double number(const std::string& key) const;
-  const std::string& text(const std::string& key) const;
-  bool isSet(const std::string& key) const { return given_.count(key) > 0; }  // given by the user
-
- private:
-  std::string style_;
-  std::map<std::string, std::string> values_;
-  std::map<std::string, std::string> given_;
+  bool isSet(const std::string& key) const { return given(key); }  // given by the user
 };
 
 // What a style sees of the drawing: the layer to draw and the frame size.

@@ -26,30 +26,6 @@ std::pair<std::string, std::string> splitKeyValue(const std::string& keyValue, c
   return {trimmed(keyValue.substr(0, eq)), trimmed(keyValue.substr(eq + 1))};
 }
 
-std::string optionNames(const std::vector<ParamSpec>& params) {
-  std::string names;
-  for (const ParamSpec& p : params) names += (names.empty() ? "" : ", ") + p.name;
-  return names;
-}
-
-void checkValue(const std::string& where, const ParamSpec& spec, const std::string& value) {
-  if (spec.kind == ParamKind::Text) {
-    if (spec.choices.empty()) return;
-    for (const std::string& c : spec.choices)
-      if (c == value) return;
-    std::string allowed;
-    for (const std::string& c : spec.choices) allowed += (allowed.empty() ? "" : ", ") + c;
-    throw UserError(where + ": " + spec.name + "=" + value + " is not one of " + allowed);
-  }
-  char* end = nullptr;
-  const double x = std::strtod(value.c_str(), &end);
-  if (value.empty() || *end != '\0' || !std::isfinite(x))
-    throw UserError(where + ": " + spec.name + "=" + value + " is not a number");
-  if (x < spec.min || x > spec.max)
-    throw UserError(where + ": " + spec.name + "=" + value + " is outside [" + shortNumber(spec.min) + ", " +
-                    shortNumber(spec.max) + "]");
-}
-
 bool looksLikePresetFile(const std::string& style) {
   return style.size() > 4 && style.substr(style.size() - 4) == ".txt";
 }
@@ -58,28 +34,11 @@ bool looksLikePresetFile(const std::string& style) {
 
 StyleOptions::StyleOptions(const std::string& style, const std::vector<ParamSpec>& params,
                            const std::vector<std::string>& keyValues)
-    : style_(style) {
-  for (const ParamSpec& p : params) values_[p.name] = p.defaultValue;
-  const std::string where = "style " + style;
+    : ParamValues(params, "style " + style, "option") {
   for (const std::string& kv : keyValues) {
-    auto [key, value] = splitKeyValue(kv, where);
-    // A named copy: clang 14 cannot capture structured bindings in lambdas.
-    const std::string& name = key;
-    const auto spec = std::find_if(params.begin(), params.end(), [&](const ParamSpec& p) { return p.name == name; });
-    if (spec == params.end())
-      throw UserError(where + " has no option '" + key + "' (options: " + optionNames(params) + ")");
-    checkValue(where, *spec, value);
-    values_[key] = given_[key] = value;
+    const auto [key, value] = splitKeyValue(kv, where());
+    set(key, value);
   }
-}
-
-double StyleOptions::number(const std::string& key) const { return std::strtod(text(key).c_str(), nullptr); }
-
-const std::string& StyleOptions::text(const std::string& key) const {
-  const auto it = values_.find(key);
-  // A style asking for a key its own table lacks is a programming error, not the user's.
-  if (it == values_.end()) throw std::logic_error("style " + style_ + " reads undeclared option " + key);
-  return it->second;
 }
 
 namespace {

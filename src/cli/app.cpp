@@ -22,6 +22,8 @@
 #include "cli/lights_command.hpp"
 #include "cli/list_command.hpp"
 #include "cli/lut_command.hpp"
+#include "cli/main_options.hpp"
+#include "params/param_cli.hpp"
 #include "pipeline/stipple_job.hpp"
 #include "render/drawing.hpp"
 #include "util/atomic_file.hpp"
@@ -34,33 +36,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The command line as parsed: the images, and every declared option's value.
 struct CommandLine {
   std::vector<std::string> inputs;
-  std::string output;
-  std::string format = "svg";
-  std::optional<size_t> points;
-  std::optional<double> magnitude;
-  unsigned threads = 0;
-  bool quiet = false;
-  int verbosity = 0;
-  std::vector<std::string> filters;
-  bool invert = false;
-  std::optional<double> gamma;
-  std::string colorMode = "luminance";
-  std::string tone = "linear";
-  std::string inputTransfer = "auto";
-  std::string width, height, page, margin;
-  double dpi = 96;
-  std::string style = "dots";
-  std::vector<std::string> styleOptions;
-  bool plotter = false;
-  CorrectionTableChoice table;
-  int relax = kDefaultRelaxIterations;
-  double relaxStep = kDefaultRelaxStep;
-  std::string saveImportance;
-  bool recursive = false;
-  std::string shard;
-  bool skipExisting = false;
+  ParamValues options{mainOptionParams(), "stipple", "option"};
 };
 
 const char* kExamples = R"(
@@ -88,139 +67,69 @@ std::string versionText() {
 void addOptions(CLI::App& app, CommandLine& c) {
   app.set_version_flag("--version", versionText, "Print the version of stipple and of its libraries");
   app.add_option("inputs", c.inputs, "Images to stipple (PNG, JPEG, TIFF, EXR, HDR, ...), or folders of them");
-  app.add_option("-o,--output", c.output, "Output file (.svg .pdf .png .csv), a folder, or - for SVG on stdout")
-      ->group("Output");
-  app.add_option("--format", c.format, "Format of files written into an output folder")
-      ->check(CLI::IsMember({"svg", "pdf", "png", "csv"}))
-      ->group("Output");
-  auto* n = app.add_option("-n,--points", c.points, "Exactly this many points (default 20000)")
-                ->check(CLI::Range(static_cast<size_t>(0), kMaxPoints))
-                ->group("Points");
-  app.add_option("-m,--magnitude", c.magnitude, "Instead of -n: keep every point whose F-code value < m * importance")
-      ->check(numberWithin(0, 1e300))->excludes(n)
-      ->group("Points");
-  app.add_option("--filter", c.filters, "Importance filter NAME[=ARGS], repeatable, applied in order; 'none' = raw darkness")
-      ->group("Importance");
-  app.add_flag("--invert", c.invert, "White dots on black (shortcut for the invert filter, applied last)")
-      ->group("Importance");
-  app.add_option("--gamma", c.gamma, "Shortcut for --filter gamma=G (applied after the --filter chain)")
-      ->check(numberWithin(0, 100))
-      ->group("Importance");
-  app.add_option("--color", c.colorMode, "luminance, rgb (cyan/magenta/yellow layers) or cmyk")
-      ->check(CLI::IsMember({"luminance", "rgb", "cmyk"}))
-      ->group("Importance");
-  app.add_option("--tone", c.tone, "linear: darkness = 1 - linear light, as ink reflects it (default); perceptual: "
-                                   "1 - the sRGB pixel value, lighter mid-tones (the StippleGen look)")
-      ->check(CLI::IsMember({"linear", "perceptual"}))
-      ->group("Importance");
-  app.add_option("--input-transfer", c.inputTransfer,
-                 "What 8/16-bit files encode: auto (the file's own tag, else sRGB), srgb, linear, or a gamma "
-                 "such as 2.2; for linear scans in TIFF, which cannot say so (float files are always linear)")
-      ->group("Importance");
-  app.add_option("--width", c.width, "Drawing width with a unit: 200mm, 8in, 600px (height follows the image)")
-      ->group("Output");
-  app.add_option("--height", c.height, "Drawing height with a unit (width follows the image unless given)")
-      ->group("Output");
-  app.add_option("--page", c.page, "Sheet size: A2..A6, letter, legal, tabloid, NAME-landscape, or WxH with a unit "
-                                   "(210x297mm); the drawing is fitted inside the margins and centred, or sized by "
-                                   "--width/--height, which must then fit")
-      ->group("Output");
-  app.add_option("--margin", c.margin, "Blank border with a unit (default 10mm with --page, else 0; without --page "
-                                       "the sheet is the drawing plus the margins)")
-      ->group("Output");
-  app.add_option("--dpi", c.dpi, "PNG pixels per inch, and the size of the px unit; an unsized drawing is the image's pixels at 96 dpi")
-      ->check(numberWithin(1, 100000))
-      ->group("Output");
-  app.add_option("--style", c.style, "Drawing style NAME (dots, squares, ellipses, strokes, glyph; see 'stipple list "
-                                     "styles'), or a preset FILE.txt of style= and key=value lines (copy one from "
-                                     "styles/presets/)")
-      ->group("Drawing");
-  app.add_option("--style-opt", c.styleOptions, "Style option KEY=VALUE, repeatable")
-      ->group("Drawing");
-  app.add_flag("--plotter", c.plotter, "Pen-plotter output: marks as paths in a short drawing order")
-      ->group("Drawing");
-  addCorrectionTableOptions(app, c.table);
+  addParamOptions(app, c.options);
   addPixelLimitOption(app);
-  app.get_option("--lut")->group("Points");
-  app.get_option("--no-lut")->group("Points");
-  app.add_option("--relax", c.relax, "Iterations of fast weighted Lloyd relaxation after the table, stopping early "
-                                     "once the points stop moving; 0 = none (default " +
-                                         std::to_string(kDefaultRelaxIterations) + ")")
-      ->check(CLI::Range(0, 1000))
-      ->group("Points");
-  app.add_option("--relax-step", c.relaxStep, "Step factor W of the relaxation, p += W * (centroid - p): 1 = plain "
-                                              "Lloyd, up to 1.9 over-relaxes (default " +
-                                                  shortNumber(kDefaultRelaxStep) + ")")
-      ->check(CLI::Range(1.0, 1.9))
-      ->group("Points");
-  app.add_option("--save-importance", c.saveImportance, "Also write the final importance map (.exr or .png)")
-      ->group("Importance");
-  app.add_option("-j,--threads", c.threads, "Threads: images at once in batch runs, else bands of one image (default: cores)")
-      ->group("Batch");
-  app.add_flag("-r,--recursive", c.recursive, "Look for images in sub-folders of folder inputs too")
-      ->group("Batch");
-  app.add_option("--shard", c.shard, "K/N: process only every N-th input from the K-th (cluster array jobs)")
-      ->group("Batch");
-  app.add_flag("--skip-existing", c.skipExisting, "In batch runs, leave inputs whose output already exists")
-      ->group("Batch");
-  app.add_flag("-q,--quiet", c.quiet, "Only errors on stderr");
-  app.add_flag("-v,--verbose", c.verbosity, "Report counts and timings per image on stderr");
 }
 
-StippleJob jobFrom(CommandLine& c) {
+ColorMode colorMode(const std::string& name) {
+  return name == "rgb" ? ColorMode::Rgb : name == "cmyk" ? ColorMode::Cmyk : ColorMode::Luminance;
+}
+
+StippleJob jobFrom(const ParamValues& o) {
   StippleJob job;
-  job.importance.filters = c.filters;
-  if (c.gamma) job.importance.filters.push_back("gamma=" + shortNumber(*c.gamma));
-  if (c.invert) job.importance.filters.push_back("invert");
-  job.importance.colorMode = c.colorMode == "rgb" ? ColorMode::Rgb : c.colorMode == "cmyk" ? ColorMode::Cmyk
-                                                                                          : ColorMode::Luminance;
-  job.importance.tone = c.tone == "perceptual" ? Tone::Perceptual : Tone::Linear;
-  job.importance.transfer = parseInputTransfer(c.inputTransfer);
-  job.points = c.points;
-  job.magnitude = c.magnitude;
-  job.relaxIterations = c.relax;
-  job.relaxStep = c.relaxStep;
-  job.invert = c.invert;
-  job.saveImportancePath = c.saveImportance;
-  job.output.style = c.style;
-  job.output.styleOptions = c.styleOptions;
-  job.output.dpi = c.dpi;
-  job.output.plotter = c.plotter;
-  if (!c.width.empty()) job.output.widthMm = parseLengthMm(c.width, c.dpi);
-  if (!c.height.empty()) job.output.heightMm = parseLengthMm(c.height, c.dpi);
-  if (!c.page.empty()) job.output.page = parsePageSize(c.page, c.dpi);
-  if (!c.margin.empty()) job.output.marginMm = parseNonNegativeLengthMm(c.margin, c.dpi);
+  job.importance.filters = o.list("filter");
+  if (o.given("gamma")) job.importance.filters.push_back("gamma=" + shortNumber(o.number("gamma")));
+  if (o.flag("invert")) job.importance.filters.push_back("invert");
+  job.importance.colorMode = colorMode(o.text("color"));
+  job.importance.tone = o.text("tone") == "perceptual" ? Tone::Perceptual : Tone::Linear;
+  job.importance.transfer = parseInputTransfer(o.text("input-transfer"));
+  if (o.given("points")) job.points = static_cast<size_t>(o.number("points"));
+  if (o.given("magnitude")) job.magnitude = o.number("magnitude");
+  job.relaxIterations = o.integer("relax");
+  job.relaxStep = o.number("relax-step");
+  job.invert = o.flag("invert");
+  job.saveImportancePath = o.text("save-importance");
+  job.output.style = o.text("style");
+  job.output.styleOptions = o.list("style-opt");
+  job.output.dpi = o.number("dpi");
+  job.output.plotter = o.flag("plotter");
+  if (o.given("width")) job.output.widthMm = parseLengthMm(o.text("width"), job.output.dpi);
+  if (o.given("height")) job.output.heightMm = parseLengthMm(o.text("height"), job.output.dpi);
+  if (o.given("page")) job.output.page = parsePageSize(o.text("page"), job.output.dpi);
+  if (o.given("margin")) job.output.marginMm = parseNonNegativeLengthMm(o.text("margin"), job.output.dpi);
   return job;
 }
 
 // Where each input's drawing goes: a file, stdout, or <folder>/<name>.<format>.
-std::vector<std::string> outputPaths(const CommandLine& c, const std::vector<BatchItem>& items, bool batch) {
-  if (!batch) return {c.output.empty() ? fs::path(items[0].input).stem().string() + "." + c.format : c.output};
-  if (c.output == "-") throw UserError("-o - takes one input, not " + std::to_string(items.size()));
-  if (!c.saveImportance.empty())  // every image would overwrite the one file
+std::vector<std::string> outputPaths(const ParamValues& o, const std::vector<BatchItem>& items, bool batch) {
+  const std::string& output = o.text("output");
+  const std::string& format = o.text("format");
+  if (!batch) return {output.empty() ? fs::path(items[0].input).stem().string() + "." + format : output};
+  if (output == "-") throw UserError("-o - takes one input, not " + std::to_string(items.size()));
+  if (o.given("save-importance"))  // every image would overwrite the one file
     throw UserError("--save-importance takes one input, not " + std::to_string(items.size()));
-  if (!c.output.empty() && !fs::is_directory(c.output) && c.output.back() != '/' && isSupportedOutput(c.output))
-    throw UserError("-o " + c.output + " names one file, but a batch run (" + std::to_string(items.size()) +
+  if (!output.empty() && !fs::is_directory(output) && output.back() != '/' && isSupportedOutput(output))
+    throw UserError("-o " + output + " names one file, but a batch run (" + std::to_string(items.size()) +
                     " inputs) writes one drawing per input into a folder: give -o FOLDER/ --format " +
-                    fs::path(c.output).extension().string().substr(1));
-  const fs::path dir = c.output.empty() ? fs::path(".") : fs::path(c.output);
+                    fs::path(output).extension().string().substr(1));
+  const fs::path dir = output.empty() ? fs::path(".") : fs::path(output);
   std::vector<std::string> paths;
-  for (const BatchItem& item : items) paths.push_back((dir / fs::path(item.relativeName).replace_extension(c.format)).string());
+  for (const BatchItem& item : items) paths.push_back((dir / fs::path(item.relativeName).replace_extension(format)).string());
   return paths;
 }
 
 // Files the run reads besides the images: a table, a style preset, a glyph's SVG or font.
-std::vector<std::string> otherInputs(const CommandLine& c) {
-  std::vector<std::string> files{c.table.spec, c.style};
-  for (const std::string& option : c.styleOptions)
+std::vector<std::string> otherInputs(const ParamValues& o) {
+  std::vector<std::string> files{o.text("lut"), o.text("style")};
+  for (const std::string& option : o.list("style-opt"))
     if (const size_t eq = option.find('='); eq != std::string::npos) files.push_back(option.substr(eq + 1));
   return files;
 }
 
 // Every file written (drawings, importance maps) against every file read, before any work.
-void checkOutputs(const CommandLine& c, const StippleJob& job, const std::vector<BatchItem>& items,
+void checkOutputs(const ParamValues& o, const StippleJob& job, const std::vector<BatchItem>& items,
                   const std::vector<std::string>& outputs) {
-  std::vector<std::string> inputs = otherInputs(c), written;
+  std::vector<std::string> inputs = otherInputs(o), written;
   for (size_t i = 0; i < items.size(); ++i) {
     inputs.push_back(items[i].input);
     for (const std::string& path : jobOutputs(outputs[i], job)) written.push_back(path);
@@ -248,39 +157,44 @@ void reportJob(const std::string& input, const std::string& output, const Stippl
   std::cerr << "\n";
 }
 
-int runStipple(CommandLine& c) {
+int runStipple(const CommandLine& c) {
   if (c.inputs.empty()) throw UserError("no input image given (try 'stipple --help')");
-  StippleJob job = jobFrom(c);
-  job.correction = resolveCorrectionTable(c.table);
-  const bool batch = c.inputs.size() > 1 || fs::is_directory(c.inputs[0]) || !c.shard.empty() ||
-                     (!c.output.empty() && (fs::is_directory(c.output) || c.output.back() == '/'));
-  std::vector<BatchItem> items = expandInputs(c.inputs, c.recursive);
-  if (!c.shard.empty()) items = selectShard(items, c.shard);
-  const std::vector<std::string> outputs = outputPaths(c, items, batch);
-  checkOutputs(c, job, items, outputs);
+  const ParamValues& o = c.options;
+  StippleJob job = jobFrom(o);
+  CorrectionTableChoice table{o.text("lut"), o.flag("no-lut"), {}};
+  job.correction = resolveCorrectionTable(table);
+  const std::string& output = o.text("output");
+  const bool batch = c.inputs.size() > 1 || fs::is_directory(c.inputs[0]) || o.given("shard") ||
+                     (!output.empty() && (fs::is_directory(output) || output.back() == '/'));
+  std::vector<BatchItem> items = expandInputs(c.inputs, o.flag("recursive"));
+  if (o.given("shard")) items = selectShard(items, o.text("shard"));
+  const std::vector<std::string> outputs = outputPaths(o, items, batch);
+  checkOutputs(o, job, items, outputs);
   checkOutput(outputs.front(), job.output);  // one format for all: refused once, before any work
   if (batch) createOutputFolders(outputs);  // only once the run is known to go ahead
-  const unsigned requested = c.threads ? c.threads : defaultThreadCount();
+  const unsigned requested = o.integer("threads") ? o.integer("threads") : defaultThreadCount();
+  const bool quiet = o.flag("quiet"), skipExisting = o.flag("skip-existing");
+  const int verbosity = o.integer("verbose");
   // Images in parallel in batch runs; bands of one image's sampling otherwise.
   const unsigned threads = std::max(1u, std::min<unsigned>(requested, static_cast<unsigned>(items.size())));
   job.samplerThreads = batch ? 1 : requested;
-  const bool progress = !c.quiet && batch && isatty(STDERR_FILENO);
+  const bool progress = !quiet && batch && isatty(STDERR_FILENO);
   std::atomic<size_t> next{0}, done{0}, failed{0}, skipped{0};
   std::mutex stderrLock;
   auto worker = [&] {
     for (size_t i; (i = next++) < items.size();) {
       std::error_code ec;  // a path that cannot be looked at (a link loop) is not skipped: the job reports it
-      if (c.skipExisting && batch && fs::exists(outputs[i], ec)) {
+      if (skipExisting && batch && fs::exists(outputs[i], ec)) {
         ++skipped;
       } else {
         try {
           const StippleReport r = runStippleJob(items[i].input, outputs[i], job);
           std::lock_guard lock(stderrLock);
-          if (!c.quiet)
+          if (!quiet)
             for (const std::string& w : r.warnings) std::cerr << "stipple: warning: " << w << '\n';
-          if (!c.quiet)
+          if (!quiet)
             for (const std::string& note : r.notes) std::cerr << "stipple: " << note << '\n';
-          reportJob(items[i].input, outputs[i], r, c.quiet ? 0 : c.verbosity);
+          reportJob(items[i].input, outputs[i], r, quiet ? 0 : verbosity);
         } catch (const std::exception& e) {
           ++failed;
           std::lock_guard lock(stderrLock);
@@ -300,7 +214,7 @@ int runStipple(CommandLine& c) {
   worker();
   for (std::thread& t : pool) t.join();
   if (progress) std::cerr << '\n';
-  if (batch && !c.quiet && (c.verbosity > 0 || failed || skipped))
+  if (batch && !quiet && (verbosity > 0 || failed || skipped))
     std::cerr << "stipple: " << items.size() - failed - skipped << " written, " << skipped << " skipped, " << failed
               << " failed\n";
   return failed ? 1 : 0;

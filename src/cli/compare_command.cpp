@@ -1,6 +1,7 @@
 #include "cli/compare_command.hpp"
 #include "cli/lut_command.hpp"
 #include "cli/option_checks.hpp"
+#include "params/param_cli.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -142,38 +143,70 @@ void runCompare(const CompareOptions& o) {
 
 }  // namespace
 
+// The options of `stipple compare`, declared once: registered, shown by --help and
+// docs/options.md, and read by compareOptions().
+std::vector<Param> compareOptionParams() {
+  const StyledRenderings styled;
+  return {
+      textParam("output", "Folder for results.csv/json, error-vs-time.png, <method>.png, side-by-side.png")
+          .spelled({"-o", "--output"}).mandatory(),
+      listParam("methods", "Comma-separated method names (default: all; see 'stipple list')").spelled({"--methods"}),
+      integerParam("runs", "Timed runs per method (the median is reported)", 5, 1, 1000).spelled({"--runs"}),
+      numberParam("sigma", "Eye filter: Gaussian sigma in pixels", 1.5, 0.1, 50).spelled({"--sigma"}),
+      integerParam("points", "Dots of the stippling methods (default: dots of radius 1.5 px)", 0, 1, 10'000'000)
+          .spelled({"-n", "--points"}).notSet().logarithmic(),
+      listParam("filter", "Importance filter NAME[=ARGS], repeatable, as for the main command").spelled({"--filter"}),
+      textParam("kernel", "One more error diffusion from a JSON kernel file").spelled({"--kernel"}),
+      textParam("lut", "Correction table for the penrose-table method (default: the built-in one)").spelled({"--lut"}),
+      flagParam("serpentine", "Error diffusion scans rows alternately left and right").spelled({"--serpentine"}),
+      flagParam("lloyd-from-random", "Start Lloyd from white noise instead of Penrose").spelled({"--lloyd-from-random"}),
+      flagParam("no-tone-curve", "Skip the constant-patch tone reproduction test").spelled({"--no-tone-curve"}),
+      textParam("style", "Also draw every method's output in this drawing style (a name or preset FILE.txt, see "
+                "'stipple list'): <folder>/<style>/<method>.png, a raster halftone as one mark per ink pixel")
+          .spelled({"--style"}),
+      listParam("style-opt", "Option KEY=VALUE of --style, repeatable").spelled({"--style-opt"}),
+      choiceParam("style-format", "Format of the styled drawings", {"png", "svg", "pdf"}, styled.format)
+          .spelled({"--style-format"}),
+      integerParam("style-zoom", "Output pixels per input pixel of the styled drawings", styled.zoom, 1, 16)
+          .spelled({"--style-zoom"}),
+      flagParam("quiet", "No progress on stderr").spelled({"-q", "--quiet"}),
+  };
+}
+
+namespace {
+
+CompareOptions compareOptions(const std::string& input, const ParamValues& v) {
+  CompareOptions o;
+  o.input = input;
+  o.output = v.text("output");
+  o.methods = v.list("methods");
+  o.filters = v.list("filter");
+  o.runs = v.integer("runs");
+  o.sigma = v.number("sigma");
+  o.points = static_cast<size_t>(v.number("points"));
+  o.kernelPath = v.text("kernel");
+  o.lutPath = v.text("lut");
+  o.serpentine = v.flag("serpentine");
+  o.lloydFromRandom = v.flag("lloyd-from-random");
+  o.noToneCurve = v.flag("no-tone-curve");
+  o.quiet = v.flag("quiet");
+  o.styled = {v.text("style"), v.list("style-opt"), v.text("style-format"), v.integer("style-zoom")};
+  return o;
+}
+
+}  // namespace
+
 void registerCompareCommand(CLI::App& app) {
-  auto options = std::make_shared<CompareOptions>();
+  auto input = std::make_shared<std::string>();
+  auto values = std::make_shared<ParamValues>(compareOptionParams(), "compare", "option");
   CLI::App* cmd = app.add_subcommand("compare", "Halftone and stippling methods side by side on your image: "
                                                 "error against run time, tables, plot and renderings");
-  cmd->add_option("input", options->input, "Image to compare the methods on")->required()->check(CLI::ExistingFile);
-  cmd->add_option("-o,--output", options->output, "Folder for results.csv/json, error-vs-time.png, <method>.png, "
-                                                  "side-by-side.png")->required();
-  cmd->add_option("--methods", options->methods, "Comma-separated method names (default: all; see 'stipple list')")
-      ->delimiter(',');
-  cmd->add_option("--runs", options->runs, "Timed runs per method (the median is reported)")
-      ->check(CLI::Range(1, 1000));
-  cmd->add_option("--sigma", options->sigma, "Eye filter: Gaussian sigma in pixels")->check(CLI::Range(0.1, 50.0));
-  cmd->add_option("-n,--points", options->points, "Dots of the stippling methods (default: dots of radius 1.5 px)")
-      ->check(CLI::Range(static_cast<size_t>(1), static_cast<size_t>(10'000'000)));
-  cmd->add_option("--filter", options->filters, "Importance filter NAME[=ARGS], repeatable, as for the main command");
-  cmd->add_option("--kernel", options->kernelPath, "One more error diffusion from a JSON kernel file")
-      ->check(CLI::ExistingFile);
-  cmd->add_option("--lut", options->lutPath, "Correction table for the penrose-table method (default: the built-in one)");
-  cmd->add_flag("--serpentine", options->serpentine, "Error diffusion scans rows alternately left and right");
-  cmd->add_flag("--lloyd-from-random", options->lloydFromRandom, "Start Lloyd from white noise instead of Penrose");
-  cmd->add_flag("--no-tone-curve", options->noToneCurve, "Skip the constant-patch tone reproduction test");
-  cmd->add_option("--style", options->styled.style, "Also draw every method's output in this drawing style (a name "
-                                                    "or preset FILE.txt, see 'stipple list'): <folder>/<style>/"
-                                                    "<method>.png, a raster halftone as one mark per ink pixel");
-  cmd->add_option("--style-opt", options->styled.styleOptions, "Option KEY=VALUE of --style, repeatable");
-  cmd->add_option("--style-format", options->styled.format, "Format of the styled drawings")
-      ->check(CLI::IsMember({"png", "svg", "pdf"}));
-  cmd->add_option("--style-zoom", options->styled.zoom, "Output pixels per input pixel of the styled drawings")
-      ->check(CLI::Range(1, 16));
+  cmd->add_option("input", *input, "Image to compare the methods on")->required()->check(CLI::ExistingFile);
+  addParamOptions(*cmd, *values);
+  cmd->get_option("--methods")->delimiter(',');
+  cmd->get_option("--kernel")->check(CLI::ExistingFile);
   addPixelLimitOption(*cmd);
-  cmd->add_flag("-q,--quiet", options->quiet, "No progress on stderr");
-  cmd->callback([options] { runCompare(*options); });
+  cmd->callback([input, values] { runCompare(compareOptions(*input, *values)); });
 }
 
 }  // namespace stipple

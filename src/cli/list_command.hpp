@@ -1,10 +1,21 @@
 #pragma once
+// `stipple list`: the filters, styles, compare methods and options, as plain text,
+// as the Markdown of the docs (--markdown) or as the parameter model's JSON (--json).
 #include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
 
 namespace stipple {
 
-// `stipple list [filters|styles]`: what can be named on the command line,
-// with every parameter, its default and range, from the same tables that check them.
 void registerListCommand(CLI::App& app);
+
+// A generated part of a file in docs/: the text between two marker lines.
+struct DocSection {
+  std::string file;  // relative to the source tree
+  std::string begin, end;
+  std::string text;
+};
+// Every generated docs section (docs/filters.md, docs/styles.md, docs/options.md).
+std::vector<DocSection> generatedDocSections();
 
 }  // namespace stipple

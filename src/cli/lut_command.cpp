@@ -8,11 +8,13 @@
 #include <memory>
 #include <sstream>
 
+#include "cli/main_options.hpp"
 #include "core/correction_table.hpp"
 #include "core/default_correction_table.hpp"
 #include "methods/lloyd.hpp"
 #include "methods/lut_learning.hpp"
 #include "methods/lut_refinement.hpp"
+#include "params/param_cli.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
 #include "util/read_file.hpp"
@@ -35,10 +37,10 @@ CorrectionTable loadCorrectionTable(const std::string& spec) {
 }
 
 void addCorrectionTableOptions(CLI::App& command, CorrectionTableChoice& choice) {
-  auto* lut = command.add_option("--lut", choice.spec,
-                                 "Correction table: a file written by `stipple lut build`, or builtin:8 / builtin:21 "
-                                 "(default: the shipped table)");
-  command.add_flag("--no-lut", choice.disabled, "No correction: the points as the tiling places them")->excludes(lut);
+  const std::vector<Param> params = correctionTableParams();
+  addParamOption(command, params[0], [&choice](const std::string& spec) { choice.spec = spec; });
+  addParamOption(command, params[1], [&choice](const std::string& count) { choice.disabled = count != "0"; })
+      ->excludes(command.get_option("--lut"));
 }
 
 const CorrectionTable* resolveCorrectionTable(CorrectionTableChoice& choice) {
@@ -68,6 +70,16 @@ std::string fixed(double v, int decimals) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
   return buffer;
+}
+
+// Each setting as an option `--NAME` (params/param_binding.hpp) writing its member.
+template <class Settings>
+void addSettingOptions(CLI::App& command, Settings& settings, const std::vector<SettingParam<Settings>>& table) {
+  for (const SettingParam<Settings>& s : table) {
+    Param option = s.param;
+    option.flags = {"--" + s.param.name};
+    addParamOption(command, option, [&settings, &s](const std::string& text) { assignSetting(settings, s, text); });
+  }
 }
 
 // ---------------------------------------------------------------------------
@@ -118,17 +130,7 @@ void addBuild(CLI::App& lut) {
   LutLearningSettings& s = options->settings;
   build->add_option("-o,--output", options->output, "Table file to write (plain text; - for stdout)")->required();
   build->add_option("--embed", options->embedOutput, "Also write the table as a C++ raw-string .inc");
-  build->add_option("--iv-bins", s.importanceBins, "Importance index bins n_iv")->check(CLI::Range(1, 256))->capture_default_str();
-  build->add_option("--structural-digits", s.structuralDigits, "F-code digits of the structural index (6: the paper's 21 values)")
-      ->check(CLI::IsMember({2, 4, 6, 8, 10, 12, 14, 16}))->capture_default_str();
-  build->add_option("--outer-rounds", s.outerRounds, "Low-pass passes over the table")->check(CLI::Range(1, 100))->capture_default_str();
-  build->add_option("--inner-rounds", s.innerRounds, "Sample-relax-update rounds per bin and pass")->check(CLI::Range(1, 100))->capture_default_str();
-  build->add_option("--lloyd-iterations", s.lloydIterations, "Lloyd steps per relaxation")->check(CLI::Range(1, 10000))->capture_default_str();
-  build->add_option("--patches", s.patchesPerBin, "Patches per bin and round")->check(CLI::Range(1, 64))->capture_default_str();
-  build->add_option("--patch-points", s.patchPoints, "Points per patch (about)")->check(CLI::Range(200.0, 1e6))->capture_default_str();
-  build->add_option("--fixed-border", s.fixedBorder, "Border band held fixed, in point spacings")->check(CLI::Range(0.5, 20.0))->capture_default_str();
-  build->add_option("--smoothing", s.smoothing, "Low-pass weight of each neighbouring bin")->check(CLI::Range(0.0, 0.5))->capture_default_str();
-  build->add_option("--threads", s.threads, "Threads (bins learn in parallel; the result does not depend on it)")->check(CLI::Range(1, 64))->capture_default_str();
+  addSettingOptions(*build, s, lutLearningParams());
   build->callback(reportingUserErrors([options] { runBuild(*options); }));
 }
 
@@ -167,18 +169,7 @@ void addRefine(CLI::App& lut) {
   refine->add_option("table", options->input, "Table to refine: a file, or builtin:8 / builtin:21")->required();
   refine->add_option("-o,--output", options->output, "Table file to write (plain text; - for stdout)")->required();
   refine->add_option("--embed", options->embedOutput, "Also write the table as a C++ raw-string .inc");
-  refine->add_option("--rounds", s.rounds, "Gradient steps")->check(CLI::Range(0, 100000))->capture_default_str();
-  refine->add_option("--patches", s.patchesPerBin, "Training patches per bin")->check(CLI::Range(1, 64))->capture_default_str();
-  refine->add_option("--patch-points", s.patchPoints, "Points per patch (about)")->check(CLI::Range(200.0, 1e6))->capture_default_str();
-  refine->add_option("--target", s.target, "Pairs with rho below this are pushed apart")->check(CLI::Range(0.1, 1.2))->capture_default_str();
-  refine->add_option("--floor", s.floor, "Pairs with rho below this pay --floor-weight times more")->check(CLI::Range(0.1, 1.2))->capture_default_str();
-  refine->add_option("--floor-weight", s.floorWeight, "Extra weight of the pairs below --floor")->check(CLI::Range(0.0, 1e6))->capture_default_str();
-  refine->add_option("--anchor", s.anchor, "Weight keeping entries near the input's")->check(CLI::Range(0.0, 1e6))->capture_default_str();
-  refine->add_option("--step", s.step, "Gradient step")->check(CLI::Range(0.0, 100.0))->capture_default_str();
-  refine->add_option("--ramp-levels", s.rampLevels, "Every other training patch a ramp over this many levels (0: none)")->check(CLI::Range(0.0, 4.0))->capture_default_str();
-  refine->add_option("--cvt", s.cvtWeight, "Weight pulling points toward their Voronoi centroids (closes holes)")->check(CLI::Range(0.0, 1e6))->capture_default_str();
-  refine->add_option("--centroid-interval", s.centroidInterval, "Rounds between Voronoi centroid refreshes")->check(CLI::Range(1, 100000))->capture_default_str();
-  refine->add_option("--threads", s.threads, "Threads (the result does not depend on it)")->check(CLI::Range(1, 64))->capture_default_str();
+  addSettingOptions(*refine, s, separationParams());
   refine->callback(reportingUserErrors([options] { runRefine(*options); }));
 }
 

@@ -5,11 +5,12 @@
 #include <CLI/CLI.hpp>
 
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <string>
 
+#include "cli/main_options.hpp"
 #include "io/image_input.hpp"
+#include "params/param_cli.hpp"
 
 namespace stipple {
 
@@ -20,33 +21,9 @@ inline std::string notFinite(const std::string& text) {
   return number && !std::isfinite(value) ? "'" + text + "' is not a finite number" : std::string();
 }
 
-// A number in [low, high] (or (0, high] when low is 0), the bounds printed short
-// (CLI11's PositiveNumber printed a 330-digit range).
-inline CLI::Validator numberWithin(double low, double high) {
-  return CLI::Validator(
-      [low, high](const std::string& text) {
-        char* end = nullptr;
-        const double value = std::strtod(text.c_str(), &end);
-        const bool inside = low > 0 ? value >= low && value <= high : value > 0 && value <= high;
-        if (!text.empty() && end == text.c_str() + text.size() && inside) return std::string();
-        const auto shortNumber = [](double v) {
-          char buffer[32];
-          std::snprintf(buffer, sizeof buffer, "%g", v);
-          return std::string(buffer);
-        };
-        const std::string range = low > 0 ? "from " + shortNumber(low) + " to " + shortNumber(high)
-                                           : "above 0 and at most " + shortNumber(high);
-        return "'" + text + "': want a number " + range;
-      },
-      "", "");
-}
-
 // --max-megapixels: the pixel limit of the images read (io/image_input.hpp).
 inline void addPixelLimitOption(CLI::App& app) {
-  app.add_option_function<double>(
-         "--max-megapixels", [](double megapixels) { setPixelLimit(megapixels * 1e6); },
-         "Refuse images of more pixels than this, from the header (default 128, as ImageMagick's policy)")
-      ->check(numberWithin(0, 1e6));
+  addParamOption(app, pixelLimitParam(), [](const std::string& text) { setPixelLimit(std::stod(text) * 1e6); });
 }
 
 // Whether CLI11 reads the option's value as a number (its type name FLOAT, INT, UINT,

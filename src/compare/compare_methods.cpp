@@ -22,6 +22,14 @@ ImportanceView viewOf(const cv::Mat& darkness) {
   return {darkness.ptr<float>(0), darkness.cols, darkness.rows, static_cast<std::ptrdiff_t>(darkness.step1())};
 }
 
+Param correctionParam(const std::string& used) {
+  return choiceParam("correction", "the lookup table's corrective vectors", {"none", "table"}, used);
+}
+
+Param relaxParam(int iterations) {
+  return integerParam("relax", "fast weighted Lloyd iterations after the table", iterations, 0, 1000);
+}
+
 MethodOutput raster(cv::Mat halftone) { return {{}, std::move(halftone)}; }
 
 std::vector<Vec2> positionsOf(const std::vector<Sample>& samples) {
@@ -71,7 +79,9 @@ std::vector<Vec2> lloydPoints(const MethodInput& in, int iterations, bool fromRa
 
 void addErrorDiffusion(std::vector<CompareMethod>& methods, const DiffusionKernel& kernel, DiffusionOptions options) {
   methods.push_back({kernel.name, kernel.summary, MethodFamily::ErrorDiffusion,
-                     "kernel=" + kernel.name + " serpentine=" + (options.serpentine ? "1" : "0"),
+                     {textParam("kernel", "the error diffusion kernel", kernel.name),
+                      integerParam("serpentine", "1: rows scanned alternately left and right (--serpentine)",
+                                   options.serpentine ? 1 : 0, 0, 1)},
                      [kernel, options](const MethodInput& in) { return raster(diffuseError(in.darkness, kernel, options)); }});
 }
 
@@ -80,28 +90,32 @@ void addOrderedDither(std::vector<CompareMethod>& methods) {
     const cv::Mat matrix = bayerMatrix(n);
     methods.push_back({"bayer-" + std::to_string(n), "Bayer 1973 ordered dither, " + std::to_string(n) + "x" +
                                                          std::to_string(n) + " recursive index matrix",
-                       MethodFamily::OrderedDither, "matrix=bayer" + std::to_string(n),
+                       MethodFamily::OrderedDither, {textParam("matrix", "threshold matrix", "bayer" + std::to_string(n))},
                        [matrix](const MethodInput& in) { return raster(thresholdDither(in.darkness, matrix)); }});
   }
   methods.push_back({"blue-noise-64", "threshold matrix by void-and-cluster (Ulichney 1993), 64x64, sigma 1.5",
-                     MethodFamily::OrderedDither, "matrix=void-and-cluster size=64 sigma=1.5",
+                     MethodFamily::OrderedDither,
+                     {textParam("matrix", "threshold matrix", "void-and-cluster"),
+                      integerParam("size", "matrix side", 64, 64, 64), numberParam("sigma", "cluster filter", 1.5, 1.5, 1.5)},
                      [](const MethodInput& in) { return raster(thresholdDither(in.darkness, blueNoiseMatrix64())); },
                      [] { blueNoiseMatrix64(); }});
 }
 
 void addStippling(std::vector<CompareMethod>& methods, const CompareSettings& s) {
   methods.push_back({"penrose", "Penrose-tiling importance sampling (Ostromoukhov et al. 2004), exact N",
-                     MethodFamily::Stippling, "correction=none",
+                     MethodFamily::Stippling, {correctionParam("none")},
                      [](const MethodInput& in) { return stippleOutput(penrosePoints(in)); }});
   if (s.table) {
     const CorrectionTable* table = s.table;
     methods.push_back({kTableName, kTableSummary,
-                       MethodFamily::Stippling, "correction=table bins=" + std::to_string(table->importanceBins),
+                       MethodFamily::Stippling,
+                       {correctionParam("table"),
+                        integerParam("bins", "importance bins of the table (--lut)", table->importanceBins, 1, 256)},
                        [table](const MethodInput& in) { return stippleOutput(correctedPenrosePoints(in, *table), true); }});
   }
   methods.push_back({"default", "what 'stipple IMAGE -n N' draws: Penrose, the built-in table, then " +
                                      std::to_string(kDefaultRelaxIterations) + " fast Lloyd iterations",
-                     MethodFamily::Stippling, "correction=table relax=" + std::to_string(kDefaultRelaxIterations),
+                     MethodFamily::Stippling, {correctionParam("table"), relaxParam(kDefaultRelaxIterations)},
                      [](const MethodInput& in) {
                        return stippleOutput(placedPoints(in, &defaultCorrectionTable(), kDefaultRelaxIterations), true);
                      }});
@@ -110,7 +124,7 @@ void addStippling(std::vector<CompareMethod>& methods, const CompareSettings& s)
     methods.push_back({"relax-" + std::to_string(k),
                        "penrose-table, then " + std::to_string(k) + (k == 1 ? " iteration" : " iterations") +
                            " of fast weighted Lloyd on the pixels (docs/relaxation.md)",
-                       MethodFamily::Stippling, "correction=table relax=" + std::to_string(k),
+                       MethodFamily::Stippling, {correctionParam("table"), relaxParam(k)},
                        [k, relaxTable](const MethodInput& in) {
                          return stippleOutput(placedPoints(in, relaxTable, k), true);
                        }});
@@ -118,31 +132,40 @@ void addStippling(std::vector<CompareMethod>& methods, const CompareSettings& s)
   for (int k : kLloydIterations)
     methods.push_back({"lloyd-" + std::to_string(k),
                        "weighted Lloyd relaxation (Secord 2002 stippling), " + std::to_string(k) + " iterations",
-                       MethodFamily::Stippling, "iterations=" + std::to_string(k) + " start=" + start,
+                       MethodFamily::Stippling,
+                       {integerParam("iterations", "Lloyd iterations", k, 1, 1000),
+                        choiceParam("start", "the points Lloyd starts from (--lloyd-from-random: white-noise)",
+                                    {"penrose", "white-noise"}, start)},
                        [k, random = s.lloydFromRandom, seed = s.seed](const MethodInput& in) {
                          return stippleOutput(lloydPoints(in, k, random, seed), true);
                        }});
 }
 
 void addCdfSampler(std::vector<CompareMethod>& methods, std::string name, std::string summary,
-                   std::string parameters, CdfSampler sampler, uint32_t seed) {
-  methods.push_back({std::move(name), std::move(summary), MethodFamily::CdfSampling, std::move(parameters),
+                   std::vector<Param> params, CdfSampler sampler, uint32_t seed) {
+  methods.push_back({std::move(name), std::move(summary), MethodFamily::CdfSampling, std::move(params),
                      [sampler, seed](const MethodInput& in) { return stippleOutput(cdfPoints(in, sampler, seed)); }});
 }
 
 void addCdfSampling(std::vector<CompareMethod>& methods, uint32_t seed) {
-  const std::string seeded = "seed=" + std::to_string(seed);
+  const std::vector<Param> seeded{integerParam("seed", "of the random numbers: runs repeat exactly", seed, 0, 4294967295.0)};
   addCdfSampler(methods, "cdf-white", "white noise: inverse-CDF sampling with a fixed-seed RNG", seeded,
                 whiteNoiseCdfPoints, seed);
   addCdfSampler(methods, "cdf-stratified", "jittered strata of the unit square through the inverse CDF", seeded,
                 stratifiedCdfPoints, seed);
-  addCdfSampler(methods, "cdf-halton", "Halton sequence (bases 2, 3) through the inverse CDF", "bases=2,3",
+  addCdfSampler(methods, "cdf-halton", "Halton sequence (bases 2, 3) through the inverse CDF",
+                {textParam("bases", "of the two coordinates", "2,3")},
                 haltonPoints, seed);
   methods.push_back({"white-noise-dither", "threshold against per-pixel uniform noise", MethodFamily::Noise, seeded,
                      [seed](const MethodInput& in) { return raster(whiteNoiseDither(in.darkness, seed)); }});
 }
 
 }  // namespace
+
+CompareMethod::CompareMethod(std::string name_, std::string summary_, MethodFamily family_, std::vector<Param> params_,
+                             std::function<MethodOutput(const MethodInput&)> run_, std::function<void()> prepare_)
+    : name(std::move(name_)), summary(std::move(summary_)), family(family_), params(std::move(params_)),
+      parameters(paramDefaults(params)), run(std::move(run_)), prepare(std::move(prepare_)) {}
 
 const char* familyName(MethodFamily family) {
   switch (family) {
@@ -168,9 +191,9 @@ std::vector<CompareMethod> compareMethods(const CompareSettings& settings) {
 std::vector<MethodSummary> compareMethodCatalogue() {
   std::vector<MethodSummary> catalogue;
   for (const CompareMethod& m : compareMethods({})) {
-    catalogue.push_back({m.name, m.summary});
+    catalogue.push_back({m.name, m.summary, m.params});
     if (m.name == "penrose")
-      catalogue.push_back({kTableName, kTableSummary});
+      catalogue.push_back({kTableName, kTableSummary, {correctionParam("table")}});
   }
   return catalogue;
 }

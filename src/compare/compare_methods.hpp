@@ -13,6 +13,7 @@
 #include "core/geometry.hpp"
 #include "core/sampler.hpp"
 #include "methods/error_diffusion.hpp"
+#include "params/param.hpp"
 
 namespace stipple {
 
@@ -35,10 +36,13 @@ enum class MethodFamily { ErrorDiffusion, OrderedDither, Stippling, CdfSampling,
 const char* familyName(MethodFamily family);
 
 struct CompareMethod {
+  CompareMethod(std::string name, std::string summary, MethodFamily family, std::vector<Param> params,
+                std::function<MethodOutput(const MethodInput&)> run, std::function<void()> prepare = {});
   std::string name;
   std::string summary;     // one line, with the reference
   MethodFamily family;
-  std::string parameters;  // as written to the results, e.g. "kernel=stucki serpentine=0"
+  std::vector<Param> params;  // what it runs with, each declared with its value as the default
+  std::string parameters;     // as written to the results, e.g. "kernel=stucki serpentine=0" (from params)
   std::function<MethodOutput(const MethodInput&)> run;
   // Untimed set-up done once (e.g. generating a threshold matrix); may be empty.
   std::function<void()> prepare = {};
@@ -62,6 +66,7 @@ std::vector<CompareMethod> compareMethods(const CompareSettings& settings);
 
 struct MethodSummary {
   std::string name, summary;
+  std::vector<Param> params;  // what the method runs with, each declared with its value as the default
 };
 // Name and summary of every method, for `stipple list` (penrose-table included).
 std::vector<MethodSummary> compareMethodCatalogue();

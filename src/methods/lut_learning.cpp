@@ -13,13 +13,29 @@
 
 namespace stipple {
 
-std::string LutLearningSettings::describe() const {
-  std::ostringstream out;
-  out << "iv-bins=" << importanceBins << " structural-digits=" << structuralDigits << " outer-rounds=" << outerRounds << " inner-rounds=" << innerRounds
-      << " lloyd-iterations=" << lloydIterations << " patches-per-bin=" << patchesPerBin
-      << " patch-points=" << patchPoints << " fixed-border=" << fixedBorder << " smoothing=" << smoothing;
-  return out.str();
+const std::vector<SettingParam<LutLearningSettings>>& lutLearningParams() {
+  using S = LutLearningSettings;
+  const S d;
+  static const std::vector<SettingParam<S>> table{
+      {integerParam("iv-bins", "Importance index bins n_iv", d.importanceBins, 1, 256), &S::importanceBins},
+      {choiceParam("structural-digits", "F-code digits of the structural index (6: the paper's 21 values)",
+                   {"2", "4", "6", "8", "10", "12", "14", "16"}, std::to_string(d.structuralDigits)),
+       &S::structuralDigits},
+      {integerParam("outer-rounds", "Low-pass passes over the table", d.outerRounds, 1, 100), &S::outerRounds},
+      {integerParam("inner-rounds", "Sample-relax-update rounds per bin and pass", d.innerRounds, 1, 100),
+       &S::innerRounds},
+      {integerParam("lloyd-iterations", "Lloyd steps per relaxation", d.lloydIterations, 1, 10000), &S::lloydIterations},
+      {integerParam("patches", "Patches per bin and round", d.patchesPerBin, 1, 64), &S::patchesPerBin},
+      {numberParam("patch-points", "Points per patch (about)", d.patchPoints, 200, 1e6), &S::patchPoints},
+      {numberParam("fixed-border", "Border band held fixed, in point spacings", d.fixedBorder, 0.5, 20), &S::fixedBorder},
+      {numberParam("smoothing", "Low-pass weight of each neighbouring bin", d.smoothing, 0, 0.5), &S::smoothing},
+      {integerParam("threads", "Threads (bins learn in parallel; the result does not depend on it)", d.threads, 1, 64),
+       &S::threads, false},
+  };
+  return table;
 }
+
+std::string LutLearningSettings::describe() const { return describeSettings(*this, lutLearningParams()); }
 
 // ---------------------------------------------------------------------------
 // Patches

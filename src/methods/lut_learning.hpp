@@ -8,6 +8,7 @@
 #include "core/correction_table.hpp"
 #include "core/max_pyramid.hpp"
 #include "core/metrics.hpp"
+#include "params/param_binding.hpp"
 
 namespace stipple {
 
@@ -25,6 +26,9 @@ struct LutLearningSettings {
 
   std::string describe() const;  // one line, for the table's provenance
 };
+
+// The settings as parameters (`stipple lut build`'s options; describe()), defaults from the struct.
+const std::vector<SettingParam<LutLearningSettings>>& lutLearningParams();
 
 // One sample -> relax -> update round of one importance bin.
 struct LearningRound {

@@ -13,15 +13,31 @@
 
 namespace stipple {
 
-std::string SeparationSettings::describe() const {
-  std::ostringstream out;
-  out << "separation-rounds=" << rounds << " separation-patches=" << patchesPerBin << " separation-patch-points="
-      << patchPoints << " separation-target=" << target << " separation-anchor=" << anchor
-      << " separation-step=" << step << " separation-floor=" << floor << " separation-floor-weight=" << floorWeight
-      << " separation-ramp-levels=" << rampLevels << " separation-cvt=" << cvtWeight
-      << " separation-centroid-interval=" << centroidInterval;
-  return out.str();
+const std::vector<SettingParam<SeparationSettings>>& separationParams() {
+  using S = SeparationSettings;
+  const S d;
+  static const std::vector<SettingParam<S>> table{
+      {integerParam("rounds", "Gradient steps", d.rounds, 0, 100000), &S::rounds},
+      {integerParam("patches", "Training patches per bin", d.patchesPerBin, 1, 64), &S::patchesPerBin},
+      {numberParam("patch-points", "Points per patch (about)", d.patchPoints, 200, 1e6), &S::patchPoints},
+      {numberParam("target", "Pairs with rho below this are pushed apart", d.target, 0.1, 1.2), &S::target},
+      {numberParam("floor", "Pairs with rho below this pay --floor-weight times more", d.floor, 0.1, 1.2), &S::floor},
+      {numberParam("floor-weight", "Extra weight of the pairs below --floor", d.floorWeight, 0, 1e6), &S::floorWeight},
+      {numberParam("anchor", "Weight keeping entries near the input's", d.anchor, 0, 1e6), &S::anchor},
+      {numberParam("step", "Gradient step", d.step, 0, 100), &S::step},
+      {numberParam("ramp-levels", "Every other training patch a ramp over this many levels (0: none)", d.rampLevels, 0,
+                   4),
+       &S::rampLevels},
+      {numberParam("cvt", "Weight pulling points toward their Voronoi centroids (closes holes)", d.cvtWeight, 0, 1e6),
+       &S::cvtWeight},
+      {integerParam("centroid-interval", "Rounds between Voronoi centroid refreshes", d.centroidInterval, 1, 100000),
+       &S::centroidInterval},
+      {integerParam("threads", "Threads (the result does not depend on it)", d.threads, 1, 64), &S::threads, false},
+  };
+  return table;
 }
+
+std::string SeparationSettings::describe() const { return describeSettings(*this, separationParams(), "separation-"); }
 
 namespace {
 

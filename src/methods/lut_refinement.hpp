@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/correction_table.hpp"
+#include "params/param_binding.hpp"
 
 namespace stipple {
 
@@ -39,6 +40,9 @@ struct SeparationSettings {
 
   std::string describe() const;  // one line, for the table's provenance
 };
+
+// The settings as parameters (`stipple lut refine`'s options; describe()), defaults from the struct.
+const std::vector<SettingParam<SeparationSettings>>& separationParams();
 
 // One gradient step, measured on the training patches before the step.
 struct SeparationRound {

@@ -19,19 +19,22 @@ double checkedLengthMm(const std::string& text, double mm, bool allowZero) {
   return mm;
 }
 
+// The millimetres of one unit ("" is mm; px at `dpi`), or 0 for an unknown unit.
+double unitMm(const std::string& unit, double dpi) {
+  if (unit.empty() || unit == "mm") return 1;
+  if (unit == "cm") return 10;
+  if (unit == "in") return 25.4;
+  if (unit == "pt") return 25.4 / 72;
+  if (unit == "px") return 25.4 / dpi;
+  return 0;
+}
+
 double unitLengthMm(const std::string& text, double dpi, bool allowZero) {
+  if (const std::string why = lengthSyntaxProblem(text, allowZero); !why.empty())
+    throw UserError("bad length '" + text + "': " + why);
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);
-  if (end == text.c_str() || !std::isfinite(value) || value < 0 || (value == 0 && !allowZero))
-    throw UserError("bad length '" + text + "': want a " + (allowZero ? "non-negative" : "positive") +
-                    " number with a unit, e.g. 200mm");
-  const std::string unit(end);
-  if (unit.empty() || unit == "mm") return value;
-  if (unit == "cm") return value * 10;
-  if (unit == "in") return value * 25.4;
-  if (unit == "pt") return value * 25.4 / 72;
-  if (unit == "px") return value * 25.4 / dpi;
-  throw UserError("bad length '" + text + "': unknown unit '" + unit + "' (use mm, cm, in, pt or px)");
+  return value * unitMm(end, dpi);
 }
 
 double lengthMm(const std::string& text, double dpi, bool allowZero) {
@@ -66,6 +69,15 @@ PageSizeMm customPage(const std::string& text, double dpi) {
 }
 
 }  // namespace
+
+std::string lengthSyntaxProblem(const std::string& text, bool allowZero) {
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || !std::isfinite(value) || value < 0 || (value == 0 && !allowZero))
+    return std::string("want a ") + (allowZero ? "non-negative" : "positive") + " number with a unit, e.g. 200mm";
+  if (unitMm(end, 96) == 0) return "unknown unit '" + std::string(end) + "' (use mm, cm, in, pt or px)";
+  return "";
+}
 
 double parseLengthMm(const std::string& text, double dpi) { return lengthMm(text, dpi, false); }
 

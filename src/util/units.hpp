@@ -13,6 +13,10 @@ inline constexpr double kMaxLengthMm = 1e5;
 // unless the length is positive and within [kMinLengthMm, kMaxLengthMm].
 double parseLengthMm(const std::string& text, double dpi);
 
+// Why `text` is not a number with a known unit ("" when it is one), whatever the dpi:
+// the check of the parameter model's size type (params/param.hpp).
+std::string lengthSyntaxProblem(const std::string& text, bool allowZero);
+
 // As parseLengthMm, but 0 is allowed (a margin).
 double parseNonNegativeLengthMm(const std::string& text, double dpi);
 

@@ -1,0 +1,24 @@
+// The tool's parameter model gathered from its declarations, for `stipple list --json`
+// (params/param_json.hpp) and the preview.
+#include "cli/main_options.hpp"
+#include "compare/compare_methods.hpp"
+#include "filters/filter.hpp"
+#include "params/param_json.hpp"
+#include "styles/style.hpp"
+
+namespace stipple {
+
+ParamModel parameterModel() {
+  ParamModel model;
+  model.version = STIPPLE_VERSION;
+  model.options = mainOptionParams();
+  model.options.push_back(pixelLimitParam());
+  for (const FilterInfo& f : filterCatalogue()) model.filters.push_back({f.name, f.summary, stageName(f.stage), f.params});
+  for (const StyleInfo& s : styleCatalogue()) model.styles.push_back({s.name, s.summary, "", s.params});
+  for (const MethodSummary& m : compareMethodCatalogue()) model.methods.push_back({m.name, m.summary, "", m.params});
+  return model;
+}
+
+std::string parameterModelJson() { return parameterModelJson(parameterModel()); }
+
+}  // namespace stipple
