@@ -221,7 +221,7 @@ TEST(Styles, CommandLineSelectsAndChecksStyles) {
   EXPECT_EQ(doc.select_nodes("//ellipse").size(), 500u);
   std::string errors;
   EXPECT_NE(runStipple(input + " -n 500 -o " + output + " --style-opt radios=2", &errors), 0);
-  EXPECT_NE(errors.find("no option 'radios'"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("unknown option 'radios'"), std::string::npos) << errors;
   EXPECT_EQ(std::count(errors.begin(), errors.end(), '\n'), 1) << errors;
 }
 

@@ -176,7 +176,9 @@ const Param& ParamValues::find(const std::string& key) const {
 void ParamValues::set(const std::string& key, const std::string& text) {
   const Param& p = find(key);
   const size_t i = static_cast<size_t>(&p - params_.data());
-  ParamValue value = parseValue(p, text, where_);
+  // A length is checked where it is converted with the dpi (util/units.hpp), which
+  // names the value: a run that exits 1, as before the model.
+  ParamValue value = p.type == ParamType::Size ? ParamValue{text, 0, {}} : parseValue(p, text, where_);
   if (p.type == ParamType::List && given_[i]) {
     values_[i].items.push_back(text);
   } else {

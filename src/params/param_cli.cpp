@@ -36,6 +36,7 @@ std::string typeName(const Param& p) {
 CLI::Validator modelCheck(const Param& p) {
   return CLI::Validator(
       [p](std::string& text) {
+        if (p.type == ParamType::Size) return std::string();  // checked with the dpi (ParamValues::set)
         const std::string problem = valueProblem(p, text);
         return problem.empty() ? std::string() : "'" + text + "' " + problem;
       },
