@@ -22,13 +22,13 @@ TEST(Params, NumbersAreCheckedAgainstTheirRange) {
   const Param sigma = numberParam("sigma", "blur", 1, 0, 4);
   EXPECT_DOUBLE_EQ(parseValue(sigma, "2.5", "x").number, 2.5);
   EXPECT_DOUBLE_EQ(parseValue(sigma, "4", "x").number, 4);  // inclusive
-  EXPECT_EQ(errorOf(sigma, "4.01"), "filter demo: sigma=4.01 is out of range [0, 4]");
-  EXPECT_EQ(errorOf(sigma, "-1"), "filter demo: sigma=-1 is out of range [0, 4]");
+  EXPECT_EQ(errorOf(sigma, "4.01"), "filter demo: sigma=4.01 is out of range (outside [0, 4])");
+  EXPECT_EQ(errorOf(sigma, "-1"), "filter demo: sigma=-1 is out of range (outside [0, 4])");
   EXPECT_EQ(errorOf(sigma, "2x"), "filter demo: sigma=2x is not a number");
   EXPECT_EQ(errorOf(sigma, ""), "filter demo: sigma= is not a number");
   Param m = numberParam("magnitude", "m", 1, 0, 1e300);
   m.exclusiveMin();
-  EXPECT_NE(errorOf(m, "0").find("out of range (0, 1e+300]"), std::string::npos) << errorOf(m, "0");
+  EXPECT_NE(errorOf(m, "0").find("out of range (outside (0, 1e+300])"), std::string::npos) << errorOf(m, "0");
   EXPECT_TRUE(errorOf(m, "1e-300").empty());
 }
 

@@ -131,7 +131,7 @@ TEST(Styles, OptionsAreCheckedStrictly) {
   fails("dots", {"radus=2"}, "unknown option 'radus'");
   fails("dots", {"radius"}, "KEY=VALUE");
   fails("dots", {"radius=big"}, "not a number");
-  fails("dots", {"size=0"}, "out of range");
+  fails("dots", {"size=0"}, "outside");
   fails("ellipses", {"orient=sideways"}, "not one of");
   fails("dots", {"ink=#12345"}, "ink");
   fails("glyph", {"svg=/nonexistent.svg"}, "nonexistent");

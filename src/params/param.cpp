@@ -65,7 +65,7 @@ std::string numberProblem(const Param& p, const std::string& text) {
   const double v = std::strtod(text.c_str(), &end);
   if (text.empty() || *end != '\0') return "is not a number";
   if (!std::isfinite(v)) return "is not a finite number";
-  if (v < p.min || v > p.max || (p.aboveMin && v == p.min)) return "is out of range " + describeRange(p);
+  if (v < p.min || v > p.max || (p.aboveMin && v == p.min)) return "is out of range (outside " + describeRange(p) + ")";
   if (p.type == ParamType::Integer && v != std::floor(v)) return "must be a whole number";
   return "";
 }
