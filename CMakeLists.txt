@@ -68,7 +68,9 @@ target_compile_options(stipple_core PRIVATE $<$<CONFIG:Release>:-O3>)
 stipple_layer(util FOLDER src/util PUBLIC core)
 # The data passed between the stages: the importance map, the points, the marks, the drawing.
 stipple_layer(model FOLDER src/model HEADER_ONLY PUBLIC core LIBS_PUBLIC opencv_core)
-stipple_layer(filters FOLDER filters PUBLIC core PRIVATE util LIBS_PUBLIC opencv_core LIBS_PRIVATE opencv_imgproc opencv_photo)
+# The parameter model: every option, filter, style, lut and compare parameter declared once.
+stipple_layer(params FOLDER src/params PUBLIC util LIBS_PUBLIC CLI11::CLI11 LIBS_PRIVATE nlohmann_json::nlohmann_json)
+stipple_layer(filters FOLDER filters PUBLIC core params PRIVATE util LIBS_PUBLIC opencv_core LIBS_PRIVATE opencv_imgproc opencv_photo)
 # The code that calls OpenImageIO, whose Debian build loads ~200 shared libraries
 # (io/image_codec.hpp): not in stipple_io, but in the module the binary opens on first use.
 stipple_layer(io FOLDER src/io PUBLIC model util
@@ -78,18 +80,18 @@ stipple_layer(io FOLDER src/io PUBLIC model util
 target_include_directories(stipple_io SYSTEM PRIVATE ${STIPPLE_OIIO_INCLUDES})
 stipple_layer(render FOLDER src/render PUBLIC model util PRIVATE core
   LIBS_PUBLIC opencv_core LIBS_PRIVATE PkgConfig::CAIRO opencv_imgproc)
-stipple_layer(styles FOLDER styles PUBLIC model PRIVATE util core
+stipple_layer(styles FOLDER styles PUBLIC model params PRIVATE util core
   LIBS_PRIVATE opencv_imgproc PkgConfig::CAIRO PkgConfig::FONTCONFIG pugixml::pugixml)
-stipple_layer(methods FOLDER src/methods PUBLIC core PRIVATE util
+stipple_layer(methods FOLDER src/methods PUBLIC core params PRIVATE util
   LIBS_PUBLIC opencv_core LIBS_PRIVATE opencv_imgproc opencv_flann nlohmann_json::nlohmann_json Threads::Threads)
 stipple_layer(lights FOLDER src/lights PUBLIC core LIBS_PUBLIC opencv_core LIBS_PRIVATE opencv_imgproc)
 stipple_layer(pipeline FOLDER src/pipeline PUBLIC core model io render styles PRIVATE util filters
   LIBS_PUBLIC opencv_core LIBS_PRIVATE opencv_imgproc Threads::Threads)
 target_include_directories(stipple_pipeline SYSTEM PRIVATE ${STIPPLE_OIIO_INCLUDES})  # fmt, header-only
-stipple_layer(compare FOLDER src/compare PUBLIC core model methods pipeline io render PRIVATE util styles
+stipple_layer(compare FOLDER src/compare PUBLIC core model params methods pipeline io render PRIVATE util styles
   LIBS_PUBLIC opencv_core LIBS_PRIVATE opencv_imgproc PkgConfig::CAIRO PkgConfig::LCMS2 nlohmann_json::nlohmann_json
   Threads::Threads)
-stipple_layer(cli FOLDER src/cli PRIVATE core util model filters io render styles methods lights pipeline compare
+stipple_layer(cli FOLDER src/cli PRIVATE core util params model filters io render styles methods lights pipeline compare
   LIBS_PRIVATE opencv_core PkgConfig::CAIRO CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads
   EXCLUDE "src/cli/main\\.cpp$")
 target_compile_definitions(stipple_cli PRIVATE STIPPLE_VERSION="${PROJECT_VERSION}")
@@ -108,11 +110,11 @@ stipple_write_layer_table()
 # Everything but the OpenImageIO code, for the tests, the benchmarks and the Python module.
 add_library(stipple_adapters INTERFACE)
 target_link_libraries(stipple_adapters INTERFACE stipple_cli stipple_compare stipple_pipeline stipple_lights
-  stipple_methods stipple_styles stipple_render stipple_io stipple_filters stipple_model stipple_util stipple_core
+  stipple_methods stipple_styles stipple_render stipple_io stipple_filters stipple_params stipple_model stipple_util stipple_core
   ${OpenCV_LIBS} ${CMAKE_DL_LIBS} PkgConfig::CAIRO PkgConfig::LCMS2 PkgConfig::FONTCONFIG CLI11::CLI11
   nlohmann_json::nlohmann_json Threads::Threads pugixml::pugixml PNG::PNG JPEG::JPEG)
 target_include_directories(stipple_adapters SYSTEM INTERFACE ${OpenCV_INCLUDE_DIRS} ${STIPPLE_OIIO_INCLUDES})
-foreach(layer core util filters io render styles methods lights pipeline compare cli)
+foreach(layer core util params filters io render styles methods lights pipeline compare cli)
   target_include_directories(stipple_${layer} SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 endforeach()
 
@@ -255,7 +257,7 @@ if(STIPPLE_FUZZ)
   # The reader comes as stipple_oiio_objects: an object library, so that oiio_codec.cpp's
   # stipple_oiio_codec, only weakly referenced, is linked in (from an archive it was not,
   # and every input failed to find the image module).
-  file(GLOB STIPPLE_FUZZ_REACH CONFIGURE_DEPENDS src/util/*.cpp filters/*.cpp
+  file(GLOB STIPPLE_FUZZ_REACH CONFIGURE_DEPENDS src/util/*.cpp src/params/param.cpp filters/*.cpp
   src/io/image_codec.cpp src/io/linear_light.cpp src/io/sample_decoding.cpp src/io/direct_readers.cpp
   src/io/png_reader.cpp src/io/jpeg_reader.cpp)
   add_library(stipple_fuzz_reach STATIC ${STIPPLE_FUZZ_REACH})

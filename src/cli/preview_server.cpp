@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "cli/preview_controls.hpp"
+#include "params/param_json.hpp"
 #include "util/error.hpp"
 
 namespace stipple {
@@ -67,7 +67,7 @@ bool hostIsOurs(const httplib::Request& req, int port) {
 }  // namespace
 
 PreviewServer::PreviewServer(const std::string& image)
-    : session_(image), server_(std::make_unique<httplib::Server>()), params_(previewControlsJson()) {
+    : session_(image), server_(std::make_unique<httplib::Server>()), params_(parameterModelJson()) {
   addRoutes();
 }
 
