@@ -74,7 +74,7 @@ stipple_layer(filters FOLDER filters PUBLIC core params PRIVATE util LIBS_PUBLIC
 # The code that calls OpenImageIO, whose Debian build loads ~200 shared libraries
 # (io/image_codec.hpp): not in stipple_io, but in the module the binary opens on first use.
 stipple_layer(io FOLDER src/io PUBLIC model util
-  LIBS_PUBLIC opencv_core LIBS_PRIVATE opencv_imgproc ${CMAKE_DL_LIBS}
+  LIBS_PUBLIC opencv_core LIBS_PRIVATE opencv_imgproc ${CMAKE_DL_LIBS} PNG::PNG JPEG::JPEG
   EXCLUDE "src/io/(image_input|image_input_exr_guard|oiio_codec)\\.cpp$")
 # OpenImageIO's headers only, for the version it was built against.
 target_include_directories(stipple_io SYSTEM PRIVATE ${STIPPLE_OIIO_INCLUDES})

@@ -48,7 +48,7 @@ const Scene& millionDots() {
 }
 
 void writeMillion(benchmark::State& state, void (*write)(const Scene&, TextSink&), const char* extension) {
-  const std::string path = fixtures::temporaryPath(std::string("million") + extension);
+  const std::string path = testing::temporaryPath(std::string("million") + extension);
   for (auto _ : state) writeTextAtomically(path, [&](TextSink& out) { write(millionDots(), out); });
   state.counters["points_per_s"] = benchmark::Counter(1e6, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["bytes"] = static_cast<double>(std::filesystem::file_size(path));

@@ -71,9 +71,14 @@ def allowed_layers(layers, name):
     return allowed
 
 
+# POSIX headers the core may use: memory advice for fresh buffers (core/fresh_memory.cpp),
+# a system call, not a library.
+CORE_SYSTEM_HEADERS = {"sys/mman.h"}
+
+
 def is_standard_header(header):
     # <vector>, <cstdint>: no directory, no extension.
-    return "/" not in header and "." not in header
+    return ("/" not in header and "." not in header) or header in CORE_SYSTEM_HEADERS
 
 
 def check(layers, root):

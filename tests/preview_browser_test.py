@@ -172,7 +172,7 @@ def check_error_messages(driver, stipple, work, folder):
     box = driver.find_element("name", "points-value")
     box.clear()
     box.send_keys("1000000000\n")
-    wait_for(driver, "return document.getElementById('error').textContent.includes('not in range')",
+    wait_for(driver, "return document.getElementById('error').textContent.includes('out of range')",
              what="the range error")
     expected = subprocess.run([stipple, "photo.png", "-n", "1000000000", "-o", "x.svg"], cwd=work,
                               capture_output=True, text=True).stderr.splitlines()[0]

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "util/error.hpp"
+#include "core/user_error.hpp"
 
 namespace stipple {
 

@@ -18,6 +18,7 @@
 #include "core/sampler.hpp"
 #include "filters/luminance.hpp"
 #include "io/image_input.hpp"
+#include "pipeline/drawing_output.hpp"
 #include "render/streamed_drawing.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
@@ -346,7 +347,8 @@ StippleReport runStreamedJob(const std::string& input, const std::string& output
   const std::string note = stream.tile.count > 1 ? OIIO::Strutil::fmt::format("<!-- stipple tile {}/{} -->",
                                                                                stream.tile.index, stream.tile.count)
                                                  : "";
-  StreamedDrawing drawing(output, job.output, plan.width, plan.height, job.invert, note);
+  StreamedDrawing drawing(output, job.output, plan.width, plan.height, job.invert,
+                          [&job](const Drawing& d) { return drawingMarks(d, job.output); }, note);
   const auto [first, last] = tileBands(bandCount(plan.height, plan.bandRows), stream.tile);
   for (int b = first; b < last; ++b) {
     const auto [y0, y1] = rowsOf(b, plan.bandRows, plan.height);

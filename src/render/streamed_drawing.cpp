@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <filesystem>
+#include <utility>
 
 #include "render/scene.hpp"
 #include "util/error.hpp"
@@ -39,8 +40,8 @@ DrawingParts splitDrawing(const std::string& text, bool svg, const std::string& 
 }
 
 StreamedDrawing::StreamedDrawing(const std::string& path, const OutputOptions& options, int width, int height,
-                                 bool invert, const std::string& note)
-    : path_(path), options_(options), width_(width), height_(height), invert_(invert),
+                                 bool invert, MarksOfDrawing marksOf, const std::string& note)
+    : path_(path), options_(options), marksOf_(std::move(marksOf)), width_(width), height_(height), invert_(invert),
       svg_(std::filesystem::path(path).extension() == ".svg"), note_(note), file_(path) {
   if (path == "-" || (!svg_ && std::filesystem::path(path).extension() != ".csv"))
     throw UserError(path + ": a streamed run writes .svg or .csv files (PDF and PNG need every mark at once)");
@@ -63,7 +64,7 @@ std::string StreamedDrawing::documentOf(const Layer& band) const {
   Scene scene;
   scene.page = pageFor(width_, height_, options_);
   scene.invert = invert_;
-  scene.layers = drawingMarks(drawing, options_);
+  scene.layers = marksOf_(drawing);
   return svg_ ? svgText(scene) : csvText(scene);
 }
 

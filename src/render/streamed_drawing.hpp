@@ -3,6 +3,7 @@
 // same bytes as writeDrawing writes for the whole layer, with only one band's marks
 // in memory. SVG and CSV, one layer, no --plotter (its tour needs every mark).
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -11,13 +12,17 @@
 
 namespace stipple {
 
+// A drawing's marks as the style stage makes them (pipeline/drawing_output.hpp's
+// drawingMarks): render draws marks, it does not run styles.
+using MarksOfDrawing = std::function<std::vector<MarkLayer>(const Drawing&)>;
+
 class StreamedDrawing {
  public:
   // `note`: a line written after the SVG's header (a tile's "<!-- stipple tile K/N -->"),
   // which `stipple merge` reads and drops; empty for none. Throws UserError for an
   // output it cannot stream.
   StreamedDrawing(const std::string& path, const OutputOptions& options, int width, int height, bool invert,
-                  const std::string& note = "");
+                  MarksOfDrawing marksOf, const std::string& note = "");
   ~StreamedDrawing();
   StreamedDrawing(const StreamedDrawing&) = delete;
   StreamedDrawing& operator=(const StreamedDrawing&) = delete;
@@ -36,6 +41,7 @@ class StreamedDrawing {
 
   std::string path_;
   OutputOptions options_;
+  MarksOfDrawing marksOf_;
   int width_, height_;
   bool invert_, svg_;
   std::string note_;
