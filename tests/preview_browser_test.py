@@ -17,6 +17,7 @@ import os
 import select
 import shlex
 import shutil
+import socket
 import signal
 import statistics
 import subprocess
@@ -238,6 +239,11 @@ def main():
         return SKIP
     if not shutil.which("chromium") or not shutil.which("chromedriver"):
         print("SKIP: chromium or chromium-driver is not installed (scripts/setup.sh installs them)")
+        return SKIP
+    try:  # chromedriver reaches chromium's DevTools as "localhost"; a bare chroot has no /etc/hosts
+        socket.getaddrinfo("localhost", None)
+    except socket.gaierror:
+        print("SKIP: the name localhost does not resolve here (no /etc/hosts), which chromedriver needs")
         return SKIP
     stipple = os.path.abspath(args.stipple)
     work = tempfile.mkdtemp(prefix="stipple-browser-")
