@@ -13,6 +13,7 @@
 
 #include "core/metrics.hpp"
 #include "core/tiling.hpp"
+#include "test_support.hpp"
 
 namespace stipple {
 namespace {
@@ -259,13 +260,7 @@ TEST(Sampler, EveryBorderBandHoldsItsShareOfRawPoints) {
       std::vector<Vec2> points;
       for (const Sample& s : set.samples) points.push_back(s.position);
       const double band = 0.5 * std::sqrt(static_cast<double>(w) * h / static_cast<double>(count));
-      const auto d = edgeBandDensity(points, {0, 0, static_cast<double>(w), static_cast<double>(h)}, band);
-      std::printf("%d x %d, %zu points: band density top %.3f bottom %.3f left %.3f right %.3f\n", w, h, count, d[0],
-                  d[1], d[2], d[3]);
-      for (const double e : d) {
-        worst = std::max(worst, std::abs(e - 1));
-        EXPECT_NEAR(e, 1, kRawBandTolerance) << w << " x " << h << ", " << count << " points";
-      }
+      worst = std::max(worst, testing::expectEveryBorderBandNear(points, w, h, band, kRawBandTolerance));
     }
   }
   std::printf("worst |band density - 1|: %.3f\n", worst);

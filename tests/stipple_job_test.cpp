@@ -86,13 +86,7 @@ TEST(StippleJob, DefaultPlacementKeepsEveryBorderBandsShare) {
       std::vector<Vec2> points;
       for (const Sample& s : placed.set.samples) points.push_back(s.position);
       const double band = std::sqrt(static_cast<double>(w) * h / static_cast<double>(count));
-      const auto d = edgeBandDensity(points, {0, 0, static_cast<double>(w), static_cast<double>(h)}, band);
-      std::printf("%d x %d, %zu points: band density top %.3f bottom %.3f left %.3f right %.3f\n", w, h, count, d[0],
-                  d[1], d[2], d[3]);
-      for (const double e : d) {
-        worst = std::max(worst, std::abs(e - 1));
-        EXPECT_NEAR(e, 1, kTolerance) << w << " x " << h << ", " << count << " points";
-      }
+      worst = std::max(worst, testing::expectEveryBorderBandNear(points, w, h, band, kTolerance));
     }
   }
   std::printf("worst |band density - 1|: %.3f\n", worst);

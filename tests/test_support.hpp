@@ -20,10 +20,13 @@
 #include <utility>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include <opencv2/core.hpp>
 
 #include "cli/program.hpp"
 #include "core/geometry.hpp"
+#include "core/metrics.hpp"
 #include "filters/filter.hpp"
 #include "util/pixel_limit.hpp"
 #include "util/read_file.hpp"
@@ -246,6 +249,21 @@ inline std::vector<Vec2> whiteNoise(size_t n, Rect r, unsigned seed) {
   std::vector<Vec2> points(n);
   for (Vec2& p : points) p = {ux(rng), uy(rng)};
   return points;
+}
+
+// Expects the density of `points` in a band `band` px wide along each edge of a w x h
+// image within `tolerance` of the image's mean (edgeBandDensity: 1 = its share); prints
+// the four and returns the worst abs(d - 1).
+inline double expectEveryBorderBandNear(const std::vector<Vec2>& points, int w, int h, double band, double tolerance) {
+  const auto d = edgeBandDensity(points, {0, 0, static_cast<double>(w), static_cast<double>(h)}, band);
+  std::printf("%d x %d, %zu points: band density top %.3f bottom %.3f left %.3f right %.3f\n", w, h, points.size(), d[0],
+              d[1], d[2], d[3]);
+  double worst = 0;
+  for (const double e : d) {
+    worst = std::max(worst, std::abs(e - 1));
+    EXPECT_NEAR(e, 1, tolerance) << w << " x " << h << ", " << points.size() << " points";
+  }
+  return worst;
 }
 
 }  // namespace stipple::testing

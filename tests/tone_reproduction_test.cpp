@@ -138,7 +138,7 @@ std::vector<std::string> styleNames() {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryStyle, StyleTone, ::testing::ValuesIn(styleNames()),
-                         [](const auto& info) { return info.param; });
+                         [](const auto& style) { return style.param; });
 
 // From 10^3 to 10^6 dots on a 512^2 image (10^6: four dots a pixel, radius
 // 0.3 px) the default PNG, read in linear light as a viewer shows it, keeps the

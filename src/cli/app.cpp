@@ -14,7 +14,6 @@
 #include <optional>
 #include <set>
 #include <sstream>
-#include <thread>
 
 #include "cli/batch.hpp"
 #include "cli/compare_command.hpp"

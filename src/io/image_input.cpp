@@ -20,6 +20,7 @@
 #include "io/sample_decoding.hpp"
 #include "util/error.hpp"
 #include "util/memory_file.hpp"
+#include "util/pixel_limit.hpp"
 #include "util/read_file.hpp"
 
 namespace stipple {
@@ -322,10 +323,7 @@ std::unique_ptr<MemoryFile> pipeInMemory(const std::string& path, double pixelLi
 void checkPixelCount(const OIIO::ImageSpec& spec, const std::string& path, double limit) {
   const double pixels = static_cast<double>(spec.width) * spec.height * std::max(1, spec.depth);
   const double band = static_cast<double>(spec.tile_height) * spec.width;
-  if (pixels > limit || band > limit)
-    throw UserError(OIIO::Strutil::fmt::format("{}: {} x {} is {:.4g} megapixels, more than the limit of {:g} "
-                                               "(raise it with --max-megapixels)",
-                                               path, spec.width, spec.height, std::max(pixels, band) / 1e6, limit / 1e6));
+  if (pixels > limit || band > limit) throwOverPixelLimit(path, spec.width, spec.height, std::max(pixels, band), limit);
   if (spec.tile_width > 0 && (spec.tile_height <= 0 || spec.tile_depth > 1))
     throw UserError(path + ": tiles of " + std::to_string(spec.tile_width) + " x " + std::to_string(spec.tile_height) +
                     " x " + std::to_string(spec.tile_depth) + " are not supported");

@@ -16,9 +16,12 @@ double pixelLimit() { return g_pixelLimit.load(); }
 
 void checkPixelLimit(double width, double height, const std::string& what) {
   const double limit = pixelLimit();
-  if (width * height <= limit) return;
+  if (width * height > limit) throwOverPixelLimit(what, width, height, width * height, limit);
+}
+
+void throwOverPixelLimit(const std::string& what, double width, double height, double pixels, double limit) {
   char megapixels[32];
-  std::snprintf(megapixels, sizeof megapixels, "%.4g", width * height / 1e6);
+  std::snprintf(megapixels, sizeof megapixels, "%.4g", pixels / 1e6);
   throw UserError(what + ": " + shortNumber(width) + " x " + shortNumber(height) + " is " + megapixels +
                   " megapixels, more than the limit of " + shortNumber(limit / 1e6) + " (raise it with --max-megapixels)");
 }

@@ -15,4 +15,9 @@ double pixelLimit();
 // with --max-megapixels)" when width * height (in double: no overflow) is above the limit.
 void checkPixelLimit(double width, double height, const std::string& what);
 
+// The same message for a picture of width x height that holds `pixels` (more than
+// `limit`; a file's header may count depth or a band's rows as well).
+[[noreturn]] void throwOverPixelLimit(const std::string& what, double width, double height, double pixels,
+                                      double limit);
+
 }  // namespace stipple
