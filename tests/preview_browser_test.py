@@ -2,10 +2,10 @@
 """`stipple preview` in a real browser (Debian's chromium, chromium-driver, python3-selenium).
 
 Starts the server on a free loopback port, loads the page, drags the point-count
-slider and checks that the drawing changes and its mark count follows, switches the
-style, exports an SVG and checks it equals byte for byte what the page's command
+slider and checks that the drawing changes and its mark count follows, that a move
+draws a draft (no relaxation) and letting go the full picture, switches the style, exports an SVG and checks it equals byte for byte what the page's command
 line writes when run, drops a broken file and checks the message, measures the time
-from a slider change to the new picture on the page, saves screenshots, and stops
+from a slider's event to the new picture painted (draft and full), saves screenshots, and stops
 the server. Exit 77 (a ctest skip) when the browser or Selenium is missing.
 
     preview_browser_test.py --stipple build/stipple --image photo.png [--screenshots DIR]
@@ -112,7 +112,8 @@ def check_slider(driver):
     ActionChains(driver).click_and_hold(slider).move_by_offset(-60, 0).release().perform()
     report = wait_for_render(driver, count, "the drawing after the slider moved")
     wanted = int(driver.find_element("name", "points-value").get_attribute("value"))
-    wait_for(driver, "return window.stipplePreview.lastReport.points == %d" % wanted, what="the last drag's drawing")
+    wait_for(driver, "return window.stipplePreview.lastReport.points == %d && !window.stipplePreview.lastReport.draft"
+             % wanted, what="the full drawing once the drag ended")
     svg = drawing_text(driver)
     if wanted == 20000 or svg == before_svg:
         fail("the drawing did not change when the slider moved (points %d)" % wanted)
@@ -183,7 +184,7 @@ def check_error_messages(driver, stipple, work, folder):
 
 
 def set_points(driver, points):
-    """A change of the point-count slider as the page sees one (its input event)."""
+    """A move of the point-count slider as the page sees one while it is dragged (its input event)."""
     driver.execute_script("""
         const s = document.getElementsByName('points')[0];
         s.value = Math.log10(arguments[0]);
@@ -191,37 +192,63 @@ def set_points(driver, points):
     """, points)
 
 
-def set_relax(driver, iterations):
+def release_points(driver):
+    """The point-count slider let go (its change event)."""
+    driver.execute_script("document.getElementsByName('points')[0].dispatchEvent(new Event('change'))")
+
+
+def check_draft(driver):
+    """A drag draws a draft (no relaxation), letting go the full picture; the command line is always the full one."""
     count = renders(driver)
-    box = driver.find_element("name", "relax-value")
-    box.clear()
-    box.send_keys("%d\n" % iterations)
-    wait_for_render(driver, count, "the drawing with --relax %d" % iterations)
+    set_points(driver, 3000)
+    draft = wait_for_render(driver, count, "the draft while the slider moves")
+    shown = command_line(driver)
+    wanted = int(driver.find_element("name", "points-value").get_attribute("value"))  # the slider's step rounds
+    if not draft.get("draft") or draft["relax_iterations"] != 0 or draft["points"] != wanted:
+        fail("a slider move did not draw a %d-point draft without relaxation: %s" % (wanted, json.dumps(draft)))
+    if "--relax" in shown or "DRAFT" not in driver.find_element("id", "times").text:
+        fail("the draft is not marked, or the command line is not the full settings: %r" % shown)
+    count = renders(driver)
+    release_points(driver)
+    full = wait_for_render(driver, count, "the full picture once the slider is let go")
+    if full.get("draft") or full["relax_iterations"] == 0 or command_line(driver) != shown:
+        fail("letting go did not draw the full picture of the shown command line: %s" % json.dumps(full))
+    print("draft: %d points, relax %d; full: relax %d; command line %s" % (draft["points"], draft["relax_iterations"],
+                                                                         full["relax_iterations"], shown))
 
 
-def measure_latency(driver, points, picture, runs, relax=3):
+def server_ms(report):
+    return report["load_ms"] + report["sample_ms"] + report["relax_ms"] + report["draw_ms"] + report["read_ms"]
+
+
+def summary(points, picture, kind, page, server):
+    result = {"points": points, "picture": picture, "kind": kind, "runs": len(page),
+              "median_ms": statistics.median(page), "min_ms": min(page), "max_ms": max(page),
+              "server_median_ms": statistics.median(server)}
+    print("latency %s %d points, %s: median %.0f ms (min %.0f, max %.0f) from the slider's event to the picture "
+          "painted; server %.0f ms" % (picture, points, kind, result["median_ms"], result["min_ms"], result["max_ms"],
+                                       result["server_median_ms"]))
+    return result
+
+
+def measure_latency(driver, points, picture, runs):
+    """Each change as a drag ends: an input event (the draft), then the change event (the full picture)."""
     from selenium.webdriver.support.ui import Select
-    if relax != 3:
-        set_relax(driver, relax)
     Select(driver.find_element("id", "display-format")).select_by_value(picture)  # its request is overtaken
-    page, server = [], []
+    times = {"draft": ([], []), "full": ([], [])}
     for i in range(runs):
         wanted = round(10 ** (math.log10(points) + (0.001 if i % 2 else -0.001)))
-        count = renders(driver)
-        set_points(driver, wanted)
-        report = wait_for_render(driver, count, "the drawing of %d points" % wanted)
-        last = driver.execute_script("return window.stipplePreview.timings.at(-1)")
-        page.append(last["ms"])
-        server.append(report["load_ms"] + report["sample_ms"] + report["relax_ms"] + report["draw_ms"] +
-                      report["read_ms"])
-    if relax != 3:
-        set_relax(driver, 3)
-    result = {"points": points, "picture": picture, "relax": relax, "runs": runs, "median_ms": statistics.median(page),
-              "min_ms": min(page), "max_ms": max(page), "server_median_ms": statistics.median(server)}
-    print("latency %s %d points, relax %d: median %.0f ms (min %.0f, max %.0f) from slider change to picture; "
-          "server's job %.0f ms" % (picture, points, relax, result["median_ms"], result["min_ms"], result["max_ms"],
-                                    result["server_median_ms"]))
-    return result
+        for kind, event in (("draft", set_points), ("full", release_points)):
+            count = renders(driver)
+            event(driver, wanted) if kind == "draft" else event(driver)
+            wanted = int(driver.find_element("name", "points-value").get_attribute("value"))  # the slider's step
+            report = wait_for_render(driver, count, "the %s drawing of %d points" % (kind, wanted))
+            last = driver.execute_script("return window.stipplePreview.timings.at(-1)")
+            if bool(last["draft"]) != (kind == "draft") or report["points"] != wanted:
+                fail("wanted the %s drawing of %d points, got %s" % (kind, wanted, json.dumps(last)))
+            times[kind][0].append(last["ms"])
+            times[kind][1].append(server_ms(report))
+    return [summary(points, picture, kind, *times[kind]) for kind in ("draft", "full")]
 
 
 def main():
@@ -231,6 +258,8 @@ def main():
     parser.add_argument("--screenshots", default=os.environ.get("STIPPLE_SCREENSHOTS", ""))
     parser.add_argument("--latency-runs", type=int, default=int(os.environ.get("STIPPLE_LATENCY_RUNS", "15")))
     parser.add_argument("--latency-out", default="", help="write the latency medians here as JSON")
+    parser.add_argument("--svg-200k-runs", type=int, default=0,
+                        help="also time 200 000 points as an SVG picture (slow in the browser)")
     args = parser.parse_args()
     try:
         import selenium  # noqa: F401
@@ -265,6 +294,7 @@ def main():
         if marks(first) != 20000:
             fail("the first drawing has %d marks, not the default 20000" % marks(first))
         check_slider(driver)
+        check_draft(driver)
         check_style(driver)
         check_export(driver, stipple, work, downloads)
         count = renders(driver)
@@ -274,10 +304,12 @@ def main():
         driver.find_element("css selector", "input[name=view][value=drawing]").click()
         check_error_messages(driver, stipple, work, args.screenshots)
         Select(driver.find_element("name", "style")).select_by_value("dots")
-        # 200 000 points as an SVG picture took the browser more than 120 s (docs/preview.md): PNG only.
-        latency = [measure_latency(driver, 20000, picture, args.latency_runs) for picture in ("png", "svg")]
-        latency.append(measure_latency(driver, 200000, "png", max(3, args.latency_runs // 3)))
-        latency.append(measure_latency(driver, 20000, "png", args.latency_runs, relax=0))
+        latency = []
+        for points, picture, runs in ((20000, "png", args.latency_runs), (20000, "svg", args.latency_runs),
+                                      (200000, "png", max(3, args.latency_runs // 3)),
+                                      (200000, "svg", args.svg_200k_runs)):
+            if runs:
+                latency += measure_latency(driver, points, picture, runs)
         if args.latency_out:
             with open(args.latency_out, "w") as f:
                 json.dump(latency, f, indent=1)

@@ -46,10 +46,17 @@ class PreviewServerTest : public ::testing::Test {
     return c;
   }
   httplib::Result render(const std::vector<std::string>& options, const std::string& format = "svg",
-                         const char* path = "/api/render") {
+                         const char* path = "/api/render", bool draft = false) {
     std::vector<std::string> argv{"stipple", image_};
     argv.insert(argv.end(), options.begin(), options.end());
-    return client().Post(path, json{{"argv", argv}, {"format", format}, {"id", ++id_}}.dump(), "application/json");
+    return client().Post(path, json{{"argv", argv}, {"format", format}, {"id", ++id_}, {"draft", draft}}.dump(),
+                         "application/json");
+  }
+  // What `stipple IMAGE OPTIONS -o cli.FORMAT` writes.
+  std::string commandLineDrawing(const std::string& options, const std::string& format = "svg") {
+    const std::string out = dir_ / ("cli." + format);
+    EXPECT_EQ(testing::runStipple(testing::quoted(image_) + " " + options + " -o " + testing::quoted(out)).exitCode, 0);
+    return testing::readFile(out);
   }
   static std::string errorOf(const httplib::Result& r) { return json::parse(r->body).at("error").get<std::string>(); }
   // What `stipple IMAGE OPTIONS` prints on stderr (its one line, without the newline).
@@ -107,6 +114,52 @@ TEST_F(PreviewServerTest, DrawingEqualsWhatTheCommandLineWrites) {
   const json report = json::parse(svg->get_header_value("X-Stipple-Report"));
   EXPECT_EQ(report["points"], 300);
   EXPECT_GE(report["relax_ms"].get<double>(), 0);
+}
+
+// The session keeps the maps, the points and the style while their inputs are unchanged:
+// each change redraws only the stages after it, and every drawing is still the command line's.
+TEST_F(PreviewServerTest, ChangesReuseTheStagesTheyLeaveValidAndStillEqualTheCommandLine) {
+  struct Step {
+    std::vector<std::string> options;
+    bool maps, points, style;  // kept from the drawing before
+  };
+  const std::vector<Step> steps{
+      {{"-n", "300"}, false, false, false},
+      {{"-n", "300", "--style", "squares"}, true, true, false},
+      {{"-n", "300", "--style", "squares", "--width", "40mm"}, true, true, true},
+      {{"-n", "500", "--style", "squares"}, true, false, true},
+      {{"-n", "500", "--style", "squares", "--filter", "gamma=1.5"}, false, false, true},
+      {{"-n", "500", "--style", "squares", "--filter", "gamma=1.5", "--relax", "1"}, true, false, true},
+      {{"-n", "500", "--filter", "gamma=1.5", "--relax", "1"}, true, true, false},
+      {{"-n", "500", "--filter", "gamma=1.5", "--relax", "1", "--invert"}, false, false, true},  // invert is a filter too
+  };
+  for (const Step& step : steps) {
+    std::string words;
+    for (const std::string& w : step.options) words += w + " ";
+    const auto r = render(step.options);
+    ASSERT_EQ(r->status, 200) << r->body;
+    const json kept = json::parse(r->get_header_value("X-Stipple-Report")).at("kept");
+    EXPECT_EQ(kept["maps"], step.maps) << words;
+    EXPECT_EQ(kept["points"], step.points) << words;
+    EXPECT_EQ(kept["style"], step.style) << words;
+    EXPECT_EQ(r->body, commandLineDrawing(words)) << words;
+  }
+}
+
+// A draft (a slider being dragged) is --relax 0 with the table; the export is the full job.
+TEST_F(PreviewServerTest, ADraftIsTheDrawingWithoutRelaxationAndTheExportIsFull) {
+  const auto draft = render({"-n", "400"}, "svg", "/api/render", true);
+  ASSERT_EQ(draft->status, 200) << draft->body;
+  const json report = json::parse(draft->get_header_value("X-Stipple-Report"));
+  EXPECT_EQ(report["draft"], true);
+  EXPECT_EQ(report["relax_iterations"], 0);
+  EXPECT_EQ(draft->body, commandLineDrawing("-n 400 --relax 0"));
+  const std::string full = commandLineDrawing("-n 400");
+  EXPECT_NE(draft->body, full);
+  EXPECT_EQ(render({"-n", "400"}, "svg", "/api/export", true)->body, full);
+  const auto settled = render({"-n", "400"});
+  EXPECT_EQ(json::parse(settled->get_header_value("X-Stipple-Report"))["draft"], false);
+  EXPECT_EQ(settled->body, full);
 }
 
 TEST_F(PreviewServerTest, ImportanceViewIsAPngAndExportIsADownload) {

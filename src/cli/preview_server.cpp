@@ -29,11 +29,13 @@ void answer(httplib::Response& res, const PreviewResult& r) {
   res.set_content(r.body, r.contentType.c_str());
 }
 
-// The body of /api/render and /api/export: {"argv": ["stipple", IMAGE, ...], "format": "svg", "id": 7}.
+// The body of /api/render and /api/export: {"argv": ["stipple", IMAGE, ...], "format": "svg", "id": 7,
+// "draft": false}; an export ignores id and draft.
 struct DrawingRequest {
   std::vector<std::string> argv;
   std::string format;
   uint64_t id = 0;
+  bool draft = false;  // a slider being dragged: relax 0
 };
 
 DrawingRequest parseDrawingRequest(const std::string& body) {
@@ -50,6 +52,10 @@ DrawingRequest parseDrawingRequest(const std::string& body) {
   if (j.contains("id")) {
     if (!j["id"].is_number_unsigned()) throw UserError("id must be a whole number");
     request.id = j["id"].get<uint64_t>();
+  }
+  if (j.contains("draft")) {
+    if (!j["draft"].is_boolean()) throw UserError("draft must be true or false");
+    request.draft = j["draft"].get<bool>();
   }
   return request;
 }
@@ -98,7 +104,7 @@ void PreviewServer::addRoutes() {
       } catch (const UserError& e) {
         return answerError(res, 400, e.what());
       }
-      if (!download) return answer(res, session_.render(request.argv, request.format, request.id));
+      if (!download) return answer(res, session_.render(request.argv, request.format, request.id, request.draft));
       const PreviewResult r = session_.exportFile(request.argv, request.format);
       const std::string stem = std::filesystem::path(session_.imageName()).stem().string();
       if (r.status == 200)

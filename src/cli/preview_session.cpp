@@ -100,8 +100,10 @@ void checkPreviewArguments(const StippleArguments& parsed, const std::string& im
   if (parsed.batchOptions) throw UserError("-r, --shard and --skip-existing are for batch runs, not the preview");
 }
 
-std::string reportJson(const StippleReport& r, double readSeconds) {
+std::string reportJson(const StippleReport& r, double readSeconds, bool draft, const PreviewReuse& reuse) {
   return nlohmann::json{{"points", r.points},
+                        {"draft", draft},
+                        {"kept", {{"maps", reuse.maps}, {"points", reuse.points}, {"style", reuse.style}}},
                         {"load_ms", r.loadSeconds * 1e3},
                         {"sample_ms", (r.sampleSeconds - r.relaxSeconds) * 1e3},
                         {"relax_ms", r.relaxSeconds * 1e3},
@@ -143,7 +145,7 @@ std::string PreviewSession::userMessage(const std::exception& error, const std::
 }
 
 PreviewResult PreviewSession::render(const std::vector<std::string>& argv, const std::string& format,
-                                     uint64_t requestId) {
+                                     uint64_t requestId, bool draft) {
   const auto superseded = [&] { return failure(409, "superseded by a newer request"); };
   {
     std::lock_guard guard(latestLock_);
@@ -155,16 +157,18 @@ PreviewResult PreviewSession::render(const std::vector<std::string>& argv, const
     std::lock_guard latest(latestLock_);
     if (requestId < latestRequest_) return superseded();  // a newer one came while this waited
   }
-  return run(argv, format);
+  return run(argv, format, draft ? Mode::Draft : Mode::Full);
 }
 
 PreviewResult PreviewSession::exportFile(const std::vector<std::string>& argv, const std::string& format) {
   if (format == "importance") return failure(400, "stipple: the importance map is saved with --save-importance");
   std::lock_guard guard(lock_);
-  return run(argv, format);
+  return run(argv, format, Mode::Export);
 }
 
-PreviewResult PreviewSession::run(const std::vector<std::string>& argv, const std::string& format) {
+// An export runs the command line's own runStippleJob; a shown picture the same stages
+// through the pipeline's cache (its output is the same, PreviewServerTest checks it).
+PreviewResult PreviewSession::run(const std::vector<std::string>& argv, const std::string& format, Mode mode) {
   const std::vector<std::string> arguments(argv.begin() + (argv.empty() ? 0 : 1), argv.end());
   try {
     if (argv.empty() || argv[0] != "stipple") throw UserError("the command must start with 'stipple'");
@@ -176,17 +180,20 @@ PreviewResult PreviewSession::run(const std::vector<std::string>& argv, const st
     parseStippleArguments(arguments, parsed);
     checkPreviewArguments(parsed, image_.name);
     parsed.job.samplerThreads = parsed.threads ? parsed.threads : defaultThreadCount();
-    const fs::path drawing = folder_ / (importance ? "drawing.svg" : "drawing." + format);
-    if (importance) parsed.job.saveImportancePath = (folder_ / "importance.png").string();
-    const StippleReport report = runStippleJob(image_.path.string(), drawing.string(), parsed.job);
+    if (mode == Mode::Draft) parsed.job.relaxIterations = 0;
+    const fs::path answer = folder_ / (importance ? "importance.png" : "drawing." + format);
+    const std::string input = image_.path.string();
+    PreviewReuse reuse;
+    const StippleReport report = mode == Mode::Export ? runStippleJob(input, answer.string(), parsed.job)
+                                 : importance         ? pipeline_.saveFirstMap(input, answer.string(), parsed.job, &reuse)
+                                                      : pipeline_.draw(input, answer.string(), parsed.job, &reuse);
     const auto start = std::chrono::steady_clock::now();
-    const std::vector<std::string> written = jobOutputs(drawing.string(), parsed.job);
     PreviewResult result;
-    result.body = readSmallFile(written[importance ? 1 : 0], "the drawing", kMaxAnswerBytes);
-    for (const std::string& file : written) fs::remove(file);
+    result.body = readSmallFile(answer.string(), "the drawing", kMaxAnswerBytes);
+    fs::remove(answer);
     result.contentType = contentType(importance ? "png" : format);
-    result.reportJson =
-        reportJson(report, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    const double readSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    result.reportJson = reportJson(report, readSeconds, mode == Mode::Draft, reuse);
     return result;
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return failure(400, "stipple: --help and --version are not drawing settings");
@@ -211,6 +218,7 @@ PreviewResult PreviewSession::upload(const std::string& fileName, const std::str
     if (image_.path.parent_path().parent_path() == folder_) fs::remove_all(image_.path.parent_path());
     image_ = image;
     inputPng_ = std::move(png);
+    pipeline_.forget();
   } catch (const std::exception& e) {
     std::error_code ignored;
     fs::remove_all(dir, ignored);

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "cli/preview_pipeline.hpp"
+
 namespace stipple {
 
 struct PreviewResult {
@@ -38,7 +40,11 @@ class PreviewSession {
   // The drawing (format svg, png, pdf, csv) or the importance map (format "importance",
   // a PNG) of `argv` ("stipple" IMAGE OPTIONS...). A request whose id is lower than one
   // already received is dropped (409) before it starts: only the latest counts.
-  PreviewResult render(const std::vector<std::string>& argv, const std::string& format, uint64_t requestId);
+  // A draft (while a slider is dragged) is the same drawing without the relaxation
+  // iterations (--relax 0, the table kept); its report says "draft": true.
+  // Drawn through PreviewPipeline, which keeps what the change left valid.
+  PreviewResult render(const std::vector<std::string>& argv, const std::string& format, uint64_t requestId,
+                       bool draft = false);
   // The same for a download (the export buttons): never dropped.
   PreviewResult exportFile(const std::vector<std::string>& argv, const std::string& format);
   // Makes the upload the image drawn, once it reads as an image; else the message.
@@ -48,13 +54,15 @@ class PreviewSession {
   std::string imageName();
 
  private:
-  PreviewResult run(const std::vector<std::string>& argv, const std::string& format);
+  enum class Mode { Export, Full, Draft };
+  PreviewResult run(const std::vector<std::string>& argv, const std::string& format, Mode mode);
   std::string userMessage(const std::exception& error, const std::vector<std::string>& arguments) const;
   void loadInputPicture(const PreviewImage& image);
 
   std::filesystem::path folder_;
   std::mutex lock_;  // one job at a time: they share the folder and the pixel limit
   PreviewImage image_;
+  PreviewPipeline pipeline_;
   std::string inputPng_;
   uint64_t latestRequest_ = 0;
   std::mutex latestLock_;
