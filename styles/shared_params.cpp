@@ -16,6 +16,8 @@ std::vector<ParamSpec> withSharedParams(std::vector<ParamSpec> own, double modul
       numberParam("max", "radius (map px) of the equal-area circle at importance 1; 0: use the tone rule", 0, 0, 1000),
       numberParam("overlap", "1: enlarge marks where the tone needs them to overlap (dark areas); 0: plain area rule",
                   1, 0, 1),
+      numberParam("border", "1: grow marks the page border cuts, so that the border rows keep their tone; 0: plain area rule",
+                  1, 0, 1),
       numberParam("calibrate",
                   "rounds of tone calibration: render, compare with the image through an eye filter, resize marks",
                   calibrateDefault, 0, 5),
@@ -79,6 +81,36 @@ double overlapFactor(double t, bool relaxed) {
   return kCoverageX[n - 1] / t;
 }
 
+// Share of a disc of radius `s` about `p` inside the frame [0, w] x [0, h]:
+// one minus the circular segments beyond each side (at a corner, where two
+// segments overlap, a little less than the truth).
+double insideFraction(Vec2 p, double s, int w, int h) {
+  const auto beyond = [s](double d) {  // segment of the disc beyond a side at distance d from the centre
+    if (d >= s) return 0.0;
+    d = std::max(d, -s);
+    return s * s * std::acos(d / s) - d * std::sqrt(s * s - d * d);
+  };
+  const double cut = beyond(p.x) + beyond(p.y) + beyond(w - p.x) + beyond(h - p.y);
+  return std::max(1 - cut / (kPi * s * s), 0.25);  // a quarter: the disc on a corner
+}
+
+// Area factor of a mark whose disc the frame's border cuts, for a fraction f
+// inside: 1 / f for its own ink cut off, and 1 / f again because only that
+// share of the neighbours whose ink would overlap its part of the page exist
+// (none lie beyond the border). Without it the last rows drew 0.12-0.21 light
+// with the table alone (docs/relaxation.md). f is taken for the grown disc: a
+// few fixed-point steps; at most 4 (twice the radius).
+double borderFactor(Vec2 p, double area, int w, int h) {
+  const double r = std::sqrt(area / kPi);
+  if (r <= 0 || (p.x >= r && p.y >= r && w - p.x >= r && h - p.y >= r)) return 1;
+  double factor = 1;
+  for (int step = 0; step < 12; ++step) {
+    const double f = insideFraction(p, r * std::sqrt(factor), w, h);
+    factor = std::min(1 / (f * f), 4.0);
+  }
+  return factor;
+}
+
 std::vector<double> inkDarknessAtPoints(const Layer& layer) {
   std::vector<double> t;
   t.reserve(layer.points.size());
@@ -104,6 +136,9 @@ std::vector<double> markAreas(const StyleInput& input, const StyleOptions& optio
   for (size_t i = 0; i < t.size(); ++i)
     areas[i] = base * densityFactor(input.layer.points[i].importance) * ((1 - m) + (meanT > 0 ? m * t[i] / meanT : m)) *
                (overlap ? overlapFactor(t[i], input.layer.relaxed) : 1);
+  if (options.number("border") > 0)
+    for (size_t i = 0; i < t.size(); ++i)
+      areas[i] *= borderFactor(input.layer.points[i].position, areas[i], input.width, input.height);
   return areas;
 }
 

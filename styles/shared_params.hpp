@@ -29,6 +29,9 @@ std::vector<ParamSpec> joined(std::vector<ParamSpec> a, const std::vector<ParamS
 // area is divided by I, so the ink is black there and the tone elsewhere is
 // unchanged. `modulate` m in [0, 1] scales areas by importance keeping their
 // sum; `min`/`max` instead give radii of the equal-area circle at I = 0 and I = 1.
+// A tone-rule mark whose equal-area disc the frame's border cuts grows (area
+// up to 4x) so that the border rows keep their tone (`border`, default 1;
+// see borderFactor).
 std::vector<double> markAreas(const StyleInput& input, const StyleOptions& options);
 
 // The darkness the ink reproduces for an importance: I clipped to [0, 1].

@@ -65,7 +65,7 @@ TEST(Styles, WithoutOverlapCompensationEveryShapeCarriesTheSameInk) {
   const Drawing drawing = fixtures::drawingOf(map, 2000);
   const double ink = cv::sum(cv::min(map.values, 1.0f))[0];  // ∫ min(I, 1) dA
   for (const StyleInfo& info : styleCatalogue())
-    EXPECT_NEAR(totalArea(marksOf(info.name, drawing.layers[0], 200, 150, {"overlap=0"})), ink, 0.02 * ink)
+    EXPECT_NEAR(totalArea(marksOf(info.name, drawing.layers[0], 200, 150, {"overlap=0", "border=0"})), ink, 0.02 * ink)
         << info.name;
 }
 
@@ -77,8 +77,8 @@ TEST(Styles, ImportanceAboveOneIsFullDarknessForTheInk) {
   map.values = cv::Mat(map.values * 2.0);  // 0.2 .. 1.9: half the map above 1
   const Drawing drawing = fixtures::drawingOf(map, 3000);
   const double ink = cv::sum(cv::min(map.values, 1.0f))[0];
-  EXPECT_NEAR(totalArea(marksOf("dots", drawing.layers[0], 200, 150, {"overlap=0"})), ink, 0.02 * ink);
-  const MarkLayer marks = marksOf("dots", drawing.layers[0], 200, 150, {"overlap=0"});
+  EXPECT_NEAR(totalArea(marksOf("dots", drawing.layers[0], 200, 150, {"overlap=0", "border=0"})), ink, 0.02 * ink);
+  const MarkLayer marks = marksOf("dots", drawing.layers[0], 200, 150, {"overlap=0", "border=0"});
   const double areaPerUnit = cv::sum(map.values)[0] / 3000;  // ∫I / N: the area at I <= 1
   for (size_t i = 0; i < marks.marks.size(); ++i) {
     const double importance = drawing.layers[0].points[i].importance;

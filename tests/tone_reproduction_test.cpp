@@ -32,11 +32,15 @@ constexpr double kRawTolerance = 0.035;      // measured worst: 0.030
 constexpr double kRelaxedTolerance = 0.015;  // measured worst: 0.007
 
 // The last 3 rows of a flat patch against the patch, as the main command draws
-// it (EveryBorderCarriesItsShareOfInk; measured worst with the default of 3
-// relaxation iterations: the left, 0.064 light at 8000 points; 0.091 before
-// the tiling was turned off the image axes). With the table alone (--relax 0)
-// the edges are 0.12-0.21 light (0.08-0.35 before), not met (issue 10).
+// it (EveryBorderCarriesItsShareOfInk). Marks the border cuts grow by the
+// tone rule's border factor (styles/shared_params.cpp). Measured worst, dots:
+// with the default of 3 relaxation iterations 0.049 dark (20000 points, the
+// left; 0.064 light at 8000 before the factor); with the table alone
+// (--relax 0) 0.098 light (8000, the bottom; 0.19-0.21 light before).
+// Table alone, squares 0.118 light and ellipses 0.093 (0.19-0.22 and
+// 0.09-0.17 before); with relaxation both within 0.03.
 constexpr double kBorderTolerance = 0.07;
+constexpr double kTableOnlyBorderTolerance = 0.12;
 
 class ToneReproduction : public ::testing::TestWithParam<std::tuple<size_t, bool>> {};
 
@@ -202,36 +206,41 @@ std::array<double, 4> edgeDarkness(const cv::Mat& darkness, int k) {
   return d;
 }
 
-// Dots near every border carry their share (issue 10): the table moved border
+// Marks near every border carry their share (issue 10): the table moved border
 // points out of the image and a spare from anywhere took the place; they now
-// stay where sampled. A flat sRGB 120
-// patch, 500 x 500, drawn as the main command draws it with -n and with -m
-// (the magnitude -n found), with and without the fast Lloyd stage; the last 3
-// rows or columns at each edge, read in linear light, against the patch.
+// stay where sampled, and a mark whose disc the border cuts grows (its own ink
+// cut off, and its neighbours beyond the border that do not exist). A flat
+// sRGB 120 patch, 500 x 500, drawn as the main command draws it with -n and
+// with -m (the magnitude -n found), with and without the fast Lloyd stage, in
+// dots, squares and ellipses; the last 3 rows or columns at each edge, read in
+// linear light, against the patch. (Strokes, whose reach is their length, and
+// glyphs, whose outline is not centred, are not met: docs/relaxation.md.)
 TEST(ToneReproduction, EveryBorderCarriesItsShareOfInk) {
   testing::TempDir dir;
   constexpr int kSize = 500;
   testing::writeImage(dir / "grey.png", kSize, kSize, 1, std::vector<float>(kSize * kSize, 120 / 255.0f));
   const double target = 1 - srgbToLinear(120 / 255.0f);
   const char* edges[] = {"top", "bottom", "left", "right"};
-  for (size_t count : {8000u, 20000u})
-    for (int relax : {0, kDefaultRelaxIterations}) {
-      StippleJob job;
-      job.points = count;
-      job.relaxIterations = relax;
-      const StippleReport byCount = runStippleJob(dir / "grey.png", dir / "n.png", job);
-      job.points.reset();
-      job.magnitude = byCount.magnitude;
-      runStippleJob(dir / "grey.png", dir / "m.png", job);
-      for (const char* file : {"n.png", "m.png"}) {
-        const std::array<double, 4> d = edgeDarkness(fixtures::readDarkness(dir / file), 3);
-        std::printf("%s %zu points relax %d: edges %.3f %.3f %.3f %.3f (patch %.3f)\n", file[0] == 'n' ? "-n" : "-m",
-                    count, relax, d[0], d[1], d[2], d[3], target);
-        if (relax == 0) continue;  // the table alone: printed, not met (see kBorderTolerance)
-        for (size_t e = 0; e < 4; ++e)
-          EXPECT_NEAR(d[e], target, kBorderTolerance) << edges[e] << " edge, " << file << ", " << count << " points";
+  for (const char* style : {"dots", "squares", "ellipses"})
+    for (size_t count : {8000u, 20000u})
+      for (int relax : {0, kDefaultRelaxIterations}) {
+        StippleJob job;
+        job.output.style = style;
+        job.points = count;
+        job.relaxIterations = relax;
+        const StippleReport byCount = runStippleJob(dir / "grey.png", dir / "n.png", job);
+        job.points.reset();
+        job.magnitude = byCount.magnitude;
+        runStippleJob(dir / "grey.png", dir / "m.png", job);
+        for (const char* file : {"n.png", "m.png"}) {
+          const std::array<double, 4> d = edgeDarkness(fixtures::readDarkness(dir / file), 3);
+          std::printf("%-8s %s %zu points relax %d: edges %.3f %.3f %.3f %.3f (patch %.3f)\n", style,
+                      file[0] == 'n' ? "-n" : "-m", count, relax, d[0], d[1], d[2], d[3], target);
+          for (size_t e = 0; e < 4; ++e)
+            EXPECT_NEAR(d[e], target, relax == 0 ? kTableOnlyBorderTolerance : kBorderTolerance)
+                << style << ", " << edges[e] << " edge, " << file << ", " << count << " points, relax " << relax;
+        }
       }
-    }
 }
 
 }  // namespace
