@@ -48,7 +48,7 @@ void BM_RelaxIteration(benchmark::State& state) {
     state.ResumeTiming();
     benchmark::DoNotOptimize(lloyd.step(points, 1.0, threads).energy);
   }
-  state.counters["block"] = lloyd.blockSize();
+  state.counters["bucket"] = lloyd.bucketSize();
   state.counters["pixels"] = static_cast<double>(map.width()) * map.height();
   state.counters["points_per_s"] = benchmark::Counter(static_cast<double>(count), benchmark::Counter::kIsIterationInvariantRate);
 }

@@ -14,10 +14,6 @@ namespace {
 // Bucket side in mean point spacings: about one point per bucket keeps the
 // candidate search short.
 constexpr double kBucketSpacings = 1.0;
-// Quadtree roots about two spacings wide (a power of two, 4 to 64 pixels):
-// wider roots have more candidates to sort out, narrower ones fewer whole blocks.
-constexpr double kRootSpacings = 2.0;
-constexpr int kMinRootLevel = 2, kMaxRootLevel = 6;
 
 // Runs fn(band, slot) for every band, on up to `threads` threads; slot < threads
 // names the calling thread's scratch. Which thread runs a band never matters.
@@ -37,62 +33,21 @@ void forEachBand(int bands, unsigned threads, Fn&& fn) {
 double squared(double v) { return v * v; }
 
 using Moments = PixelLloyd::Moments;
-using Candidate = PixelLloyd::Candidate;
 
-// `m` (relative to a corner c) relative to the corner c − offset.
-Moments shifted(const Moments& m, double ox, double oy) {
-  return {m.mass, m.x + ox * m.mass, m.y + oy * m.mass,
-          m.xx + 2 * (ox * m.x + oy * m.y) + (ox * ox + oy * oy) * m.mass, m.area};
-}
-
-void add(Moments& into, const Moments& m) {
-  into.mass += m.mass;
-  into.x += m.x;
-  into.y += m.y;
-  into.xx += m.xx;
-  into.area += m.area;
-}
-
-// One pixel relative to its own corner: its centre at (0.5, 0.5).
-Moments pixelMoments(double w) { return {w, 0.5 * w, 0.5 * w, 0.5 * w, w > 0 ? 1.0 : 0.0}; }
-
-// A convex polygon in storage with room for every corner it can get: a
-// pixel's part is the unit square clipped by at most k − 1 bisectors, so at
-// most 4 + k − 1 corners.
-struct SmallPolygon {
-  Vec2* v;
-  size_t n = 0;
-};
+// Points per band of work: a fixed division of the sorted points, so the
+// energy is summed in the same order for any thread count.
+constexpr size_t kChunkPoints = 1024;
 
 // Keeps the part of the convex polygon `in` where a · u ≤ c.
-void clipBelow(const SmallPolygon& in, SmallPolygon& out, Vec2 a, double c) {
-  out.n = 0;
-  const size_t n = in.n;
+void clipBelow(const std::vector<Vec2>& in, std::vector<Vec2>& out, Vec2 a, double c) {
+  out.clear();
+  const size_t n = in.size();
   for (size_t i = 0; i < n; ++i) {
-    const Vec2 p = in.v[i], q = in.v[i + 1 == n ? 0 : i + 1];
+    const Vec2 p = in[i], q = in[i + 1 == n ? 0 : i + 1];
     const double fp = dot(a, p) - c, fq = dot(a, q) - c;
-    if (fp <= 0) out.v[out.n++] = p;
-    if ((fp <= 0) != (fq <= 0)) out.v[out.n++] = p + (fp / (fp - fq)) * (q - p);
+    if (fp <= 0) out.push_back(p);
+    if ((fp <= 0) != (fq <= 0)) out.push_back(p + (fp / (fp - fq)) * (q - p));
   }
-}
-
-// Area, ∫u, ∫|u|² of a counter-clockwise polygon (Green's theorem).
-Moments polygonMoments(const SmallPolygon& polygon) {
-  Moments m;
-  const size_t n = polygon.n;
-  for (size_t i = 0; i < n; ++i) {
-    const Vec2 a = polygon.v[i], b = polygon.v[i + 1 == n ? 0 : i + 1];
-    const double c = cross(a, b);
-    m.area += c;
-    m.x += (a.x + b.x) * c;
-    m.y += (a.y + b.y) * c;
-    m.xx += (a.x * a.x + a.x * b.x + b.x * b.x + a.y * a.y + a.y * b.y + b.y * b.y) * c;
-  }
-  m.area /= 2;
-  m.x /= 6;
-  m.y /= 6;
-  m.xx /= 12;
-  return m;
 }
 
 }  // namespace
@@ -108,46 +63,26 @@ PixelLloyd::PixelLloyd(ImportanceView density, size_t pointCount) : density_(den
                        std::max(density.width, density.height));
   gridWidth_ = (density.width + bucket_ - 1) / bucket_;
   gridHeight_ = (density.height + bucket_ - 1) / bucket_;
-  rootLevel_ = std::clamp(static_cast<int>(std::ceil(std::log2(kRootSpacings * spacing))), kMinRootLevel,
-                          kMaxRootLevel);
-  buildBlocks();
+  buildRowSums();
 }
 
-// Moments of the aligned blocks of 4, 8, .. 2^rootLevel_ pixels, each from its
-// four children (pixels outside the map weigh nothing).
-void PixelLloyd::buildBlocks() {
-  blocks_.assign(static_cast<size_t>(rootLevel_ - 1), {});
-  blocksWide_.assign(static_cast<size_t>(rootLevel_ - 1), 0);
-  for (int level = 2; level <= rootLevel_; ++level) {
-    const int size = 1 << level, half = size / 2;
-    const int wide = (density_.width + size - 1) / size, high = (density_.height + size - 1) / size;
-    std::vector<Moments>& blocks = blocks_[static_cast<size_t>(level - 2)];
-    blocks.assign(static_cast<size_t>(wide) * high, {});
-    blocksWide_[static_cast<size_t>(level - 2)] = wide;
-    for (int by = 0; by < high; ++by)
-      for (int bx = 0; bx < wide; ++bx) {
-        Moments& m = blocks[static_cast<size_t>(by) * wide + bx];
-        for (int dy = 0; dy < 2; ++dy)
-          for (int dx = 0; dx < 2; ++dx) {
-            const int x0 = bx * size + dx * half, y0 = by * size + dy * half;
-            if (x0 < density_.width && y0 < density_.height)
-              add(m, shifted(blockMoments(level - 1, x0, y0), dx * half, dy * half));
-          }
-      }
+// The density w is constant on each pixel, so along a row ∫w, ∫w x, ∫w x²
+// from the row's start are piecewise polynomials known from their values at
+// the pixels' left sides.
+void PixelLloyd::buildRowSums() {
+  rowSums_.resize(static_cast<size_t>(density_.width) * density_.height);
+  for (int y = 0; y < density_.height; ++y) {
+    RowSums sums;
+    RowSums* row = &rowSums_[static_cast<size_t>(y) * density_.width];
+    for (int x = 0; x < density_.width; ++x) {
+      row[x] = sums;
+      const double w = density_.at(x, y);
+      sums.w += w;
+      sums.wx += w * (x + 0.5);
+      sums.wxx += w * (3.0 * x * x + 3.0 * x + 1) / 3;
+      sums.area += w > 0;
+    }
   }
-}
-
-PixelLloyd::Moments PixelLloyd::blockMoments(int level, int x0, int y0) const {
-  if (level >= 2) {
-    const size_t l = static_cast<size_t>(level - 2);
-    return blocks_[l][static_cast<size_t>(y0 >> level) * blocksWide_[l] + (x0 >> level)];
-  }
-  if (level == 0) return pixelMoments(density_.at(x0, y0));
-  Moments m;
-  for (int dy = 0; dy < 2 && y0 + dy < density_.height; ++dy)
-    for (int dx = 0; dx < 2 && x0 + dx < density_.width; ++dx)
-      add(m, shifted(pixelMoments(density_.at(x0 + dx, y0 + dy)), dx, dy));
-  return m;
 }
 
 void PixelLloyd::buildBuckets(const std::vector<Vec2>& points) {
@@ -174,187 +109,135 @@ void PixelLloyd::buildBuckets(const std::vector<Vec2>& points) {
   }
 }
 
-// Every point that can be the nearest to some place in `r`: the point q
-// nearest r's centre is at most U away from every place in r (U: its distance
-// to r's farthest corner), so only points within U of r can win. In bucket
-// order.
-void PixelLloyd::candidatesOf(Rect r, std::vector<Candidate>& out) const {
-  out.clear();
-  if (sorted_.empty()) return;
-  const Vec2 centre{(r.x0 + r.x1) / 2, (r.y0 + r.y1) / 2};
-  const int cx = std::min(static_cast<int>(centre.x) / bucket_, gridWidth_ - 1);
-  const int cy = std::min(static_cast<int>(centre.y) / bucket_, gridHeight_ - 1);
-  auto pointsIn = [&](int bx, int by, auto&& visit) {
-    if (bx < 0 || by < 0 || bx >= gridWidth_ || by >= gridHeight_) return;
-    const size_t b = static_cast<size_t>(by) * gridWidth_ + bx;
-    for (uint32_t k = bucketStart_[b]; k < bucketStart_[b + 1]; ++k) visit(k);
+// The Voronoi cell of sorted point k inside the map, in coordinates relative
+// to the point (into scratch.polygon, counter-clockwise as the map's corners
+// (0,0), (W,0), (W,H), (0,H)): the map clipped by the bisectors with the
+// points of the rings of buckets around it, until no farther ring can hold a
+// point nearer than twice the cell's farthest corner. False if the cell is
+// empty (a repeated point loses to the first in bucket order).
+bool PixelLloyd::cellOf(size_t k, Scratch& scratch) const {
+  const Vec2 p = sorted_[k];
+  std::vector<Vec2>& cell = scratch.polygon;
+  cell.assign({{-p.x, -p.y}, {density_.width - p.x, -p.y}, {density_.width - p.x, density_.height - p.y},
+               {-p.x, density_.height - p.y}});
+  auto reach = [&] {  // (2 × the farthest corner)²
+    double r = 0;
+    for (const Vec2& v : cell) r = std::max(r, dot(v, v));
+    return 4 * r;
   };
-  // Nearest to the centre: rings of buckets until no farther ring can hold a nearer point.
-  double best = std::numeric_limits<double>::infinity();
-  Vec2 nearest{};
+  double limit = reach();
+  const int cx = std::min(static_cast<int>(p.x) / bucket_, gridWidth_ - 1);
+  const int cy = std::min(static_cast<int>(p.y) / bucket_, gridHeight_ - 1);
   const int maxRing = std::max(gridWidth_, gridHeight_);
+  const double inf = std::numeric_limits<double>::infinity();
   for (int ring = 0; ring <= maxRing; ++ring) {
-    for (int by = cy - ring; by <= cy + ring; ++by)
-      for (int bx = cx - ring; bx <= cx + ring; bx += (by == cy - ring || by == cy + ring) ? 1 : 2 * ring)
-        pointsIn(bx, by, [&](uint32_t k) {
-          const double d = squared(sorted_[k].x - centre.x) + squared(sorted_[k].y - centre.y);
-          if (d < best) best = d, nearest = sorted_[k];
-        });
-    const double outside = std::min({centre.x - (cx - ring) * bucket_, (cx + ring + 1) * bucket_ - centre.x,
-                                     centre.y - (cy - ring) * bucket_, (cy + ring + 1) * bucket_ - centre.y});
-    if (best <= squared(outside)) break;
-  }
-  double reach = 0;  // U²
-  for (double cornerX : {r.x0, r.x1})
-    for (double cornerY : {r.y0, r.y1}) reach = std::max(reach, squared(nearest.x - cornerX) + squared(nearest.y - cornerY));
-  const double u = std::sqrt(reach);
-  const int bx0 = std::max(0, static_cast<int>(std::floor((r.x0 - u) / bucket_)));
-  const int bx1 = std::min(gridWidth_ - 1, static_cast<int>(std::floor((r.x1 + u) / bucket_)));
-  const int by0 = std::max(0, static_cast<int>(std::floor((r.y0 - u) / bucket_)));
-  const int by1 = std::min(gridHeight_ - 1, static_cast<int>(std::floor((r.y1 + u) / bucket_)));
-  for (int by = by0; by <= by1; ++by)
-    for (int bx = bx0; bx <= bx1; ++bx)
-      pointsIn(bx, by, [&](uint32_t k) {
-        const Vec2 p = sorted_[k];
-        const double dx = std::max({r.x0 - p.x, 0.0, p.x - r.x1}), dy = std::max({r.y0 - p.y, 0.0, p.y - r.y1});
-        if (dx * dx + dy * dy <= reach) out.push_back({p.x, p.y, k});
-      });
-}
-
-// The block of 2^level pixels at (x0, y0), given every point that can be
-// nearest somewhere in it: the winner at its centre takes it whole unless
-// another candidate beats the winner at one of its corners (|x − w|² − |x − j|²
-// is linear in x, so that is where it peaks; cells are convex, so a candidate
-// that beats nobody there has no part of the block). Otherwise its quarters, in
-// a fixed order, with only those candidates; a pixel is cut exactly.
-void PixelLloyd::visit(int level, int x0, int y0, const std::vector<Candidate>& candidates, Scratch& scratch) const {
-  if (x0 >= density_.width || y0 >= density_.height || candidates.empty()) return;
-  const Moments block = blockMoments(level, x0, y0);
-  if (!(block.mass > 0)) return;
-  const int size = 1 << level;
-  const double hx = (std::min(x0 + size, density_.width) - x0) / 2.0;
-  const double hy = (std::min(y0 + size, density_.height) - y0) / 2.0;
-  const double cx = x0 + hx, cy = y0 + hy;
-  const Candidate* winner = &candidates.front();
-  double best = std::numeric_limits<double>::infinity();
-  for (const Candidate& c : candidates) {
-    const double d = squared(c.x - cx) + squared(c.y - cy);
-    if (d < best) best = d, winner = &c;  // the first in order on a tie
-  }
-  std::vector<Candidate>& near = scratch.near[static_cast<size_t>(level)];
-  near.clear();
-  for (const Candidate& c : candidates) {
-    if (&c == winner) {
-      near.push_back(c);
-      continue;
-    }
-    if (c.x == winner->x && c.y == winner->y) continue;  // a repeat loses every tie
-    const double d = squared(c.x - cx) + squared(c.y - cy);
-    if (best - d + 2 * (hx * std::abs(c.x - winner->x) + hy * std::abs(c.y - winner->y)) >= 0) near.push_back(c);
-  }
-  if (near.size() == 1) {
-    const double px = winner->x - x0, py = winner->y - y0;
-    Moments& m = scratch.dense[winner->sorted];
-    if (m.area == 0 && m.mass == 0) scratch.touched.push_back(winner->sorted);
-    m.mass += block.mass;
-    m.x += block.x + x0 * block.mass;
-    m.y += block.y + y0 * block.mass;
-    m.area += block.area;
-    // Σ w |c − p|² over the pixel centres c, and w/6 for the spread inside each pixel.
-    scratch.energy += block.xx - 2 * (px * block.x + py * block.y) + (px * px + py * py + 1.0 / 6) * block.mass;
-    return;
-  }
-  if (level == 0) {
-    splitPixel(x0, y0, block.mass, near.data(), near.size(), scratch);
-    return;
-  }
-  const int half = size / 2;
-  for (int dy = 0; dy < 2; ++dy)
-    for (int dx = 0; dx < 2; ++dx) visit(level - 1, x0 + dx * half, y0 + dy * half, near, scratch);
-}
-
-// Pixel (x, y) of importance w shared among the candidates near[0 .. count):
-// each one's part is the unit square clipped by its bisectors with the others
-// (in the pixel's own coordinates), the last one's is what the others leave.
-void PixelLloyd::splitPixel(int x, int y, double w, const Candidate* near, size_t count, Scratch& scratch) const {
-  Moments left{1, 0.5, 0.5, 2.0 / 3, 1};  // the unit square's area, ∫u, ∫|u|²
-  auto give = [&](const Candidate& c, const Moments& part) {
-    const double px = c.x - x, py = c.y - y;
-    Moments& m = scratch.dense[c.sorted];
-    if (m.area == 0 && m.mass == 0) scratch.touched.push_back(c.sorted);
-    m.mass += w * part.area;
-    m.x += w * (part.x + x * part.area);
-    m.y += w * (part.y + y * part.area);
-    m.area += part.area;
-    scratch.energy += w * (part.xx - 2 * (px * part.x + py * part.y) + (px * px + py * py) * part.area);
-  };
-  if (scratch.polygon.size() < count + 4) scratch.polygon.resize(count + 4), scratch.clipped.resize(count + 4);
-  SmallPolygon polygon{scratch.polygon.data()}, clipped{scratch.clipped.data()};
-  for (size_t i = 0; i + 1 < count; ++i) {
-    const Vec2 p{near[i].x - x, near[i].y - y};
-    polygon.n = 4;
-    polygon.v[0] = {0, 0}, polygon.v[1] = {1, 0}, polygon.v[2] = {1, 1}, polygon.v[3] = {0, 1};
-    for (size_t j = 0; j < count && polygon.n > 0; ++j) {
-      if (j == i) continue;
-      const Vec2 q{near[j].x - x, near[j].y - y};
-      if (q.x == p.x && q.y == p.y) {  // a repeat: the first in bucket order takes it all
-        if (near[j].sorted < near[i].sorted) polygon.n = 0;
-        continue;
+    const int y0 = std::max(cy - ring, 0), y1 = std::min(cy + ring, gridHeight_ - 1);
+    for (int by = y0; by <= y1; ++by) {
+      const bool edgeRow = by == cy - ring || by == cy + ring;
+      for (int bx = cx - ring; bx <= cx + ring; bx += edgeRow ? 1 : 2 * ring) {
+        if (bx >= 0 && bx < gridWidth_) {
+          const size_t b = static_cast<size_t>(by) * gridWidth_ + bx;
+          for (uint32_t j = bucketStart_[b]; j < bucketStart_[b + 1]; ++j) {
+            if (j == k) continue;
+            const Vec2 a = sorted_[j] - p;
+            const double d = dot(a, a);
+            if (d == 0) {
+              if (j < k) return false;
+              continue;
+            }
+            if (d >= limit) continue;
+            clipBelow(cell, scratch.clipped, a, d / 2);  // nearer p than sorted_[j]
+            std::swap(cell, scratch.clipped);
+            if (cell.size() < 3) return false;
+            limit = reach();
+          }
+        }
+        if (ring == 0) break;
       }
-      clipBelow(polygon, clipped, q - p, (dot(q, q) - dot(p, p)) / 2);  // nearer p than q
-      std::swap(polygon, clipped);
     }
-    if (polygon.n < 3) continue;
-    const Moments part = polygonMoments(polygon);
-    if (!(part.area > 0)) continue;
-    give(near[i], part);
-    left = {0, left.x - part.x, left.y - part.y, left.xx - part.xx, left.area - part.area};
+    // Every point not yet seen lies outside the square of rings 0 .. ring.
+    const double outside =
+        std::min({cx - ring > 0 ? p.x - (cx - ring) * bucket_ : inf,
+                  cx + ring < gridWidth_ - 1 ? (cx + ring + 1) * bucket_ - p.x : inf,
+                  cy - ring > 0 ? p.y - (cy - ring) * bucket_ : inf,
+                  cy + ring < gridHeight_ - 1 ? (cy + ring + 1) * bucket_ - p.y : inf});
+    if (squared(outside) >= limit) break;
   }
-  if (left.area > 1e-12) give(near[count - 1], left);
+  return true;
 }
 
-// The moments of one row of quadtree roots, in a fixed order.
-void PixelLloyd::accumulateBand(int band, Scratch& scratch, std::vector<Entry>& out, double& energy) const {
-  out.clear();
-  scratch.energy = 0;
-  scratch.near.resize(static_cast<size_t>(rootLevel_) + 2);
-  std::vector<Candidate>& roots = scratch.near[static_cast<size_t>(rootLevel_) + 1];
-  const int size = 1 << rootLevel_, y0 = band * size;
-  for (int x0 = 0; x0 < density_.width; x0 += size) {
-    if (!(blockMoments(rootLevel_, x0, y0).mass > 0)) continue;
-    candidatesOf({static_cast<double>(x0), static_cast<double>(y0), static_cast<double>(std::min(x0 + size, density_.width)),
-                  static_cast<double>(std::min(y0 + size, density_.height))},
-                 roots);
-    visit(rootLevel_, x0, y0, roots, scratch);
+// Adds to m the line integrals along the edge a → b whose sum over a closed
+// counter-clockwise polygon are its moments (Green's theorem: ∫∫ w = ∮ F dy
+// with F the row sum ∫w dx, and so on). Split where the edge crosses pixel
+// sides, every piece is a polynomial of degree ≤ 3 along the edge, integrated
+// exactly by two-point Gauss–Legendre.
+void PixelLloyd::integrateEdge(Vec2 a, Vec2 b, Moments& m) const {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  if (dy == 0) return;  // a horizontal edge adds nothing to ∮ · dy
+  const int stepX = dx > 0 ? 1 : -1, stepY = dy > 0 ? 1 : -1;
+  const double inf = std::numeric_limits<double>::infinity();
+  // The next vertical and horizontal pixel sides the edge crosses.
+  double kx = dx > 0 ? std::floor(a.x) + 1 : std::ceil(a.x) - 1;
+  double ky = dy > 0 ? std::floor(a.y) + 1 : std::ceil(a.y) - 1;
+  double tx = dx != 0 ? (kx - a.x) / dx : inf, ty = (ky - a.y) / dy;
+  const double g0 = 0.5 - 0.5 / std::sqrt(3.0), g1 = 0.5 + 0.5 / std::sqrt(3.0);
+  const int maxX = density_.width - 1, maxY = density_.height - 1;
+  double t0 = 0;
+  while (t0 < 1) {
+    const double t1 = std::min({tx, ty, 1.0});
+    const double mid = (t0 + t1) / 2;
+    const int column = std::clamp(static_cast<int>(std::floor(a.x + dx * mid)), 0, maxX);
+    const int row = std::clamp(static_cast<int>(std::floor(a.y + dy * mid)), 0, maxY);
+    const RowSums& s = rowSums_[static_cast<size_t>(row) * density_.width + column];
+    const double w = density_.at(column, row), area = w > 0 ? 1.0 : 0.0;
+    const double c = column, weight = dy * (t1 - t0) / 2;
+    for (double g : {g0, g1}) {
+      const double t = t0 + (t1 - t0) * g;
+      const double x = a.x + dx * t, y = a.y + dy * t, u = x - c;
+      const double f = s.w + w * u;
+      m.mass += weight * f;
+      m.x += weight * (s.wx + w * u * (x + c) / 2);
+      m.y += weight * y * f;
+      m.xx += weight * (s.wxx + w * u * (x * x + x * c + c * c) / 3 + y * y * f);
+      m.area += weight * (s.area + area * u);
+    }
+    if (t1 == tx) kx += stepX, tx = (kx - a.x) / dx;
+    if (t1 == ty) ky += stepY, ty = (ky - a.y) / dy;
+    t0 = t1;
   }
-  for (uint32_t k : scratch.touched) {
-    out.push_back({k, scratch.dense[k]});
-    scratch.dense[k] = {};
+}
+
+// The moments and energy of the cells of sorted points begin .. end.
+double PixelLloyd::accumulateChunk(size_t begin, size_t end, Scratch& scratch) {
+  double energy = 0;
+  for (size_t k = begin; k < end; ++k) {
+    Moments m;
+    if (cellOf(k, scratch)) {
+      const Vec2 p = sorted_[k];
+      const std::vector<Vec2>& cell = scratch.polygon;
+      for (size_t i = 0; i < cell.size(); ++i)
+        integrateEdge(p + cell[i], p + cell[i + 1 == cell.size() ? 0 : i + 1], m);
+      if (m.mass > 0) energy += m.xx - 2 * (p.x * m.x + p.y * m.y) + dot(p, p) * m.mass;
+    }
+    moments_[k] = m;
   }
-  scratch.touched.clear();
-  energy = scratch.energy;
+  return energy;
 }
 
 double PixelLloyd::accumulate(const std::vector<Vec2>& points, unsigned threads) {
   buildBuckets(points);
   const unsigned workers = std::max(1u, threads);
   if (scratch_.size() < workers) scratch_.resize(workers);
-  for (Scratch& sc : scratch_)  // left all zero by every band
-    if (sc.dense.size() != points.size()) sc.dense.assign(points.size(), {});
-  const int size = 1 << rootLevel_;
-  const int bands = (density_.height + size - 1) / size;
-  bandEntries_.resize(static_cast<size_t>(bands));
-  bandEnergy_.assign(static_cast<size_t>(bands), 0);
-  forEachBand(bands, workers, [&](int band, unsigned slot) {
-    accumulateBand(band, scratch_[slot], bandEntries_[static_cast<size_t>(band)], bandEnergy_[static_cast<size_t>(band)]);
-  });
-  // The bands in order: the same sums whichever thread made them.
   moments_.assign(points.size(), {});
-  double energy = 0;
-  for (int band = 0; band < bands; ++band) {
-    for (const Entry& e : bandEntries_[static_cast<size_t>(band)]) add(moments_[e.point], e.moments);
-    energy += bandEnergy_[static_cast<size_t>(band)];
-  }
+  const int chunks = static_cast<int>((points.size() + kChunkPoints - 1) / kChunkPoints);
+  chunkEnergy_.assign(static_cast<size_t>(chunks), 0);
+  forEachBand(chunks, workers, [&](int chunk, unsigned slot) {
+    const size_t begin = static_cast<size_t>(chunk) * kChunkPoints;
+    chunkEnergy_[static_cast<size_t>(chunk)] =
+        accumulateChunk(begin, std::min(points.size(), begin + kChunkPoints), scratch_[slot]);
+  });
+  double energy = 0;  // the chunks in order: the same sum whichever thread made them
+  for (double e : chunkEnergy_) energy += e;
   return energy;
 }
 

@@ -44,7 +44,7 @@ struct RelaxReport {
 
 class PixelLloyd {
  public:
-  // `pointCount` sets the bucket and block sizes.
+  // `pointCount` sets the bucket size.
   PixelLloyd(ImportanceView density, size_t pointCount);
 
   // One iteration; points must lie inside [0, width) x [0, height) and stay there.
@@ -53,54 +53,39 @@ class PixelLloyd {
   double energy(const std::vector<Vec2>& points, unsigned threads = 1);
 
   int bucketSize() const { return bucket_; }
-  int blockSize() const { return 1 << rootLevel_; }
 
-  // Of a cell, or of a block of pixels relative to its top-left corner:
-  // ∫w, ∫w x, ∫w y, ∫w |x|² and the area of its pixels of non-zero importance.
+  // Of a cell: ∫w, ∫w x, ∫w y, ∫w |x|² and the area of its pixels of non-zero importance.
   struct Moments {
     double mass = 0, x = 0, y = 0, xx = 0, area = 0;
   };
-  struct Candidate {
-    double x, y;
-    uint32_t sorted;  // index in the bucket-sorted points
+  // Along each row, from the row's left end to the left side of each pixel:
+  // ∫w, ∫w x, ∫w x² and the count of pixels of non-zero importance.
+  struct RowSums {
+    double w = 0, wx = 0, wxx = 0, area = 0;
   };
 
  private:
-  struct Entry {
-    uint32_t point;
-    Moments moments;
-  };
   struct Scratch {
-    std::vector<Moments> dense;
-    std::vector<uint32_t> touched;
-    std::vector<std::vector<Candidate>> near;  // per quadtree level
     std::vector<Vec2> polygon, clipped;
-    double energy = 0;
   };
-  void buildBlocks();
+  void buildRowSums();
   void buildBuckets(const std::vector<Vec2>& points);
   double accumulate(const std::vector<Vec2>& points, unsigned threads);
-  void accumulateBand(int band, Scratch& scratch, std::vector<Entry>& out, double& energy) const;
-  void candidatesOf(Rect r, std::vector<Candidate>& out) const;
-  Moments blockMoments(int level, int x0, int y0) const;
-  void visit(int level, int x0, int y0, const std::vector<Candidate>& candidates, Scratch& scratch) const;
-  void splitPixel(int x, int y, double w, const Candidate* near, size_t count, Scratch& scratch) const;
+  double accumulateChunk(size_t begin, size_t end, Scratch& scratch);
+  bool cellOf(size_t k, Scratch& scratch) const;
+  void integrateEdge(Vec2 a, Vec2 b, Moments& m) const;
 
   ImportanceView density_;
-  int bucket_ = 1;     // pixels per bucket side
-  int rootLevel_ = 2;  // blocks of 2^rootLevel_ pixels are the quadtrees' roots
+  int bucket_ = 1;  // pixels per bucket side
   int gridWidth_ = 0, gridHeight_ = 0;
-  // Moments of the aligned blocks of 2^L pixels, L = 2 .. rootLevel_ (index L − 2).
-  std::vector<std::vector<Moments>> blocks_;
-  std::vector<int> blocksWide_;
+  std::vector<RowSums> rowSums_;  // width × height
   // Points sorted by bucket: bucketStart_[b] .. bucketStart_[b + 1] in sorted_/sortedIndex_.
   std::vector<uint32_t> bucketStart_;
   std::vector<Vec2> sorted_;
   std::vector<uint32_t> sortedIndex_;
   std::vector<Moments> moments_;
-  std::vector<std::vector<Entry>> bandEntries_;
-  std::vector<double> bandEnergy_;
-  std::vector<Scratch> scratch_;  // per thread; `dense` all zero between bands
+  std::vector<double> chunkEnergy_;
+  std::vector<Scratch> scratch_;  // per thread
 };
 
 // Up to options.iterations iterations of PixelLloyd on `points` (kept in
