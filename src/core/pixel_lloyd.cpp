@@ -75,8 +75,10 @@ void PixelLloyd::buildRowSums() {
     RowSums sums;
     RowSums* row = &rowSums_[static_cast<size_t>(y) * density_.width];
     for (int x = 0; x < density_.width; ++x) {
-      row[x] = sums;
       const double w = density_.at(x, y);
+      row[x] = sums;
+      row[x].density = w;
+      row[x].massive = w > 0 ? 1.0 : 0.0;
       sums.w += w;
       sums.wx += w * (x + 0.5);
       sums.wxx += w * (3.0 * x * x + 3.0 * x + 1) / 3;
@@ -182,27 +184,27 @@ void PixelLloyd::integrateEdge(Vec2 a, Vec2 b, Moments& m) const {
   double tx = dx != 0 ? (kx - a.x) / dx : inf, ty = (ky - a.y) / dy;
   const double g0 = 0.5 - 0.5 / std::sqrt(3.0), g1 = 0.5 + 0.5 / std::sqrt(3.0);
   const int maxX = density_.width - 1, maxY = density_.height - 1;
+  // The pixel the piece lies in, stepped as the edge crosses its sides.
+  int column = static_cast<int>(dx > 0 ? std::floor(a.x) : std::ceil(a.x) - 1);
+  int row = static_cast<int>(dy > 0 ? std::floor(a.y) : std::ceil(a.y) - 1);
   double t0 = 0;
   while (t0 < 1) {
-    const double t1 = std::min({tx, ty, 1.0});
-    const double mid = (t0 + t1) / 2;
-    const int column = std::clamp(static_cast<int>(std::floor(a.x + dx * mid)), 0, maxX);
-    const int row = std::clamp(static_cast<int>(std::floor(a.y + dy * mid)), 0, maxY);
-    const RowSums& s = rowSums_[static_cast<size_t>(row) * density_.width + column];
-    const double w = density_.at(column, row), area = w > 0 ? 1.0 : 0.0;
-    const double c = column, weight = dy * (t1 - t0) / 2;
+    const double t1 = std::min(std::min(tx, ty), 1.0);
+    const int px = std::clamp(column, 0, maxX), py = std::clamp(row, 0, maxY);
+    const RowSums& s = rowSums_[static_cast<size_t>(py) * density_.width + px];
+    const double c = px, weight = dy * (t1 - t0) / 2, span = t1 - t0;
     for (double g : {g0, g1}) {
-      const double t = t0 + (t1 - t0) * g;
+      const double t = t0 + span * g;
       const double x = a.x + dx * t, y = a.y + dy * t, u = x - c;
-      const double f = s.w + w * u;
+      const double f = s.w + s.density * u;
       m.mass += weight * f;
-      m.x += weight * (s.wx + w * u * (x + c) / 2);
+      m.x += weight * (s.wx + s.density * u * (x + c) * 0.5);
       m.y += weight * y * f;
-      m.xx += weight * (s.wxx + w * u * (x * x + x * c + c * c) / 3 + y * y * f);
-      m.area += weight * (s.area + area * u);
+      m.xx += weight * (s.wxx + s.density * u * (x * x + x * c + c * c) * (1.0 / 3) + y * y * f);
+      m.area += weight * (s.area + s.massive * u);
     }
-    if (t1 == tx) kx += stepX, tx = (kx - a.x) / dx;
-    if (t1 == ty) ky += stepY, ty = (ky - a.y) / dy;
+    if (t1 == tx) kx += stepX, tx = (kx - a.x) / dx, column += stepX;
+    if (t1 == ty) ky += stepY, ty = (ky - a.y) / dy, row += stepY;
     t0 = t1;
   }
 }

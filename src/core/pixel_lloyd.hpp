@@ -59,9 +59,10 @@ class PixelLloyd {
     double mass = 0, x = 0, y = 0, xx = 0, area = 0;
   };
   // Along each row, from the row's left end to the left side of each pixel:
-  // ∫w, ∫w x, ∫w x² and the count of pixels of non-zero importance.
+  // ∫w, ∫w x, ∫w x² and the count of pixels of non-zero importance; with the
+  // pixel's own w and whether it is non-zero.
   struct RowSums {
-    double w = 0, wx = 0, wxx = 0, area = 0;
+    double w = 0, wx = 0, wxx = 0, area = 0, density = 0, massive = 0;
   };
 
  private:
