@@ -2,13 +2,13 @@
 // Weighted Lloyd relaxation (centroidal Voronoi iterations) on the pixels of
 // an importance map (docs/relaxation.md, "Fast relaxation"). The density is
 // the importance, constant per pixel, as for the exact polygon Lloyd
-// (methods/lloyd.hpp), and the moments of every cell are exact: blocks of
-// pixels that lie wholly in one cell (a quadtree, down from blocks a few
-// spacings wide) are added at once from precomputed moments, and a pixel cut
-// by cell edges is clipped by the bisectors of its few candidates. One
-// iteration costs about the cell edges' pixels plus the points. The moments
-// are summed by fixed bands of blocks and the bands reduced in order, so the
-// result is bit-identical for any thread count.
+// (methods/lloyd.hpp), and the moments of every cell are exact: each point's
+// Voronoi cell is clipped from its bucket neighbours' bisectors, and its
+// moments are line integrals along its edges of the rows' running sums of
+// the density (Green's theorem). One iteration costs about the cells'
+// perimeters in pixels plus the points. Every cell is computed on its own and
+// the energy summed by fixed chunks in order, so the result is bit-identical
+// for any thread count.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
