@@ -84,10 +84,11 @@ stipple_layer(styles FOLDER styles PUBLIC model params PRIVATE util core
   LIBS_PRIVATE opencv_imgproc PkgConfig::CAIRO PkgConfig::FONTCONFIG pugixml::pugixml)
 stipple_layer(methods FOLDER src/methods PUBLIC core params PRIVATE util
   LIBS_PUBLIC opencv_core LIBS_PRIVATE opencv_imgproc opencv_flann nlohmann_json::nlohmann_json Threads::Threads)
-stipple_layer(lights FOLDER src/lights PUBLIC core LIBS_PUBLIC opencv_core LIBS_PRIVATE opencv_imgproc)
 stipple_layer(pipeline FOLDER src/pipeline PUBLIC core model io render styles PRIVATE util filters
   LIBS_PUBLIC opencv_core LIBS_PRIVATE opencv_imgproc Threads::Threads)
 target_include_directories(stipple_pipeline SYSTEM PRIVATE ${STIPPLE_OIIO_INCLUDES})  # fmt, header-only
+# The paper's section 5: an environment map to point lights, through the sample stage.
+stipple_layer(lights FOLDER src/lights PUBLIC core model pipeline LIBS_PUBLIC opencv_core LIBS_PRIVATE opencv_imgproc)
 stipple_layer(compare FOLDER src/compare PUBLIC core model params methods pipeline io render PRIVATE util styles
   LIBS_PUBLIC opencv_core LIBS_PRIVATE opencv_imgproc PkgConfig::CAIRO PkgConfig::LCMS2 nlohmann_json::nlohmann_json
   Threads::Threads)

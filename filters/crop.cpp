@@ -40,7 +40,8 @@ FilterInfo cropFilter() {
            integerParam("y", "top edge, pixels", 0, 0, 1e6),
            integerParam("width", "pixels", 0, 1, 1e6).notSet(),
            integerParam("height", "pixels", 0, 1, 1e6).notSet()},
-          applyCrop};
+          applyCrop,
+          {.readerRegion = cropRectangle}};
 }
 
 }  // namespace stipple

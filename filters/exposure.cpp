@@ -18,7 +18,8 @@ FilterInfo exposureFilter() {
           "darkness is formed. Naming it turns off the automatic HDR tone mapping.",
           FilterStage::Light,
           {numberParam("stops", "exposure change in photographic stops", 0, -30, 30)},
-          applyExposure};
+          applyExposure,
+          {.mapsTone = true}};
 }
 
 }  // namespace stipple

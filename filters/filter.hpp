@@ -8,6 +8,7 @@
 // importance filter, or at the end of the chain, the light becomes darkness,
 // 1 - clamp(light, 0, 1), one map per ink; importance filters (gamma, levels,
 // blur, ...) act on each map. Geometry filters (crop, resize) work in either stage.
+#include <array>
 #include <opencv2/core.hpp>
 #include <string>
 #include <string_view>
@@ -35,12 +36,25 @@ struct FilterImage {
 class FilterArgs;
 using FilterFn = void (*)(FilterImage&, const FilterArgs&);
 
+// What the chain planner (pipeline/importance_source.cpp) must know of a filter
+// besides its stage, declared by the filter itself so the planner names none.
+struct FilterRole {
+  bool turnsDefaultsOff = false;  // no automatic step (the HDR tone mapping) runs
+  bool mapsTone = false;          // chooses the tone of HDR light: no automatic tone mapping
+  bool needsColour = false;       // acts on colour: the reader must not reduce it to grey first
+  // The weights the reader may reduce colour with instead of running the step.
+  std::array<float, 3> (*readerWeights)(const FilterArgs&) = nullptr;
+  // The rectangle the reader may read instead of running the step, when it comes first.
+  cv::Rect (*readerRegion)(cv::Size, const FilterArgs&) = nullptr;
+};
+
 struct FilterInfo {
   std::string name;
   std::string summary;
   FilterStage stage = FilterStage::Importance;
   std::vector<FilterParam> params;
   FilterFn apply = nullptr;
+  FilterRole role = {};
 };
 
 // Parameter values of one filter step, each checked against its declaration.

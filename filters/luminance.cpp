@@ -32,7 +32,8 @@ FilterInfo luminanceFilter() {
           {numberParam("r", "weight of red", 0.2126, 0, 1),
            numberParam("g", "weight of green", 0.7152, 0, 1),
            numberParam("b", "weight of blue", 0.0722, 0, 1)},
-          applyLuminance};
+          applyLuminance,
+          {.readerWeights = luminanceWeights}};
 }
 
 }  // namespace stipple

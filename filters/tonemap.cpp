@@ -81,7 +81,8 @@ FilterInfo tonemapFilter() {
            numberParam("bias", "contrast of the log base, best 0.7-0.9", 0.85, 0, 1, "drago"),
            numberParam("saturation", "colour saturation (drago, mantiuk)", 1, 0, 4),
            numberParam("scale", "contrast scale factor, best 0.65-0.85", 0.7, 0.01, 2, "mantiuk")},
-          applyTonemap};
+          applyTonemap,
+          {.mapsTone = true, .needsColour = true}};
 }
 
 }  // namespace stipple

@@ -6,9 +6,12 @@
 
 #include <numbers>
 #include <set>
+#include <sstream>
 
 #include "compare/compare_runner.hpp"
 #include "compare/dot_raster.hpp"
+#include "pipeline/drawing_output.hpp"
+#include "test_support.hpp"
 #include "util/error.hpp"
 
 namespace stipple {
@@ -115,6 +118,58 @@ TEST(CompareRunner, RowsHaveTimingsErrorsAndMarks) {
   EXPECT_EQ(rows[0].marks, static_cast<size_t>(cv::countNonZero(rows[0].halftone)));
   EXPECT_EQ(rows[1].marks, 300u);
   EXPECT_GT(rows[1].dotRadius, 0);
+}
+
+// compare's stippling methods are the main job's stages: each method's points, written
+// to CSV by the main job's style and write stages, are byte for byte the x,y columns
+// `stipple IMAGE -n N` writes with the options the method stands for. A method with
+// its own sampler, table, relaxation or input loading would differ here. (The radius
+// column is left out: methodDrawing looks each point's importance up in the map,
+// while the main job's layer keeps the sampler's value, so some dots differ in size.)
+std::string positionColumns(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line, columns;
+  while (std::getline(in, line)) columns += line.substr(0, line.rfind(',')) + "\n";
+  return columns;
+}
+
+std::string methodCsv(const std::string& method, const std::string& image, size_t points, const std::string& path) {
+  MethodInput input = loadMethodInput(image, {});
+  input.points = points;
+  CompareSettings settings;
+  settings.table = &defaultCorrectionTable();
+  const MethodOutput output = selectMethods(settings, {method}).front().run(input);
+  EXPECT_EQ(output.points.size(), points) << method;
+  ImportanceMap map;
+  map.values = input.darkness;
+  map.domain = input.domain;
+  writeDrawing(methodDrawing(output, map), path, OutputOptions{});
+  return positionColumns(testing::readFile(path));
+}
+
+std::string mainJobCsv(const std::string& image, const std::string& options, const std::string& path) {
+  const testing::RunResult r = testing::runStipple(testing::quoted(image) + " " + options + " -o " + testing::quoted(path));
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  return positionColumns(testing::readFile(path));
+}
+
+TEST(CompareMethods, StipplingMethodsAreTheMainJobsPointsByteForByte) {
+  testing::TempDir dir;
+  const std::string camera = testing::samplePath("camera.png");
+  const struct {
+    const char* method;
+    const char* options;
+  } cases[] = {{"default", "-n 3000"},
+               {"penrose", "-n 3000 --no-lut --relax 0"},
+               {"penrose-table", "-n 3000 --relax 0"},
+               {"relax-2", "-n 3000 --relax 2"}};
+  for (const auto& c : cases) {
+    const std::string main = mainJobCsv(camera, c.options, dir / (std::string(c.method) + "-main.csv"));
+    ASSERT_GT(testing::lineCount(main), 3000) << c.method;
+    EXPECT_EQ(methodCsv(c.method, camera, 3000, dir / (std::string(c.method) + "-compare.csv")), main) << c.method;
+  }
+  // The check can see a difference: relax-1 is not the main job's default.
+  EXPECT_NE(methodCsv("relax-1", camera, 3000, dir / "relax-1.csv"), mainJobCsv(camera, "-n 3000", dir / "d.csv"));
 }
 
 }  // namespace

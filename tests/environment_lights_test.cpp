@@ -2,11 +2,15 @@
 // and carry exactly the map's power.
 #include "lights/environment_lights.hpp"
 
+#include "cli/lights_command.hpp"
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/max_pyramid.hpp"
+#include "pipeline/stipple_job.hpp"
 #include "test_support.hpp"
 
 namespace stipple {
@@ -20,6 +24,13 @@ cv::Mat skyWithSun(int w, int h, cv::Point sun) {
       m.at<cv::Vec3f>(v, u) = v < h / 2 ? cv::Vec3f(0.3f, 0.5f, 1.0f) : cv::Vec3f(0.05f, 0.04f, 0.03f);
   cv::circle(m, sun, 2, cv::Scalar(1e5, 9e4, 8e4), cv::FILLED);
   return m;
+}
+
+// The same sky as a float EXR file, for the command.
+void writeSky(const std::string& path, int w, int h, cv::Point sun) {
+  const cv::Mat map = skyWithSun(w, h, sun);
+  std::vector<float> pixels(map.ptr<float>(0), map.ptr<float>(0) + map.total() * 3);
+  testing::writeImage(path, w, h, 3, pixels, OIIO::TypeDesc::FLOAT);
 }
 
 TEST(EnvironmentLights, PowersAddUpToTheMapsPower) {
@@ -96,12 +107,61 @@ TEST(EnvironmentLights, NearestCellIsExact) {
   for (size_t i = 0; i < r.lights.size(); ++i) EXPECT_NEAR(r.lights[i].solidAngle, omega[i], 1e-9) << i;
 }
 
+// The lights are the points of the main job's sample stage (exactly N, the table, no
+// Lloyd stage) on the solid-angle-weighted map: each light's pixel is that stage's
+// point, bit for bit, with and without the table.
+TEST(EnvironmentLights, PointsAreTheSampleStagesPoints) {
+  const cv::Mat radiance = skyWithSun(256, 128, {60, 30});
+  const ImportanceMap map = lightImportance(radiance);
+  ASSERT_EQ(map.values.size(), radiance.size());
+  EXPECT_EQ(map.domain.referenceSize, SamplingDomain::forImage(256, 128).referenceSize);
+  for (const CorrectionTable* table : {&defaultCorrectionTable(), static_cast<const CorrectionTable*>(nullptr)}) {
+    LightsOptions options;
+    options.count = 300;
+    options.correction = table;
+    const LightsResult r = environmentLights(radiance, options);
+    StippleJob job;
+    job.correction = table;
+    job.relaxIterations = 0;
+    StippleReport report;
+    const Layer layer = sampleLayer(map, 300, job, report);
+    const MaxPyramid pyramid(map.view());
+    const PlacedPoints placed = placePoints(pyramid, map.view(), 300, map.domain, table, 0, 1);
+    ASSERT_EQ(r.lights.size(), layer.points.size());
+    ASSERT_EQ(r.lights.size(), placed.set.samples.size());
+    for (size_t i = 0; i < r.lights.size(); ++i) {
+      EXPECT_EQ(r.lights[i].pixel.x, layer.points[i].position.x) << i;
+      EXPECT_EQ(r.lights[i].pixel.y, layer.points[i].position.y) << i;
+      EXPECT_EQ(r.lights[i].pixel.x, placed.set.samples[i].position.x) << i;
+      EXPECT_EQ(r.lights[i].pixel.y, placed.set.samples[i].position.y) << i;
+    }
+  }
+}
+
+// Its options come from the parameter model: -n out of range, an unknown --format
+// and a bad --threads are refused with one line naming the value.
+TEST(EnvironmentLights, CommandChecksItsDeclaredOptions) {
+  using namespace stipple::testing;
+  TempDir dir;
+  writeSky(dir / "sky.exr", 64, 32, {10, 8});
+  for (const std::string bad : {"-n 0", "-n 2000000", "--format xml", "-j 0", "-n 1.5"}) {
+    const RunResult r = runStipple("lights " + quoted(dir / "sky.exr") + " " + bad + " -o " + quoted(dir / "l.json"));
+    EXPECT_NE(r.exitCode, 0) << bad;
+    EXPECT_EQ(lineCount(r.err), 1) << bad << ": " << r.err;
+    EXPECT_FALSE(fs::exists(dir / "l.json")) << bad;
+  }
+  const RunResult help = runStipple("lights --help");
+  for (const Param& p : lightsOptionParams())
+    for (const std::string& flag : p.flags) EXPECT_NE(help.out.find(flag), std::string::npos) << flag;
+  const RunResult ok = runStipple("lights " + quoted(dir / "sky.exr") + " -n 20 --format csv -o " + quoted(dir / "l.txt"));
+  ASSERT_EQ(ok.exitCode, 0) << ok.err;
+  EXPECT_EQ(lineCount(readFile(dir / "l.txt")), 21);
+}
+
 TEST(EnvironmentLights, CommandWritesJsonCsvAndPbrt) {
   using namespace stipple::testing;
   TempDir dir;
-  cv::Mat map = skyWithSun(128, 64, {30, 20});
-  std::vector<float> pixels(map.ptr<float>(0), map.ptr<float>(0) + map.total() * 3);
-  writeImage(dir / "sky.exr", 128, 64, 3, pixels, OIIO::TypeDesc::FLOAT);
+  writeSky(dir / "sky.exr", 128, 64, {30, 20});
   const RunResult json = runStipple("lights " + quoted(dir / "sky.exr") + " -n 50 -o " + quoted(dir / "l.json") +
                                     " --preview " + quoted(dir / "preview.png"));
   ASSERT_EQ(json.exitCode, 0) << json.err;

@@ -222,6 +222,28 @@ TEST(HdrRule, EightBitFilesNeverReachToneMapping) {
   EXPECT_TRUE(toneMapped(writeHdrScene(dir, "sun.exr"), {}, ColorMode::Luminance));
 }
 
+// The chain planner reads what each filter declares (FilterRole), not its name: over the
+// whole catalogue, an HDR file gets the automatic tone mapping exactly when no named
+// step declares that it maps the tone or turns the defaults off.
+TEST(HdrRule, EveryFilterIsPlannedByTheRoleItDeclares) {
+  TempDir dir;
+  const std::string path = writeHdrScene(dir, "sun.exr");
+  size_t mapsTone = 0, turnsOff = 0;
+  for (const FilterInfo& f : filterCatalogue()) {
+    if (f.stage == FilterStage::Importance) continue;  // cannot come before the tone mapping it would replace
+    ImportanceReport report;
+    load(path, {f.name}, ColorMode::Luminance, &report);
+    const bool automatic = std::any_of(report.steps.begin(), report.steps.end(), [](const std::string& step) {
+      return step.find("(automatic: HDR input)") != std::string::npos;
+    });
+    EXPECT_EQ(automatic, !f.role.mapsTone && !f.role.turnsDefaultsOff) << f.name;
+    mapsTone += f.role.mapsTone;
+    turnsOff += f.role.turnsDefaultsOff;
+  }
+  EXPECT_EQ(mapsTone, 2u) << "tonemap and exposure";
+  EXPECT_EQ(turnsOff, 1u) << "none";
+}
+
 TEST(Orientation, TheMapAndItsDomainAreThePictureAsShown) {
   TempDir dir;
   writeImage(dir / "r.tif", 6, 2, 1, std::vector<float>(12, 0.5f), OIIO::TypeDesc::FLOAT, {{"Orientation", 8}});

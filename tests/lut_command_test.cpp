@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "cli/lut_command.hpp"
 #include "core/correction_table.hpp"
 #include "test_support.hpp"
 
@@ -11,6 +12,7 @@ namespace stipple {
 namespace {
 
 using testing::quoted;
+using testing::lineCount;
 using testing::readFile;
 using testing::runStipple;
 using testing::TempDir;
@@ -62,6 +64,22 @@ TEST(LutCommand, BadTablesFailWithOneLine) {
   EXPECT_EQ(missing.exitCode, 1);
   EXPECT_NE(missing.err.find("cannot read correction table"), std::string::npos) << missing.err;
   EXPECT_EQ(runStipple("lut show builtin:5").exitCode, 1);
+}
+
+// lut report's options come from the parameter model: each bad value is refused with
+// one line before any work, and the declared defaults show in --help.
+TEST(LutCommand, ReportChecksItsDeclaredOptions) {
+  for (const std::string bad : {"--counts 2000,0", "--counts 2000,x", "--size 32", "--patches 65", "--lloyd 10001"}) {
+    const auto r = runStipple("lut report " + bad);
+    EXPECT_NE(r.exitCode, 0) << bad;
+    EXPECT_EQ(lineCount(r.err), 1) << bad << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << bad;
+  }
+  const auto help = runStipple("lut report --help");
+  for (const Param& p : lutReportParams()) {
+    EXPECT_NE(help.out.find(p.flags.back()), std::string::npos) << p.name;
+    if (!p.defaultValue.empty()) EXPECT_NE(help.out.find(p.defaultValue), std::string::npos) << p.name;
+  }
 }
 
 }  // namespace

@@ -91,6 +91,26 @@ TEST(Params, ValuesStartAtTheDefaultsAndRecordWhatWasGiven) {
   EXPECT_THROW(values.number("nonesuch"), std::logic_error);  // the code's mistake, not the user's
 }
 
+// A list's declared default is its value until the first item is given; items
+// declared whole are each checked against the range.
+TEST(Params, ListsKeepTheirDefaultUntilGivenAndCheckEachItem) {
+  ParamValues values({listParam("counts", "point counts", "20,30").eachWhole(1, 100), listParam("names", "any")},
+                     "report", "option");
+  EXPECT_EQ(values.list("counts"), (std::vector<std::string>{"20", "30"}));
+  EXPECT_TRUE(values.list("names").empty());
+  values.set("counts", "5");
+  values.set("counts", "7");
+  EXPECT_EQ(values.list("counts"), (std::vector<std::string>{"5", "7"}));
+  EXPECT_THROW(values.set("counts", "0"), UserError);
+  EXPECT_THROW(values.set("counts", "2.5"), UserError);
+  EXPECT_THROW(values.set("counts", "many"), UserError);
+  EXPECT_EQ(valueProblem(values.find("counts"), "101"), "is out of range (outside [1, 100])");
+  EXPECT_EQ(describeRange(values.find("counts")), "repeatable, each in [1, 100], whole");
+  EXPECT_EQ(describeDefault(values.find("counts")), "20,30");
+  EXPECT_THROW(ParamValues({listParam("counts", "", "1,x").eachWhole(1, 100)}, "report"), UserError)
+      << "a declared default outside its own range";
+}
+
 TEST(Params, UnknownKeysNameTheSetAndWhatItKnows) {
   ParamValues values(tonemapLike(), "style dots", "option");
   try {

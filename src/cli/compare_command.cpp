@@ -37,23 +37,6 @@ struct CompareOptions {
   StyledRenderings styled;
 };
 
-// The user's image as darkness in [0, 1] (a halftone can only show that range).
-MethodInput loadInput(const CompareOptions& o) {
-  ImportanceOptions importance;
-  importance.filters = o.filters;
-  const std::vector<ImportanceMap> maps = loadImportance(o.input, importance);
-  // SSIM's 11 x 11 window must fit inside the image.
-  if (maps.front().width() < 11 || maps.front().height() < 11)
-    throw UserError(o.input + ": image too small to compare (" + std::to_string(maps.front().width()) + "x" +
-                    std::to_string(maps.front().height()) + "; at least 11x11)");
-  MethodInput input;
-  cv::min(cv::max(maps.front().values, 0.0), 1.0, input.darkness);
-  input.darkness = input.darkness.clone();  // continuous, whatever the filters did
-  input.domain = maps.front().domain;
-  input.points = o.points;
-  return input;
-}
-
 struct Selection {
   std::vector<CompareMethod> methods;
   std::vector<std::string> notes;
@@ -115,7 +98,7 @@ void runCompare(const CompareOptions& o) {
   CorrectionTable table;
   const Selection selection = chooseMethods(o, settings, table);
   refuseOverwritingInputs(reportFiles(o, selection.methods), {o.input, o.kernelPath, o.lutPath, o.styled.style});
-  MethodInput input = loadInput(o);
+  MethodInput input = loadMethodInput(o.input, o.filters);
   input.points = stipplePointCount(input.darkness, o.points);
   OutputGroup outputs;  // the report appears whole or not at all, with the folders it made
   createOutputFolder(o.output);

@@ -14,14 +14,15 @@
 #include "lights/environment_lights.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
+#include "params/param_cli.hpp"
 
 namespace stipple {
 
 namespace {
 
 struct LightsCommand {
-  std::string input, output = "-", format, preview;
-  size_t count = 300;
+  std::string input, output, format, preview;
+  size_t count = 0;
   CorrectionTableChoice table;
   bool verbose = false, quiet = false;
   unsigned threads = 1;
@@ -115,21 +116,54 @@ void run(LightsCommand& c) {
 
 }  // namespace
 
+// The options of `stipple lights`, declared once: registered, shown by --help and
+// docs/options.md, and read by lightsCommand().
+std::vector<Param> lightsOptionParams() {
+  std::vector<Param> params{
+      integerParam("lights", "Number of lights", 300, 1, 1'000'000).spelled({"-n", "--lights"}).logarithmic(),
+      textParam("output", "lights.json, lights.csv, lights.pbrt, or - (JSON on stdout)", "-").spelled({"-o", "--output"}),
+      choiceParam("format", "json, csv or pbrt (default: from the extension)", {"json", "csv", "pbrt"})
+          .spelled({"--format"}).notSet(),
+      textParam("preview", "Also write a PNG of the map with the lights marked").spelled({"--preview"}),
+  };
+  for (const Param& p : correctionTableParams()) params.push_back(p);
+  params.push_back(pixelLimitParam());
+  params.push_back(integerParam("threads", "Threads for the sampler", 1, 1, 4096).spelled({"-j", "--threads"}));
+  params.push_back(flagParam("verbose", "Report timings on stderr").spelled({"-v", "--verbose"}));
+  params.push_back(flagParam("quiet", "Only errors on stderr").spelled({"-q", "--quiet"}));
+  return params;
+}
+
+namespace {
+
+LightsCommand lightsCommand(const std::string& input, const ParamValues& v) {
+  LightsCommand c;
+  c.input = input;
+  c.count = static_cast<size_t>(v.number("lights"));
+  c.output = v.text("output");
+  c.format = v.text("format");
+  c.preview = v.text("preview");
+  c.table.spec = v.text("lut");
+  c.table.disabled = v.flag("no-lut");
+  if (v.given("max-megapixels")) setPixelLimit(v.number("max-megapixels") * 1e6);
+  c.threads = static_cast<unsigned>(v.integer("threads"));
+  c.verbose = v.flag("verbose");
+  c.quiet = v.flag("quiet");
+  return c;
+}
+
+}  // namespace
+
 void registerLightsCommand(CLI::App& app) {
-  auto command = std::make_shared<LightsCommand>();
+  auto input = std::make_shared<std::string>();
+  auto values = std::make_shared<ParamValues>(lightsOptionParams(), "lights", "option");
   CLI::App* sub = app.add_subcommand("lights", "Reduce an HDR environment map (lat-long) to point lights");
-  sub->add_option("map", command->input, "Environment map (EXR, HDR, ...), latitude-longitude")->required();
-  sub->add_option("-n,--lights", command->count, "Number of lights")->check(CLI::Range(1, 1'000'000));
-  sub->add_option("-o,--output", command->output, "lights.json, lights.csv, lights.pbrt, or - (JSON on stdout)");
-  sub->add_option("--format", command->format, "json, csv or pbrt (default: from the extension)")
-      ->check(CLI::IsMember({"json", "csv", "pbrt"}));
-  sub->add_option("--preview", command->preview, "Also write a PNG of the map with the lights marked");
-  addCorrectionTableOptions(*sub, command->table);
-  addPixelLimitOption(*sub);
-  sub->add_option("-j,--threads", command->threads, "Threads for the sampler");
-  sub->add_flag("-v,--verbose", command->verbose, "Report timings on stderr");
-  sub->add_flag("-q,--quiet", command->quiet, "Only errors on stderr");
-  sub->callback([command] { run(*command); });
+  sub->add_option("map", *input, "Environment map (EXR, HDR, ...), latitude-longitude")->required();
+  addParamOptions(*sub, *values);
+  sub->callback([input, values] {
+    LightsCommand command = lightsCommand(*input, *values);
+    run(command);
+  });
 }
 
 }  // namespace stipple

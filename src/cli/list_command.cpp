@@ -4,6 +4,8 @@
 #include <map>
 
 #include "cli/compare_command.hpp"
+#include "cli/lights_command.hpp"
+#include "cli/lut_command.hpp"
 #include "cli/main_options.hpp"
 #include "compare/compare_methods.hpp"
 #include "filters/filter.hpp"
@@ -66,7 +68,9 @@ std::string optionsMarkdown() {
   for (const std::string& group : groups) md += "### " + group + "\n\n" + paramMarkdownTable(byGroup[group], "option") + "\n";
   md += "### stipple lut build\n\n" + paramMarkdownTable(settingOptions(lutLearningParams()), "option") + "\n";
   md += "### stipple lut refine\n\n" + paramMarkdownTable(settingOptions(separationParams()), "option") + "\n";
+  md += "### stipple lut report\n\n" + paramMarkdownTable(lutReportParams(), "option") + "\n";
   md += "### stipple compare\n\n" + paramMarkdownTable(compareOptionParams(), "option") + "\n";
+  md += "### stipple lights\n\n" + paramMarkdownTable(lightsOptionParams(), "option") + "\n";
   return md;
 }
 

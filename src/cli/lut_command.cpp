@@ -204,12 +204,23 @@ void addShow(CLI::App& lut) {
 
 struct ReportOptions {
   std::vector<std::string> tables;  // empty: the shipped default
-  int size = 800;
-  std::vector<size_t> counts{20000, 26000, 33000, 41000};
+  int size = 0;
+  std::vector<size_t> counts;
   std::string spectrumCsv;
-  int patches = 4;
+  int patches = 0;
   int lloydIterations = 0;  // > 0: also measure the uncorrected points after this many Lloyd steps
 };
+
+ReportOptions reportOptions(const ParamValues& v) {
+  ReportOptions o;
+  o.tables = v.list("lut");
+  o.size = v.integer("size");
+  for (const std::string& count : v.list("counts")) o.counts.push_back(std::stoull(count));
+  o.spectrumCsv = v.text("spectrum-csv");
+  o.patches = v.integer("patches");
+  o.lloydIterations = v.integer("lloyd");
+  return o;
+}
 
 struct NamedTable {
   std::string name;
@@ -307,19 +318,29 @@ void runReport(const ReportOptions& options) {
 }
 
 void addReport(CLI::App& lut) {
-  auto options = std::make_shared<ReportOptions>();
+  auto values = std::make_shared<ParamValues>(lutReportParams(), "lut report", "option");
   CLI::App* report = lut.add_subcommand("report", "ρ_min, ρ_avg and spectra of constant importance, with and without tables");
-  report->add_option("--lut", options->tables, "Tables to compare (files or builtin:N; default: the shipped table)");
-  report->add_option("--size", options->size, "Image side in pixels")->check(CLI::Range(64, 8192))->capture_default_str();
-  report->add_option("--counts", options->counts, "Point counts")->delimiter(',')->capture_default_str();
-  report->add_option("--spectrum-csv", options->spectrumCsv, "Write radial power and anisotropy per table and count");
-  report->add_option("--patches", options->patches, "Fresh patches for the Lloyd-distance check")->check(CLI::Range(1, 64))->capture_default_str();
-  report->add_option("--lloyd", options->lloydIterations, "Also measure the uncorrected points after this many Lloyd steps")
-      ->check(CLI::Range(0, 10000));
-  report->callback(reportingUserErrors([options] { runReport(*options); }));
+  addParamOptions(*report, *values);
+  report->get_option("--counts")->delimiter(',');
+  report->callback(reportingUserErrors([values] { runReport(reportOptions(*values)); }));
 }
 
 }  // namespace
+
+// The options of `stipple lut report`, declared once: registered, shown by --help and
+// docs/options.md, and read by reportOptions().
+std::vector<Param> lutReportParams() {
+  return {
+      listParam("lut", "Tables to compare (files or builtin:N; default: the shipped table)").spelled({"--lut"}),
+      integerParam("size", "Image side in pixels", 800, 64, 8192).spelled({"--size"}),
+      listParam("counts", "Point counts (comma-separated)", "20000,26000,33000,41000")
+          .eachWhole(1, 100'000'000).spelled({"--counts"}),
+      textParam("spectrum-csv", "Write radial power and anisotropy per table and count").spelled({"--spectrum-csv"}),
+      integerParam("patches", "Fresh patches for the Lloyd-distance check", 4, 1, 64).spelled({"--patches"}),
+      integerParam("lloyd", "Also measure the uncorrected points after this many Lloyd steps", 0, 0, 10000)
+          .spelled({"--lloyd"}),
+  };
+}
 
 void registerLutCommand(CLI::App& app) {
   CLI::App* lut = app.add_subcommand("lut", "The table of corrective vectors: build, refine, show, report");

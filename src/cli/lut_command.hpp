@@ -3,12 +3,17 @@
 // of corrective vectors (docs/penrose-sampling.md, section 6; docs/relaxation.md).
 #include <CLI/CLI.hpp>
 #include <string>
+#include <vector>
 
 #include "core/correction_table.hpp"
+#include "params/param.hpp"
 
 namespace stipple {
 
 void registerLutCommand(CLI::App& app);
+
+// The options of `lut report`, declared once (--help, docs/options.md and the checks read them).
+std::vector<Param> lutReportParams();
 
 // A table from a file written by `stipple lut build`, or "builtin:N" for a
 // shipped one; UserError naming the file when it cannot be read or parsed.

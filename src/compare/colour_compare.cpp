@@ -9,7 +9,6 @@
 #include "compare/colour_difference.hpp"
 #include "compare/compare_report.hpp"
 #include "compare/image_error.hpp"
-#include "core/max_pyramid.hpp"
 #include "pipeline/importance_source.hpp"
 #include "methods/error_diffusion.hpp"
 #include "pipeline/stipple_job.hpp"
@@ -90,8 +89,9 @@ ColourRow floydSteinberg(const ColourInput& input, const std::vector<ImportanceM
 }
 
 // As `stipple IMAGE --color MODE -n N` places and draws them: -n shared among
-// the inks by their need, each ink's points by placePoints, drawn by the
-// default dots style with its tone rule, composed in linear light.
+// the inks by their need, each ink's points by the main job's sample and relax
+// stages (sampleLayer), drawn by the default dots style with its tone rule,
+// composed in linear light.
 ColourRow stipples(const ColourInput& input, const std::vector<ImportanceMap>& inks, const std::string& name,
                    double sigma, int runs) {
   ColourRow row{name, "default (table, relax=" + std::to_string(kDefaultRelaxIterations) + "), -n shared", 0, 0, {}, {}};
@@ -100,15 +100,10 @@ ColourRow stipples(const ColourInput& input, const std::vector<ImportanceMap>& i
     Drawing d;
     d.width = inks.front().width();
     d.height = inks.front().height();
-    for (size_t i = 0; i < inks.size(); ++i) {
-      const MaxPyramid pyramid(inks[i].view());
-      const PlacedPoints placed = placePoints(pyramid, inks[i].view(), counts[i], inks[i].domain,
-                                              &defaultCorrectionTable(), kDefaultRelaxIterations, defaultThreadCount());
-      Layer& layer = d.layers.emplace_back();
-      layer.map = &inks[i];
-      layer.relaxed = true;
-      for (const Sample& s : placed.set.samples) layer.points.push_back({s.position, s.importance});
-    }
+    StippleJob job;  // the main command's defaults, on its default threads
+    job.samplerThreads = defaultThreadCount();
+    StippleReport report;
+    for (size_t i = 0; i < inks.size(); ++i) d.layers.push_back(sampleLayer(inks[i], counts[i], job, report));
     return d;
   });
   for (const Layer& layer : drawing.layers) row.marks += layer.points.size();

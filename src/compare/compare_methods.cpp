@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include "core/max_pyramid.hpp"
 #include "model/importance_map.hpp"
 #include "methods/blue_noise_matrix.hpp"
 #include "methods/cdf_sampling.hpp"
@@ -29,30 +28,32 @@ Param relaxParam(int iterations) {
 
 MethodOutput raster(cv::Mat halftone) { return {{}, std::move(halftone)}; }
 
-std::vector<Vec2> positionsOf(const std::vector<Sample>& samples) {
+// The main job's placement settings (StippleJob's defaults) with the table, the
+// relaxation and the sampler's threads of a method.
+StippleJob placement(const CorrectionTable* table, int relaxIterations, unsigned threads) {
+  StippleJob job;
+  job.correction = table;
+  job.relaxIterations = relaxIterations;
+  job.samplerThreads = threads;
+  return job;
+}
+
+// The points as the main job's sample and relax stages place them (sampleLayer) on
+// the method's map.
+std::vector<Vec2> stagePoints(const MethodInput& in, const StippleJob& job) {
+  ImportanceMap map;
+  map.values = in.darkness;
+  map.domain = in.domain;
+  StippleReport report;
+  const Layer layer = sampleLayer(map, in.points, job, report);
   std::vector<Vec2> points;
-  points.reserve(samples.size());
-  for (const Sample& s : samples) points.push_back(s.position);
+  points.reserve(layer.points.size());
+  for (const Stipple& s : layer.points) points.push_back(s.position);
   return points;
 }
 
-std::vector<Vec2> penrosePoints(const MethodInput& in) {
-  const MaxPyramid pyramid(importanceViewOf(in.darkness));
-  return positionsOf(sampleCount(pyramid, in.points, in.domain).samples);
-}
-
-std::vector<Vec2> correctedPenrosePoints(const MethodInput& in, const CorrectionTable& table) {
-  const MaxPyramid pyramid(importanceViewOf(in.darkness));
-  return positionsOf(sampleCountCorrected(pyramid, in.points, in.domain, &table).samples);
-}
-
-// As the main command places them (table, then fast Lloyd), on its default threads.
-std::vector<Vec2> placedPoints(const MethodInput& in, const CorrectionTable* table, int relaxIterations) {
-  const ImportanceView view = importanceViewOf(in.darkness);
-  const MaxPyramid pyramid(view);
-  return positionsOf(
-      placePoints(pyramid, view, in.points, in.domain, table, relaxIterations, defaultThreadCount()).set.samples);
-}
+// The plain tiling's points (no table, no relaxation), on one thread as timed before.
+std::vector<Vec2> penrosePoints(const MethodInput& in) { return stagePoints(in, placement(nullptr, 0, 1)); }
 
 using CdfSampler = std::vector<Vec2> (*)(const InverseCdf&, size_t, uint32_t seed);
 
@@ -108,13 +109,17 @@ void addStippling(std::vector<CompareMethod>& methods, const CompareSettings& s)
                        MethodFamily::Stippling,
                        {correctionParam("table"),
                         integerParam("bins", "importance bins of the table (--lut)", table->importanceBins, 1, 256)},
-                       [table](const MethodInput& in) { return stippleOutput(correctedPenrosePoints(in, *table), true); }});
+                       [table](const MethodInput& in) {
+                         return stippleOutput(stagePoints(in, placement(table, 0, 1)), true);
+                       }});
   }
   methods.push_back({"default", "what 'stipple IMAGE -n N' draws: Penrose, the built-in table, then " +
                                      std::to_string(kDefaultRelaxIterations) + " fast Lloyd iterations",
                      MethodFamily::Stippling, {correctionParam("table"), relaxParam(kDefaultRelaxIterations)},
                      [](const MethodInput& in) {
-                       return stippleOutput(placedPoints(in, &defaultCorrectionTable(), kDefaultRelaxIterations), true);
+                       StippleJob job;  // the main command's defaults, on its default threads
+                       job.samplerThreads = defaultThreadCount();
+                       return stippleOutput(stagePoints(in, job), true);
                      }});
   const CorrectionTable* relaxTable = s.table ? s.table : &defaultCorrectionTable();
   for (int k : kRelaxIterations)
@@ -123,7 +128,7 @@ void addStippling(std::vector<CompareMethod>& methods, const CompareSettings& s)
                            " of fast weighted Lloyd on the pixels (docs/relaxation.md)",
                        MethodFamily::Stippling, {correctionParam("table"), relaxParam(k)},
                        [k, relaxTable](const MethodInput& in) {
-                         return stippleOutput(placedPoints(in, relaxTable, k), true);
+                         return stippleOutput(stagePoints(in, placement(relaxTable, k, defaultThreadCount())), true);
                        }});
   const char* start = s.lloydFromRandom ? "white-noise" : "penrose";
   for (int k : kLloydIterations)

@@ -8,6 +8,8 @@
 #include "compare/dot_raster.hpp"
 #include "model/importance_map.hpp"
 #include "pipeline/drawing_output.hpp"
+#include "pipeline/importance_source.hpp"
+#include "util/error.hpp"
 
 namespace stipple {
 
@@ -57,6 +59,20 @@ MethodRow rowFor(const CompareMethod& method, const MethodInput& input, const Ru
 }
 
 }  // namespace
+
+MethodInput loadMethodInput(const std::string& path, const std::vector<std::string>& filters) {
+  ImportanceOptions importance;
+  importance.filters = filters;
+  const std::vector<ImportanceMap> maps = loadImportance(path, importance);
+  if (maps.front().width() < 11 || maps.front().height() < 11)
+    throw UserError(path + ": image too small to compare (" + std::to_string(maps.front().width()) + "x" +
+                    std::to_string(maps.front().height()) + "; at least 11x11)");
+  MethodInput input;
+  cv::min(cv::max(maps.front().values, 0.0), 1.0, input.darkness);
+  input.darkness = input.darkness.clone();  // continuous, whatever the filters did
+  input.domain = maps.front().domain;
+  return input;
+}
 
 size_t stipplePointCount(const cv::Mat& darkness, size_t requested) {
   if (requested > 0) return requested;

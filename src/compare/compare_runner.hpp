@@ -42,6 +42,11 @@ struct MethodRow {
   MethodOutput output;      // what the method produced (points or binary raster), for styled drawings
 };
 
+// The user's image as the methods see it: the main job's decode, importance and
+// filter-chain stages (loadImportance), the first map clamped to [0, 1] (a halftone
+// can only show that range), points 0. UserError below 11 x 11 (SSIM's window).
+MethodInput loadMethodInput(const std::string& path, const std::vector<std::string>& filters);
+
 // The stippling methods' dot count for a map, per RunSettings::points.
 size_t stipplePointCount(const cv::Mat& darkness, size_t requested);
 

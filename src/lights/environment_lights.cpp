@@ -6,9 +6,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "core/correction_table.hpp"
-#include "core/max_pyramid.hpp"
-#include "core/sampler.hpp"
+#include "pipeline/stipple_job.hpp"
 
 namespace stipple {
 
@@ -82,18 +80,33 @@ Direction latLongDirection(double u, double v, int width, int height) {
   return {std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi)};
 }
 
+ImportanceMap lightImportance(const cv::Mat& radiance) {
+  ImportanceMap map;
+  map.values = solidAngleWeightedLuminance(radiance);
+  map.domain = SamplingDomain::forImage(map.width(), map.height());
+  map.name = "light";
+  return map;
+}
+
+StippleJob lightsPlacement(const LightsOptions& options) {
+  StippleJob job;
+  job.points = options.count;
+  job.correction = options.correction;
+  job.relaxIterations = 0;  // Lloyd would move the lights in the map's pixels, not on the sphere
+  job.samplerThreads = options.threads;
+  return job;
+}
+
 LightsResult environmentLights(const cv::Mat& radiance, const LightsOptions& options) {
   CV_Assert(radiance.type() == CV_32FC3);
   LightsResult result;
   auto start = std::chrono::steady_clock::now();
-  const cv::Mat importance = solidAngleWeightedLuminance(radiance);
-  const MaxPyramid pyramid({importance.ptr<float>(0), importance.cols, importance.rows,
-                            static_cast<std::ptrdiff_t>(importance.step1())});
-  const SamplingDomain domain = SamplingDomain::forImage(importance.cols, importance.rows);
-  const CorrectedSet set = sampleCountCorrected(pyramid, options.count, domain, options.correction, options.threads);
-  for (const Sample& s : set.samples)
-    result.lights.push_back({latLongDirection(s.position.x, s.position.y, importance.cols, importance.rows),
-                             s.position, {0, 0, 0}, 0});
+  const ImportanceMap map = lightImportance(radiance);
+  StippleReport report;
+  const Layer layer = sampleLayer(map, options.count, lightsPlacement(options), report);
+  for (const Stipple& s : layer.points)
+    result.lights.push_back({latLongDirection(s.position.x, s.position.y, map.width(), map.height()), s.position,
+                             {0, 0, 0}, 0});
   result.samplingSeconds = secondsSince(start);
 
   start = std::chrono::steady_clock::now();

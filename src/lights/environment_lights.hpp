@@ -7,6 +7,8 @@
 
 #include "core/correction_table.hpp"
 #include "core/geometry.hpp"
+#include "model/importance_map.hpp"
+#include "pipeline/stipple_job.hpp"
 
 namespace stipple {
 
@@ -38,7 +40,17 @@ struct LightsResult {
   double integrationSeconds = 0;   // assigning every pixel's power to its nearest light
 };
 
-// `radiance` is linear RGB (CV_32FC3), as read from an HDR file.
+// The importance the lights are sampled from: luminance times the pixel's solid
+// angle (∝ sin θ), as a map of the whole sphere for the sample stage.
+ImportanceMap lightImportance(const cv::Mat& radiance);
+
+// The main job's placement settings for the lights: exactly options.count points, the
+// table, no Lloyd stage, the sampler's threads (pipeline/stipple_job.hpp).
+StippleJob lightsPlacement(const LightsOptions& options);
+
+// `radiance` is linear RGB (CV_32FC3), as read from an HDR file. The stages: the
+// importance (lightImportance), then the main job's sample and relax stage
+// (sampleLayer with lightsPlacement), then each pixel's power to its nearest light.
 LightsResult environmentLights(const cv::Mat& radiance, const LightsOptions& options);
 
 }  // namespace stipple

@@ -1,5 +1,6 @@
 #include "params/param.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -39,6 +40,10 @@ Param& Param::mandatory() {
   required = true;
   return *this;
 }
+Param& Param::eachWhole(double min_, double max_) {
+  wholeItems = true, min = min_, max = max_;
+  return *this;
+}
 Param& Param::excluding(std::string other) {
   excludes = std::move(other);
   return *this;
@@ -65,8 +70,9 @@ std::string numberProblem(const Param& p, const std::string& text) {
   const double v = std::strtod(text.c_str(), &end);
   if (text.empty() || *end != '\0') return "is not a number";
   if (!std::isfinite(v)) return "is not a finite number";
-  if (v < p.min || v > p.max || (p.aboveMin && v == p.min)) return "is out of range (outside " + describeRange(p) + ")";
-  if (p.type == ParamType::Integer && v != std::floor(v)) return "must be a whole number";
+  const std::string range = p.type == ParamType::List ? "[" + boundText(p.min) + ", " + boundText(p.max) + "]" : describeRange(p);
+  if (v < p.min || v > p.max || (p.aboveMin && v == p.min)) return "is out of range (outside " + range + ")";
+  if ((p.type == ParamType::Integer || p.wholeItems) && v != std::floor(v)) return "must be a whole number";
   return "";
 }
 
@@ -117,8 +123,8 @@ Param sizeParam(std::string name, std::string help, std::string defaultValue) {
   return declared(std::move(name), std::move(help), ParamType::Size, std::move(defaultValue));
 }
 
-Param listParam(std::string name, std::string help) {
-  return declared(std::move(name), std::move(help), ParamType::List, "");
+Param listParam(std::string name, std::string help, std::string defaultItems) {
+  return declared(std::move(name), std::move(help), ParamType::List, std::move(defaultItems));
 }
 
 std::string valueProblem(const Param& p, const std::string& text) {
@@ -132,11 +138,26 @@ std::string valueProblem(const Param& p, const std::string& text) {
       const std::string why = lengthSyntaxProblem(text, true);
       return why.empty() ? "" : "is not a length: " + why;
     }
-    case ParamType::Text:
-    case ParamType::List: return "";
+    case ParamType::List: return p.wholeItems ? numberProblem(p, text) : "";
+    case ParamType::Text: return "";
   }
   return "";
 }
+
+namespace {
+
+// A list's declared default, one item per comma.
+std::vector<std::string> defaultItemsOf(const Param& p) {
+  std::vector<std::string> items;
+  for (size_t from = 0; from < p.defaultValue.size();) {
+    const size_t comma = std::min(p.defaultValue.find(',', from), p.defaultValue.size());
+    items.push_back(p.defaultValue.substr(from, comma - from));
+    from = comma + 1;
+  }
+  return items;
+}
+
+}  // namespace
 
 ParamValue parseValue(const Param& p, const std::string& text, const std::string& where) {
   if (const std::string problem = valueProblem(p, text); !problem.empty())
@@ -156,6 +177,8 @@ ParamValues::ParamValues(std::vector<Param> params, std::string where, std::stri
     const Param& p = params_[i];
     // A declared default outside its own range is a programming error.
     if (!p.defaultValue.empty() && p.type != ParamType::List) values_[i] = parseValue(p, p.defaultValue, where_);
+    if (p.type == ParamType::List)
+      for (const std::string& item : defaultItemsOf(p)) values_[i].items.push_back(parseValue(p, item, where_).text);
   }
 }
 
@@ -223,7 +246,9 @@ std::string describeRange(const Param& p) {
     case ParamType::Text: return "text";
     case ParamType::Flag: return "flag";
     case ParamType::Size: return "length with a unit";
-    case ParamType::List: return "repeatable";
+    case ParamType::List:
+      return p.wholeItems ? "repeatable, each in [" + boundText(p.min) + ", " + boundText(p.max) + "], whole"
+                          : "repeatable";
   }
   return "";
 }

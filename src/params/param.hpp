@@ -27,6 +27,7 @@ struct Param {
   std::string excludes;      // an option that cannot be given with this one
   bool shared = false;       // a style option every style takes (listed once)
   bool required = false;     // an option that must be given
+  bool wholeItems = false;   // List: every item a whole number in [min, max]
 
   // Refinements of a declaration, chained: numberParam(...).spelled({"--dpi"}).inGroup("Output").
   Param& spelled(std::vector<std::string> spellings);
@@ -37,6 +38,7 @@ struct Param {
   Param& notSet();  // no default: the code decides (crop's width: the rest of the image)
   Param& excluding(std::string other);
   Param& mandatory();
+  Param& eachWhole(double min, double max);  // a List's items: whole numbers in [min, max]
 };
 
 Param integerParam(std::string name, std::string help, double defaultValue, double min, double max);
@@ -48,8 +50,9 @@ Param textParam(std::string name, std::string help, std::string defaultValue = {
 Param flagParam(std::string name, std::string help);
 // A length with a unit: 200mm, 8in, 20cm, 612pt, 600px (util/units.hpp converts it).
 Param sizeParam(std::string name, std::string help, std::string defaultValue = {});
-// Repeatable; each item is text.
-Param listParam(std::string name, std::string help);
+// Repeatable; each item is text. `defaultItems`, comma-separated, are the value until
+// the user gives the first item.
+Param listParam(std::string name, std::string help, std::string defaultItems = {});
 
 // A value as the code reads it: every type keeps the text; numbers, flags (0/1) and
 // choices (the index) also as a number; a list its items.

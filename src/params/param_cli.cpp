@@ -54,6 +54,7 @@ CLI::Option* addParamOption(CLI::App& app, const Param& p, std::function<void(co
         spellings(p), [store](const std::vector<std::string>& items) {
           for (const std::string& item : items) store(item);
         }, p.help);
+    if (!p.defaultValue.empty()) option->default_str(p.defaultValue);
   } else {
     option = app.add_option_function<std::string>(spellings(p), store, p.help);
     option->type_name(typeName(p));

@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <optional>
 
-#include "filters/crop.hpp"
 #include "filters/filter.hpp"
 #include "filters/luminance.hpp"
 #include "io/image_input.hpp"
@@ -23,10 +22,10 @@ namespace {
 // The --filter chain split at the point where light becomes darkness.
 struct ChainPlan {
   std::vector<FilterStep> light, importance;
-  bool defaultsOff = false;       // "none" was named
-  bool namesToneMapping = false;  // a tonemap or exposure step: no automatic HDR default
-  bool needsColour = false;       // a tonemap step acts on colour before any luminance step
-  std::optional<std::array<float, 3>> weights;  // of the first luminance step
+  bool defaultsOff = false;       // a step that turns the defaults off ("none") was named
+  bool namesToneMapping = false;  // a step that maps the tone (tonemap, exposure): no automatic HDR default
+  bool needsColour = false;       // a step acts on colour before any step that gives the reader weights
+  std::optional<std::array<float, 3>> weights;  // of the first step that gives them (luminance)
 };
 
 void addStep(ChainPlan& plan, FilterStep step) {
@@ -34,10 +33,10 @@ void addStep(ChainPlan& plan, FilterStep step) {
   if (stage == FilterStage::Light && !plan.importance.empty())
     throw UserError("filter " + step.spec + " acts on light and must come before " + plan.importance.front().spec +
                     " (which acts on the importance)");
-  const std::string& name = step.info->name;
-  if (name == "tonemap" || name == "exposure") plan.namesToneMapping = true;
-  if (name == "tonemap" && !plan.weights) plan.needsColour = true;
-  if (name == "luminance" && !plan.weights) plan.weights = luminanceWeights(step.args);
+  const FilterRole& role = step.info->role;
+  if (role.mapsTone) plan.namesToneMapping = true;
+  if (role.needsColour && !plan.weights) plan.needsColour = true;
+  if (role.readerWeights && !plan.weights) plan.weights = role.readerWeights(step.args);
   const bool lightSide = stage == FilterStage::Light || (stage == FilterStage::Either && plan.importance.empty());
   (lightSide ? plan.light : plan.importance).push_back(std::move(step));
 }
@@ -46,7 +45,7 @@ ChainPlan planChain(const std::vector<std::string>& specs) {
   ChainPlan plan;
   for (const std::string& spec : specs) {
     FilterStep step = parseFilterSpec(spec);
-    if (step.info->name == "none")
+    if (step.info->role.turnsDefaultsOff)
       plan.defaultsOff = true;
     else
       addStep(plan, std::move(step));
@@ -54,7 +53,10 @@ ChainPlan planChain(const std::vector<std::string>& specs) {
   return plan;
 }
 
-bool startsWithCrop(const ChainPlan& plan) { return !plan.light.empty() && plan.light.front().info->name == "crop"; }
+// The first light step's rectangle can be read directly (a crop's).
+bool startsWithRegion(const ChainPlan& plan) {
+  return !plan.light.empty() && plan.light.front().info->role.readerRegion != nullptr;
+}
 
 // Luminance mode reduces colour while reading unless tone mapping needs the colour.
 // A leading crop is read directly, unless the file may be HDR and get the automatic
@@ -64,12 +66,13 @@ ReadOptions readOptionsFor(const ChainPlan& plan, const ImportanceOptions& asked
   options.transfer = asked.transfer;
   const ColorMode mode = asked.colorMode;
   if (mode == ColorMode::Luminance && !plan.needsColour) options.luminanceWeights = plan.weights.value_or(kRec709Weights);
-  if (startsWithCrop(plan)) {
+  if (startsWithRegion(plan)) {
     const bool mayGetDefault = !plan.defaultsOff && !plan.namesToneMapping;
     options.region = [&plan, mayGetDefault, path](cv::Size size, bool floatingPoint) {
       if (floatingPoint && mayGetDefault) return cv::Rect({0, 0}, size);
       try {
-        return cropRectangle(size, plan.light.front().args);
+        const FilterStep& first = plan.light.front();
+        return first.info->role.readerRegion(size, first.args);
       } catch (const UserError& e) {
         throw UserError(path + ": " + e.what());  // as runSteps says it
       }

@@ -71,18 +71,6 @@ std::vector<Sample> samplesOfCount(const MaxPyramid& pyramid, const ImportanceMa
   return std::move(placed.set.samples);
 }
 
-Layer sampleLayer(const ImportanceMap& map, size_t count, const StippleJob& job, StippleReport& report) {
-  const MaxPyramid pyramid(map.view());
-  const std::vector<Sample> samples = placeSamples(pyramid, map, count, job, report);
-  Layer layer;
-  layer.map = &map;
-  layer.relaxed = job.correction != nullptr || job.relaxIterations > 0;
-  reserveFresh(layer.points, samples.size());
-  for (const Sample& s : samples) layer.points.push_back({s.position, s.importance});
-  report.points += layer.points.size();
-  return layer;
-}
-
 // One ink: the path as given; several: photo-cyan.exr, photo-magenta.exr, ...
 std::string importancePath(const std::string& path, const std::string& ink, size_t inks) {
   if (inks == 1) return path;
@@ -119,6 +107,18 @@ std::vector<Sample> placeSamples(const MaxPyramid& pyramid, const ImportanceMap&
                                  const StippleJob& job, StippleReport& report) {
   return job.magnitude ? samplesAtMagnitude(pyramid, map, job, report)
                        : samplesOfCount(pyramid, map, count, job, report);
+}
+
+Layer sampleLayer(const ImportanceMap& map, size_t count, const StippleJob& job, StippleReport& report) {
+  const MaxPyramid pyramid(map.view());
+  const std::vector<Sample> samples = placeSamples(pyramid, map, count, job, report);
+  Layer layer;
+  layer.map = &map;
+  layer.relaxed = job.correction != nullptr || job.relaxIterations > 0;
+  reserveFresh(layer.points, samples.size());
+  for (const Sample& s : samples) layer.points.push_back({s.position, s.importance});
+  report.points += layer.points.size();
+  return layer;
 }
 
 unsigned defaultThreadCount() { return std::max(1u, std::thread::hardware_concurrency()); }

@@ -90,6 +90,12 @@ PlacedPoints placePoints(const MaxPyramid& pyramid, ImportanceView density, Poin
 std::vector<Sample> placeSamples(const MaxPyramid& pyramid, const ImportanceMap& map, size_t count,
                                  const StippleJob& job, StippleReport& report);
 
+// The sample and relax stages of one map, as runStippleJob runs them for each ink:
+// placeSamples' points as a drawing's layer (relaxed when the table or Lloyd moved
+// them), counted in report.points. `compare`'s stippling methods and `stipple lights`
+// place their points with this call, so they cannot drift from the main job's.
+Layer sampleLayer(const ImportanceMap& map, size_t count, const StippleJob& job, StippleReport& report);
+
 // What the relaxation table did at the border, for -v: "the relaxation table would have
 // moved 57 points out of the image; they stay where they were sampled".
 std::string describeRelaxationLosses(const StippleReport& report);
