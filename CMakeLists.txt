@@ -136,7 +136,7 @@ target_link_libraries(stipple_oiio_objects PUBLIC OpenImageIO::OpenImageIO openc
 # stipple_oiio.so, beside the binary (and installed in STIPPLE_MODULE_DIR). It carries its
 # own copy of the few helpers the reader shares with the binary.
 add_library(stipple_oiio MODULE src/io/linear_light.cpp src/io/sample_decoding.cpp src/util/error.cpp
-  src/util/memory_file.cpp src/util/read_file.cpp src/util/srgb.cpp)
+  src/util/memory_file.cpp src/util/pixel_limit.cpp src/util/read_file.cpp src/util/srgb.cpp)
 target_link_libraries(stipple_oiio PRIVATE stipple_oiio_objects)
 if(NOT STIPPLE_SANITIZE AND NOT STIPPLE_FUZZ)  # clang's static sanitizer runtime is the binary's
   target_link_options(stipple_oiio PRIVATE LINKER:--no-undefined)

@@ -6,7 +6,6 @@
 
 #include <numbers>
 #include <set>
-#include <sstream>
 
 #include "compare/compare_runner.hpp"
 #include "compare/dot_raster.hpp"
@@ -121,18 +120,10 @@ TEST(CompareRunner, RowsHaveTimingsErrorsAndMarks) {
 }
 
 // compare's stippling methods are the main job's stages: each method's points, written
-// to CSV by the main job's style and write stages, are byte for byte the x,y columns
-// `stipple IMAGE -n N` writes with the options the method stands for. A method with
-// its own sampler, table, relaxation or input loading would differ here. (The radius
-// column is left out: methodDrawing looks each point's importance up in the map,
-// while the main job's layer keeps the sampler's value, so some dots differ in size.)
-std::string positionColumns(const std::string& csv) {
-  std::istringstream in(csv);
-  std::string line, columns;
-  while (std::getline(in, line)) columns += line.substr(0, line.rfind(',')) + "\n";
-  return columns;
-}
-
+// to CSV by the main job's style and write stages, are byte for byte what
+// `stipple IMAGE -n N` writes with the options the method stands for (x, y and the
+// radius, which follows the importance the stage keeps). A method with its own
+// sampler, table, relaxation, input loading or importance would differ here.
 std::string methodCsv(const std::string& method, const std::string& image, size_t points, const std::string& path) {
   MethodInput input = loadMethodInput(image, {});
   input.points = points;
@@ -144,13 +135,13 @@ std::string methodCsv(const std::string& method, const std::string& image, size_
   map.values = input.darkness;
   map.domain = input.domain;
   writeDrawing(methodDrawing(output, map), path, OutputOptions{});
-  return positionColumns(testing::readFile(path));
+  return testing::readFile(path);
 }
 
 std::string mainJobCsv(const std::string& image, const std::string& options, const std::string& path) {
   const testing::RunResult r = testing::runStipple(testing::quoted(image) + " " + options + " -o " + testing::quoted(path));
   EXPECT_EQ(r.exitCode, 0) << r.err;
-  return positionColumns(testing::readFile(path));
+  return testing::readFile(path);
 }
 
 TEST(CompareMethods, StipplingMethodsAreTheMainJobsPointsByteForByte) {

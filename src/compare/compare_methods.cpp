@@ -26,7 +26,7 @@ Param relaxParam(int iterations) {
   return integerParam("relax", "fast weighted Lloyd iterations after the table", iterations, 0, 1000);
 }
 
-MethodOutput raster(cv::Mat halftone) { return {{}, std::move(halftone)}; }
+MethodOutput raster(cv::Mat halftone) { return {{}, std::move(halftone), false, {}}; }
 
 // The main job's placement settings (StippleJob's defaults) with the table, the
 // relaxation and the sampler's threads of a method.
@@ -39,21 +39,27 @@ StippleJob placement(const CorrectionTable* table, int relaxIterations, unsigned
 }
 
 // The points as the main job's sample and relax stages place them (sampleLayer) on
-// the method's map.
-std::vector<Vec2> stagePoints(const MethodInput& in, const StippleJob& job) {
+// the method's map, with the importance the main job draws them by.
+MethodOutput stageOutput(const MethodInput& in, const StippleJob& job, bool relaxed) {
   ImportanceMap map;
   map.values = in.darkness;
   map.domain = in.domain;
   StippleReport report;
   const Layer layer = sampleLayer(map, in.points, job, report);
-  std::vector<Vec2> points;
-  points.reserve(layer.points.size());
-  for (const Stipple& s : layer.points) points.push_back(s.position);
-  return points;
+  MethodOutput output;
+  output.relaxed = relaxed;
+  output.points.reserve(layer.points.size());
+  output.importance.reserve(layer.points.size());
+  for (const Stipple& s : layer.points) {
+    output.points.push_back(s.position);
+    output.importance.push_back(s.importance);
+  }
+  return output;
 }
 
-// The plain tiling's points (no table, no relaxation), on one thread as timed before.
-std::vector<Vec2> penrosePoints(const MethodInput& in) { return stagePoints(in, placement(nullptr, 0, 1)); }
+// The plain tiling (no table, no relaxation), on one thread as timed before.
+MethodOutput penroseOutput(const MethodInput& in) { return stageOutput(in, placement(nullptr, 0, 1), false); }
+std::vector<Vec2> penrosePoints(const MethodInput& in) { return penroseOutput(in).points; }
 
 using CdfSampler = std::vector<Vec2> (*)(const InverseCdf&, size_t, uint32_t seed);
 
@@ -66,7 +72,7 @@ std::vector<Vec2> cdfPoints(const MethodInput& in, CdfSampler sampler, uint32_t 
 }
 
 MethodOutput stippleOutput(std::vector<Vec2> points, bool relaxed = false) {
-  return {std::move(points), {}, relaxed};
+  return {std::move(points), {}, relaxed, {}};
 }
 
 std::vector<Vec2> lloydPoints(const MethodInput& in, int iterations, bool fromRandom, uint32_t seed) {
@@ -102,7 +108,7 @@ void addOrderedDither(std::vector<CompareMethod>& methods) {
 void addStippling(std::vector<CompareMethod>& methods, const CompareSettings& s) {
   methods.push_back({"penrose", "Penrose-tiling importance sampling (Ostromoukhov et al. 2004), exact N",
                      MethodFamily::Stippling, {correctionParam("none")},
-                     [](const MethodInput& in) { return stippleOutput(penrosePoints(in)); }});
+                     [](const MethodInput& in) { return penroseOutput(in); }});
   if (s.table) {
     const CorrectionTable* table = s.table;
     methods.push_back({kTableName, kTableSummary,
@@ -110,7 +116,7 @@ void addStippling(std::vector<CompareMethod>& methods, const CompareSettings& s)
                        {correctionParam("table"),
                         integerParam("bins", "importance bins of the table (--lut)", table->importanceBins, 1, 256)},
                        [table](const MethodInput& in) {
-                         return stippleOutput(stagePoints(in, placement(table, 0, 1)), true);
+                         return stageOutput(in, placement(table, 0, 1), true);
                        }});
   }
   methods.push_back({"default", "what 'stipple IMAGE -n N' draws: Penrose, the built-in table, then " +
@@ -119,7 +125,7 @@ void addStippling(std::vector<CompareMethod>& methods, const CompareSettings& s)
                      [](const MethodInput& in) {
                        StippleJob job;  // the main command's defaults, on its default threads
                        job.samplerThreads = defaultThreadCount();
-                       return stippleOutput(stagePoints(in, job), true);
+                       return stageOutput(in, job, true);
                      }});
   const CorrectionTable* relaxTable = s.table ? s.table : &defaultCorrectionTable();
   for (int k : kRelaxIterations)
@@ -128,7 +134,7 @@ void addStippling(std::vector<CompareMethod>& methods, const CompareSettings& s)
                            " of fast weighted Lloyd on the pixels (docs/relaxation.md)",
                        MethodFamily::Stippling, {correctionParam("table"), relaxParam(k)},
                        [k, relaxTable](const MethodInput& in) {
-                         return stippleOutput(stagePoints(in, placement(relaxTable, k, defaultThreadCount())), true);
+                         return stageOutput(in, placement(relaxTable, k, defaultThreadCount()), true);
                        }});
   const char* start = s.lloydFromRandom ? "white-noise" : "penrose";
   for (int k : kLloydIterations)

@@ -29,6 +29,9 @@ struct MethodOutput {
   std::vector<Vec2> points;
   cv::Mat halftone;  // CV_32FC1, 0 or 1; empty for stipples
   bool relaxed = false;  // relaxed points (table or Lloyd): drawn with the tone rule for relaxed layers
+  // The importance at each point as the main job's stage keeps it (the sampler's value);
+  // empty for methods with their own placement: looked up in the map's pixel.
+  std::vector<float> importance;
   bool isStipple() const { return halftone.empty(); }
 };
 

@@ -92,8 +92,11 @@ Drawing methodDrawing(const MethodOutput& output, const ImportanceMap& map) {
   layer.map = &map;
   layer.relaxed = output.relaxed;
   layer.points.reserve(output.points.size());
-  for (const Vec2& p : output.points)
-    layer.points.push_back({p, map.values.at<float>(static_cast<int>(p.y), static_cast<int>(p.x))});
+  const bool kept = output.importance.size() == output.points.size();
+  for (size_t i = 0; i < output.points.size(); ++i) {
+    const Vec2 p = output.points[i];
+    layer.points.push_back({p, kept ? output.importance[i] : map.values.at<float>(static_cast<int>(p.y), static_cast<int>(p.x))});
+  }
   return drawing;
 }
 

@@ -1,6 +1,7 @@
 #include "util/pixel_limit.hpp"
 
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 
 #include "util/error.hpp"
@@ -19,10 +20,17 @@ void checkPixelLimit(double width, double height, const std::string& what) {
   if (width * height > limit) throwOverPixelLimit(what, width, height, width * height, limit);
 }
 
+namespace {
+// A side in whole pixels as a whole number (100000, not 1e+05); anything else short.
+std::string sideText(double side) {
+  return side == std::floor(side) && std::abs(side) < 1e15 ? std::to_string(static_cast<long long>(side)) : shortNumber(side);
+}
+}  // namespace
+
 void throwOverPixelLimit(const std::string& what, double width, double height, double pixels, double limit) {
   char megapixels[32];
   std::snprintf(megapixels, sizeof megapixels, "%.4g", pixels / 1e6);
-  throw UserError(what + ": " + shortNumber(width) + " x " + shortNumber(height) + " is " + megapixels +
+  throw UserError(what + ": " + sideText(width) + " x " + sideText(height) + " is " + megapixels +
                   " megapixels, more than the limit of " + shortNumber(limit / 1e6) + " (raise it with --max-megapixels)");
 }
 
