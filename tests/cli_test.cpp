@@ -408,5 +408,28 @@ TEST(CliRoughEdges, VersionNamesTheLibraries) {
     EXPECT_NE(r.out.find(name), std::string::npos) << name << " in " << r.out;
 }
 
+// The README's first picture is what its caption says: the caption's dot count, given to
+// the command its script runs, redraws the picture byte for byte. (Its caption once said
+// 20 000 dots for a 7000-dot picture; a stale gallery after a change of the method fails
+// here too: rerun scripts/make-gallery-styles.sh.)
+TEST(CliRoughEdges, ReadmePictureIsTheDotCountItsCaptionStates) {
+  const std::string readme = readFile(std::string(STIPPLE_SOURCE_DIR) + "/README.md");
+  const std::string picture = "](samples/gallery/styles-dots.png)";
+  const size_t end = readme.find(picture);
+  ASSERT_NE(end, std::string::npos) << "the README shows samples/gallery/styles-dots.png";
+  const std::string caption = readme.substr(readme.rfind("![", end), end - readme.rfind("![", end));
+  const size_t as = caption.find(" as ");
+  ASSERT_NE(as, std::string::npos) << caption;
+  const std::string dots = caption.substr(as + 4, caption.find(" dots") - as - 4);
+  ASSERT_FALSE(dots.empty()) << caption;
+  const std::string script = readFile(std::string(STIPPLE_SOURCE_DIR) + "/scripts/make-gallery-styles.sh");
+  EXPECT_NE(script.find("\npoints=" + dots + "\n"), std::string::npos) << "the gallery script draws " << dots << " dots";
+  TempDir dir;
+  const RunResult r = runStipple(quoted(samplePath("camera.png")) + " -q -n " + dots + " -o " + quoted(dir / "dots.png"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(readFile(dir / "dots.png") == readFile(std::string(STIPPLE_SOURCE_DIR) + "/samples/gallery/styles-dots.png"))
+      << "samples/gallery/styles-dots.png is not what -n " << dots << " draws now";
+}
+
 }  // namespace
 }  // namespace stipple::testing
