@@ -48,6 +48,10 @@ for preset in "$root"/styles/presets/*.txt; do
 done
 
 
+# The StippleGen look, beside styles-dots.png in the README (not in the montage).
+"$stipple" "$input" -q -n "$points" --tone perceptual -o "$out/tone-perceptual.png"
+echo "samples/gallery/tone-perceptual.png"
+
 # Grey (one-channel) renderings are widened to RGB so that the montage can mix them with the colour ones.
 tiles=""
 for file in "$out"/styles-*.png; do
