@@ -78,7 +78,9 @@ TEST(LutCommand, ReportChecksItsDeclaredOptions) {
   const auto help = runStipple("lut report --help");
   for (const Param& p : lutReportParams()) {
     EXPECT_NE(help.out.find(p.flags.back()), std::string::npos) << p.name;
-    if (!p.defaultValue.empty()) EXPECT_NE(help.out.find(p.defaultValue), std::string::npos) << p.name;
+    if (!p.defaultValue.empty()) {
+      EXPECT_NE(help.out.find(p.defaultValue), std::string::npos) << p.name;
+    }
   }
 }
 

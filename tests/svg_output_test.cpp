@@ -200,7 +200,7 @@ TEST_F(SvgOutput, PlotterTravelIsFromTheSheetsCornerInMillimetres) {
   const ImportanceMap square = fixtures::constantMap(100, 100, 0.5f);
   Drawing one;
   one.width = one.height = 100;
-  one.layers.push_back({&square, {{{50, 50}, 1}}});
+  one.layers.push_back({&square, {{{50, 50}, 1}}, false, std::nullopt});
   OutputOptions o;
   o.plotter = true;
   o.page = PageSizeMm{200, 300};  // the 180 mm drawing's centre is the sheet's: (100, 150) mm
