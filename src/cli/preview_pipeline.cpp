@@ -1,7 +1,6 @@
 #include "cli/preview_pipeline.hpp"
 
 #include <chrono>
-#include <cstdio>
 #include <sstream>
 
 #include "core/max_pyramid.hpp"
@@ -41,13 +40,6 @@ std::string styleKey(const OutputOptions& o) {
   std::string key = o.style;
   for (const std::string& option : o.styleOptions) key += '\n' + option;
   return key;
-}
-
-// A number as {:g} writes it.
-std::string shortDecimal(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
 }
 
 }  // namespace
@@ -92,11 +84,7 @@ const PreviewPipeline::Maps& PreviewPipeline::maps(const std::string& input, con
     points_.reset();  // its layers point into the maps replaced
     maps_ = std::move(fresh);
   }
-  const ImportanceMap& first = maps_->maps.front();
-  if (static_cast<double>(first.width()) * first.height() > pixelLimit())  // as runStippleJob says it
-    throw UserError(input + ": the importance map of " + std::to_string(first.width()) + " x " +
-                    std::to_string(first.height()) + " is more than the limit of " + shortDecimal(pixelLimit() / 1e6) +
-                    " megapixels (raise it with --max-megapixels)");
+  checkMapPixelLimit(input, maps_->maps.front());
   report.warnings = maps_->loaded.warnings;
   report.importanceSteps = maps_->loaded.steps;
   report.loadSeconds = secondsSince(start);
@@ -118,13 +106,7 @@ PreviewPipeline::Points& PreviewPipeline::points(const Maps& maps, const std::st
   const size_t total = job.points.value_or(kDefaultPoints);
   const std::vector<size_t> counts = maps.maps.size() == 1 ? std::vector<size_t>{total} : pointsPerInk(maps.maps, total);
   for (size_t i = 0; i < maps.maps.size(); ++i) {
-    const std::vector<Sample> samples = placeSamples(*maps.pyramids[i], maps.maps[i], counts[i], job, r);
-    Layer& layer = drawing.layers.emplace_back();
-    layer.map = &maps.maps[i];
-    layer.relaxed = job.correction != nullptr || job.relaxIterations > 0;
-    layer.points.reserve(samples.size());
-    for (const Sample& s : samples) layer.points.push_back({s.position, s.importance});
-    r.points += layer.points.size();
+    drawing.layers.push_back(sampleLayer(*maps.pyramids[i], maps.maps[i], counts[i], job, r));
   }
   r.sampleSeconds = secondsSince(start);
   const bool askedForNone = !job.magnitude && job.points == size_t{0};

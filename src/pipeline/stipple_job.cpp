@@ -110,7 +110,11 @@ std::vector<Sample> placeSamples(const MaxPyramid& pyramid, const ImportanceMap&
 }
 
 Layer sampleLayer(const ImportanceMap& map, size_t count, const StippleJob& job, StippleReport& report) {
-  const MaxPyramid pyramid(map.view());
+  return sampleLayer(MaxPyramid(map.view()), map, count, job, report);
+}
+
+Layer sampleLayer(const MaxPyramid& pyramid, const ImportanceMap& map, size_t count, const StippleJob& job,
+                  StippleReport& report) {
   const std::vector<Sample> samples = placeSamples(pyramid, map, count, job, report);
   Layer layer;
   layer.map = &map;
@@ -119,6 +123,13 @@ Layer sampleLayer(const ImportanceMap& map, size_t count, const StippleJob& job,
   for (const Sample& s : samples) layer.points.push_back({s.position, s.importance});
   report.points += layer.points.size();
   return layer;
+}
+
+void checkMapPixelLimit(const std::string& input, const ImportanceMap& map) {
+  if (static_cast<double>(map.width()) * map.height() > pixelLimit())
+    throw UserError(OIIO::Strutil::fmt::format("{}: the importance map of {} x {} is more than the limit of {:g} "
+                                               "megapixels (raise it with --max-megapixels)",
+                                               input, map.width(), map.height(), pixelLimit() / 1e6));
 }
 
 unsigned defaultThreadCount() { return std::max(1u, std::thread::hardware_concurrency()); }
@@ -172,11 +183,7 @@ StippleReport runStippleJob(const std::string& input, const std::string& output,
   auto start = std::chrono::steady_clock::now();
   ImportanceReport loaded;
   const std::vector<ImportanceMap> maps = loadImportance(input, job.importance, &loaded);
-  // Filters may enlarge the picture (resize): the map the pyramid is built on keeps the limit.
-  if (static_cast<double>(maps.front().width()) * maps.front().height() > pixelLimit())
-    throw UserError(OIIO::Strutil::fmt::format("{}: the importance map of {} x {} is more than the limit of {:g} "
-                                               "megapixels (raise it with --max-megapixels)",
-                                               input, maps.front().width(), maps.front().height(), pixelLimit() / 1e6));
+  checkMapPixelLimit(input, maps.front());
   report.warnings = loaded.warnings;
   report.importanceSteps = loaded.steps;
   if (!job.saveImportancePath.empty()) saveImportanceMaps(maps, job.saveImportancePath);

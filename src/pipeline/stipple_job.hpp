@@ -95,6 +95,13 @@ std::vector<Sample> placeSamples(const MaxPyramid& pyramid, const ImportanceMap&
 // them), counted in report.points. `compare`'s stippling methods and `stipple lights`
 // place their points with this call, so they cannot drift from the main job's.
 Layer sampleLayer(const ImportanceMap& map, size_t count, const StippleJob& job, StippleReport& report);
+// The same on the map's pyramid built already (the preview keeps it between drawings).
+Layer sampleLayer(const MaxPyramid& pyramid, const ImportanceMap& map, size_t count, const StippleJob& job,
+                  StippleReport& report);
+
+// Throws the UserError naming `input` when `map` (after the filters, which may enlarge
+// it) holds more pixels than the limit: the pyramid built on it keeps the limit too.
+void checkMapPixelLimit(const std::string& input, const ImportanceMap& map);
 
 // What the relaxation table did at the border, for -v: "the relaxation table would have
 // moved 57 points out of the image; they stay where they were sampled".
