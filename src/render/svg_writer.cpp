@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <string_view>
 
 #include "render/scene.hpp"
@@ -13,6 +14,32 @@
 namespace stipple {
 
 namespace {
+
+// Copies a literal without its terminating zero; the length is known at compile time.
+template <size_t N>
+char* put(char* at, const char (&literal)[N]) {
+  std::memcpy(at, literal, N - 1);
+  return at + N - 1;
+}
+
+// A number with at most `decimals` decimals, trailing zeros dropped, at `start`
+// (kMaxFixedChars of room); returns the end.
+char* numberAt(char* start, double x, int decimals) {
+  char* end = writeFixed(start, x, decimals);
+  if (end - start > 64) {  // beyond 10^60: no coordinate of a drawing (what a 64-character buffer refused)
+    *start = '0';
+    return start + 1;
+  }
+  if (decimals > 0) {
+    while (end[-1] == '0') --end;
+    if (end[-1] == '.') --end;
+  }
+  if (end - start == 2 && start[0] == '-' && start[1] == '0') {  // "-0" is "0"
+    *start = '0';
+    end = start + 1;
+  }
+  return end;
+}
 
 class SvgText {
  public:
@@ -26,30 +53,26 @@ class SvgText {
     out_ << std::string_view(s);
     return *this;
   }
-  // A number with at most `decimals` decimals, trailing zeros dropped.
   SvgText& num(double x, int decimals = 2) {
-    char* const start = out_.room(kMaxFixedChars);
-    char* end = writeFixed(start, x, decimals);
-    if (end - start > 64) {  // beyond 10^60: no coordinate of a drawing (what a 64-character buffer refused)
-      *start = '0';
-      out_.advance(start + 1);
-      return *this;
-    }
-    if (decimals > 0) {
-      while (end[-1] == '0') --end;
-      if (end[-1] == '.') --end;
-    }
-    if (end - start == 2 && start[0] == '-' && start[1] == '0') {  // "-0" is "0"
-      *start = '0';
-      end = start + 1;
-    }
-    out_.advance(end);
+    out_.advance(numberAt(out_.room(kMaxFixedChars), x, decimals));
     return *this;
   }
   SvgText& attr(const char* name, double x, int decimals = 2) {
-    *this << " " << name << "=\"";
-    num(x, decimals);
-    return *this << "\"";
+    const size_t length = std::strlen(name);
+    char* at = out_.room(length + kMaxFixedChars + 4);
+    *at++ = ' ';
+    std::memcpy(at, name, length);
+    at = put(at + length, "=\"");
+    at = put(numberAt(at, x, decimals), "\"");
+    out_.advance(at);
+    return *this;
+  }
+  // The most common mark, in one reservation: a million of them is most of a large SVG.
+  void circle(const Mark& m) {
+    char* at = put(out_.room(3 * kMaxFixedChars + 32), "<circle cx=\"");
+    at = put(numberAt(at, m.center.x, 2), "\" cy=\"");
+    at = put(numberAt(at, m.center.y, 2), "\" r=\"");
+    out_.advance(put(numberAt(at, m.radius, 2), "\"/>\n"));
   }
 
  private:
@@ -90,8 +113,7 @@ void rotation(SvgText& svg, const Mark& m) {
 void writeMark(SvgText& svg, const MarkLayer& layer, const Mark& m) {
   switch (layer.shape) {
     case MarkShape::Circle:
-      svg << "<circle";
-      svg.attr("cx", m.center.x).attr("cy", m.center.y).attr("r", m.radius) << "/>\n";
+      svg.circle(m);
       return;
     case MarkShape::Square:
       svg << "<rect";

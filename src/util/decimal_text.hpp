@@ -7,11 +7,18 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 namespace stipple {
 
 // The longest text writeFixed produces for |x| < 1e308 with up to 9 decimals.
 inline constexpr int kMaxFixedChars = 330;
+
+// "00" to "99", for writing two digits at once.
+inline constexpr char kDigitPairs[] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
 
 // Writes x with `decimals` (0..9) digits after the point at `out`, as
 // printf("%.*f", decimals, x) would; returns the end. Needs kMaxFixedChars of room.
@@ -28,16 +35,28 @@ inline char* writeFixed(char* out, double x, int decimals) {
     if (std::fabs(fraction - 0.5) > 1e-5) {
       uint64_t units = static_cast<uint64_t>(whole) + (fraction > 0.5 ? 1 : 0);
       if (std::signbit(x)) *out++ = '-';  // printf keeps the sign of -0.0001 at %.2f: "-0.00"
+      // Digits from the last, two at a time (half the divisions of one at a time).
       char digits[24];
-      int n = 0;
-      do {
-        digits[n++] = static_cast<char>('0' + units % 10);
-        units /= 10;
-      } while (units != 0 || n <= decimals);  // at least one digit before the point
-      for (int i = n - 1; i >= decimals; --i) *out++ = digits[i];
+      char* first = digits + sizeof digits;
+      while (units >= 100) {
+        first -= 2;
+        std::memcpy(first, kDigitPairs + 2 * (units % 100), 2);
+        units /= 100;
+      }
+      if (units >= 10) {
+        first -= 2;
+        std::memcpy(first, kDigitPairs + 2 * units, 2);
+      } else {
+        *--first = static_cast<char>('0' + units);
+      }
+      while (digits + sizeof digits - first <= decimals) *--first = '0';  // at least one digit before the point
+      const long n = digits + sizeof digits - first;
+      std::memcpy(out, first, static_cast<size_t>(n - decimals));
+      out += n - decimals;
       if (decimals > 0) {
         *out++ = '.';
-        for (int i = decimals - 1; i >= 0; --i) *out++ = digits[i];
+        std::memcpy(out, first + n - decimals, static_cast<size_t>(decimals));
+        out += decimals;
       }
       return out;
     }
