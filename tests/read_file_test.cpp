@@ -19,11 +19,6 @@ namespace {
 using testing::TempDir;
 
 // Restores the default wait at the end of a test.
-struct PipeWait {
-  explicit PipeWait(double seconds) { setPipeWaitSeconds(seconds); }
-  ~PipeWait() { setPipeWaitSeconds(kDefaultPipeWaitSeconds); }
-};
-
 // Writes `bytes` into the pipe in `pieces`, pausing after each but the last (a slow writer).
 std::thread writer(const std::string& path, std::string bytes, int pieces, std::chrono::milliseconds pause) {
   return std::thread([=] {
@@ -44,7 +39,7 @@ TEST(ReadFile, NamedPipeIsReadWholeFromASlowWriter) {
   ASSERT_EQ(mkfifo(pipe.c_str(), 0600), 0);
   std::string bytes(300000, '\0');
   for (size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<char>(i * 7919 % 251);
-  const PipeWait wait(2);
+  const testing::PipeWait wait(2);
   std::thread w = writer(pipe, bytes, 5, std::chrono::milliseconds(100));
   EXPECT_EQ(readSmallFile(pipe, "table"), bytes);
   w.join();
@@ -54,7 +49,7 @@ TEST(ReadFile, NamedPipeWithoutAWriterGivesUp) {
   TempDir dir;
   const std::string pipe = dir / "p";
   ASSERT_EQ(mkfifo(pipe.c_str(), 0600), 0);
-  const PipeWait wait(0.3);
+  const testing::PipeWait wait(0.3);
   const auto start = std::chrono::steady_clock::now();
   try {
     readSmallFile(pipe, "table");
@@ -69,7 +64,7 @@ TEST(ReadFile, NamedPipeThatStallsOrOverflowsIsRefused) {
   TempDir dir;
   const std::string pipe = dir / "p";
   ASSERT_EQ(mkfifo(pipe.c_str(), 0600), 0);
-  const PipeWait wait(0.3);
+  const testing::PipeWait wait(0.3);
   std::signal(SIGPIPE, SIG_IGN);  // the writers find the pipe closed
   // A writer that stops half way for longer than the wait, without closing.
   std::thread stall = writer(pipe, std::string(2000, 'x'), 2, std::chrono::milliseconds(1000));

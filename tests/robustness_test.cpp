@@ -233,7 +233,7 @@ TEST(Signals, RemoveTheTemporaryBeingWritten) {
     const pid_t child = fork();
     ASSERT_GE(child, 0);
     if (child == 0) {
-      execl(STIPPLE_EXE, STIPPLE_EXE, samplePath("camera.png").c_str(), "-q", "-n", "1000000", "-o",
+      execl(STIPPLE_EXE, STIPPLE_EXE, samplePath("camera.png").c_str(), "-q", "-n", "1000000", "--relax", "0", "-o",
             (dir / "big.pdf").c_str(), static_cast<char*>(nullptr));
       _exit(127);
     }
@@ -606,10 +606,11 @@ TEST(NamedPipes, InputAndTableFromAPipeOrAClearFailure) {
                                    " --lut " + quoted(table) + " -n 200 -o -");
   EXPECT_EQ(lut.exitCode, 0) << lut.err;
   EXPECT_EQ(lut.out, runStipple(quoted(dir / "in.png") + " --lut " + quoted(dir / "t.txt") + " -n 200 -o -").out);
+  const PipeWait wait(1);  // the default 10 s, shortened: the wait, not its length, is the point
   const auto start = std::chrono::steady_clock::now();
   expectOneLineFailure(runStipple(quoted(pipe) + " -o " + quoted(dir / "x.svg")),
-                       "p: named pipe gave no data for 10 s (no writer?)");
-  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(30));
+                       "p: named pipe gave no data for 1 s (no writer?)");
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(20));
   EXPECT_FALSE(fs::exists(dir / "x.svg"));
 }
 

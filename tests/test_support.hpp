@@ -173,6 +173,13 @@ class RedirectedFd {
   int fd_, saved_;
 };
 
+// How long a named pipe is waited for, for one scope (the default is 10 s; a
+// test of the wait need not spend it).
+struct PipeWait {
+  explicit PipeWait(double seconds) { setPipeWaitSeconds(seconds); }
+  ~PipeWait() { setPipeWaitSeconds(kDefaultPipeWaitSeconds); }
+};
+
 // The command line `args` (shell words) run in this process, as main() runs it
 // (cli/program.hpp): standard output and errors captured, stdin /dev/null, the exit code
 // as the shell would see it. The settings a run leaves in globals are restored after.
