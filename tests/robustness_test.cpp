@@ -505,7 +505,7 @@ TEST(Replacing, AFailedFinalRenameLeavesNoTemporary) {
   TempDir dir;
   const std::string target = dir / "big.pdf";
   const RunResult r = runCommand("( '" + std::string(STIPPLE_EXE) + "' " + quoted(samplePath("camera.png")) +
-                                 " -q -n 300000 -o " + quoted(target) + " & pid=$!; cd " + quoted(dir.path().string()) +
+                                 " -q -n 300000 --relax 0 -o " + quoted(target) + " & pid=$!; cd " + quoted(dir.path().string()) +
                                  "; for i in $(seq 3000); do ls -A | grep -q tmp && break; sleep 0.01; done; mkdir big.pdf;"
                                  " wait $pid )");
   EXPECT_NE(r.exitCode, 0) << r.err;
