@@ -208,9 +208,15 @@ def check_draft(driver):
         fail("a slider move did not draw a %d-point draft without relaxation: %s" % (wanted, json.dumps(draft)))
     if "--relax" in shown or "DRAFT" not in driver.find_element("id", "times").text:
         fail("the draft is not marked, or the command line is not the full settings: %r" % shown)
+    formats = driver.execute_script("return [document.getElementById('display-format').value, "
+                                    "window.stipplePreview.timings.at(-1).format]")
+    if formats != ["svg", "png"]:
+        fail("with the picture as %s the draft was a %s, not a PNG" % tuple(formats))
     count = renders(driver)
     release_points(driver)
     full = wait_for_render(driver, count, "the full picture once the slider is let go")
+    if driver.execute_script("return window.stipplePreview.timings.at(-1).format") != "svg":
+        fail("the full picture once the slider is let go is not the SVG the page shows")
     if full.get("draft") or full["relax_iterations"] == 0 or command_line(driver) != shown:
         fail("letting go did not draw the full picture of the shown command line: %s" % json.dumps(full))
     print("draft: %d points, relax %d; full: relax %d; command line %s" % (draft["points"], draft["relax_iterations"],
@@ -221,13 +227,13 @@ def server_ms(report):
     return report["load_ms"] + report["sample_ms"] + report["relax_ms"] + report["draw_ms"] + report["read_ms"]
 
 
-def summary(points, picture, kind, page, server):
-    result = {"points": points, "picture": picture, "kind": kind, "runs": len(page),
+def summary(points, picture, kind, page, server, shown):
+    result = {"points": points, "picture": picture, "kind": kind, "shown_as": shown, "runs": len(page),
               "median_ms": statistics.median(page), "min_ms": min(page), "max_ms": max(page),
               "server_median_ms": statistics.median(server)}
-    print("latency %s %d points, %s: median %.0f ms (min %.0f, max %.0f) from the slider's event to the picture "
-          "painted; server %.0f ms" % (picture, points, kind, result["median_ms"], result["min_ms"], result["max_ms"],
-                                       result["server_median_ms"]))
+    print("latency %s %d points, %s (a %s): median %.0f ms (min %.0f, max %.0f) from the slider's event to the "
+          "picture painted; server %.0f ms" % (picture, points, kind, shown, result["median_ms"], result["min_ms"],
+                                               result["max_ms"], result["server_median_ms"]))
     return result
 
 
@@ -235,7 +241,7 @@ def measure_latency(driver, points, picture, runs):
     """Each change as a drag ends: an input event (the draft), then the change event (the full picture)."""
     from selenium.webdriver.support.ui import Select
     Select(driver.find_element("id", "display-format")).select_by_value(picture)  # its request is overtaken
-    times = {"draft": ([], []), "full": ([], [])}
+    times = {"draft": ([], [], set()), "full": ([], [], set())}
     for i in range(runs):
         wanted = round(10 ** (math.log10(points) + (0.001 if i % 2 else -0.001)))
         for kind, event in (("draft", set_points), ("full", release_points)):
@@ -248,7 +254,9 @@ def measure_latency(driver, points, picture, runs):
                 fail("wanted the %s drawing of %d points, got %s" % (kind, wanted, json.dumps(last)))
             times[kind][0].append(last["ms"])
             times[kind][1].append(server_ms(report))
-    return [summary(points, picture, kind, *times[kind]) for kind in ("draft", "full")]
+            times[kind][2].add(last["format"])
+    return [summary(points, picture, kind, page, server, "/".join(sorted(shown)).upper())
+            for kind, (page, server, shown) in times.items()]
 
 
 def main():

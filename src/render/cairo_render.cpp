@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "render/disc_coverage.hpp"
 #include "render/scene.hpp"
 #include "util/error.hpp"
 #include "util/srgb.hpp"
@@ -170,6 +171,27 @@ void drawLayerCoverage(CoverageMask& mask, const Scene& scene, size_t i, double 
   cairo_surface_flush(mask.surface);
 }
 
+// A draft's layer of dots, sampled (render/disc_coverage.hpp) instead of scan converted:
+// at the PNG's own size, without Cairo's subpixels, in a few milliseconds.
+void drawDiscCoverage(CoverageMask& mask, const Scene& scene, size_t i, double dpi, const std::string& path) {
+  check(cairo_surface_status(mask.surface), path);
+  DiscCoverage coverage(cairo_image_surface_get_width(mask.surface), cairo_image_surface_get_height(mask.surface));
+  const double perMm = dpi / 25.4, scale = scene.page.mmPerPixel() * perMm;
+  const Vec2 offset = scene.page.offsetMm();
+  for (const Mark& m : scene.layers[i].marks)
+    coverage.add(offset.x * perMm + m.center.x * scale, offset.y * perMm + m.center.y * scale, m.radius * scale);
+  cairo_surface_flush(mask.surface);
+  coverage.toAlpha(cairo_image_surface_get_data(mask.surface), cairo_image_surface_get_stride(mask.surface));
+  cairo_surface_mark_dirty(mask.surface);
+}
+
+// A draft is sampled when every layer is dots (no pen paths), at most 2^25 pixels (8 bytes each).
+bool draftsAsDiscs(const Scene& scene, int w, int h) {
+  return !scene.plotter && static_cast<double>(w) * h <= 33554432 &&
+         std::all_of(scene.layers.begin(), scene.layers.end(),
+                     [](const MarkLayer& layer) { return layer.shape == MarkShape::Circle; });
+}
+
 // Linear light -> 8-bit sRGB through a table fine enough for the darkest steps
 // (1/65535 in linear light is 0.05 of a code value).
 class SrgbEncoder {
@@ -289,7 +311,7 @@ void writePdf(const Scene& scene, const std::string& path) {
   check(status, path);
 }
 
-void writePng(const Scene& scene, const std::string& path, double dpi, const RasterWriter& writeRaster) {
+void writePng(const Scene& scene, const std::string& path, double dpi, const RasterWriter& writeRaster, bool draft) {
   // Sides in double first: an int would overflow for --width 1e9mm and slip past the check.
   const double wide = std::max(1.0, std::round(scene.page.widthMm / 25.4 * dpi));
   const double high = std::max(1.0, std::round(scene.page.heightMm / 25.4 * dpi));
@@ -301,11 +323,13 @@ void writePng(const Scene& scene, const std::string& path, double dpi, const Ras
                     " pixels is too large (at most 32767 a side and 268 million in all): lower --dpi or the "
                     "size, or write PDF or SVG");
   const int w = static_cast<int>(wide), h = static_cast<int>(high);
-  const int k = subpixelsPerPixel(scene, dpi, w, h, kMaxPixels, static_cast<int>(kCairoLimit));
+  const bool sampled = draft && draftsAsDiscs(scene, w, h);
+  const int k = sampled ? 1 : subpixelsPerPixel(scene, dpi, w, h, kMaxPixels, static_cast<int>(kCairoLimit));
   std::vector<std::unique_ptr<CoverageMask>> masks;
   for (size_t i = 0; i < scene.layers.size(); ++i) {
     masks.push_back(std::make_unique<CoverageMask>(w * k, h * k));
-    drawLayerCoverage(*masks.back(), scene, i, dpi * k, path);
+    if (sampled) drawDiscCoverage(*masks.back(), scene, i, dpi, path);
+    else drawLayerCoverage(*masks.back(), scene, i, dpi * k, path);
   }
   const int channels = isGrey(scene) ? 1 : 3;
   const std::vector<unsigned char> pixels = composedPixels(scene, masks, w, h, channels, k);

@@ -75,6 +75,8 @@ void writeCsv(const Scene& scene, TextSink& out);
 std::string svgText(const Scene& scene);
 std::string csvText(const Scene& scene);
 void writePdf(const Scene& scene, const std::string& path);
-void writePng(const Scene& scene, const std::string& path, double dpi, const RasterWriter& writeRaster);
+// draft (OutputOptions::draft): dots sampled at the PNG's size instead of Cairo's subpixels.
+void writePng(const Scene& scene, const std::string& path, double dpi, const RasterWriter& writeRaster,
+              bool draft = false);
 
 }  // namespace stipple
