@@ -2,7 +2,7 @@
 # The preview's latency in headless chromium (docs/preview.md, Latency): from the
 # point-count slider's input event (the draft) and its change event (the full picture)
 # to the new picture painted, at 20 000 and 200 000 points on samples/camera.png
-# (512 x 512), PNG and SVG pictures; medians of RUNS changes. Prints the machine's
+# (512 x 512), PNG and SVG pictures (a draft is always a PNG); medians of RUNS changes. Prints the machine's
 # load before and after, then the browser test's latency lines; JSON in WORK_DIR.
 # Usage: scripts/bench-preview.sh [BUILD_DIR] [RUNS] [WORK_DIR]   (loopback only)
 set -euo pipefail

@@ -197,7 +197,7 @@ def release_points(driver):
     driver.execute_script("document.getElementsByName('points')[0].dispatchEvent(new Event('change'))")
 
 
-def check_draft(driver):
+def check_draft(driver, folder):
     """A drag draws a draft (no relaxation), letting go the full picture; the command line is always the full one."""
     count = renders(driver)
     set_points(driver, 3000)
@@ -212,6 +212,7 @@ def check_draft(driver):
                                     "window.stipplePreview.timings.at(-1).format]")
     if formats != ["svg", "png"]:
         fail("with the picture as %s the draft was a %s, not a PNG" % tuple(formats))
+    screenshot(driver, folder, "preview-draft.png")
     count = renders(driver)
     release_points(driver)
     full = wait_for_render(driver, count, "the full picture once the slider is let go")
@@ -302,7 +303,7 @@ def main():
         if marks(first) != 20000:
             fail("the first drawing has %d marks, not the default 20000" % marks(first))
         check_slider(driver)
-        check_draft(driver)
+        check_draft(driver, args.screenshots)
         check_style(driver)
         check_export(driver, stipple, work, downloads)
         count = renders(driver)
