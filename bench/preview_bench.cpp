@@ -12,7 +12,7 @@
 namespace stipple {
 namespace {
 
-void BM_PreviewRequest(benchmark::State& state, const char* format, const char* relax) {
+void BM_PreviewRequest(benchmark::State& state, const char* format, const char* relax, bool draft = false) {
   PreviewServer server(std::string(STIPPLE_SOURCE_DIR) + "/samples/camera.png");
   const int port = server.bind(0);
   std::thread serving([&server] { server.run(); });
@@ -24,7 +24,8 @@ void BM_PreviewRequest(benchmark::State& state, const char* format, const char* 
     const nlohmann::json request{{"argv", {"stipple", std::string(STIPPLE_SOURCE_DIR) + "/samples/camera.png", "-n",
                                            std::to_string(state.range(0)), "--relax", relax}},
                                  {"format", format},
-                                 {"id", ++id}};
+                                 {"id", ++id},
+                                 {"draft", draft}};
     const httplib::Result r = client.Post("/api/render", request.dump(), "application/json");
     if (!r || r->status != 200) {
       state.SkipWithError("the request failed");
@@ -39,6 +40,8 @@ void BM_PreviewRequest(benchmark::State& state, const char* format, const char* 
 BENCHMARK_CAPTURE(BM_PreviewRequest, svg, "svg", "3")->Arg(20'000)->Arg(200'000)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_PreviewRequest, png, "png", "3")->Arg(20'000)->Arg(200'000)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_PreviewRequest, png_relax0, "png", "0")->Arg(20'000)->Unit(benchmark::kMillisecond);
+// The draft while a slider moves (relax 0, the dots sampled, an uncompressed PNG).
+BENCHMARK_CAPTURE(BM_PreviewRequest, png_draft, "png", "3", true)->Arg(20'000)->Arg(200'000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace stipple
