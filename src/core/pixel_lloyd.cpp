@@ -34,30 +34,20 @@ double squared(double v) { return v * v; }
 
 using Moments = PixelLloyd::Moments;
 
+// Points per band of work: a fixed division of the sorted points, so the
+// energy is summed in the same order for any thread count.
+constexpr size_t kChunkPoints = 1024;
 
-// Keeps the part of the convex polygon `in` where a · u ≤ c. Each vertex
-// carries the label of the edge that starts at it (a neighbour's index or
-// kMapSide); the new edge along a · u = c gets `label`.
-void clipBelow(const std::vector<Vec2>& in, const std::vector<uint32_t>& inLabels, std::vector<Vec2>& out,
-               std::vector<uint32_t>& outLabels, Vec2 a, double c, uint32_t label) {
+// Keeps the part of the convex polygon `in` where a · u ≤ c.
+void clipBelow(const std::vector<Vec2>& in, std::vector<Vec2>& out, Vec2 a, double c) {
   out.clear();
-  outLabels.clear();
   const size_t n = in.size();
   for (size_t i = 0; i < n; ++i) {
     const Vec2 p = in[i], q = in[i + 1 == n ? 0 : i + 1];
     const double fp = dot(a, p) - c, fq = dot(a, q) - c;
-    if (fp <= 0) out.push_back(p), outLabels.push_back(inLabels[i]);
-    if ((fp <= 0) != (fq <= 0)) {
-      out.push_back(p + (fp / (fp - fq)) * (q - p));
-      outLabels.push_back(fp <= 0 ? label : inLabels[i]);
-    }
+    if (fp <= 0) out.push_back(p);
+    if ((fp <= 0) != (fq <= 0)) out.push_back(p + (fp / (fp - fq)) * (q - p));
   }
-}
-
-Moments operator-(const Moments& m) { return {-m.mass, -m.x, -m.y, -m.xx, -m.area}; }
-
-void add(Moments& sum, const Moments& m) {
-  sum.mass += m.mass, sum.x += m.x, sum.y += m.y, sum.xx += m.xx, sum.area += m.area;
 }
 
 }  // namespace
@@ -124,18 +114,14 @@ void PixelLloyd::buildBuckets(const std::vector<Vec2>& points) {
 // The Voronoi cell of sorted point k inside the map, in coordinates relative
 // to the point (into scratch.polygon, counter-clockwise as the map's corners
 // (0,0), (W,0), (W,H), (0,H)): the map clipped by the bisectors with the
-// points of the squares of buckets around it (3 x 3 first, then ring by ring),
-// each square's points in order of distance, until no farther point can be
-// nearer than twice the cell's farthest corner. Nearest first, the cell
-// shrinks at once and most candidates are rejected by their distance alone.
-// False if the cell is empty (a repeated point loses to the first in bucket
-// order).
+// points of the rings of buckets around it, until no farther ring can hold a
+// point nearer than twice the cell's farthest corner. False if the cell is
+// empty (a repeated point loses to the first in bucket order).
 bool PixelLloyd::cellOf(size_t k, Scratch& scratch) const {
   const Vec2 p = sorted_[k];
   std::vector<Vec2>& cell = scratch.polygon;
   cell.assign({{-p.x, -p.y}, {density_.width - p.x, -p.y}, {density_.width - p.x, density_.height - p.y},
                {-p.x, density_.height - p.y}});
-  scratch.labels.assign(4, kMapSide);
   auto reach = [&] {  // (2 × the farthest corner)²
     double r = 0;
     for (const Vec2& v : cell) r = std::max(r, dot(v, v));
@@ -146,36 +132,30 @@ bool PixelLloyd::cellOf(size_t k, Scratch& scratch) const {
   const int cy = std::min(static_cast<int>(p.y) / bucket_, gridHeight_ - 1);
   const int maxRing = std::max(gridWidth_, gridHeight_);
   const double inf = std::numeric_limits<double>::infinity();
-  std::vector<Candidate>& candidates = scratch.candidates;
   for (int ring = 0; ring <= maxRing; ++ring) {
-    candidates.clear();
     const int y0 = std::max(cy - ring, 0), y1 = std::min(cy + ring, gridHeight_ - 1);
     for (int by = y0; by <= y1; ++by) {
-      const bool fullRow = by == cy - ring || by == cy + ring;
-      for (int bx = cx - ring; bx <= cx + ring; bx += fullRow ? 1 : 2 * ring) {
-        if (bx < 0 || bx >= gridWidth_) continue;
-        const size_t b = static_cast<size_t>(by) * gridWidth_ + bx;
-        for (uint32_t j = bucketStart_[b]; j < bucketStart_[b + 1]; ++j) {
-          if (j == k) continue;
-          const Vec2 a = sorted_[j] - p;
-          const double d = dot(a, a);
-          if (d == 0) {
-            if (j < k) return false;
-            continue;
+      const bool edgeRow = by == cy - ring || by == cy + ring;
+      for (int bx = cx - ring; bx <= cx + ring; bx += edgeRow ? 1 : 2 * ring) {
+        if (bx >= 0 && bx < gridWidth_) {
+          const size_t b = static_cast<size_t>(by) * gridWidth_ + bx;
+          for (uint32_t j = bucketStart_[b]; j < bucketStart_[b + 1]; ++j) {
+            if (j == k) continue;
+            const Vec2 a = sorted_[j] - p;
+            const double d = dot(a, a);
+            if (d == 0) {
+              if (j < k) return false;
+              continue;
+            }
+            if (d >= limit) continue;
+            clipBelow(cell, scratch.clipped, a, d / 2);  // nearer p than sorted_[j]
+            std::swap(cell, scratch.clipped);
+            if (cell.size() < 3) return false;
+            limit = reach();
           }
-          if (d < limit) candidates.push_back({d, j, a});
         }
+        if (ring == 0) break;
       }
-    }
-    std::sort(candidates.begin(), candidates.end(),
-              [](const Candidate& l, const Candidate& r) { return l.d < r.d || (l.d == r.d && l.j < r.j); });
-    for (const Candidate& c : candidates) {
-      if (c.d >= limit) break;  // so are all after it
-      clipBelow(cell, scratch.labels, scratch.clipped, scratch.clippedLabels, c.a, c.d / 2, c.j);  // nearer p
-      std::swap(cell, scratch.clipped);
-      std::swap(scratch.labels, scratch.clippedLabels);
-      if (cell.size() < 3) return false;
-      limit = reach();
     }
     // Every point not yet seen lies outside the square of rings 0 .. ring.
     const double outside =
@@ -229,91 +209,34 @@ void PixelLloyd::integrateEdge(Vec2 a, Vec2 b, Moments& m) const {
   }
 }
 
-// Pass 1 on the sorted points of `chunk`: each cell's polygon (absolute
-// vertices, each with its edge's neighbour) and the moments of the edges it
-// owns: the map's sides and the bisectors with higher-indexed neighbours.
-// The other edges are the same lines walked the other way by the neighbour.
-void PixelLloyd::traceChunk(size_t chunk, Scratch& scratch) {
-  ChunkCells& cells = chunks_[chunk];
-  const size_t begin = chunk * kChunkPoints, end = std::min(sorted_.size(), begin + kChunkPoints);
-  if (cells.vertices.capacity() == 0) {  // a cell has about 6 edges: room for 8 without regrowing
-    cells.vertices.reserve(8 * kChunkPoints);
-    cells.neighbours.reserve(8 * kChunkPoints);
-    cells.edges.reserve(8 * kChunkPoints);
-  }
-  cells.first.assign(1, 0);
-  cells.vertices.clear();
-  cells.neighbours.clear();
-  cells.edges.clear();
-  for (size_t k = begin; k < end; ++k) {
-    if (cellOf(k, scratch)) {
-      const Vec2 p = sorted_[k];
-      for (size_t i = 0; i < scratch.polygon.size(); ++i) {
-        cells.vertices.push_back(p + scratch.polygon[i]);
-        cells.neighbours.push_back(scratch.labels[i]);
-      }
-      const size_t first = cells.first.back(), n = scratch.polygon.size();
-      cells.edges.resize(first + n);
-      for (size_t i = 0; i < n; ++i)
-        if (cells.neighbours[first + i] > k)
-          integrateEdge(cells.vertices[first + i], cells.vertices[first + (i + 1 == n ? 0 : i + 1)],
-                        cells.edges[first + i]);
-    }
-    cells.first.push_back(static_cast<uint32_t>(cells.vertices.size()));
-  }
-}
-
-// Pass 2: each cell's moments, its edges in order (a borrowed edge is its
-// neighbour's, reversed; walked here if the neighbour's polygon lacks it, as
-// where four points are on one circle), and the chunk's energy.
-double PixelLloyd::sumChunk(size_t chunk) {
-  const ChunkCells& cells = chunks_[chunk];
-  const size_t begin = chunk * kChunkPoints, end = std::min(sorted_.size(), begin + kChunkPoints);
+// The moments and energy of the cells of sorted points begin .. end.
+double PixelLloyd::accumulateChunk(size_t begin, size_t end, Scratch& scratch) {
   double energy = 0;
   for (size_t k = begin; k < end; ++k) {
     Moments m;
-    const uint32_t first = cells.first[k - begin], n = cells.first[k - begin + 1] - first;
-    for (uint32_t i = 0; i < n; ++i) {
-      const uint32_t j = cells.neighbours[first + i];
-      if (j > k) {
-        add(m, cells.edges[first + i]);
-      } else if (const Moments* shared = edgeOf(j, static_cast<uint32_t>(k))) {
-        add(m, -*shared);
-      } else {
-        Moments own;
-        integrateEdge(cells.vertices[first + i], cells.vertices[first + (i + 1 == n ? 0 : i + 1)], own);
-        add(m, own);
-      }
-    }
-    if (m.mass > 0) {
+    if (cellOf(k, scratch)) {
       const Vec2 p = sorted_[k];
-      energy += m.xx - 2 * (p.x * m.x + p.y * m.y) + dot(p, p) * m.mass;
+      const std::vector<Vec2>& cell = scratch.polygon;
+      for (size_t i = 0; i < cell.size(); ++i)
+        integrateEdge(p + cell[i], p + cell[i + 1 == cell.size() ? 0 : i + 1], m);
+      if (m.mass > 0) energy += m.xx - 2 * (p.x * m.x + p.y * m.y) + dot(p, p) * m.mass;
     }
     moments_[k] = m;
   }
   return energy;
 }
 
-// The moments cell j computed for its edge along the bisector with k, if it has one.
-const Moments* PixelLloyd::edgeOf(uint32_t j, uint32_t k) const {
-  const ChunkCells& cells = chunks_[j / kChunkPoints];
-  const size_t local = j % kChunkPoints;
-  for (uint32_t i = cells.first[local]; i < cells.first[local + 1]; ++i)
-    if (cells.neighbours[i] == k) return &cells.edges[i];
-  return nullptr;
-}
-
 double PixelLloyd::accumulate(const std::vector<Vec2>& points, unsigned threads) {
   buildBuckets(points);
   const unsigned workers = std::max(1u, threads);
   if (scratch_.size() < workers) scratch_.resize(workers);
-  moments_.resize(points.size());
+  moments_.assign(points.size(), {});
   const int chunks = static_cast<int>((points.size() + kChunkPoints - 1) / kChunkPoints);
-  if (chunks_.size() < static_cast<size_t>(chunks)) chunks_.resize(static_cast<size_t>(chunks));
   chunkEnergy_.assign(static_cast<size_t>(chunks), 0);
-  forEachBand(chunks, workers, [&](int chunk, unsigned slot) { traceChunk(static_cast<size_t>(chunk), scratch_[slot]); });
-  forEachBand(chunks, workers, [&](int chunk, unsigned) {
-    chunkEnergy_[static_cast<size_t>(chunk)] = sumChunk(static_cast<size_t>(chunk));
+  forEachBand(chunks, workers, [&](int chunk, unsigned slot) {
+    const size_t begin = static_cast<size_t>(chunk) * kChunkPoints;
+    chunkEnergy_[static_cast<size_t>(chunk)] =
+        accumulateChunk(begin, std::min(points.size(), begin + kChunkPoints), scratch_[slot]);
   });
   double energy = 0;  // the chunks in order: the same sum whichever thread made them
   for (double e : chunkEnergy_) energy += e;

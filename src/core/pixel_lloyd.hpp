@@ -5,11 +5,10 @@
 // (methods/lloyd.hpp), and the moments of every cell are exact: each point's
 // Voronoi cell is clipped from its bucket neighbours' bisectors, and its
 // moments are line integrals along its edges of the rows' running sums of
-// the density (Green's theorem). Each bisector edge is walked once, by the
-// lower-indexed of its two cells, and the other takes it reversed. One
-// iteration costs about the cells' perimeters in pixels plus the points.
-// Every cell and owned edge is computed on its own and the energy summed by
-// fixed chunks in order, so the result is bit-identical for any thread count.
+// the density (Green's theorem). One iteration costs about the cells'
+// perimeters in pixels plus the points. Every cell is computed on its own and
+// the energy summed by fixed chunks in order, so the result is bit-identical
+// for any thread count.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -67,35 +66,13 @@ class PixelLloyd {
   };
 
  private:
-  struct Candidate {  // a point that may cut the cell: its squared distance, index, offset
-    double d;
-    uint32_t j;
-    Vec2 a;
-  };
   struct Scratch {
     std::vector<Vec2> polygon, clipped;
-    std::vector<uint32_t> labels, clippedLabels;  // each edge's neighbour (kMapSide: the map's side)
-    std::vector<Candidate> candidates;
   };
-  // The cells of one chunk of sorted points: cell k - begin has vertices
-  // first[k - begin] .. first[k - begin + 1], counter-clockwise, each with the
-  // neighbour across the edge that starts there and that edge's moments (if owned).
-  struct ChunkCells {
-    std::vector<uint32_t> first;
-    std::vector<Vec2> vertices;
-    std::vector<uint32_t> neighbours;
-    std::vector<Moments> edges;
-  };
-  static constexpr uint32_t kMapSide = UINT32_MAX;
-  // Points per band of work: a fixed division of the sorted points, so the
-  // energy is summed in the same order for any thread count.
-  static constexpr size_t kChunkPoints = 1024;
   void buildRowSums();
   void buildBuckets(const std::vector<Vec2>& points);
   double accumulate(const std::vector<Vec2>& points, unsigned threads);
-  void traceChunk(size_t chunk, Scratch& scratch);
-  double sumChunk(size_t chunk);
-  const Moments* edgeOf(uint32_t j, uint32_t k) const;
+  double accumulateChunk(size_t begin, size_t end, Scratch& scratch);
   bool cellOf(size_t k, Scratch& scratch) const;
   void integrateEdge(Vec2 a, Vec2 b, Moments& m) const;
 
@@ -108,7 +85,6 @@ class PixelLloyd {
   std::vector<Vec2> sorted_;
   std::vector<uint32_t> sortedIndex_;
   std::vector<Moments> moments_;
-  std::vector<ChunkCells> chunks_;
   std::vector<double> chunkEnergy_;
   std::vector<Scratch> scratch_;  // per thread
 };
