@@ -42,6 +42,7 @@ struct FilterRole {
   bool turnsDefaultsOff = false;  // no automatic step (the HDR tone mapping) runs
   bool mapsTone = false;          // chooses the tone of HDR light: no automatic tone mapping
   bool needsColour = false;       // acts on colour: the reader must not reduce it to grey first
+  bool hdrDefault = false;        // the step, with its defaults, that HDR light gets when no step maps the tone
   // The weights the reader may reduce colour with instead of running the step.
   std::array<float, 3> (*readerWeights)(const FilterArgs&) = nullptr;
   // The rectangle the reader may read instead of running the step, when it comes first.

@@ -10,7 +10,7 @@ std::vector<ParamSpec> withSharedParams(std::vector<ParamSpec> own, double modul
   std::vector<ParamSpec> shared = {
       numberParam("size", "mark area as a multiple of the tone-reproducing area", 1, 0.01, 100),
       numberParam("modulate", "0: equal marks; 1: mark area proportional to importance (same total ink)",
-                  modulateDefault, 0, 1),
+                  modulateDefault, 0, 1).needsWholeDrawing(),
       numberParam("min", "radius (map px) of the equal-area circle at importance 0; with max, replaces the tone rule",
                   0, 0, 1000),
       numberParam("max", "radius (map px) of the equal-area circle at importance 1; 0: use the tone rule", 0, 0, 1000),
@@ -20,7 +20,7 @@ std::vector<ParamSpec> withSharedParams(std::vector<ParamSpec> own, double modul
                   1, 0, 1),
       numberParam("calibrate",
                   "rounds of tone calibration: render, compare with the image through an eye filter, resize marks",
-                  calibrateDefault, 0, 5),
+                  calibrateDefault, 0, 5).needsWholeDrawing(),
       textParam("ink", "colour of a one-layer drawing: #rrggbb or a name (black, red, ...); default: the layer's ink"),
       numberParam("pen", "pen width in mm for --plotter output", 0.3, 0.01, 10),
       choiceParam("pendots",

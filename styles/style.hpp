@@ -48,6 +48,7 @@ struct StyleInfo {
   std::string summary;
   std::vector<ParamSpec> params;  // the style's own and the shared ones
   StyleFactory make;
+  bool streamable = false;  // draws a band's marks from its points alone: a streamed run (--band-rows) may use it
 };
 
 // Every style, in the order `stipple list` shows them.

@@ -244,6 +244,29 @@ TEST(HdrRule, EveryFilterIsPlannedByTheRoleItDeclares) {
   EXPECT_EQ(turnsOff, 1u) << "none";
 }
 
+// The automatic HDR step is the one filter that declares itself the default, and the
+// streamed job asks the chain, not the names, whether it runs any step.
+TEST(HdrRule, TheDefaultStepAndTheStepsThatRunComeFromTheRoles) {
+  size_t defaults = 0;
+  for (const FilterInfo& f : filterCatalogue())
+    if (f.role.hdrDefault) {
+      ++defaults;
+      EXPECT_TRUE(f.role.mapsTone) << f.name << ": the default must be a tone mapping";
+      EXPECT_EQ(f.stage, FilterStage::Light) << f.name;
+    }
+  EXPECT_EQ(defaults, 1u);
+  EXPECT_TRUE(chainRunsNoStep({}));
+  EXPECT_FALSE(chainTurnsDefaultsOff({}));
+  EXPECT_TRUE(chainRunsNoStep({"none"}));
+  EXPECT_TRUE(chainTurnsDefaultsOff({"none"}));
+  EXPECT_TRUE(chainRunsNoStep({"none", "none"}));
+  EXPECT_FALSE(chainRunsNoStep({"none", "blur=2"}));
+  EXPECT_TRUE(chainTurnsDefaultsOff({"none", "blur=2"}));
+  EXPECT_FALSE(chainRunsNoStep({"gamma=2"}));
+  EXPECT_FALSE(chainTurnsDefaultsOff({"tonemap"}));
+  EXPECT_THROW(chainRunsNoStep({"sharpen"}), UserError) << "an unknown filter is the user's error";
+}
+
 TEST(Orientation, TheMapAndItsDomainAreThePictureAsShown) {
   TempDir dir;
   writeImage(dir / "r.tif", 6, 2, 1, std::vector<float>(12, 0.5f), OIIO::TypeDesc::FLOAT, {{"Orientation", 8}});

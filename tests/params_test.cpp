@@ -155,5 +155,24 @@ TEST(Params, ThePrinterShowsDefaultRangeAndVariant) {
             "sigma=1.5 start=penrose");
 }
 
+// A command's argument given by position, a file that must exist and a required option
+// are declared like any option, and the printer says so.
+TEST(Params, PositionalsFilesAndRequiredOptionsAreDeclaredLikeOptions) {
+  const Param map = textParam("map", "environment map").byPosition().mandatory().mustExist();
+  EXPECT_TRUE(map.positional);
+  EXPECT_EQ(map.flags, std::vector<std::string>{"map"}) << "CLI11 takes a name without a dash by position";
+  EXPECT_EQ(valueProblem(map, "/no/such/sky.exr"), "is not an existing file");
+  EXPECT_EQ(valueProblem(map, "/"), "is not an existing file") << "a folder is not a file";
+  EXPECT_EQ(valueProblem(map, STIPPLE_SOURCE_DIR "/CMakeLists.txt"), "");
+  EXPECT_EQ(errorOf(map, "/no/such/sky.exr"), "filter demo: map=/no/such/sky.exr is not an existing file");
+  EXPECT_EQ(valueProblem(textParam("output", "o"), "/no/such/dir/out.svg"), "") << "only declared files must exist";
+  EXPECT_EQ(paramTextLine(map, "  "), "  map (positional): environment map [required, text]\n");
+  EXPECT_EQ(paramMarkdownTable({map}, "argument"),
+            "| argument | default | range | meaning |\n|---|---|---|---|\n"
+            "| `map` (positional) | required | text | environment map |\n");
+  const Param tiles = listParam("tiles", "t").byPosition().mustExist();
+  EXPECT_EQ(valueProblem(tiles, "/no/such/tile.svg"), "is not an existing file") << "each item";
+}
+
 }  // namespace
 }  // namespace stipple

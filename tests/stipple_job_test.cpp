@@ -1,5 +1,5 @@
 // The place-points stage of the main job (pipeline/stipple_job.hpp): -n and
-// -m go through the same damped table and the same relaxation.
+// -m go through the same damped table and the same relaxation; the no-points warning.
 #include "pipeline/stipple_job.hpp"
 
 #include <gtest/gtest.h>
@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "core/max_pyramid.hpp"
@@ -103,6 +105,26 @@ TEST(StippleJob, MainJobRelaxesForMagnitudeAsForCount) {
   EXPECT_EQ(byCount.relaxIterationsRun, kDefaultRelaxIterations);
   EXPECT_EQ(byMagnitude.relaxIterationsRun, kDefaultRelaxIterations);
   EXPECT_GT(byMagnitude.points, 3500u);
+}
+
+// The one rule of the "importance is zero everywhere" warning: said when points were
+// asked for (the default count, -n N > 0 or -m) and the image got none, never for -n 0.
+TEST(StippleJob, NoPointsWarningOnlyWhenPointsWereAskedFor) {
+  const auto warnings = [](size_t placed, std::optional<size_t> count, std::optional<double> magnitude) {
+    StippleJob job;
+    job.points = count;
+    job.magnitude = magnitude;
+    StippleReport report;
+    warnIfNoPoints("dark.png", placed, job, report);
+    return report.warnings;
+  };
+  const std::vector<std::string> said{"dark.png: importance is zero everywhere: no points"};
+  EXPECT_EQ(warnings(0, std::nullopt, std::nullopt), said) << "the default count";
+  EXPECT_EQ(warnings(0, size_t{500}, std::nullopt), said) << "-n 500";
+  EXPECT_EQ(warnings(0, std::nullopt, 0.5), said) << "-m 0.5";
+  EXPECT_TRUE(warnings(0, size_t{0}, std::nullopt).empty()) << "-n 0 asks for none";
+  EXPECT_TRUE(warnings(1, std::nullopt, std::nullopt).empty());
+  EXPECT_TRUE(warnings(3, std::nullopt, 0.5).empty());
 }
 
 }  // namespace

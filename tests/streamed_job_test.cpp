@@ -11,6 +11,7 @@
 
 #include "io/image_input.hpp"
 #include "pipeline/streamed_job.hpp"
+#include "styles/style.hpp"
 #include "test_support.hpp"
 #include "util/error.hpp"
 
@@ -130,6 +131,33 @@ TEST(StreamedJob, RefusesWhatItCannotStreamInOneLine) {
     EXPECT_NE(r.err.find(says), std::string::npos) << args << ": " << r.err;
     EXPECT_EQ(testing::lineCount(r.err), 1) << r.err;
   }
+  EXPECT_TRUE(dir.files().empty());
+}
+
+// What a streamed run may draw is what each style and style option declares: a style
+// that is not streamable, or an option that needs every mark, is refused in one line.
+TEST(StreamedJob, RefusesStylesAndOptionsByWhatTheyDeclare) {
+  TempDir dir;
+  const std::string run = testing::quoted(samplePath("camera.png")) + " --band-rows 64 --relax 0 -o " +
+                          testing::quoted(dir / "a.svg");
+  size_t streamable = 0;
+  for (const StyleInfo& style : styleCatalogue()) {
+    if (style.streamable) {
+      ++streamable;
+      for (const Param& p : style.params) {
+        if (!p.wholeDrawing) continue;
+        const auto r = runStipple(run + " --style " + style.name + " --style-opt " + p.name + "=1");
+        EXPECT_NE(r.exitCode, 0) << p.name;
+        EXPECT_NE(r.err.find("needs every mark of the drawing"), std::string::npos) << p.name << ": " << r.err;
+        EXPECT_EQ(testing::lineCount(r.err), 1) << r.err;
+      }
+      continue;
+    }
+    const auto r = runStipple(run + " --style " + style.name);
+    EXPECT_NE(r.exitCode, 0) << style.name;
+    EXPECT_NE(r.err.find("draws --style dots only"), std::string::npos) << style.name << ": " << r.err;
+  }
+  EXPECT_EQ(streamable, 1u) << "dots";
   EXPECT_TRUE(dir.files().empty());
 }
 

@@ -70,7 +70,7 @@ std::string versionText() {
 
 void addOptions(CLI::App& app, CommandLine& c) {
   app.set_version_flag("--version", versionText, "Print the version of stipple and of its libraries");
-  app.add_option("inputs", c.inputs, "Images to stipple (PNG, JPEG, TIFF, EXR, HDR, ...), or folders of them");
+  addParamOption(app, mainInputsParam(), [&c](const std::string& input) { c.inputs.push_back(input); });
   addParamOptions(app, c.options);
   addPixelLimitOption(app);
 }

@@ -131,15 +131,17 @@ void runCompare(const CompareOptions& o) {
 std::vector<Param> compareOptionParams() {
   const StyledRenderings styled;
   return {
+      textParam("input", "Image to compare the methods on").byPosition().mandatory().mustExist(),
       textParam("output", "Folder for results.csv/json, error-vs-time.png, <method>.png, side-by-side.png")
           .spelled({"-o", "--output"}).mandatory(),
-      listParam("methods", "Comma-separated method names (default: all; see 'stipple list')").spelled({"--methods"}),
+      listParam("methods", "Comma-separated method names (default: all; see 'stipple list')")
+          .splitAtCommas().spelled({"--methods"}),
       integerParam("runs", "Timed runs per method (the median is reported)", 5, 1, 1000).spelled({"--runs"}),
       numberParam("sigma", "Eye filter: Gaussian sigma in pixels", 1.5, 0.1, 50).spelled({"--sigma"}),
       integerParam("points", "Dots of the stippling methods (default: dots of radius 1.5 px)", 0, 1, 10'000'000)
           .spelled({"-n", "--points"}).notSet().logarithmic(),
       listParam("filter", "Importance filter NAME[=ARGS], repeatable, as for the main command").spelled({"--filter"}),
-      textParam("kernel", "One more error diffusion from a JSON kernel file").spelled({"--kernel"}),
+      textParam("kernel", "One more error diffusion from a JSON kernel file").mustExist().spelled({"--kernel"}),
       textParam("lut", "Correction table for the penrose-table method (default: the built-in one)").spelled({"--lut"}),
       flagParam("serpentine", "Error diffusion scans rows alternately left and right").spelled({"--serpentine"}),
       flagParam("lloyd-from-random", "Start Lloyd from white noise instead of Penrose").spelled({"--lloyd-from-random"}),
@@ -153,14 +155,15 @@ std::vector<Param> compareOptionParams() {
       integerParam("style-zoom", "Output pixels per input pixel of the styled drawings", styled.zoom, 1, 16)
           .spelled({"--style-zoom"}),
       flagParam("quiet", "No progress on stderr").spelled({"-q", "--quiet"}),
+      pixelLimitParam(),
   };
 }
 
 namespace {
 
-CompareOptions compareOptions(const std::string& input, const ParamValues& v) {
+CompareOptions compareOptions(const ParamValues& v) {
   CompareOptions o;
-  o.input = input;
+  o.input = v.text("input");
   o.output = v.text("output");
   o.methods = v.list("methods");
   o.filters = v.list("filter");
@@ -174,22 +177,17 @@ CompareOptions compareOptions(const std::string& input, const ParamValues& v) {
   o.noToneCurve = v.flag("no-tone-curve");
   o.quiet = v.flag("quiet");
   o.styled = {v.text("style"), v.list("style-opt"), v.text("style-format"), v.integer("style-zoom")};
+  if (v.given("max-megapixels")) setPixelLimit(v.number("max-megapixels") * 1e6);
   return o;
 }
 
 }  // namespace
 
 void registerCompareCommand(CLI::App& app) {
-  auto input = std::make_shared<std::string>();
   auto values = std::make_shared<ParamValues>(compareOptionParams(), "compare", "option");
-  CLI::App* cmd = app.add_subcommand("compare", "Halftone and stippling methods side by side on your image: "
-                                                "error against run time, tables, plot and renderings");
-  cmd->add_option("input", *input, "Image to compare the methods on")->required()->check(CLI::ExistingFile);
+  CLI::App* cmd = app.add_subcommand("compare", kCompareSummary);
   addParamOptions(*cmd, *values);
-  cmd->get_option("--methods")->delimiter(',');
-  cmd->get_option("--kernel")->check(CLI::ExistingFile);
-  addPixelLimitOption(*cmd);
-  cmd->callback([input, values] { runCompare(compareOptions(*input, *values)); });
+  cmd->callback([values] { runCompare(compareOptions(*values)); });
 }
 
 }  // namespace stipple

@@ -11,7 +11,10 @@ namespace stipple {
 // measured, with tables, a plot and the renderings written into FOLDER.
 void registerCompareCommand(CLI::App& app);
 
-// Its options, declared once (docs/options.md).
+// Its image (by position) and options, declared once (--help, `stipple list`,
+// docs/options.md and the checks read them).
 std::vector<Param> compareOptionParams();
+inline constexpr const char* kCompareSummary =
+    "Halftone and stippling methods side by side on your image: error against run time, tables, plot and renderings";
 
 }  // namespace stipple

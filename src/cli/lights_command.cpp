@@ -116,10 +116,11 @@ void run(LightsCommand& c) {
 
 }  // namespace
 
-// The options of `stipple lights`, declared once: registered, shown by --help and
+// The map and the options of `stipple lights`, declared once: registered, shown by --help and
 // docs/options.md, and read by lightsCommand().
 std::vector<Param> lightsOptionParams() {
   std::vector<Param> params{
+      textParam("map", "Environment map (EXR, HDR, ...), latitude-longitude").byPosition().mandatory(),
       integerParam("lights", "Number of lights", 300, 1, 1'000'000).spelled({"-n", "--lights"}).logarithmic(),
       textParam("output", "lights.json, lights.csv, lights.pbrt, or - (JSON on stdout)", "-").spelled({"-o", "--output"}),
       choiceParam("format", "json, csv or pbrt (default: from the extension)", {"json", "csv", "pbrt"})
@@ -130,15 +131,15 @@ std::vector<Param> lightsOptionParams() {
   params.push_back(pixelLimitParam());
   params.push_back(integerParam("threads", "Threads for the sampler", 1, 1, 4096).spelled({"-j", "--threads"}));
   params.push_back(flagParam("verbose", "Report timings on stderr").spelled({"-v", "--verbose"}));
-  params.push_back(flagParam("quiet", "Only errors on stderr").spelled({"-q", "--quiet"}));
+  params.push_back(quietParam());
   return params;
 }
 
 namespace {
 
-LightsCommand lightsCommand(const std::string& input, const ParamValues& v) {
+LightsCommand lightsCommand(const ParamValues& v) {
   LightsCommand c;
-  c.input = input;
+  c.input = v.text("map");
   c.count = static_cast<size_t>(v.number("lights"));
   c.output = v.text("output");
   c.format = v.text("format");
@@ -155,13 +156,11 @@ LightsCommand lightsCommand(const std::string& input, const ParamValues& v) {
 }  // namespace
 
 void registerLightsCommand(CLI::App& app) {
-  auto input = std::make_shared<std::string>();
   auto values = std::make_shared<ParamValues>(lightsOptionParams(), "lights", "option");
-  CLI::App* sub = app.add_subcommand("lights", "Reduce an HDR environment map (lat-long) to point lights");
-  sub->add_option("map", *input, "Environment map (EXR, HDR, ...), latitude-longitude")->required();
+  CLI::App* sub = app.add_subcommand("lights", kLightsSummary);
   addParamOptions(*sub, *values);
-  sub->callback([input, values] {
-    LightsCommand command = lightsCommand(*input, *values);
+  sub->callback([values] {
+    LightsCommand command = lightsCommand(*values);
     run(command);
   });
 }

@@ -11,7 +11,9 @@ namespace stipple {
 // to point lights (the paper's section 5).
 void registerLightsCommand(CLI::App& app);
 
-// Its options, declared once (--help, docs/options.md and the checks read them).
+// Its map (by position) and options, declared once (--help, `stipple list`,
+// docs/options.md and the checks read them).
 std::vector<Param> lightsOptionParams();
+inline constexpr const char* kLightsSummary = "Reduce an HDR environment map (lat-long) to point lights";
 
 }  // namespace stipple

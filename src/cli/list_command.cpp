@@ -3,14 +3,9 @@
 #include <iostream>
 #include <map>
 
-#include "cli/compare_command.hpp"
-#include "cli/lights_command.hpp"
-#include "cli/lut_command.hpp"
-#include "cli/main_options.hpp"
 #include "compare/compare_methods.hpp"
 #include "filters/filter.hpp"
-#include "methods/lut_learning.hpp"
-#include "methods/lut_refinement.hpp"
+#include "params/param_cli.hpp"
 #include "params/param_json.hpp"
 #include "styles/style.hpp"
 
@@ -39,24 +34,22 @@ std::vector<Param> withFlagNames(std::vector<Param> params) {
   return params;
 }
 
-template <class Settings>
-std::vector<Param> settingOptions(const std::vector<SettingParam<Settings>>& table) {
-  std::vector<Param> params = settingParams(table);
-  for (Param& p : params) p.flags = {"--" + p.name};
-  return params;
-}
-
+// The main command's images and options, then each subcommand's arguments and options.
 void printOptions() {
+  const ParamModel model = parameterModel();
   std::cout << "Options of the main command (stipple IMAGE... [OPTIONS]):\n";
-  std::vector<Param> options = mainOptionParams();
-  options.push_back(pixelLimitParam());
-  for (const Param& p : withFlagNames(options)) std::cout << paramTextLine(p, "  ");
+  for (const Param& p : withFlagNames(model.inputs)) std::cout << paramTextLine(p, "  ");
+  for (const Param& p : withFlagNames(model.options)) std::cout << paramTextLine(p, "  ");
+  for (const ParamSet& command : model.commands) {
+    std::cout << "\nstipple " << command.name << " - " << command.summary << ":\n";
+    for (const Param& p : withFlagNames(command.params)) std::cout << paramTextLine(p, "  ");
+  }
 }
 
-// The main command's options by --help group, then the lut settings.
+// The main command's images, its options by --help group, then each subcommand's.
 std::string optionsMarkdown() {
-  std::vector<Param> options = mainOptionParams();
-  options.push_back(pixelLimitParam());
+  const ParamModel model = parameterModel();
+  const std::vector<Param>& options = model.options;
   std::vector<std::string> groups;
   std::map<std::string, std::vector<Param>> byGroup;
   for (const Param& p : options) {
@@ -64,13 +57,10 @@ std::string optionsMarkdown() {
     if (!byGroup.count(group)) groups.push_back(group);
     byGroup[group].push_back(p);
   }
-  std::string md;
+  std::string md = "### Images\n\n" + paramMarkdownTable(model.inputs, "argument") + "\n";
   for (const std::string& group : groups) md += "### " + group + "\n\n" + paramMarkdownTable(byGroup[group], "option") + "\n";
-  md += "### stipple lut build\n\n" + paramMarkdownTable(settingOptions(lutLearningParams()), "option") + "\n";
-  md += "### stipple lut refine\n\n" + paramMarkdownTable(settingOptions(separationParams()), "option") + "\n";
-  md += "### stipple lut report\n\n" + paramMarkdownTable(lutReportParams(), "option") + "\n";
-  md += "### stipple compare\n\n" + paramMarkdownTable(compareOptionParams(), "option") + "\n";
-  md += "### stipple lights\n\n" + paramMarkdownTable(lightsOptionParams(), "option") + "\n";
+  for (const ParamSet& command : model.commands)
+    md += "### stipple " + command.name + "\n\n" + command.summary + ".\n\n" + paramMarkdownTable(command.params, "option") + "\n";
   return md;
 }
 
@@ -87,31 +77,38 @@ std::vector<DocSection> generatedDocSections() {
   };
 }
 
+std::vector<Param> listParams() {
+  return {
+      choiceParam("what", "filters, styles, methods, options or all (all: the first three)",
+                  {"all", "filters", "styles", "methods", "options"}).byPosition(),
+      flagParam("markdown", "The generated sections of docs/ (filters, styles, options)").spelled({"--markdown"}),
+      flagParam("json", "The whole parameter model as JSON (the browser preview's controls)")
+          .spelled({"--json"}).excluding("markdown"),
+  };
+}
+
 void registerListCommand(CLI::App& app) {
-  auto what = std::make_shared<std::string>("all");
-  auto markdown = std::make_shared<bool>(false), json = std::make_shared<bool>(false);
-  CLI::App* sub = app.add_subcommand("list", "List the filters, drawing styles, comparison methods and options");
-  sub->add_option("what", *what, "filters, styles, methods, options or all (all: the first three)")
-      ->check(CLI::IsMember({"filters", "styles", "methods", "options", "all"}));
-  auto* asMarkdown = sub->add_flag("--markdown", *markdown, "The generated sections of docs/ (filters, styles, options)");
-  sub->add_flag("--json", *json, "The whole parameter model as JSON (the browser preview's controls)")->excludes(asMarkdown);
-  sub->callback([what, markdown, json] {
-    if (*json) {
+  auto values = std::make_shared<ParamValues>(listParams(), "list", "option");
+  CLI::App* sub = app.add_subcommand("list", kListSummary);
+  addParamOptions(*sub, *values);
+  sub->callback([values] {
+    if (values->flag("json")) {
       std::cout << parameterModelJson();
       return;
     }
-    const bool all = *what == "all";
-    if (*markdown) {
+    const std::string& what = values->text("what");
+    const bool all = what == "all";
+    if (values->flag("markdown")) {
       for (const DocSection& s : generatedDocSections())
-        if (all || s.file == "docs/" + *what + ".md") std::cout << s.text;
+        if (all || s.file == "docs/" + what + ".md") std::cout << s.text;
       return;
     }
-    if (*what == "options") return printOptions();
-    if (all || *what == "filters") printFilters();
+    if (what == "options") return printOptions();
+    if (all || what == "filters") printFilters();
     if (all) std::cout << '\n';
-    if (all || *what == "styles") printStyles();
+    if (all || what == "styles") printStyles();
     if (all) std::cout << '\n';
-    if (all || *what == "methods") printMethods();
+    if (all || what == "methods") printMethods();
   });
 }
 

@@ -5,9 +5,15 @@
 #include <string>
 #include <vector>
 
+#include "params/param.hpp"
+
 namespace stipple {
 
 void registerListCommand(CLI::App& app);
+
+// Its topic (by position), --markdown and --json, declared once.
+std::vector<Param> listParams();
+inline constexpr const char* kListSummary = "List the filters, drawing styles, comparison methods and options";
 
 // A generated part of a file in docs/: the text between two marker lines.
 struct DocSection {

@@ -72,22 +72,50 @@ std::string fixed(double v, int decimals) {
   return buffer;
 }
 
-// Each setting as an option `--NAME` (params/param_binding.hpp) writing its member.
+// A setting's option: `--NAME` (params/param_binding.hpp).
+template <class Settings>
+Param settingOption(const SettingParam<Settings>& s) {
+  Param option = s.param;
+  option.flags = {"--" + s.param.name};
+  return option;
+}
+
+// Each setting as its option, writing its member.
 template <class Settings>
 void addSettingOptions(CLI::App& command, Settings& settings, const std::vector<SettingParam<Settings>>& table) {
-  for (const SettingParam<Settings>& s : table) {
-    Param option = s.param;
-    option.flags = {"--" + s.param.name};
-    addParamOption(command, option, [&settings, &s](const std::string& text) { assignSetting(settings, s, text); });
-  }
+  for (const SettingParam<Settings>& s : table)
+    addParamOption(command, settingOption(s), [&settings, &s](const std::string& text) { assignSetting(settings, s, text); });
+}
+
+template <class Settings>
+std::vector<Param> withSettingOptions(std::vector<Param> params, const std::vector<SettingParam<Settings>>& table) {
+  for (const SettingParam<Settings>& s : table) params.push_back(settingOption(s));
+  return params;
+}
+
+// The table a command reads (lut refine, lut show), by position.
+Param tableParam(const std::string& help) { return textParam("table", help).byPosition().mandatory(); }
+
+// Where `lut build` and `lut refine` write the table.
+std::vector<Param> tableOutputParams() {
+  return {
+      textParam("output", "Table file to write (plain text; - for stdout)").spelled({"-o", "--output"}).mandatory(),
+      textParam("embed", "Also write the table as a C++ raw-string .inc").spelled({"--embed"}),
+  };
+}
+
+// A subcommand whose options and arguments are the declarations of `values`.
+CLI::App* addDeclaredCommand(CLI::App& parent, const char* name, const char* summary, ParamValues& values) {
+  CLI::App* command = parent.add_subcommand(name, summary);
+  addParamOptions(*command, values);
+  return command;
 }
 
 // ---------------------------------------------------------------------------
 // lut build
 
 struct BuildOptions {
-  std::string output;
-  std::string embedOutput;
+  ParamValues values{tableOutputParams(), "lut build", "option"};  // -o, --embed
   LutLearningSettings settings;
 };
 
@@ -118,7 +146,7 @@ void runBuild(const BuildOptions& options) {
   };
   CorrectionTable table = learnCorrectionTable(options.settings, log);
   table.provenance = "stipple lut build, " + table.provenance;
-  writeTable(table, "build", options.output, options.embedOutput);
+  writeTable(table, "build", options.values.text("output"), options.values.text("embed"));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cerr << "lut build: " << table.importanceBins << " x " << table.structuralClasses() << " table learnt in "
             << fixed(seconds, 1) << " s with " << options.settings.threads << " thread(s)\n";
@@ -126,27 +154,30 @@ void runBuild(const BuildOptions& options) {
 
 void addBuild(CLI::App& lut) {
   auto options = std::make_shared<BuildOptions>();
-  CLI::App* build = lut.add_subcommand("build", "Learn the table by Lloyd relaxation of constant-importance patches");
-  LutLearningSettings& s = options->settings;
-  build->add_option("-o,--output", options->output, "Table file to write (plain text; - for stdout)")->required();
-  build->add_option("--embed", options->embedOutput, "Also write the table as a C++ raw-string .inc");
-  addSettingOptions(*build, s, lutLearningParams());
+  CLI::App* build = addDeclaredCommand(lut, "build", kLutBuildSummary, options->values);
+  addSettingOptions(*build, options->settings, lutLearningParams());
   build->callback(reportingUserErrors([options] { runBuild(*options); }));
 }
 
 // ---------------------------------------------------------------------------
 // lut refine
 
+// The table to refine, then where the refined one goes.
+std::vector<Param> refineOwnParams() {
+  std::vector<Param> params{tableParam("Table to refine: a file, or builtin:8 / builtin:21")};
+  for (const Param& p : tableOutputParams()) params.push_back(p);
+  return params;
+}
+
 struct RefineOptions {
-  std::string input;
-  std::string output;
-  std::string embedOutput;
+  ParamValues values{refineOwnParams(), "lut refine", "option"};
   SeparationSettings settings;
 };
 
 void runRefine(const RefineOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  const CorrectionTable input = loadCorrectionTable(options.input);
+  const std::string& spec = options.values.text("table");
+  const CorrectionTable input = loadCorrectionTable(spec);
   auto log = [&start](const SeparationRound& r) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cerr << "lut refine: round " << r.round << ": penalty " << fixed(r.penalty, 6) << ", " << r.closePairs
@@ -154,8 +185,8 @@ void runRefine(const RefineOptions& options) {
               << ", mean |L - L_start| " << fixed(r.meanChange, 5) << " (" << fixed(seconds, 1) << " s)\n";
   };
   CorrectionTable table = refineSeparation(input, options.settings, log);
-  table.provenance = "stipple lut refine " + options.input + " of: " + table.provenance;
-  writeTable(table, "refine", options.output, options.embedOutput);
+  table.provenance = "stipple lut refine " + spec + " of: " + table.provenance;
+  writeTable(table, "refine", options.values.text("output"), options.values.text("embed"));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cerr << "lut refine: " << table.importanceBins << " x " << table.structuralClasses() << " table refined in "
             << fixed(seconds, 1) << " s with " << options.settings.threads << " thread(s)\n";
@@ -163,13 +194,8 @@ void runRefine(const RefineOptions& options) {
 
 void addRefine(CLI::App& lut) {
   auto options = std::make_shared<RefineOptions>();
-  CLI::App* refine = lut.add_subcommand(
-      "refine", "Push a table's systematic close pairs apart on training patches (still one lookup per point)");
-  SeparationSettings& s = options->settings;
-  refine->add_option("table", options->input, "Table to refine: a file, or builtin:8 / builtin:21")->required();
-  refine->add_option("-o,--output", options->output, "Table file to write (plain text; - for stdout)")->required();
-  refine->add_option("--embed", options->embedOutput, "Also write the table as a C++ raw-string .inc");
-  addSettingOptions(*refine, s, separationParams());
+  CLI::App* refine = addDeclaredCommand(lut, "refine", kLutRefineSummary, options->values);
+  addSettingOptions(*refine, options->settings, separationParams());
   refine->callback(reportingUserErrors([options] { runRefine(*options); }));
 }
 
@@ -193,10 +219,9 @@ void runShow(const std::string& spec) {
 }
 
 void addShow(CLI::App& lut) {
-  auto spec = std::make_shared<std::string>();
-  CLI::App* show = lut.add_subcommand("show", "Print a table's size, provenance and offsets per importance bin");
-  show->add_option("table", *spec, "Table file, or builtin:8 / builtin:21")->required();
-  show->callback(reportingUserErrors([spec] { runShow(*spec); }));
+  auto values = std::make_shared<ParamValues>(lutShowParams(), "lut show", "option");
+  CLI::App* show = addDeclaredCommand(lut, "show", kLutShowSummary, *values);
+  show->callback(reportingUserErrors([values] { runShow(values->text("table")); }));
 }
 
 // ---------------------------------------------------------------------------
@@ -319,9 +344,7 @@ void runReport(const ReportOptions& options) {
 
 void addReport(CLI::App& lut) {
   auto values = std::make_shared<ParamValues>(lutReportParams(), "lut report", "option");
-  CLI::App* report = lut.add_subcommand("report", "ρ_min, ρ_avg and spectra of constant importance, with and without tables");
-  addParamOptions(*report, *values);
-  report->get_option("--counts")->delimiter(',');
+  CLI::App* report = addDeclaredCommand(lut, "report", kLutReportSummary, *values);
   report->callback(reportingUserErrors([values] { runReport(reportOptions(*values)); }));
 }
 
@@ -334,13 +357,21 @@ std::vector<Param> lutReportParams() {
       listParam("lut", "Tables to compare (files or builtin:N; default: the shipped table)").spelled({"--lut"}),
       integerParam("size", "Image side in pixels", 800, 64, 8192).spelled({"--size"}),
       listParam("counts", "Point counts (comma-separated)", "20000,26000,33000,41000")
-          .eachWhole(1, 100'000'000).spelled({"--counts"}),
+          .eachWhole(1, 100'000'000).splitAtCommas().spelled({"--counts"}),
       textParam("spectrum-csv", "Write radial power and anisotropy per table and count").spelled({"--spectrum-csv"}),
       integerParam("patches", "Fresh patches for the Lloyd-distance check", 4, 1, 64).spelled({"--patches"}),
       integerParam("lloyd", "Also measure the uncorrected points after this many Lloyd steps", 0, 0, 10000)
           .spelled({"--lloyd"}),
   };
 }
+
+std::vector<Param> lutBuildParams() { return withSettingOptions(tableOutputParams(), lutLearningParams()); }
+
+std::vector<Param> lutRefineParams() {
+  return withSettingOptions(refineOwnParams(), separationParams());
+}
+
+std::vector<Param> lutShowParams() { return {tableParam("Table file, or builtin:8 / builtin:21")}; }
 
 void registerLutCommand(CLI::App& app) {
   CLI::App* lut = app.add_subcommand("lut", "The table of corrective vectors: build, refine, show, report");

@@ -132,7 +132,7 @@ std::vector<Param> mainOptionParams() {
                     .spelled({"--save-importance"}).inGroup("Importance"));
   append(all, batchOptions(), "Batch");
   append(all, streamOptions(), "Large images and clusters");
-  all.push_back(flagParam("quiet", "Only errors on stderr").spelled({"-q", "--quiet"}));
+  all.push_back(quietParam());
   all.push_back(flagParam("verbose", "Report counts and timings per image on stderr").spelled({"-v", "--verbose"}));
   return all;
 }
@@ -143,6 +143,12 @@ std::vector<Param> correctionTableParams() {
                 "the shipped table)").spelled({"--lut"}),
       flagParam("no-lut", "No correction: the points as the tiling places them").spelled({"--no-lut"}).excluding("lut"),
   };
+}
+
+Param quietParam() { return flagParam("quiet", "Only errors on stderr").spelled({"-q", "--quiet"}); }
+
+Param mainInputsParam() {
+  return listParam("inputs", "Images to stipple (PNG, JPEG, TIFF, EXR, HDR, ...), or folders of them").byPosition();
 }
 
 Param pixelLimitParam() {

@@ -16,4 +16,10 @@ std::vector<Param> correctionTableParams();
 // --max-megapixels, for every command that reads images.
 Param pixelLimitParam();
 
+// -q/--quiet: only errors on stderr (the main command, lights).
+Param quietParam();
+
+// The main command's images, by position.
+Param mainInputsParam();
+
 }  // namespace stipple

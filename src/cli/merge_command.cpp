@@ -5,6 +5,7 @@
 #include <map>
 #include <memory>
 
+#include "params/param_cli.hpp"
 #include "render/streamed_drawing.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
@@ -71,23 +72,27 @@ std::string mergedTiles(const std::vector<std::string>& tiles, bool svg) {
   return out + inOrder.front().footer;
 }
 
-void registerMergeCommand(CLI::App& app) {
-  struct Options {
-    std::vector<std::string> tiles;
-    std::string output;
+std::vector<Param> mergeParams() {
+  return {
+      listParam("tiles", "The tiles' files: all N; CSV tiles in the order of K").byPosition().mandatory(),
+      textParam("output", "The merged drawing (.svg or .csv, as the tiles)").spelled({"-o", "--output"}).mandatory(),
   };
-  auto o = std::make_shared<Options>();
-  CLI::App* sub = app.add_subcommand("merge", "Join the outputs of --tile K/N runs (SVG or CSV) into one drawing");
-  sub->add_option("tiles", o->tiles, "The tiles' files: all N; CSV tiles in the order of K")->required();
-  sub->add_option("-o,--output", o->output, "The merged drawing (.svg or .csv, as the tiles)")->required();
-  sub->callback([o] {
-    const std::string ext = std::filesystem::path(o->output).extension().string();
-    if (ext != ".svg" && ext != ".csv") throw UserError(o->output + ": merge writes .svg or .csv");
-    for (const std::string& tile : o->tiles)
+}
+
+void registerMergeCommand(CLI::App& app) {
+  auto values = std::make_shared<ParamValues>(mergeParams(), "merge", "option");
+  CLI::App* sub = app.add_subcommand("merge", kMergeSummary);
+  addParamOptions(*sub, *values);
+  sub->callback([values] {
+    const std::string& output = values->text("output");
+    const std::vector<std::string>& tiles = values->list("tiles");
+    const std::string ext = std::filesystem::path(output).extension().string();
+    if (ext != ".svg" && ext != ".csv") throw UserError(output + ": merge writes .svg or .csv");
+    for (const std::string& tile : tiles)
       if (std::filesystem::path(tile).extension().string() != ext)
         throw UserError(tile + ": not a " + ext + " file, as the output is");
-    refuseOverwritingInputs({o->output}, o->tiles);
-    writeFileAtomically(o->output, mergedTiles(o->tiles, ext == ".svg"));
+    refuseOverwritingInputs({output}, tiles);
+    writeFileAtomically(output, mergedTiles(tiles, ext == ".svg"));
   });
 }
 

@@ -109,8 +109,7 @@ PreviewPipeline::Points& PreviewPipeline::points(const Maps& maps, const std::st
     drawing.layers.push_back(sampleLayer(*maps.pyramids[i], maps.maps[i], counts[i], job, r));
   }
   r.sampleSeconds = secondsSince(start);
-  const bool askedForNone = !job.magnitude && job.points == size_t{0};
-  if (r.points == 0 && !askedForNone) r.warnings.push_back(input + ": importance is zero everywhere: no points");
+  warnIfNoPoints(input, r.points, job, r);
   points_ = std::move(fresh);
   return *points_;
 }

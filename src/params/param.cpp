@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <stdexcept>
 
 #include "params/param_text.hpp"
@@ -44,6 +45,22 @@ Param& Param::eachWhole(double min_, double max_) {
   wholeItems = true, min = min_, max = max_;
   return *this;
 }
+Param& Param::needsWholeDrawing() {
+  wholeDrawing = true;
+  return *this;
+}
+Param& Param::byPosition() {
+  positional = true, flags = {name};
+  return *this;
+}
+Param& Param::mustExist() {
+  existingFile = true;
+  return *this;
+}
+Param& Param::splitAtCommas() {
+  commaSeparated = true;
+  return *this;
+}
 Param& Param::excluding(std::string other) {
   excludes = std::move(other);
   return *this;
@@ -81,6 +98,12 @@ std::string flagProblem(const std::string& text) {
   char* end = nullptr;
   const long count = std::strtol(text.c_str(), &end, 10);  // a flag given k times: -vv
   return !text.empty() && *end == '\0' && count >= 0 ? "" : "is not 0, 1, true or false";
+}
+
+std::string fileProblem(const Param& p, const std::string& text) {
+  if (!p.existingFile) return "";
+  std::error_code error;
+  return std::filesystem::is_regular_file(text, error) ? "" : "is not an existing file";
 }
 
 size_t choiceIndex(const Param& p, const std::string& text) {
@@ -138,8 +161,10 @@ std::string valueProblem(const Param& p, const std::string& text) {
       const std::string why = lengthSyntaxProblem(text, true);
       return why.empty() ? "" : "is not a length: " + why;
     }
-    case ParamType::List: return p.wholeItems ? numberProblem(p, text) : "";
-    case ParamType::Text: return "";
+    case ParamType::List:
+      if (p.wholeItems) return numberProblem(p, text);
+      return fileProblem(p, text);
+    case ParamType::Text: return fileProblem(p, text);
   }
   return "";
 }
@@ -253,18 +278,22 @@ std::string describeRange(const Param& p) {
   return "";
 }
 
-std::string describeDefault(const Param& p) { return p.defaultValue.empty() ? "not set" : p.defaultValue; }
+std::string describeDefault(const Param& p) {
+  if (p.required) return "required";
+  return p.defaultValue.empty() ? "not set" : p.defaultValue;
+}
 
 std::string paramTextLine(const Param& p, const std::string& indent) {
-  return indent + p.name + ": " + p.help + " [default " + describeDefault(p) + ", " + describeRange(p) +
+  return indent + p.name + (p.positional ? " (positional)" : "") + ": " + p.help +
+         (p.required ? " [required, " : " [default " + describeDefault(p) + ", ") + describeRange(p) +
          (p.onlyFor.empty() ? "" : ", " + p.onlyFor + " only") + "]\n";
 }
 
 std::string paramMarkdownTable(const std::vector<Param>& params, const std::string& keyTitle) {
   std::string md = "| " + keyTitle + " | default | range | meaning |\n|---|---|---|---|\n";
   for (const Param& p : params) {
-    std::string key = p.flags.empty() ? p.name : joined(p.flags);
-    md += "| `" + key + "` | " + describeDefault(p) + " | " + describeRange(p) + " | " + p.help +
+    const std::string key = "`" + (p.flags.empty() ? p.name : joined(p.flags)) + "`" + (p.positional ? " (positional)" : "");
+    md += "| " + key + " | " + describeDefault(p) + " | " + describeRange(p) + " | " + p.help +
           (p.onlyFor.empty() ? "" : " (" + p.onlyFor + " only)") + " |\n";
   }
   return md;

@@ -28,6 +28,10 @@ struct Param {
   bool shared = false;       // a style option every style takes (listed once)
   bool required = false;     // an option that must be given
   bool wholeItems = false;   // List: every item a whole number in [min, max]
+  bool wholeDrawing = false; // a style option that needs every mark at once (not band by band)
+  bool positional = false;   // a command's argument given by its place, not by a flag
+  bool existingFile = false; // Text, List: each value names a file that exists
+  bool commaSeparated = false;  // List: one value may hold several items, a,b,c
 
   // Refinements of a declaration, chained: numberParam(...).spelled({"--dpi"}).inGroup("Output").
   Param& spelled(std::vector<std::string> spellings);
@@ -39,6 +43,10 @@ struct Param {
   Param& excluding(std::string other);
   Param& mandatory();
   Param& eachWhole(double min, double max);  // a List's items: whole numbers in [min, max]
+  Param& needsWholeDrawing();
+  Param& byPosition();       // a positional argument (its one spelling is its name)
+  Param& mustExist();        // a file that must exist
+  Param& splitAtCommas();    // a List given as a,b,c as well as item by item
 };
 
 Param integerParam(std::string name, std::string help, double defaultValue, double min, double max);
@@ -109,7 +117,7 @@ std::string paramNames(const std::vector<Param>& params);
 
 // The printer: a parameter's range and default as `stipple list` and the docs show them.
 std::string describeRange(const Param& p);    // "[0, 4]", "[1, 1e+06], whole", "one of a, b", "text", ...
-std::string describeDefault(const Param& p);  // the default, or "not set"
+std::string describeDefault(const Param& p);  // the default, "required" or "not set"
 // "      name: help [default X, RANGE]" (and ", VARIANT only"), one line.
 std::string paramTextLine(const Param& p, const std::string& indent = "      ");
 // A Markdown table: | <keyTitle> | default | range | meaning |, one row per parameter.

@@ -55,6 +55,7 @@ CLI::Option* addParamOption(CLI::App& app, const Param& p, std::function<void(co
           for (const std::string& item : items) store(item);
         }, p.help);
     if (!p.defaultValue.empty()) option->default_str(p.defaultValue);
+    if (p.commaSeparated) option->delimiter(',');
   } else {
     option = app.add_option_function<std::string>(spellings(p), store, p.help);
     option->type_name(typeName(p));

@@ -32,6 +32,8 @@ nlohmann::ordered_json paramJson(const Param& p) {
   }
   if (p.type == ParamType::Choice) j["choices"] = p.choices;
   j["onlyFor"] = p.onlyFor;
+  j["positional"] = p.positional;
+  j["required"] = p.required;
   j["help"] = p.help;
   return j;
 }
@@ -60,10 +62,12 @@ nlohmann::ordered_json setsJson(const std::vector<ParamSet>& sets, bool withStag
 std::string parameterModelJson(const ParamModel& model) {
   nlohmann::ordered_json doc;
   doc["version"] = model.version;
+  doc["inputs"] = paramsJson(model.inputs);
   doc["options"] = paramsJson(model.options);
   doc["filters"] = setsJson(model.filters, true);
   doc["styles"] = setsJson(model.styles, false);
   doc["methods"] = setsJson(model.methods, false);
+  doc["commands"] = setsJson(model.commands, false);
   return doc.dump(2) + "\n";
 }
 

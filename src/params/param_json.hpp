@@ -18,16 +18,19 @@ struct ParamSet {
 
 struct ParamModel {
   std::string version;
+  std::vector<Param> inputs;   // the main command's positional arguments
   std::vector<Param> options;  // the main command's
   std::vector<ParamSet> filters, styles, methods;
+  std::vector<ParamSet> commands;  // each subcommand ("lut build", "lights", ...): its arguments and options
 };
 
-// The document of `model`: {"version", "options": [PARAM], "filters": [...], "styles": [...],
-// "methods": [...]}, PARAM = {name, flags, type, default, min, max, scale, choices, onlyFor, help}.
+// The document of `model`: {"version", "inputs": [PARAM], "options": [PARAM], "filters": [...],
+// "styles": [...], "methods": [...], "commands": [...]}, PARAM = {name, flags, type, default, min,
+// max, scale, choices, onlyFor, positional, required, help}.
 std::string parameterModelJson(const ParamModel& model);
 
-// The tool's own model: every declaration of the main command, filters, styles and
-// compare methods. Defined with the catalogues it gathers, in src/cli/parameter_model.cpp.
+// The tool's own model: every declaration of the main command, filters, styles, compare
+// methods and subcommands. Defined with the catalogues it gathers, in src/cli/parameter_model.cpp.
 ParamModel parameterModel();
 std::string parameterModelJson();
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
 
 #include "filters/filter.hpp"
 #include "filters/luminance.hpp"
@@ -81,17 +82,33 @@ ReadOptions readOptionsFor(const ChainPlan& plan, const ImportanceOptions& asked
   return options;
 }
 
+// The names of the filters that declare `role`, for messages: "tonemap or exposure".
+std::string filtersDeclaring(bool FilterRole::*role) {
+  std::string names;
+  for (const FilterInfo& f : filterCatalogue())
+    if (f.role.*role) names += (names.empty() ? "" : " or ") + f.name;
+  return names;
+}
+
+// The step HDR light gets: the filter declaring itself the default, its first
+// parameter written out as the report names it ("tonemap=reinhard").
+FilterStep hdrDefaultStep() {
+  for (const FilterInfo& f : filterCatalogue())
+    if (f.role.hdrDefault) return parseFilterSpec(f.params.empty() ? f.name : f.name + "=" + f.params.front().defaultValue);
+  throw std::logic_error("no filter declares itself the HDR default (FilterRole::hdrDefault)");
+}
+
 // HDR rule (docs/filters.md): a float file with linear values above 1 and no tone
-// mapping named gets tonemap=reinhard, unless "none" turned defaults off.
+// mapping named gets the HDR default step, unless a step turned the defaults off.
 void addAutomaticToneMapping(ChainPlan& plan, const LinearImage& image, const std::string& path,
                              ImportanceReport& report) {
   if (!report.highDynamicRange || plan.namesToneMapping || plan.defaultsOff) return;
-  FilterStep step = parseFilterSpec("tonemap=reinhard");
+  FilterStep step = hdrDefaultStep();
+  report.warnings.push_back(path + ": high dynamic range (values up to " + shortNumber(static_cast<float>(image.peak)) +
+                            "), tone mapped with " + step.spec + "; name a " + filtersDeclaring(&FilterRole::mapsTone) +
+                            " filter, or '" + filtersDeclaring(&FilterRole::turnsDefaultsOff) + "', to choose");
   step.spec += " (automatic: HDR input)";
   plan.light.insert(plan.light.begin(), std::move(step));
-  report.warnings.push_back(path + ": high dynamic range (values up to " + shortNumber(static_cast<float>(image.peak)) +
-                            "), tone mapped with tonemap=reinhard; name a tonemap or exposure filter, or "
-                            "'none', to choose");
 }
 
 // A filter that finds the image unfit (a crop outside it) names the file too: in a
@@ -211,6 +228,13 @@ std::vector<std::string> inkNames(ColorMode mode) {
   std::vector<std::string> names;
   for (const Ink& ink : inksOf(mode)) names.push_back(ink.name);
   return names;
+}
+
+bool chainTurnsDefaultsOff(const std::vector<std::string>& filters) { return planChain(filters).defaultsOff; }
+
+bool chainRunsNoStep(const std::vector<std::string>& filters) {
+  const ChainPlan plan = planChain(filters);
+  return plan.light.empty() && plan.importance.empty();
 }
 
 std::vector<ImportanceMap> loadImportance(const std::string& path, const ImportanceOptions& options,

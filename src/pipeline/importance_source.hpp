@@ -33,7 +33,8 @@ cv::Mat darknessOf(cv::Mat light, Tone tone);
 
 struct ImportanceOptions {
   // Filter specs in the order given, e.g. {"tonemap=reinhard", "gamma=1.8"}.
-  // {"none"} turns every default step off: importance = 1 - linear luminance exactly.
+  // A step whose FilterRole turns the defaults off ("none") alone: importance = 1 - linear
+  // luminance exactly.
   std::vector<std::string> filters;
   ColorMode colorMode = ColorMode::Luminance;
   Tone tone = Tone::Linear;  // --tone
@@ -56,6 +57,13 @@ struct ImportanceReport {
 // Throws UserError with a one-line message naming the file on any bad input.
 std::vector<ImportanceMap> loadImportance(const std::string& path, const ImportanceOptions& options,
                                           ImportanceReport* report = nullptr);
+
+// Whether a step of the chain turns the automatic steps off (FilterRole::turnsDefaultsOff):
+// then no HDR default runs. UserError for a bad spec, as loadImportance says it.
+bool chainTurnsDefaultsOff(const std::vector<std::string>& filters);
+// Whether the chain runs no step on the pixels: none named, or only steps that turn the
+// defaults off. The streamed job takes the plain darkness of each band.
+bool chainRunsNoStep(const std::vector<std::string>& filters);
 
 enum class ImportanceFileType { Exr, Png };
 

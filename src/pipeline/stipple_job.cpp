@@ -84,6 +84,11 @@ void saveImportanceMaps(const std::vector<ImportanceMap>& maps, const std::strin
 
 }  // namespace
 
+void warnIfNoPoints(const std::string& input, size_t imagePoints, const StippleJob& job, StippleReport& report) {
+  const bool askedForNone = !job.magnitude && job.points == size_t{0};
+  if (imagePoints == 0 && !askedForNone) report.warnings.push_back(input + ": importance is zero everywhere: no points");
+}
+
 std::vector<size_t> pointsPerInk(const std::vector<ImportanceMap>& maps, size_t total) {
   std::vector<double> ink;
   double sum = 0;
@@ -200,8 +205,7 @@ StippleReport runStippleJob(const std::string& input, const std::string& output,
   const std::vector<size_t> counts = maps.size() == 1 ? std::vector<size_t>{total} : pointsPerInk(maps, total);
   for (size_t i = 0; i < maps.size(); ++i) drawing.layers.push_back(sampleLayer(maps[i], counts[i], job, report));
   report.sampleSeconds = secondsSince(start);
-  const bool askedForNone = !job.magnitude && job.points == size_t{0};
-  if (report.points == 0 && !askedForNone) report.warnings.push_back(input + ": importance is zero everywhere: no points");
+  warnIfNoPoints(input, report.points, job, report);
 
   start = std::chrono::steady_clock::now();
   const DrawingReport drawn = writeStyled(style.apply(drawing), output, job.output);

@@ -107,6 +107,12 @@ void checkMapPixelLimit(const std::string& input, const ImportanceMap& map);
 // moved 57 points out of the image; they stay where they were sampled".
 std::string describeRelaxationLosses(const StippleReport& report);
 
+// The warning of a run that asked for points (the default count, -n N > 0 or -m) and
+// got none, appended to report.warnings: "<input>: importance is zero everywhere: no
+// points". `imagePoints` counts the whole image's points (a tile's run: every tile's).
+// The main job, the streamed job and the preview say it by this rule.
+void warnIfNoPoints(const std::string& input, size_t imagePoints, const StippleJob& job, StippleReport& report);
+
 // -n N for several inks: N in all, shared by how much of each ink the image
 // needs (∫I per map; largest remainders), so all inks' dots have one size.
 std::vector<size_t> pointsPerInk(const std::vector<ImportanceMap>& maps, size_t total);

@@ -20,6 +20,7 @@
 #include "io/image_input.hpp"
 #include "pipeline/drawing_output.hpp"
 #include "render/streamed_drawing.hpp"
+#include "styles/style.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
 #include "util/read_file.hpp"
@@ -66,7 +67,7 @@ class BandSource {
     ReadOptions options;
     options.transfer = job.importance.transfer;
     options.luminanceWeights = kRec709Weights;
-    defaultsOff_ = job.importance.filters == std::vector<std::string>{"none"};
+    defaultsOff_ = chainTurnsDefaultsOff(job.importance.filters);
     bands_ = openImageBands(input, options, bandRows + 2 * kFirstHaloRows);
   }
   int width() const { return bands_->size().width; }
@@ -211,21 +212,34 @@ std::vector<Sample> placeBand(BandSource& source, int y0, int y1, const StippleJ
   }
 }
 
+// The style declares whether it draws band by band, and each option whether it needs
+// every mark at once (styles/style.hpp, params/param.hpp).
+void checkStreamableStyle(const OutputOptions& output) {
+  const ResolvedStyle style = resolveStyle(output.style, output.styleOptions);
+  if (!style.info->streamable) {
+    std::string names;
+    for (const StyleInfo& info : styleCatalogue())
+      if (info.streamable) names += (names.empty() ? "" : ", ") + info.name;
+    throw UserError("a streamed run (--band-rows) draws --style " + names + " only");
+  }
+  for (const std::string& option : style.keyValues)
+    for (const Param& p : style.info->params)
+      if (p.wholeDrawing && option.rfind(p.name + "=", 0) == 0)
+        throw UserError("--style-opt " + option + " needs every mark of the drawing: not with --band-rows");
+}
+
 void checkStreamable(const StippleJob& job, const StreamOptions& stream) {
   if (stream.bandRows <= 0) throw UserError("--band-rows must be at least 1");
   if (job.importance.colorMode != ColorMode::Luminance)
     throw UserError("a streamed run (--band-rows) draws one ink: leave --color at luminance");
-  if (!job.importance.filters.empty() && job.importance.filters != std::vector<std::string>{"none"})
+  if (!chainRunsNoStep(job.importance.filters))
     throw UserError("a streamed run (--band-rows) takes the plain darkness of each band: no --filter, --gamma or "
                     "--invert (filters such as blur need the rows around a band)");
   if (job.relaxIterations != 0)
     throw UserError("a streamed run (--band-rows) does not relax across bands yet: give --relax 0 "
                     "(the relaxation table still moves the points)");
   if (!job.saveImportancePath.empty()) throw UserError("--save-importance needs the whole map: not with --band-rows");
-  if (job.output.style != "dots") throw UserError("a streamed run (--band-rows) draws --style dots only");
-  for (const std::string& option : job.output.styleOptions)
-    if (option.rfind("calibrate=", 0) == 0 || option.rfind("modulate=", 0) == 0)
-      throw UserError("--style-opt " + option + " needs every mark of the drawing: not with --band-rows");
+  checkStreamableStyle(job.output);
 }
 
 StreamPlan planFor(BandSource& source, const StippleJob& job, const StreamOptions& stream) {
@@ -364,8 +378,7 @@ StippleReport runStreamedJob(const std::string& input, const std::string& output
   drawing.finish();
   outputs.commitAll();
   report.sampleSeconds = secondsSince(start);
-  if (report.points == 0 && plan.points == 0 && !(job.points == size_t{0}))
-    report.warnings.push_back(input + ": importance is zero everywhere: no points");
+  warnIfNoPoints(input, std::max(report.points, plan.points), job, report);  // a tile may hold none of many
   rusage usage{};
   if (getrusage(RUSAGE_SELF, &usage) == 0) report.loadPeakMegabytes = usage.ru_maxrss / 1024.0;
   report.notes.push_back(OIIO::Strutil::fmt::format(
