@@ -347,7 +347,7 @@ StippleReport runStreamedJob(const std::string& input, const std::string& output
                              const StreamOptions& stream) {
   checkStreamable(job, stream);
   checkOutput(output, job.output);
-  checkStyle(job.output);
+  const PreparedStyle style(job.output);  // checked, and resolved once for every band
   StippleReport report;
   auto start = std::chrono::steady_clock::now();
   BandSource source(input, job, stream.bandRows, report.warnings);
@@ -362,7 +362,7 @@ StippleReport runStreamedJob(const std::string& input, const std::string& output
                                                                                stream.tile.index, stream.tile.count)
                                                  : "";
   StreamedDrawing drawing(output, job.output, plan.width, plan.height, job.invert,
-                          [&job](const Drawing& d) { return drawingMarks(d, job.output); }, note);
+                          [&style](const Drawing& d) { return style.apply(d).layers; }, note);
   const auto [first, last] = tileBands(bandCount(plan.height, plan.bandRows), stream.tile);
   for (int b = first; b < last; ++b) {
     const auto [y0, y1] = rowsOf(b, plan.bandRows, plan.height);
