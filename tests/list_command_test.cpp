@@ -117,7 +117,7 @@ TEST(ListCommand, EveryCommandsHelpListsExactlyItsDeclarations) {
   const auto mainHelp = runStipple("--help");
   ASSERT_EQ(mainHelp.exitCode, 0) << mainHelp.err;
   EXPECT_EQ(namesInHelp(mainHelp.out), mainNames);
-  ASSERT_EQ(model.commands.size(), 8u);
+  ASSERT_EQ(model.commands.size(), 9u);  // lut build, refine, show, report, compare, lights, merge, list, preview
   for (const ParamSet& command : model.commands) {
     const auto help = runStipple(command.name + " --help");
     ASSERT_EQ(help.exitCode, 0) << command.name << ": " << help.err;

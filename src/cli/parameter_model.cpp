@@ -6,6 +6,7 @@
 #include "cli/lut_command.hpp"
 #include "cli/main_options.hpp"
 #include "cli/merge_command.hpp"
+#include "cli/preview_command.hpp"
 #include "compare/compare_methods.hpp"
 #include "filters/filter.hpp"
 #include "params/param_json.hpp"
@@ -30,6 +31,7 @@ ParamModel parameterModel() {
       {"compare", kCompareSummary, "", compareOptionParams()},
       {"lights", kLightsSummary, "", lightsOptionParams()},
       {"merge", kMergeSummary, "", mergeParams()},
+      {"preview", kPreviewSummary, "", previewParams()},
       {"list", kListSummary, "", listParams()},
   };
   return model;

@@ -6,15 +6,11 @@
 #include <thread>
 
 #include "cli/preview_server.hpp"
+#include "params/param_cli.hpp"
 
 namespace stipple {
 
 namespace {
-
-struct PreviewCommand {
-  std::string image;
-  int port = 8080;
-};
 
 // Ctrl-C or a TERM stops the server cleanly, so that its private folder is removed.
 void serveUntilSignalled(PreviewServer& server) {
@@ -33,16 +29,20 @@ void serveUntilSignalled(PreviewServer& server) {
 
 }  // namespace
 
+std::vector<Param> previewParams() {
+  return {
+      textParam("image", "The image to draw (another can be dropped on the page)").byPosition().mandatory(),
+      integerParam("port", "TCP port on 127.0.0.1; 0 picks a free one", 8080, 0, 65535).spelled({"--port"}),
+  };
+}
+
 void registerPreviewCommand(CLI::App& app) {
-  auto command = std::make_shared<PreviewCommand>();
-  CLI::App* sub = app.add_subcommand("preview", "Tune a stipple in the browser: a local page with live controls "
-                                                "(http://127.0.0.1:PORT/, loopback only)");
-  sub->add_option("image", command->image, "The image to draw (another can be dropped on the page)")->required();
-  sub->add_option("--port", command->port, "TCP port on 127.0.0.1; 0 picks a free one (default 8080)")
-      ->check(CLI::Range(0, 65535));
-  sub->callback([command] {
-    PreviewServer server(command->image);
-    server.bind(command->port);
+  auto values = std::make_shared<ParamValues>(previewParams(), "preview", "option");
+  CLI::App* sub = app.add_subcommand("preview", kPreviewSummary);
+  addParamOptions(*sub, *values);
+  sub->callback([values] {
+    PreviewServer server(values->text("image"));
+    server.bind(values->integer("port"));
     std::cout << server.address() << std::endl;  // the one line a script waits for
     serveUntilSignalled(server);
   });

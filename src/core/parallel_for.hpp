@@ -13,17 +13,19 @@
 
 namespace stipple {
 
-// Runs work(task) for every task. The first exception a task throws stops
-// the handing out of tasks and is rethrown here once every thread is done.
+// Runs work(task, slot) for every task; slot < threads names the running
+// thread (the caller's is 0), for scratch kept per thread. The first exception
+// a task throws stops the handing out of tasks and is rethrown here once every
+// thread is done.
 template <class Work>
-void parallelFor(size_t count, unsigned threads, Work&& work) {
+void parallelForWithSlot(size_t count, unsigned threads, Work&& work) {
   std::atomic<size_t> next{0};
   std::exception_ptr failure;
   std::mutex failureLock;
-  auto worker = [&] {
+  auto worker = [&](unsigned slot) {
     for (size_t task; (task = next++) < count;) {
       try {
-        work(task);
+        work(task, slot);
       } catch (...) {
         const std::lock_guard lock(failureLock);
         if (!failure) failure = std::current_exception();
@@ -33,10 +35,16 @@ void parallelFor(size_t count, unsigned threads, Work&& work) {
   };
   const size_t workers = std::clamp<size_t>(threads, 1, std::max<size_t>(count, 1));
   std::vector<std::thread> pool;
-  for (size_t t = 1; t < workers; ++t) pool.emplace_back(worker);
-  worker();
+  for (size_t t = 1; t < workers; ++t) pool.emplace_back(worker, static_cast<unsigned>(t));
+  worker(0);
   for (std::thread& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
+}
+
+// Runs work(task) for every task, as above.
+template <class Work>
+void parallelFor(size_t count, unsigned threads, Work&& work) {
+  parallelForWithSlot(count, threads, [&work](size_t task, unsigned) { work(task); });
 }
 
 }  // namespace stipple

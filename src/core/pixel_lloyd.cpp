@@ -1,11 +1,11 @@
 #include "core/pixel_lloyd.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-#include <thread>
+
+#include "core/parallel_for.hpp"
 
 namespace stipple {
 
@@ -19,15 +19,8 @@ constexpr double kBucketSpacings = 1.0;
 // names the calling thread's scratch. Which thread runs a band never matters.
 template <class Fn>
 void forEachBand(int bands, unsigned threads, Fn&& fn) {
-  const unsigned workers = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(std::max(bands, 1))));
-  std::atomic<int> next{0};
-  auto work = [&](unsigned slot) {
-    for (int band; (band = next++) < bands;) fn(band, slot);
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < workers; ++t) pool.emplace_back(work, t);
-  work(0);
-  for (std::thread& t : pool) t.join();
+  parallelForWithSlot(static_cast<size_t>(std::max(bands, 0)), threads,
+                      [&fn](size_t band, unsigned slot) { fn(static_cast<int>(band), slot); });
 }
 
 double squared(double v) { return v * v; }
