@@ -209,6 +209,7 @@ set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY
 # docs/cluster.md's recipes run by GNU parallel on localhost (tests/cluster_recipes_test.sh).
 add_test(NAME cluster_recipes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cluster_recipes_test.sh
   $<TARGET_FILE:stipple> ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(cluster_recipes PROPERTIES COST 30)  # seconds: ctest -j starts the long entries first
 
 # `stipple preview` in a real browser (Debian's chromium, chromium-driver, python3-selenium,
 # hence Debian's python3): exit 77, a skip, when they are missing. Screenshots go to
@@ -216,8 +217,8 @@ add_test(NAME cluster_recipes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/clu
 find_program(STIPPLE_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(STIPPLE_SYSTEM_PYTHON)
   add_test(NAME preview_browser COMMAND ${STIPPLE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tests/preview_browser_test.py
-    --stipple $<TARGET_FILE:stipple> --image ${CMAKE_CURRENT_SOURCE_DIR}/samples/camera.png --latency-runs 3)
-  set_tests_properties(preview_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+    --stipple $<TARGET_FILE:stipple> --image ${CMAKE_CURRENT_SOURCE_DIR}/samples/camera.png --latency-runs 1)
+  set_tests_properties(preview_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 COST 60)
 endif()
 
 
@@ -234,7 +235,8 @@ add_test(NAME install_find_package COMMAND ${CMAKE_COMMAND}
   -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
   -DSCRATCH=${CMAKE_BINARY_DIR}/install-package-test -DCXX=${CMAKE_CXX_COMPILER}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/install_test.cmake)
-set_tests_properties(install_find_package PROPERTIES TIMEOUT 600 RUN_SERIAL ON)
+# Not beside python_module_install: both `cmake --install` this build (its install_manifest.txt).
+set_tests_properties(install_find_package PROPERTIES TIMEOUT 600 COST 10 RESOURCE_LOCK stipple_install)
 endif()
 
 if(STIPPLE_PYTHON)

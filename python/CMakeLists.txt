@@ -32,7 +32,7 @@ install(TARGETS stipple_python LIBRARY DESTINATION ${STIPPLE_PYTHON_INSTALL_DIR}
 # pytest from ctest: the module as built, the command line beside it, the example script.
 add_test(NAME python_module
          COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-set_tests_properties(python_module PROPERTIES TIMEOUT 900 ENVIRONMENT
+set_tests_properties(python_module PROPERTIES TIMEOUT 900 COST 50 ENVIRONMENT
   "PYTHONPATH=$<TARGET_FILE_DIR:stipple_python>;STIPPLE_EXE=$<TARGET_FILE:stipple>;STIPPLE_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg")
 
 # cmake --install puts an importable module where the interpreter looks (into a scratch prefix here).
@@ -41,4 +41,5 @@ if(NOT IS_ABSOLUTE ${STIPPLE_PYTHON_INSTALL_DIR})
   add_test(NAME python_module_install
            COMMAND sh -c "rm -rf \"$0\" && mkdir -p \"$0\" && cd \"$0\" && \"$1\" --install \"$2\" --prefix \"$0\" >/dev/null && PYTHONPATH=\"$0/$3\" \"$4\" -c \"import numpy, stipple; assert stipple.__file__.startswith('$0/$3/'), stipple.__file__; assert len(stipple.sample(numpy.ones((64, 64), numpy.float32), n=100)) == 100\""
                    ${prefix} ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR} ${STIPPLE_PYTHON_INSTALL_DIR} ${Python3_EXECUTABLE})
+  set_tests_properties(python_module_install PROPERTIES RESOURCE_LOCK stipple_install)
 endif()

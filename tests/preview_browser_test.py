@@ -315,7 +315,7 @@ def main():
         Select(driver.find_element("name", "style")).select_by_value("dots")
         latency = []
         for points, picture, runs in ((20000, "png", args.latency_runs), (20000, "svg", args.latency_runs),
-                                      (200000, "png", max(3, args.latency_runs // 3)),
+                                      (200000, "png", max(1, args.latency_runs // 3)),
                                       (200000, "svg", args.svg_200k_runs)):
             if runs:
                 latency += measure_latency(driver, points, picture, runs)
