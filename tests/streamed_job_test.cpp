@@ -66,6 +66,87 @@ TEST(StreamedJob, MagnitudeWithTheTableEqualsTheInMemoryRun) { expectSamePoints(
 TEST(StreamedJob, CountWithTheTableEqualsTheInMemoryRun) { expectSamePoints("-n 6000"); }
 TEST(StreamedJob, RawCountEqualsTheInMemoryRun) { expectSamePoints("-n 6000 --no-lut"); }
 
+// A PNG's pixels, decoded (8-bit, any channels).
+std::vector<unsigned char> pngPixels(const std::string& path, OIIO::ImageSpec& spec) {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) return {};
+  spec = in->spec();
+  std::vector<unsigned char> pixels(spec.image_bytes());
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, pixels.data())) return {};
+  return pixels;
+}
+
+// Dots of the streamed CSV whose disc crosses a band edge (rows multiple of `bandRows`).
+size_t dotsAcrossBandEdges(const std::string& csv, int bandRows) {
+  size_t across = 0;
+  for (const CsvPoint& p : sortedPoints(csv)) {
+    const double y = std::stod(p.y);
+    across += std::floor((y - p.radius) / bandRows) != std::floor((y + p.radius) / bandRows);
+  }
+  return across;
+}
+
+// The streamed PNG is the in-memory run's, byte for byte (and so pixel for pixel), for
+// band heights whose edges dots straddle; at 600 dpi the 3200 x 3200 PNG is drawn in
+// strips of 1310 rows, which dots straddle too.
+void expectSamePng(const std::string& request, const std::vector<int>& bandHeights,
+                   const std::string& image = samplePath("camera.png")) {
+  TempDir dir;
+  const std::string run = testing::quoted(image) + " " + request + " --relax 0 ";
+  ASSERT_EQ(runStipple(run + "-o " + testing::quoted(dir / "memory.png")).exitCode, 0);
+  OIIO::ImageSpec memorySpec;
+  const std::vector<unsigned char> memory = pngPixels(dir / "memory.png", memorySpec);
+  ASSERT_FALSE(memory.empty());
+  const size_t inked = static_cast<size_t>(std::count_if(memory.begin(), memory.end(), [](unsigned char v) { return v < 128; }));
+  EXPECT_GT(inked, memory.size() / 50) << "a drawing with dots";
+  for (const int rows : bandHeights) {
+    const std::string streamed = dir / ("streamed" + std::to_string(rows) + ".png");
+    const auto r = runStipple(run + "--band-rows " + std::to_string(rows) + " -o " + testing::quoted(streamed));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    OIIO::ImageSpec spec;
+    const std::vector<unsigned char> pixels = pngPixels(streamed, spec);
+    ASSERT_EQ(spec.width, memorySpec.width);
+    ASSERT_EQ(spec.height, memorySpec.height);
+    ASSERT_EQ(spec.nchannels, memorySpec.nchannels);
+    size_t differ = 0;
+    for (size_t i = 0; i < memory.size(); ++i) differ += pixels[i] != memory[i];
+    EXPECT_EQ(differ, 0u) << request << ", bands of " << rows << " rows";
+    EXPECT_TRUE(readFile(streamed) == readFile(dir / "memory.png")) << request << ", bands of " << rows << " rows";
+    if (rows < 512) {
+      ASSERT_EQ(runStipple(run + "--band-rows " + std::to_string(rows) + " -o " + testing::quoted(dir / "dots.csv")).exitCode, 0);
+      EXPECT_GT(dotsAcrossBandEdges(readFile(dir / "dots.csv"), rows), 10u) << "dots straddle the band edges";
+    }
+  }
+}
+
+TEST(StreamedJob, PngWithTheTableEqualsTheInMemoryRun) { expectSamePng("-n 6000", {37, 100, 512}); }
+TEST(StreamedJob, PngByMagnitudeEqualsTheInMemoryRun) { expectSamePng("-m 1.2e5", {64}); }
+TEST(StreamedJob, PngInStripsEqualsTheInMemoryRun) { expectSamePng("-n 20000 --dpi 500", {29}); }
+TEST(StreamedJob, PngOnAPageEqualsTheInMemoryRun) { expectSamePng("-n 5000 --no-lut --page A6 --dpi 200", {50}); }
+// A coloured ink: an RGB PNG.
+TEST(StreamedJob, PngInAColouredInkEqualsTheInMemoryRun) { expectSamePng("-n 4000 --style-opt ink=navy", {45}); }
+TEST(StreamedJob, PngInBandsOfOneRowEqualsTheInMemoryRun) {
+  TempDir dir;
+  std::vector<float> pixels(160 * 120);
+  for (size_t i = 0; i < pixels.size(); ++i)
+    pixels[i] = static_cast<float>(0.5 + 0.45 * std::sin(static_cast<double>(i % 160) / 9 + static_cast<double>(i / 160) / 7));
+  testing::writeImage(dir / "waves.png", 160, 120, 1, pixels);
+  expectSamePng("-n 2500 --dpi 300", {1}, dir / "waves.png");
+}
+
+// A write that fails (here a file size limit, its signal ignored: the write returns
+// EFBIG) is named in one line, and no file is left.
+TEST(StreamedJob, AFailedPngWriteLeavesNoFile) {
+  TempDir dir;
+  const auto r = testing::runCommand("trap '' XFSZ; ulimit -f 64; " + testing::quoted(STIPPLE_EXE) + " " +
+                                     testing::quoted(samplePath("camera.png")) +
+                                     " -n 20000 --dpi 600 --relax 0 --band-rows 64 -o " + testing::quoted(dir / "a.png"));
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.err.find("a.png: cannot write"), std::string::npos) << r.err;
+  EXPECT_EQ(testing::lineCount(r.err), 1) << r.err;
+  EXPECT_TRUE(dir.files().empty());
+}
+
 TEST(StreamedJob, OutputDoesNotDependOnThreads) {
   TempDir dir;
   const std::string run = testing::quoted(samplePath("camera.png")) + " -n 5000 --relax 0 --band-rows 50 ";
@@ -122,7 +203,8 @@ TEST(StreamedJob, RefusesWhatItCannotStreamInOneLine) {
   const std::string image = testing::quoted(samplePath("camera.png")) + " --band-rows 64 ";
   for (const auto& [args, says] : std::vector<std::pair<std::string, std::string>>{
            {"-o " + testing::quoted(dir / "a.svg"), "--relax 0"},
-           {"--relax 0 -o " + testing::quoted(dir / "a.pdf"), "writes .svg or .csv"},
+           {"--relax 0 -o " + testing::quoted(dir / "a.pdf"), "writes .svg, .csv or .png"},
+           {"--relax 0 --tile 1/2 -o " + testing::quoted(dir / "a.png"), "--tile writes .svg or .csv tiles"},
            {"--relax 0 --filter blur=2 -o " + testing::quoted(dir / "a.svg"), "no --filter"},
            {"--relax 0 --color cmyk -o " + testing::quoted(dir / "a.svg"), "one ink"},
            {"--relax 0 --tile 3/2 -o " + testing::quoted(dir / "a.svg"), "bad --tile '3/2'"}}) {

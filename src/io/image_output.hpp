@@ -3,6 +3,7 @@
 // last byte: the file is encoded in memory and written by writeFileAtomically, which
 // checks every write and the close. OpenImageIO 2.4's PNG writer ignores a full disk
 // and reports success.
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,8 +29,31 @@ struct ImageToWrite {
 // the extension names), atomically. Throws UserError naming `path` and the reason.
 void writeImageFile(const std::string& path, const std::string& format, const ImageToWrite& image);
 
+// A drawing's PNG written a band of rows at a time (libpng), so that a streamed run
+// never holds the picture: 8-bit sRGB, grey or RGB, tagged sRGB. Written to a
+// temporary beside `path`; every write, the flush and the close are checked, and the
+// file appears on finish() (in the open OutputGroup, if any). Destroyed unfinished,
+// it leaves nothing. Throws UserError naming `path`.
+class SrgbPngWriter {
+ public:
+  SrgbPngWriter(const std::string& path, int width, int height, int channels, int zlibLevel);
+  ~SrgbPngWriter();
+  SrgbPngWriter(const SrgbPngWriter&) = delete;
+  SrgbPngWriter& operator=(const SrgbPngWriter&) = delete;
+  // `count` rows, top first, width * channels bytes each, no padding.
+  void writeRows(const unsigned char* rows, int count);
+  // After the last row: the end of the file, then it appears.
+  void finish();
+
+  struct Png;  // libpng's state (image_output.cpp)
+
+ private:
+  std::unique_ptr<Png> png_;
+};
+
 // A drawing's PNG: 8-bit sRGB pixels (grey or RGB, rows top first, no padding),
-// tagged sRGB, at the zlib level that suits stipples. Atomic, as writeImageFile.
+// tagged sRGB, at the zlib level that suits stipples, through SrgbPngWriter (the
+// streamed run's writer: the same pixels are the same bytes).
 void writeSrgbPng(const std::string& path, int width, int height, int channels, const unsigned char* pixels,
                   int zlibLevel);
 

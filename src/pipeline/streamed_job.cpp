@@ -18,6 +18,7 @@
 #include "core/sampler.hpp"
 #include "filters/luminance.hpp"
 #include "io/image_input.hpp"
+#include "io/image_output.hpp"
 #include "pipeline/drawing_output.hpp"
 #include "render/streamed_drawing.hpp"
 #include "styles/style.hpp"
@@ -265,6 +266,28 @@ StreamPlan planFor(BandSource& source, const StippleJob& job, const StreamOption
   return plan;
 }
 
+// A streamed PNG's rows, to the I/O layer's row-by-row writer (the in-memory run's too).
+class PngFile : public PngRows {
+ public:
+  PngFile(const std::string& path, int width, int height, int channels, int zlibLevel)
+      : png_(path, width, height, channels, zlibLevel) {}
+  void write(const unsigned char* rows, int count) override { png_.writeRows(rows, count); }
+  void finish() override { png_.finish(); }
+
+ private:
+  SrgbPngWriter png_;
+};
+
+// The band's points as the drawing takes them.
+Layer bandLayer(const std::vector<Sample>& samples, const StippleJob& job, const StreamPlan& plan) {
+  Layer layer;
+  layer.relaxed = job.correction != nullptr;
+  layer.totals = Layer::Totals{plan.integral, plan.points};
+  layer.points.reserve(samples.size());
+  for (const Sample& s : samples) layer.points.push_back({s.position, s.importance});
+  return layer;
+}
+
 double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -347,6 +370,8 @@ StippleReport runStreamedJob(const std::string& input, const std::string& output
                              const StreamOptions& stream) {
   checkStreamable(job, stream);
   checkOutput(output, job.output);
+  if (stream.tile.count > 1 && std::filesystem::path(output).extension() == ".png")
+    throw UserError(output + ": --tile writes .svg or .csv tiles, which stipple merge joins; a PNG is one run's");
   const PreparedStyle style(job.output);  // checked, and resolved once for every band
   StippleReport report;
   auto start = std::chrono::steady_clock::now();
@@ -361,18 +386,25 @@ StippleReport runStreamedJob(const std::string& input, const std::string& output
   const std::string note = stream.tile.count > 1 ? OIIO::Strutil::fmt::format("<!-- stipple tile {}/{} -->",
                                                                                stream.tile.index, stream.tile.count)
                                                  : "";
-  StreamedDrawing drawing(output, job.output, plan.width, plan.height, job.invert,
-                          [&style](const Drawing& d) { return style.apply(d).layers; }, note);
+  const int pngLevel = job.output.pngLevel;
+  StreamedDrawing drawing(
+      output, job.output, plan.width, plan.height, job.invert,
+      [&style](const Drawing& d) { return style.apply(d).layers; }, note,
+      [pngLevel](const std::string& path, int width, int height, int channels) -> std::unique_ptr<PngRows> {
+        return std::make_unique<PngFile>(path, width, height, channels, pngLevel);
+      });
   const auto [first, last] = tileBands(bandCount(plan.height, plan.bandRows), stream.tile);
+  if (drawing.measuresFirst()) {
+    StippleReport scratch;  // the pass is repeated below: its warnings and drops counted once
+    for (int b = first; b < last; ++b) {
+      const auto [y0, y1] = rowsOf(b, plan.bandRows, plan.height);
+      drawing.measureBand(bandLayer(placeBand(source, y0, y1, job, job.samplerThreads, plan, scratch), job, plan));
+    }
+  }
   for (int b = first; b < last; ++b) {
     const auto [y0, y1] = rowsOf(b, plan.bandRows, plan.height);
     const std::vector<Sample> samples = placeBand(source, y0, y1, job, job.samplerThreads, plan, report);
-    Layer layer;
-    layer.relaxed = job.correction != nullptr;
-    layer.totals = Layer::Totals{plan.integral, plan.points};
-    layer.points.reserve(samples.size());
-    for (const Sample& s : samples) layer.points.push_back({s.position, s.importance});
-    drawing.addBand(layer);
+    drawing.addBand(bandLayer(samples, job, plan), {y0, y1});
     report.points += samples.size();
   }
   drawing.finish();

@@ -6,13 +6,15 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <memory>
 #include <cstdint>
 #include <cstdio>
+#include <memory>
+#include <optional>
 #include <vector>
 
 #include "render/disc_coverage.hpp"
 #include "render/scene.hpp"
+#include "render/streamed_drawing.hpp"
 #include "util/error.hpp"
 #include "util/srgb.hpp"
 
@@ -160,15 +162,40 @@ struct CoverageMask {
   }
 };
 
-void drawLayerCoverage(CoverageMask& mask, const Scene& scene, size_t i, double dpi, const std::string& path) {
+// Draws into `mask` through `draw`, with map pixels as user space; the mask's first row
+// is subpixel row `firstRow` of the whole PNG (an integer translation).
+template <class Draw>
+void drawCoverage(CoverageMask& mask, const Scene& scene, double dpi, int firstRow, const std::string& path,
+                  const Draw& draw) {
   check(cairo_surface_status(mask.surface), path);
   cairo_t* cr = cairo_create(mask.surface);
   cairo_set_antialias(cr, CAIRO_ANTIALIAS_GOOD);
+  cairo_translate(cr, 0, -firstRow);
   placeOnPage(cr, scene.page, dpi / 25.4);
-  if (scene.plotter) drawPenLayer(cr, scene, scene.pen[i]);
-  else drawMarkLayer(cr, scene.layers[i], Surface::Raster);
+  draw(cr);
+  const cairo_status_t status = cairo_status(cr);
   cairo_destroy(cr);
   cairo_surface_flush(mask.surface);
+  check(status, path);
+}
+
+void drawLayerCoverage(CoverageMask& mask, const Scene& scene, size_t i, double dpi, const std::string& path) {
+  drawCoverage(mask, scene, dpi, 0, path, [&](cairo_t* cr) {
+    if (scene.plotter) drawPenLayer(cr, scene, scene.pen[i]);
+    else drawMarkLayer(cr, scene.layers[i], Surface::Raster);
+  });
+}
+
+// The union of a layer's discs, in one fill: its coverage does not depend on the order
+// of the discs (nor on discs outside the mask), so the in-memory run, which has the
+// marks in the whole image's sampling order, and a streamed run, which has them band
+// by band, draw the same strip.
+void drawDiscUnion(CoverageMask& mask, const Scene& scene, const MarkLayer& layer, double dpi, int firstRow,
+                   const std::string& path) {
+  drawCoverage(mask, scene, dpi, firstRow, path, [&](cairo_t* cr) {
+    for (const Mark& m : layer.marks) traceMark(cr, layer, m);
+    cairo_fill(cr);
+  });
 }
 
 // A draft's layer of dots, sampled (render/disc_coverage.hpp) instead of scan converted:
@@ -214,8 +241,9 @@ class SrgbEncoder {
 // inks emit a·c and lights combine as 1 − Π(1 − a·c) (screen).
 // The masks are k times the PNG's size each way: a PNG pixel is the mean light
 // of its k x k subpixels, as a viewer's eye averages it.
-std::vector<unsigned char> composedPixels(const Scene& scene, const std::vector<std::unique_ptr<CoverageMask>>& masks,
-                                          int w, int h, int channels, int k) {
+// `rows` PNG rows into `out` (rows * w * channels bytes), from masks of rows * k subpixel rows.
+void composeRows(const Scene& scene, const std::vector<std::unique_ptr<CoverageMask>>& masks, int w, int rows,
+                 int channels, int k, unsigned char* out) {
   // factor[layer][channel][alpha]: the fraction of light (or darkness, inverted) the layer keeps
   std::vector<std::array<std::array<float, 256>, 3>> factor(scene.layers.size());
   for (size_t i = 0; i < scene.layers.size(); ++i) {
@@ -228,25 +256,22 @@ std::vector<unsigned char> composedPixels(const Scene& scene, const std::vector<
     }
   }
   static const SrgbEncoder encode;
-  std::vector<unsigned char> pixels(static_cast<size_t>(w) * h * channels);
-  std::vector<const unsigned char*> rows(masks.size());
+  std::vector<const unsigned char*> maskRows(masks.size());
   std::vector<float> light(static_cast<size_t>(w) * channels);
   const float perSubpixel = 1.0f / static_cast<float>(k * k);
-  for (int y = 0; y < h; ++y) {
+  for (int y = 0; y < rows; ++y) {
     std::fill(light.begin(), light.end(), 0.0f);
     for (int sy = 0; sy < k; ++sy) {
-      for (size_t i = 0; i < masks.size(); ++i) rows[i] = masks[i]->row(y * k + sy);
+      for (size_t i = 0; i < masks.size(); ++i) maskRows[i] = masks[i]->row(y * k + sy);
       for (int x = 0; x < w * k; ++x)
         for (int c = 0; c < channels; ++c) {
           float kept = 1;
-          for (size_t i = 0; i < masks.size(); ++i) kept *= factor[i][c][rows[i][x]];
+          for (size_t i = 0; i < masks.size(); ++i) kept *= factor[i][c][maskRows[i][x]];
           light[static_cast<size_t>(x / k) * channels + c] += kept * perSubpixel;
         }
     }
-    unsigned char* out = &pixels[static_cast<size_t>(y) * w * channels];
     for (const float kept : light) *out++ = encode(scene.invert ? 1 - kept : kept);
   }
-  return pixels;
 }
 
 // Marks smaller than a pixel lose ink to Cairo's antialiasing (flattened arcs,
@@ -254,14 +279,11 @@ std::vector<unsigned char> composedPixels(const Scene& scene, const std::vector<
 // 10^6 dots on a 512^2 image drew linear 0.28 for 0.19. They are drawn with
 // subpixels instead, as many as give the mean mark a radius of 1.8 subpixels
 // (measured: within 0.002 of the target then), at most 8 x 8, within the pixel limit.
-int subpixelsPerPixel(const Scene& scene, double dpi, int w, int h, double maxPixels, int maxSide) {
-  double radiusSum = 0;
-  size_t marks = 0;
-  for (const MarkLayer& layer : scene.layers)
-    for (const Mark& m : layer.marks) radiusSum += std::sqrt(markArea(layer, m) / kPi), ++marks;
-  if (marks == 0) return 1;
+int subpixelsPerPixel(const Scene& scene, std::optional<double> meanRadius, double dpi, int w, int h,
+                      double maxPixels, int maxSide) {
+  if (!meanRadius) return 1;
   const double pixelsPerMapPixel = scene.page.mmPerPixel() / 25.4 * dpi;
-  const double radius = (scene.plotter ? scene.penWidth / 2 : radiusSum / static_cast<double>(marks)) * pixelsPerMapPixel;
+  const double radius = (scene.plotter ? scene.penWidth / 2 : *meanRadius) * pixelsPerMapPixel;
   int k = std::clamp(static_cast<int>(std::ceil(1.8 / std::max(radius, 1e-9))), 1, 8);
   while (k > 1 && (static_cast<double>(w) * h * k * k > maxPixels || std::max(w, h) * k > maxSide)) --k;
   return k;
@@ -311,7 +333,13 @@ void writePdf(const Scene& scene, const std::string& path) {
   check(status, path);
 }
 
-void writePng(const Scene& scene, const std::string& path, double dpi, const RasterWriter& writeRaster, bool draft) {
+namespace {
+
+// Each strip's masks, a layer each, hold at most this many subpixels (4 MB a layer).
+constexpr double kStripSubpixels = 4194304;
+
+PngRaster pngRasterOf(const Scene& scene, double dpi, std::optional<double> meanRadius, bool draft,
+                      const std::string& path) {
   // Sides in double first: an int would overflow for --width 1e9mm and slip past the check.
   const double wide = std::max(1.0, std::round(scene.page.widthMm / 25.4 * dpi));
   const double high = std::max(1.0, std::round(scene.page.heightMm / 25.4 * dpi));
@@ -322,18 +350,116 @@ void writePng(const Scene& scene, const std::string& path, double dpi, const Ras
     throw UserError(path + ": a PNG of " + sizeText(wide, high) +
                     " pixels is too large (at most 32767 a side and 268 million in all): lower --dpi or the "
                     "size, or write PDF or SVG");
-  const int w = static_cast<int>(wide), h = static_cast<int>(high);
-  const bool sampled = draft && draftsAsDiscs(scene, w, h);
-  const int k = sampled ? 1 : subpixelsPerPixel(scene, dpi, w, h, kMaxPixels, static_cast<int>(kCairoLimit));
+  PngRaster r;
+  r.width = static_cast<int>(wide), r.height = static_cast<int>(high);
+  r.sampled = draft && draftsAsDiscs(scene, r.width, r.height);
+  r.subpixels = r.sampled ? 1
+                          : subpixelsPerPixel(scene, meanRadius, dpi, r.width, r.height, kMaxPixels,
+                                              static_cast<int>(kCairoLimit));
+  r.channels = isGrey(scene) ? 1 : 3;
+  r.inStrips = !r.sampled && !scene.plotter &&
+               std::all_of(scene.layers.begin(), scene.layers.end(),
+                           [](const MarkLayer& layer) { return layer.shape == MarkShape::Circle; });
+  const double subpixelsPerRow = static_cast<double>(r.width) * r.subpixels * r.subpixels;
+  r.stripRows = r.inStrips ? static_cast<int>(std::clamp(std::floor(kStripSubpixels / subpixelsPerRow), 1.0, high))
+                           : r.height;
+  return r;
+}
+
+// The whole PNG's masks at once: pen paths, a draft's sampled discs, marks other than discs.
+void composeWhole(const Scene& scene, const PngRaster& r, double dpi, const std::string& path, unsigned char* out) {
+  const int k = r.subpixels;
   std::vector<std::unique_ptr<CoverageMask>> masks;
   for (size_t i = 0; i < scene.layers.size(); ++i) {
-    masks.push_back(std::make_unique<CoverageMask>(w * k, h * k));
-    if (sampled) drawDiscCoverage(*masks.back(), scene, i, dpi, path);
+    masks.push_back(std::make_unique<CoverageMask>(r.width * k, r.height * k));
+    if (r.sampled) drawDiscCoverage(*masks.back(), scene, i, dpi, path);
     else drawLayerCoverage(*masks.back(), scene, i, dpi * k, path);
   }
-  const int channels = isGrey(scene) ? 1 : 3;
-  const std::vector<unsigned char> pixels = composedPixels(scene, masks, w, h, channels, k);
-  writeRaster(path, {w, h, channels, pixels.data()});
+  composeRows(scene, masks, r.width, r.height, r.channels, k, out);
+}
+
+// Discs, strip by strip: each strip from the marks that reach it.
+void composeStrips(const Scene& scene, const PngRaster& r, double dpi, const std::string& path, unsigned char* out) {
+  // reaching[layer][strip]: the marks (indices) that reach the strip
+  std::vector<std::vector<std::vector<size_t>>> reaching(scene.layers.size(),
+                                                         std::vector<std::vector<size_t>>(static_cast<size_t>(r.strips())));
+  for (size_t i = 0; i < scene.layers.size(); ++i)
+    for (size_t m = 0; m < scene.layers[i].marks.size(); ++m) {
+      const auto [first, last] = stripsReached(r, scene, dpi, scene.layers[i].marks[m]);
+      for (int j = first; j <= last; ++j) reaching[i][static_cast<size_t>(j)].push_back(m);
+    }
+  std::vector<MarkLayer> layers;
+  for (const MarkLayer& layer : scene.layers) layers.push_back(withoutMarks(layer));
+  for (int j = 0; j < r.strips(); ++j) {
+    for (size_t i = 0; i < layers.size(); ++i) {
+      std::vector<size_t>& marks = reaching[i][static_cast<size_t>(j)];
+      layers[i].marks.clear();
+      for (const size_t m : marks) layers[i].marks.push_back(scene.layers[i].marks[m]);
+      std::vector<size_t>().swap(marks);
+    }
+    drawPngStrip(r, scene, dpi, j, layers, out + static_cast<size_t>(j) * r.stripRows * r.width * r.channels, path);
+  }
+}
+
+}  // namespace
+
+MarkLayer withoutMarks(const MarkLayer& layer) {
+  MarkLayer empty;
+  empty.name = layer.name;
+  std::copy(std::begin(layer.ink), std::end(layer.ink), std::begin(empty.ink));
+  empty.shape = layer.shape;
+  empty.strokeWidth = layer.strokeWidth;
+  empty.glyph = layer.glyph;
+  return empty;
+}
+
+double equivalentRadius(const MarkLayer& layer, const Mark& mark) { return std::sqrt(markArea(layer, mark) / kPi); }
+
+std::optional<double> meanMarkRadius(const Scene& scene) {
+  double radiusSum = 0;
+  size_t marks = 0;
+  for (const MarkLayer& layer : scene.layers)
+    for (const Mark& m : layer.marks) radiusSum += equivalentRadius(layer, m), ++marks;
+  if (marks == 0) return std::nullopt;
+  return radiusSum / static_cast<double>(marks);
+}
+
+PngRaster pngRaster(const Scene& scene, double dpi, std::optional<double> meanRadius, const std::string& path) {
+  return pngRasterOf(scene, dpi, meanRadius, false, path);
+}
+
+std::pair<int, int> stripsReachedByRows(const PngRaster& r, const Scene& scene, double dpi, double top, double bottom) {
+  // In PNG rows, one row wider each way than the disc: Cairo's arcs are Bézier curves,
+  // which bulge out of the circle by up to 0.03 % of its radius.
+  const double perMm = dpi / 25.4, scale = scene.page.mmPerPixel() * perMm;
+  const double offset = scene.page.offsetMm().y * perMm, slack = 1 + 1e-3 * (bottom - top) * scale;
+  const double first = std::floor((offset + top * scale - slack) / r.stripRows);
+  const double last = std::floor((offset + bottom * scale + slack) / r.stripRows);
+  return {static_cast<int>(std::clamp(first, 0.0, static_cast<double>(r.strips()))),
+          static_cast<int>(std::clamp(last, -1.0, static_cast<double>(r.strips() - 1)))};
+}
+
+std::pair<int, int> stripsReached(const PngRaster& r, const Scene& scene, double dpi, const Mark& mark) {
+  return stripsReachedByRows(r, scene, dpi, mark.center.y - mark.radius, mark.center.y + mark.radius);
+}
+
+void drawPngStrip(const PngRaster& r, const Scene& scene, double dpi, int strip, const std::vector<MarkLayer>& layers,
+                  unsigned char* out, const std::string& path) {
+  const int k = r.subpixels, first = strip * r.stripRows, rows = std::min(r.height - first, r.stripRows);
+  std::vector<std::unique_ptr<CoverageMask>> masks;
+  for (const MarkLayer& layer : layers) {
+    masks.push_back(std::make_unique<CoverageMask>(r.width * k, rows * k));
+    drawDiscUnion(*masks.back(), scene, layer, dpi * k, first * k, path);
+  }
+  composeRows(scene, masks, r.width, rows, r.channels, k, out);
+}
+
+void writePng(const Scene& scene, const std::string& path, double dpi, const RasterWriter& writeRaster, bool draft) {
+  const PngRaster r = pngRasterOf(scene, dpi, meanMarkRadius(scene), draft, path);
+  std::vector<unsigned char> pixels(static_cast<size_t>(r.width) * r.height * r.channels);
+  if (r.inStrips) composeStrips(scene, r, dpi, path, pixels.data());
+  else composeWhole(scene, r, dpi, path, pixels.data());
+  writeRaster(path, {r.width, r.height, r.channels, pixels.data()});
 }
 
 }  // namespace stipple

@@ -1,5 +1,6 @@
 #include "render/streamed_drawing.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <filesystem>
 #include <utility>
@@ -40,12 +41,14 @@ DrawingParts splitDrawing(const std::string& text, bool svg, const std::string& 
 }
 
 StreamedDrawing::StreamedDrawing(const std::string& path, const OutputOptions& options, int width, int height,
-                                 bool invert, MarksOfDrawing marksOf, const std::string& note)
+                                 bool invert, MarksOfDrawing marksOf, const std::string& note, OpenPngRows openPng)
     : path_(path), options_(options), marksOf_(std::move(marksOf)), width_(width), height_(height), invert_(invert),
-      svg_(std::filesystem::path(path).extension() == ".svg"), note_(note), file_(path) {
-  if (path == "-" || (!svg_ && std::filesystem::path(path).extension() != ".csv"))
-    throw UserError(path + ": a streamed run writes .svg or .csv files (PDF and PNG need every mark at once)");
+      svg_(std::filesystem::path(path).extension() == ".svg"), png_(std::filesystem::path(path).extension() == ".png"),
+      note_(note), file_(path), openPng_(std::move(openPng)) {
+  if (path == "-" || (!svg_ && !(png_ && openPng_) && std::filesystem::path(path).extension() != ".csv"))
+    throw UserError(path + ": a streamed run writes .svg, .csv or .png files (PDF needs every mark at once)");
   if (options.plotter) throw UserError("--plotter orders every mark of the drawing: it cannot be streamed");
+  if (png_) return;  // the PNG writer opens its own file, once the PNG's size is known
   out_ = std::fopen(file_.temporaryPath().c_str(), "wb");
   if (!out_) throw UserError(withReason(path + ": cannot write", errno));
 }
@@ -54,7 +57,7 @@ StreamedDrawing::~StreamedDrawing() {
   if (out_) std::fclose(out_);
 }
 
-std::string StreamedDrawing::documentOf(const Layer& band) const {
+Scene StreamedDrawing::sceneOf(const Layer& band) const {
   Drawing drawing;
   drawing.width = width_;
   drawing.height = height_;
@@ -65,6 +68,11 @@ std::string StreamedDrawing::documentOf(const Layer& band) const {
   scene.page = pageFor(width_, height_, options_);
   scene.invert = invert_;
   scene.layers = marksOf_(drawing);
+  return scene;
+}
+
+std::string StreamedDrawing::documentOf(const Layer& band) const {
+  const Scene scene = sceneOf(band);
   return svg_ ? svgText(scene) : csvText(scene);
 }
 
@@ -73,7 +81,8 @@ void StreamedDrawing::write(const std::string& text) {
     throw UserError(withReason(path_ + ": cannot write", errno));
 }
 
-void StreamedDrawing::addBand(const Layer& band) {
+void StreamedDrawing::addBand(const Layer& band, std::pair<int, int> rows) {
+  if (png_) return addPngBand(band, rows);
   DrawingParts parts = splitDrawing(documentOf(band), svg_, path_);
   if (!started_) {
     write(parts.header);
@@ -84,8 +93,75 @@ void StreamedDrawing::addBand(const Layer& band) {
   marks_ += band.points.size();
 }
 
+// The sum runs over the marks in band order where writePng's runs in the whole image's
+// order: the mean may differ in its last bits, which changes the subpixels only if
+// 1.8 / radius were within them of a whole number.
+void StreamedDrawing::measureBand(const Layer& band) {
+  const Scene scene = sceneOf(band);
+  for (const MarkLayer& layer : scene.layers)
+    for (const Mark& m : layer.marks) radiusSum_ += equivalentRadius(layer, m), ++measured_;
+}
+
+void StreamedDrawing::addPngBand(const Layer& band, std::pair<int, int> rows) {
+  const Scene scene = sceneOf(band);
+  const double dpi = options_.dpi;
+  if (!started_) {
+    pngScene_ = std::make_unique<Scene>();
+    pngScene_->page = scene.page;
+    pngScene_->invert = scene.invert;
+    for (const MarkLayer& layer : scene.layers) pngScene_->layers.push_back(withoutMarks(layer));
+    const std::optional<double> mean =
+        measured_ ? std::optional<double>(radiusSum_ / static_cast<double>(measured_)) : std::nullopt;
+    raster_ = pngRaster(*pngScene_, dpi, mean, path_);
+    if (!raster_.inStrips) throw UserError(path_ + ": a streamed PNG draws dots only");
+    pngRows_ = openPng_(path_, raster_.width, raster_.height, raster_.channels);
+    started_ = true;
+  }
+  for (size_t i = 0; i < scene.layers.size(); ++i)
+    for (const Mark& m : scene.layers[i].marks) {
+      const auto [first, last] = stripsReached(raster_, *pngScene_, dpi, m);
+      if (first <= last && first < nextStrip_)
+        throw UserError(path_ + ": a dot at row " + std::to_string(m.center.y) +
+                        " reaches rows already written: give a larger --band-rows");
+      for (int j = first; j <= last; ++j) {
+        std::vector<MarkLayer>& layers = pending_[j];
+        if (layers.empty())
+          for (const MarkLayer& layer : pngScene_->layers) layers.push_back(withoutMarks(layer));
+        layers[i].marks.push_back(m);
+      }
+      reachUp_ = std::max(reachUp_, rows.first - (m.center.y - m.radius));
+    }
+  marks_ += band.points.size();
+  // The strips no later dot reaches: later bands' points lie below this band, and no dot
+  // so far has reached farther than reachUp_ above its band's first row (twice that,
+  // and 64 rows, to spare; a dot that reaches farther is an error, above).
+  const double below = rows.second - 64 - 2 * reachUp_;
+  writePngStrips(stripsReachedByRows(raster_, *pngScene_, dpi, below, below).first);
+}
+
+void StreamedDrawing::writePngStrips(int end) {
+  std::vector<unsigned char> rows;
+  for (; nextStrip_ < end; ++nextStrip_) {
+    std::vector<MarkLayer> layers;
+    if (const auto it = pending_.find(nextStrip_); it != pending_.end()) {
+      layers = std::move(it->second);
+      pending_.erase(it);
+    } else {
+      for (const MarkLayer& layer : pngScene_->layers) layers.push_back(withoutMarks(layer));
+    }
+    const int count = std::min(raster_.stripRows, raster_.height - nextStrip_ * raster_.stripRows);
+    rows.resize(static_cast<size_t>(count) * raster_.width * raster_.channels);
+    drawPngStrip(raster_, *pngScene_, options_.dpi, nextStrip_, layers, rows.data(), path_);
+    pngRows_->write(rows.data(), count);
+  }
+}
+
 void StreamedDrawing::finish() {
-  if (!started_) addBand(Layer{});
+  if (!started_) addBand(Layer{}, {0, 0});
+  if (png_) {
+    writePngStrips(raster_.strips());
+    return pngRows_->finish();
+  }
   if (svg_) write("</g>\n</svg>\n");
   std::FILE* out = out_;
   out_ = nullptr;

@@ -1,11 +1,15 @@
 #pragma once
 // A drawing written band by band (streamed runs, pipeline/streamed_job.hpp): the
 // same bytes as writeDrawing writes for the whole layer, with only one band's marks
-// in memory. SVG and CSV, one layer, no --plotter (its tour needs every mark).
+// in memory. SVG, CSV and PNG, one layer, no --plotter (its tour needs every mark).
 #include <cstdio>
 #include <functional>
+#include <map>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "render/drawing.hpp"
 #include "util/atomic_file.hpp"
@@ -16,13 +20,54 @@ namespace stipple {
 // drawingMarks): render draws marks, it does not run styles.
 using MarksOfDrawing = std::function<std::vector<MarkLayer>(const Drawing&)>;
 
+struct Scene;
+
+// A PNG of discs drawn in strips of rows (render/cairo_render.cpp): writePng draws its
+// discs through these functions, and a streamed run draws each strip with them once
+// every mark that reaches it is known, so both write the same pixels.
+struct PngRaster {
+  int width = 0, height = 0, channels = 1;
+  int subpixels = 1;  // k x k subpixels a PNG pixel (from the marks' mean radius)
+  int stripRows = 1;  // PNG rows a strip; the strips are the same for any band height
+  bool sampled = false, inStrips = false;  // writePng's draft; discs drawn in strips
+  int strips() const { return (height + stripRows - 1) / stripRows; }
+};
+// The raster writePng draws for `scene` (page, inks; the marks are not looked at) at
+// `dpi`, whose marks' mean radius (equivalentRadius, map pixels) is `meanRadius`
+// (none: no marks). Throws UserError naming `path` for a PNG too large.
+PngRaster pngRaster(const Scene& scene, double dpi, std::optional<double> meanRadius, const std::string& path);
+double equivalentRadius(const MarkLayer& layer, const Mark& mark);  // sqrt(area / π)
+std::optional<double> meanMarkRadius(const Scene& scene);
+// The strips [first, last] a disc reaches into (first > last: none), with a row to spare;
+// ...ByRows: of a disc covering map rows [top, bottom].
+std::pair<int, int> stripsReached(const PngRaster& raster, const Scene& scene, double dpi, const Mark& mark);
+std::pair<int, int> stripsReachedByRows(const PngRaster& raster, const Scene& scene, double dpi, double top,
+                                        double bottom);
+// Strip `strip`'s rows (raster.stripRows of them, fewer at the bottom), composed into
+// `out` (width x channels bytes a row): `layers` (scene.layers' inks, in order) hold
+// at least every disc that reaches the strip, in any order.
+void drawPngStrip(const PngRaster& raster, const Scene& scene, double dpi, int strip,
+                  const std::vector<MarkLayer>& layers, unsigned char* out, const std::string& path);
+MarkLayer withoutMarks(const MarkLayer& layer);
+
+// Where a streamed PNG's rows go: the I/O layer's row writer (io/image_output.hpp's
+// SrgbPngWriter), opened with the PNG's size; rows top first; finish() makes the file appear.
+class PngRows {
+ public:
+  virtual ~PngRows() = default;
+  virtual void write(const unsigned char* rows, int count) = 0;
+  virtual void finish() = 0;
+};
+using OpenPngRows = std::function<std::unique_ptr<PngRows>(const std::string& path, int width, int height, int channels)>;
+
 class StreamedDrawing {
  public:
   // `note`: a line written after the SVG's header (a tile's "<!-- stipple tile K/N -->"),
   // which `stipple merge` reads and drops; empty for none. Throws UserError for an
   // output it cannot stream.
+  // `openPng`: how to write a .png (refused without).
   StreamedDrawing(const std::string& path, const OutputOptions& options, int width, int height, bool invert,
-                  MarksOfDrawing marksOf, const std::string& note = "");
+                  MarksOfDrawing marksOf, const std::string& note = "", OpenPngRows openPng = {});
   ~StreamedDrawing();
   StreamedDrawing(const StreamedDrawing&) = delete;
   StreamedDrawing& operator=(const StreamedDrawing&) = delete;
@@ -30,26 +75,44 @@ class StreamedDrawing {
   // The marks of `band` (its points in drawing coordinates, with totals set), in order,
   // drawn as one black "ink" layer (the map is not looked at: styles that read it,
   // and tone calibration, cannot be streamed).
-  void addBand(const Layer& band);
+  // `rows`: the band's rows [y0, y1) of the image, in order band after band.
+  void addBand(const Layer& band, std::pair<int, int> rows);
   size_t marks() const { return marks_; }
+  // A PNG's subpixels follow the mean radius of every mark (as in memory): a PNG needs
+  // every band measured, in order, before the first addBand.
+  bool measuresFirst() const { return png_; }
+  void measureBand(const Layer& band);
   // The footer, then the file appears (in the open OutputGroup, if any).
   void finish();
 
  private:
   void write(const std::string& text);
+  Scene sceneOf(const Layer& band) const;
   std::string documentOf(const Layer& band) const;
+  void addPngBand(const Layer& band, std::pair<int, int> rows);
+  void writePngStrips(int end);
 
   std::string path_;
   OutputOptions options_;
   MarksOfDrawing marksOf_;
   int width_, height_;
-  bool invert_, svg_;
+  bool invert_, svg_, png_;
   std::string note_;
   ImportanceMap ink_;  // the layer's name and colour, no pixels
   AtomicFile file_;
   std::FILE* out_ = nullptr;
   bool started_ = false;
   size_t marks_ = 0;
+  // PNG
+  OpenPngRows openPng_;
+  std::unique_ptr<PngRows> pngRows_;
+  std::unique_ptr<Scene> pngScene_;  // the page and the layers' inks
+  PngRaster raster_;
+  double radiusSum_ = 0;
+  size_t measured_ = 0;
+  std::map<int, std::vector<MarkLayer>> pending_;  // strip -> the marks that reach it, by layer
+  int nextStrip_ = 0;                              // strips before it are written
+  double reachUp_ = 0;                             // the farthest a disc reached above its band's first row
 };
 
 // The SVG's or CSV's parts: header (through the layer's opening tag, or the CSV's
