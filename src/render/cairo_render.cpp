@@ -335,10 +335,15 @@ void writePdf(const Scene& scene, const std::string& path) {
 
 namespace {
 
-// Each strip's masks, a layer each, hold at most this many subpixels (4 MB a layer).
+// Each strip's masks, a layer each, hold at most this many subpixels (4 MB a layer), and
+// a strip as many rows as hold this many of the drawing's marks on average: Cairo holds a
+// fill's path whole, about 1.3 kB a disc, and fills of many discs were slower (200 000
+// dots on camera.png at 4 x 4 subpixels, measured: 2.4 s at 1024 a strip, 2.5 s at
+// 2048, 4.7 s and 190 MB at 65536; 3.2-4.3 s before, in batches of 512).
 constexpr double kStripSubpixels = 4194304;
+constexpr double kStripMarks = 1024;
 
-PngRaster pngRasterOf(const Scene& scene, double dpi, std::optional<double> meanRadius, bool draft,
+PngRaster pngRasterOf(const Scene& scene, double dpi, std::optional<double> meanRadius, size_t marks, bool draft,
                       const std::string& path) {
   // Sides in double first: an int would overflow for --width 1e9mm and slip past the check.
   const double wide = std::max(1.0, std::round(scene.page.widthMm / 25.4 * dpi));
@@ -361,8 +366,8 @@ PngRaster pngRasterOf(const Scene& scene, double dpi, std::optional<double> mean
                std::all_of(scene.layers.begin(), scene.layers.end(),
                            [](const MarkLayer& layer) { return layer.shape == MarkShape::Circle; });
   const double subpixelsPerRow = static_cast<double>(r.width) * r.subpixels * r.subpixels;
-  r.stripRows = r.inStrips ? static_cast<int>(std::clamp(std::floor(kStripSubpixels / subpixelsPerRow), 1.0, high))
-                           : r.height;
+  const double rows = std::min(kStripSubpixels / subpixelsPerRow, high * kStripMarks / std::max<double>(1, marks));
+  r.stripRows = r.inStrips ? static_cast<int>(std::clamp(std::floor(rows), 1.0, high)) : r.height;
   return r;
 }
 
@@ -424,8 +429,9 @@ std::optional<double> meanMarkRadius(const Scene& scene) {
   return radiusSum / static_cast<double>(marks);
 }
 
-PngRaster pngRaster(const Scene& scene, double dpi, std::optional<double> meanRadius, const std::string& path) {
-  return pngRasterOf(scene, dpi, meanRadius, false, path);
+PngRaster pngRaster(const Scene& scene, double dpi, std::optional<double> meanRadius, size_t marks,
+                    const std::string& path) {
+  return pngRasterOf(scene, dpi, meanRadius, marks, false, path);
 }
 
 std::pair<int, int> stripsReachedByRows(const PngRaster& r, const Scene& scene, double dpi, double top, double bottom) {
@@ -455,7 +461,9 @@ void drawPngStrip(const PngRaster& r, const Scene& scene, double dpi, int strip,
 }
 
 void writePng(const Scene& scene, const std::string& path, double dpi, const RasterWriter& writeRaster, bool draft) {
-  const PngRaster r = pngRasterOf(scene, dpi, meanMarkRadius(scene), draft, path);
+  size_t marks = 0;
+  for (const MarkLayer& layer : scene.layers) marks += layer.marks.size();
+  const PngRaster r = pngRasterOf(scene, dpi, meanMarkRadius(scene), marks, draft, path);
   std::vector<unsigned char> pixels(static_cast<size_t>(r.width) * r.height * r.channels);
   if (r.inStrips) composeStrips(scene, r, dpi, path, pixels.data());
   else composeWhole(scene, r, dpi, path, pixels.data());

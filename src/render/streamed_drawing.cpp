@@ -112,7 +112,7 @@ void StreamedDrawing::addPngBand(const Layer& band, std::pair<int, int> rows) {
     for (const MarkLayer& layer : scene.layers) pngScene_->layers.push_back(withoutMarks(layer));
     const std::optional<double> mean =
         measured_ ? std::optional<double>(radiusSum_ / static_cast<double>(measured_)) : std::nullopt;
-    raster_ = pngRaster(*pngScene_, dpi, mean, path_);
+    raster_ = pngRaster(*pngScene_, dpi, mean, measured_, path_);
     if (!raster_.inStrips) throw UserError(path_ + ": a streamed PNG draws dots only");
     pngRows_ = openPng_(path_, raster_.width, raster_.height, raster_.channels);
     started_ = true;

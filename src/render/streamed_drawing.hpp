@@ -33,9 +33,11 @@ struct PngRaster {
   int strips() const { return (height + stripRows - 1) / stripRows; }
 };
 // The raster writePng draws for `scene` (page, inks; the marks are not looked at) at
-// `dpi`, whose marks' mean radius (equivalentRadius, map pixels) is `meanRadius`
-// (none: no marks). Throws UserError naming `path` for a PNG too large.
-PngRaster pngRaster(const Scene& scene, double dpi, std::optional<double> meanRadius, const std::string& path);
+// `dpi`, whose `marks` marks (all layers) have the mean radius `meanRadius`
+// (equivalentRadius, map pixels; none: no marks). Throws UserError naming `path` for a
+// PNG too large.
+PngRaster pngRaster(const Scene& scene, double dpi, std::optional<double> meanRadius, size_t marks,
+                    const std::string& path);
 double equivalentRadius(const MarkLayer& layer, const Mark& mark);  // sqrt(area / π)
 std::optional<double> meanMarkRadius(const Scene& scene);
 // The strips [first, last] a disc reaches into (first > last: none), with a row to spare;
