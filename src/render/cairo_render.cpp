@@ -337,9 +337,10 @@ namespace {
 
 // Each strip's masks, a layer each, hold at most this many subpixels (4 MB a layer), and
 // a strip as many rows as hold this many of the drawing's marks on average: Cairo holds a
-// fill's path whole, about 1.3 kB a disc, and fills of many discs were slower (200 000
-// dots on camera.png at 4 x 4 subpixels, measured: 2.4 s at 1024 a strip, 2.5 s at
-// 2048, 4.7 s and 190 MB at 65536; 3.2-4.3 s before, in batches of 512).
+// fill's path whole, and fills of many discs were slower. 200 000 dots on camera.png at
+// 4 x 4 subpixels, whole runs at a load of 8 (2026-12): one strip 6.7-7.0 s and 430 MB;
+// 1024 dots a strip 2.4-2.6 s and 49 MB, 2048 2.5-3.5 s, 65536 4.7 s and 190 MB; the
+// batches of 512 dots before, composed over each other, 3.2-4.3 s and 158 MB.
 constexpr double kStripSubpixels = 4194304;
 constexpr double kStripMarks = 1024;
 
