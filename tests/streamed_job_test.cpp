@@ -11,6 +11,8 @@
 
 #include "io/image_input.hpp"
 #include "pipeline/streamed_job.hpp"
+#include "render/scene.hpp"
+#include "render/streamed_drawing.hpp"
 #include "styles/style.hpp"
 #include "test_support.hpp"
 #include "util/error.hpp"
@@ -132,6 +134,40 @@ TEST(StreamedJob, PngInBandsOfOneRowEqualsTheInMemoryRun) {
     pixels[i] = static_cast<float>(0.5 + 0.45 * std::sin(static_cast<double>(i % 160) / 9 + static_cast<double>(i / 160) / 7));
   testing::writeImage(dir / "waves.png", 160, 120, 1, pixels);
   expectSamePng("-n 2500 --dpi 300", {1}, dir / "waves.png");
+}
+
+// What the streamed PNG rests on: a strip of discs is the same bytes whatever the order
+// of its discs and however the PNG is cut into strips (Cairo's scan conversion under a
+// translation by whole subpixel rows, discs clipped at the strip's edges).
+TEST(StreamedJob, PngStripsDoNotDependOnTheCutNorOnTheOrder) {
+  Scene scene;
+  scene.page = pageFor(300, 200, {});
+  MarkLayer layer;
+  uint64_t seed = 12345;
+  const auto next = [&seed] { return static_cast<double>((seed = seed * 6364136223846793005u + 1442695040888963407u) >> 11) / 9007199254740992.0; };
+  for (int i = 0; i < 4000; ++i) layer.marks.push_back({{300 * next(), 200 * next()}, 0.2 + 0.6 * next()});
+  scene.layers = {withoutMarks(layer)};
+  const auto draw = [&](int stripRows, bool reversed) {
+    PngRaster r = pngRaster(scene, 150, meanMarkRadius(Scene{scene.page, false, {layer}}), layer.marks.size(), "t.png");
+    EXPECT_GT(r.subpixels, 1);
+    r.stripRows = stripRows;
+    std::vector<unsigned char> pixels(static_cast<size_t>(r.width) * r.height);
+    for (int j = 0; j < r.strips(); ++j) {
+      MarkLayer strip = withoutMarks(layer);
+      for (const Mark& m : layer.marks) {
+        const auto [first, last] = stripsReached(r, scene, 150, m);
+        if (first <= j && j <= last) strip.marks.push_back(m);
+      }
+      if (reversed) std::reverse(strip.marks.begin(), strip.marks.end());
+      drawPngStrip(r, scene, 150, j, {strip}, pixels.data() + static_cast<size_t>(j) * r.stripRows * r.width, "t.png");
+    }
+    return pixels;
+  };
+  const std::vector<unsigned char> whole = draw(1000, false);
+  ASSERT_EQ(whole.size(), 469u * 313u);
+  EXPECT_GT(std::count_if(whole.begin(), whole.end(), [](unsigned char v) { return v > 0 && v < 255; }), 10000);
+  EXPECT_TRUE(draw(1000, true) == whole) << "the order of the discs";
+  for (int rows : {1, 7, 64}) EXPECT_TRUE(draw(rows, rows == 7) == whole) << "strips of " << rows << " rows";
 }
 
 // A write that fails (here a file size limit, its signal ignored: the write returns
