@@ -139,6 +139,13 @@ TEST(StreamedJob, PngInBandsOfOneRowEqualsTheInMemoryRun) {
 // What the streamed PNG rests on: a strip of discs is the same bytes whatever the order
 // of its discs and however the PNG is cut into strips (Cairo's scan conversion under a
 // translation by whole subpixel rows, discs clipped at the strip's edges).
+Scene sceneWith(const Page& page, const MarkLayer& layer) {
+  Scene scene;
+  scene.page = page;
+  scene.layers = {layer};
+  return scene;
+}
+
 TEST(StreamedJob, PngStripsDoNotDependOnTheCutNorOnTheOrder) {
   Scene scene;
   scene.page = pageFor(300, 200, {});
@@ -148,7 +155,7 @@ TEST(StreamedJob, PngStripsDoNotDependOnTheCutNorOnTheOrder) {
   for (int i = 0; i < 4000; ++i) layer.marks.push_back({{300 * next(), 200 * next()}, 0.2 + 0.6 * next()});
   scene.layers = {withoutMarks(layer)};
   const auto draw = [&](int stripRows, bool reversed) {
-    PngRaster r = pngRaster(scene, 150, meanMarkRadius(Scene{scene.page, false, {layer}}), layer.marks.size(), "t.png");
+    PngRaster r = pngRaster(scene, 150, meanMarkRadius(sceneWith(scene.page, layer)), layer.marks.size(), "t.png");
     EXPECT_GT(r.subpixels, 1);
     r.stripRows = stripRows;
     std::vector<unsigned char> pixels(static_cast<size_t>(r.width) * r.height);
