@@ -3,6 +3,9 @@
 #include "pipeline/stipple_job.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -105,6 +108,45 @@ TEST(StippleJob, MainJobRelaxesForMagnitudeAsForCount) {
   EXPECT_EQ(byCount.relaxIterationsRun, kDefaultRelaxIterations);
   EXPECT_EQ(byMagnitude.relaxIterationsRun, kDefaultRelaxIterations);
   EXPECT_GT(byMagnitude.points, 3500u);
+}
+
+// The peak resident memory of `stipple args...` in its own process (wait4's rusage: the
+// child alone, whatever this test binary ran before), in bytes; -1 if it failed.
+double peakBytesOfRun(const std::vector<std::string>& args) {
+  std::vector<char*> argv{const_cast<char*>(STIPPLE_EXE)};
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execv(STIPPLE_EXE, argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  rusage usage{};
+  if (pid < 0 || wait4(pid, &status, 0, &usage) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return -1;
+  return static_cast<double>(usage.ru_maxrss) * 1024;
+}
+
+// Memory does not depend on the machine's load: a CSV run of 10^6 points on a small map
+// holds about 34 bytes a point above the same run of 10^3 (the sampler's 32-byte
+// candidates); it held 104 when the points, the marks and the writer's copy of the marks
+// were resident together. 60 leaves room for the allocator and the tail of the buffers.
+TEST(StippleJob, CsvRunHoldsFewBytesAPoint) {
+  testing::TempDir dir;
+  const int w = 1000, h = 1000;
+  std::vector<float> pixels(static_cast<size_t>(w) * h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) pixels[static_cast<size_t>(y) * w + x] = 0.2f + 0.6f * static_cast<float>(x) / w;
+  const std::string image = dir / "ramp.png";
+  testing::writeImage(image, w, h, 1, pixels);
+  const auto peak = [&](const char* points) {
+    return peakBytesOfRun({image, "-n", points, "--relax", "0", "-o", dir / "out.csv"});
+  };
+  const double few = peak("1000"), many = peak("1000000");
+  ASSERT_GT(few, 0);
+  ASSERT_GT(many, 0);
+  EXPECT_EQ(testing::lineCount(testing::readFile(dir / "out.csv")), 1000001);
+  EXPECT_LT((many - few) / 1e6, 60.0) << "peak " << many / 1e6 << " MB against " << few / 1e6 << " MB";
 }
 
 // The one rule of the "importance is zero everywhere" warning: said when points were

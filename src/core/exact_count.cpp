@@ -22,6 +22,7 @@ SampleSet sampleCandidates(const MaxPyramid& importance, size_t count, const Sam
   SampleSet set;
   int passes = 0;
   for (;;) {
+    set = SampleSet{};  // a pass that gave too few is freed before the next samples
     set = sampleByMagnitude(importance, magnitude, domain, threads);
     ++passes;
     if (set.samples.size() > count || set.stats.depthLimitReached || passes >= 64) break;

@@ -264,7 +264,10 @@ SampleSet sampleByMagnitude(const MaxPyramid& importance, double magnitude, cons
     size_t total = 0;
     for (const auto& part : parts) total += part.size();
     reserveFresh(set.samples, total);
-    for (const auto& part : parts) set.samples.insert(set.samples.end(), part.begin(), part.end());
+    for (auto& part : parts) {  // each band freed once copied: the bands and the result are not resident twice
+      set.samples.insert(set.samples.end(), part.begin(), part.end());
+      std::vector<Sample>().swap(part);
+    }
   }
   for (const SamplingStats& part : stats) mergeStats(set.stats, part);
   set.stats.passes = 1;

@@ -6,10 +6,29 @@
 
 namespace stipple {
 
-DrawingReport writeStyled(const StyledDrawing& drawing, const std::string& path, const OutputOptions& options) {
-  return writeStyledDrawing(drawing, path, options, [&options](const std::string& file, const RasterPixels& raster) {
+namespace {
+
+RasterWriter pngWriter(const OutputOptions& options) {
+  return [&options](const std::string& file, const RasterPixels& raster) {
     writeSrgbPng(file, raster.width, raster.height, raster.channels, raster.pixels, options.pngLevel);
-  });
+  };
+}
+
+}  // namespace
+
+DrawingReport writeStyled(StyledDrawing drawing, const std::string& path, const OutputOptions& options) {
+  return writeStyledDrawing(std::move(drawing), path, options, pngWriter(options));
+}
+
+DrawingReport writeStyled(Drawing&& drawing, const PreparedStyle& style, const std::string& path,
+                          const OutputOptions& options) {
+  if (!style.drawsInPieces(drawing)) {
+    StyledDrawing styled = style.apply(drawing);
+    drawing.layers.clear();  // the points are not needed while the marks are written
+    return writeStyled(std::move(styled), path, options);
+  }
+  MarkPieces pieces(style, std::move(drawing));
+  return writeStyledDrawing(pieces.layersWithoutMarks(), pieces.next(), path, options, pngWriter(options));
 }
 
 DrawingReport writeDrawing(const Drawing& drawing, const std::string& path, const OutputOptions& options,

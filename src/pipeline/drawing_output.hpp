@@ -13,7 +13,11 @@
 namespace stipple {
 
 // The write stage: the styled drawing to `path` by its extension (render/drawing.hpp).
-DrawingReport writeStyled(const StyledDrawing& drawing, const std::string& path, const OutputOptions& options);
+DrawingReport writeStyled(StyledDrawing drawing, const std::string& path, const OutputOptions& options);
+// Style and write a drawing the caller no longer needs: in pieces when the style allows
+// (MarkPieces), so that its points and all its marks are never held at once.
+DrawingReport writeStyled(Drawing&& drawing, const PreparedStyle& style, const std::string& path,
+                          const OutputOptions& options);
 
 // Style and write in one call. options.style is a style name or a preset FILE.txt
 // (styles/style.hpp); the first form resolves it for this drawing only.

@@ -120,12 +120,19 @@ Layer sampleLayer(const ImportanceMap& map, size_t count, const StippleJob& job,
 
 Layer sampleLayer(const MaxPyramid& pyramid, const ImportanceMap& map, size_t count, const StippleJob& job,
                   StippleReport& report) {
-  const std::vector<Sample> samples = placeSamples(pyramid, map, count, job, report);
+  std::vector<Sample> samples = placeSamples(pyramid, map, count, job, report);
   Layer layer;
   layer.map = &map;
   layer.relaxed = job.correction != nullptr || job.relaxIterations > 0;
   reserveFresh(layer.points, samples.size());
-  for (const Sample& s : samples) layer.points.push_back({s.position, s.importance});
+  // The samples' memory goes back as they are copied: the two are never resident at once.
+  ReadPages copied(samples.data());
+  constexpr size_t kPiece = size_t{1} << 16;
+  for (size_t begin = 0; begin < samples.size(); begin += kPiece) {
+    const size_t end = std::min(samples.size(), begin + kPiece);
+    for (size_t i = begin; i < end; ++i) layer.points.push_back({samples[i].position, samples[i].importance});
+    copied.releaseBefore(samples.data() + end);
+  }
   report.points += layer.points.size();
   return layer;
 }
@@ -208,7 +215,7 @@ StippleReport runStippleJob(const std::string& input, const std::string& output,
   warnIfNoPoints(input, report.points, job, report);
 
   start = std::chrono::steady_clock::now();
-  const DrawingReport drawn = writeStyled(style.apply(drawing), output, job.output);
+  const DrawingReport drawn = writeStyled(std::move(drawing), style, output, job.output);
   if (drawn.plotter) report.notes.push_back(describe(*drawn.plotter));
   outputs.commitAll();
   report.drawSeconds = secondsSince(start);

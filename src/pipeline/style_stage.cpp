@@ -56,20 +56,80 @@ PreparedStyle::PreparedStyle(const OutputOptions& o) {
   penMm_ = options_->number("pen");
   const std::string& penDots = options_->text("pendots");
   penDots_ = penDots == "loop" ? PenDots::Loop : penDots == "tick" ? PenDots::Tick : PenDots::Auto;
+  streamable_ = resolved.info->streamable &&
+                std::none_of(resolved.info->params.begin(), resolved.info->params.end(),
+                             [&](const auto& p) { return p.wholeDrawing && options_->number(p.name) != 0; });
+}
+
+MarkLayer PreparedStyle::styleLayer(const Layer& layer, int width, int height, size_t layers) const {
+  MarkLayer marks = style_->marks({layer, width, height});
+  calibrateTone(marks, layer, width, height, calibrationRounds_);
+  applyInk(marks, layer, ink_, layers);
+  return marks;
+}
+
+bool PreparedStyle::drawsInPieces(const Drawing& d) const {
+  return streamable_ && std::all_of(d.layers.begin(), d.layers.end(),
+                                    [](const Layer& layer) { return layer.map && !layer.totals; });
 }
 
 StyledDrawing PreparedStyle::apply(const Drawing& d) const {
   StyledDrawing styled;
   styled.width = d.width, styled.height = d.height;
   styled.invert = d.invert;
-  for (const Layer& layer : d.layers) {
-    MarkLayer& marks = styled.layers.emplace_back(style_->marks({layer, d.width, d.height}));
-    calibrateTone(marks, layer, d.width, d.height, calibrationRounds_);
-    applyInk(marks, layer, ink_, d.layers.size());
-  }
+  for (const Layer& layer : d.layers) styled.layers.push_back(styleLayer(layer, d.width, d.height, d.layers.size()));
   styled.penMm = penMm_;
   styled.penDots = penDots_;
   return styled;
+}
+
+MarkPieces::MarkPieces(const PreparedStyle& style, Drawing drawing) : style_(style), drawing_(std::move(drawing)) {
+  // The totals the style takes from the whole layer (toneArea), by the same sum.
+  for (const Layer& layer : drawing_.layers)
+    totals_.push_back({cv::sum(layer.map->values)[0], layer.points.size()});
+}
+
+// An empty band of each layer, styled: what apply gives without marks.
+StyledDrawing MarkPieces::layersWithoutMarks() const {
+  Drawing empty;
+  empty.width = drawing_.width, empty.height = drawing_.height;
+  empty.invert = drawing_.invert;
+  for (size_t i = 0; i < drawing_.layers.size(); ++i) {
+    Layer& band = empty.layers.emplace_back();
+    band.map = drawing_.layers[i].map;
+    band.relaxed = drawing_.layers[i].relaxed;
+    band.totals = totals_[i];
+  }
+  StyledDrawing styled = style_.apply(empty);
+  for (MarkLayer& layer : styled.layers) layer.marks.clear();
+  return styled;
+}
+
+NextMarks MarkPieces::next() {
+  return [this](size_t layer, std::vector<Mark>& marks) { return nextPiece(layer, marks); };
+}
+
+bool MarkPieces::nextPiece(size_t index, std::vector<Mark>& marks) {
+  std::vector<Stipple>& points = drawing_.layers[index].points;
+  if (!started_ || index != current_) {
+    started_ = true, current_ = index, done_ = 0;
+    read_ = ReadPages(points.data());
+  }
+  if (done_ >= points.size()) {
+    std::vector<Stipple>().swap(points);  // styled: its memory goes back
+    return false;
+  }
+  // Large enough that a piece costs little more than its marks, small next to 10^8 of them.
+  constexpr size_t kPiece = size_t{1} << 16;
+  const size_t end = std::min(points.size(), done_ + kPiece);
+  band_.map = drawing_.layers[index].map;
+  band_.relaxed = drawing_.layers[index].relaxed;
+  band_.totals = totals_[index];
+  band_.points.assign(points.begin() + static_cast<std::ptrdiff_t>(done_), points.begin() + static_cast<std::ptrdiff_t>(end));
+  read_.releaseBefore(points.data() + end);
+  done_ = end;
+  marks = style_.styleLayer(band_, drawing_.width, drawing_.height, drawing_.layers.size()).marks;
+  return true;
 }
 
 void checkStyle(const OutputOptions& options) { PreparedStyle{options}; }

@@ -13,11 +13,11 @@ void writeCsv(const Scene& scene, TextSink& out) {
   const double scale = mm ? scene.page.mmPerPixel() : 1;
   const Vec2 offset = mm ? scene.page.offsetMm() : Vec2{};
   out << (mm ? "x_mm,y_mm,radius_mm" : "x,y,radius") << (layered ? ",layer\n" : "\n");
-  for (const MarkLayer& layer : scene.layers) {
-    const std::string suffix = "," + layer.name + "\n";
+  for (size_t index = 0; index < scene.layers.size(); ++index) {
+    const std::string suffix = "," + scene.layers[index].name + "\n";
     // Three numbers and the separators fit here; the layer name may not.
     constexpr size_t kLine = 3 * kMaxFixedChars + 3;
-    for (const Mark& m : layer.marks) {
+    forEachMark(scene, index, [&](const Mark& m) {
       char* at = out.room(kLine);
       at = writeFixed(at, offset.x + scale * m.center.x, 4);
       *at++ = ',';
@@ -31,7 +31,7 @@ void writeCsv(const Scene& scene, TextSink& out) {
         *at++ = '\n';
         out.advance(at);
       }
-    }
+    });
   }
 }
 

@@ -65,11 +65,12 @@ const OutputFormat* formatFor(const std::string& path) {
   return nullptr;
 }
 
-Scene sceneOf(const StyledDrawing& d, const OutputOptions& o) {
+// The layers are moved, not copied: a copy of 10^8 marks was 4 GB.
+Scene sceneOf(StyledDrawing&& d, const OutputOptions& o) {
   Scene scene;
   scene.page = pageFor(d.width, d.height, o);
   scene.invert = d.invert;
-  scene.layers = d.layers;
+  scene.layers = std::move(d.layers);
   scene.penWidth = d.penMm / scene.page.mmPerPixel();
   scene.penDots = d.penDots;
   return scene;
@@ -102,15 +103,37 @@ void checkOutput(const std::string& path, const OutputOptions& o) {
                     "write .svg (or .pdf, .png)");
 }
 
-DrawingReport writeStyledDrawing(const StyledDrawing& d, const std::string& path, const OutputOptions& o,
+DrawingReport writeStyledDrawing(StyledDrawing d, const std::string& path, const OutputOptions& o,
                                  const RasterWriter& writeRaster) {
   checkOutput(path, o);
   const OutputFormat* format = formatFor(path);
-  Scene scene = sceneOf(d, o);
+  Scene scene = sceneOf(std::move(d), o);
   DrawingReport report;
   for (const MarkLayer& layer : scene.layers) report.marks += layer.marks.size();
   if (o.plotter) report.plotter = addPenPaths(scene, o.plotterSeconds);
   format->write(scene, path, o, writeRaster);
+  return report;
+}
+
+DrawingReport writeStyledDrawing(StyledDrawing d, const NextMarks& next, const std::string& path,
+                                 const OutputOptions& o, const RasterWriter& writeRaster) {
+  checkOutput(path, o);
+  const std::string ext = extensionOf(path);
+  if (o.plotter || (ext != ".csv" && ext != ".svg")) {
+    std::vector<Mark> piece;
+    for (size_t i = 0; i < d.layers.size(); ++i)
+      while (next(i, piece)) d.layers[i].marks.insert(d.layers[i].marks.end(), piece.begin(), piece.end());
+    return writeStyledDrawing(std::move(d), path, o, writeRaster);
+  }
+  Scene scene = sceneOf(std::move(d), o);
+  DrawingReport report;
+  for (const MarkLayer& layer : scene.layers) report.marks += layer.marks.size();
+  scene.nextMarks = [&](size_t layer, std::vector<Mark>& marks) {
+    if (!next(layer, marks)) return false;
+    report.marks += marks.size();
+    return true;
+  };
+  formatFor(path)->write(scene, path, o, writeRaster);
   return report;
 }
 

@@ -69,8 +69,17 @@ using RasterWriter = std::function<void(const std::string& path, const RasterPix
 // Draws to path by extension: .svg .pdf .png (its pixels handed to writeRaster), or
 // .csv (x,y,radius per mark); "-" writes SVG to stdout. Written atomically. Throws
 // UserError on bad options.
-DrawingReport writeStyledDrawing(const StyledDrawing& drawing, const std::string& path, const OutputOptions& options,
+DrawingReport writeStyledDrawing(StyledDrawing drawing, const std::string& path, const OutputOptions& options,
                                  const RasterWriter& writeRaster);
+
+// A drawing's marks made piece by piece as the writer asks for them, so that they are
+// never all held at once: `next(layer, marks)` replaces `marks` with the layer's next
+// piece (in order, after those its MarkLayer already holds), false once there are no more.
+using NextMarks = std::function<bool(size_t layer, std::vector<Mark>& marks)>;
+// The same with the marks from `next`: CSV and SVG write each piece as it comes; the
+// other formats (and --plotter, whose tour needs every mark) collect them first.
+DrawingReport writeStyledDrawing(StyledDrawing drawing, const NextMarks& next, const std::string& path,
+                                 const OutputOptions& options, const RasterWriter& writeRaster);
 
 // The drawing as seen, at the map's resolution: the linear light each map
 // pixel reflects (CV_32FC3, R G B in [0, 1]), from the same marks every output

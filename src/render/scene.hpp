@@ -49,6 +49,8 @@ struct Scene {
   using PenDots = stipple::PenDots;
   PenDots penDots = PenDots::Auto;
   std::vector<PenLayer> pen;  // one per layer when plotter
+  // More marks of each layer after those it holds, piece by piece (SVG and CSV only).
+  NextMarks nextMarks;
 
   RGB paper() const { return invert ? RGB{0, 0, 0} : RGB{1, 1, 1}; }
   // On black paper inks become light: each is drawn as its complement, added.
@@ -66,6 +68,16 @@ struct Scene {
 // 1 − a·c for a light of linear value c (the PNG and drawingLight both use it).
 inline double keptFraction(double coverage, double inkLinear, bool invert) {
   return 1 - coverage * (invert ? inkLinear : 1 - inkLinear);
+}
+
+// Each mark of layer `index` in order: those it holds, then the scene's next pieces.
+template <class Visit>
+void forEachMark(const Scene& scene, size_t index, Visit&& visit) {
+  for (const Mark& m : scene.layers[index].marks) visit(m);
+  if (!scene.nextMarks) return;
+  std::vector<Mark> piece;
+  while (scene.nextMarks(index, piece))
+    for (const Mark& m : piece) visit(m);
 }
 
 class TextSink;

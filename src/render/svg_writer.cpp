@@ -222,7 +222,7 @@ void writeSvg(const Scene& scene, TextSink& out) {
         svg << "\"/>\n";
       }
     } else {
-      for (const Mark& m : scene.layers[i].marks) writeMark(svg, scene.layers[i], m);
+      forEachMark(scene, i, [&](const Mark& m) { writeMark(svg, scene.layers[i], m); });
     }
     svg << "</g>\n";
   }
