@@ -62,12 +62,15 @@ set(STIPPLE_OIIO_INCLUDES $<TARGET_PROPERTY:OpenImageIO::OpenImageIO,INTERFACE_I
 
 # The layers, lowest first (docs: cmake/stipple_layers.cmake; checked by ctest's layering test).
 # The core: tiling, F-codes, sampler, lookup table, point sets, metrics. The standard library only.
-stipple_layer(core FOLDER src/core LIBS_PRIVATE Threads::Threads)
+stipple_layer(core FOLDER src/core STANDARD_ONLY LIBS_PRIVATE Threads::Threads)
 # The sampler's inner loop gains from -O3's inlining (measured: ~12 % fewer instructions).
 target_compile_options(stipple_core PRIVATE $<$<CONFIG:Release>:-O3>)
 stipple_layer(util FOLDER src/util PUBLIC core)
 # The data passed between the stages: the importance map, the points, the marks, the drawing.
-stipple_layer(model FOLDER src/model HEADER_ONLY PUBLIC core LIBS_PUBLIC opencv_core)
+# Plain buffers: the standard library and the core only (the layering test holds it to that).
+stipple_layer(model FOLDER src/model HEADER_ONLY STANDARD_ONLY PUBLIC core)
+# The adapters' OpenCV views of the model's buffers (a cv::Mat header on a map, a map adopting one).
+stipple_layer(model_cv FOLDER src/model_cv HEADER_ONLY PUBLIC model LIBS_PUBLIC opencv_core)
 # The parameter model: every option, filter, style, lut and compare parameter declared once.
 stipple_layer(params FOLDER src/params PUBLIC util LIBS_PUBLIC CLI11::CLI11 LIBS_PRIVATE nlohmann_json::nlohmann_json)
 stipple_layer(filters FOLDER filters PUBLIC core params PRIVATE util LIBS_PUBLIC opencv_core LIBS_PRIVATE opencv_imgproc opencv_photo)
@@ -80,19 +83,19 @@ stipple_layer(io FOLDER src/io PUBLIC model util
 target_include_directories(stipple_io SYSTEM PRIVATE ${STIPPLE_OIIO_INCLUDES})
 stipple_layer(render FOLDER src/render PUBLIC model util PRIVATE core
   LIBS_PUBLIC opencv_core LIBS_PRIVATE PkgConfig::CAIRO opencv_imgproc)
-stipple_layer(styles FOLDER styles PUBLIC model params PRIVATE util core
+stipple_layer(styles FOLDER styles PUBLIC model params PRIVATE util core model_cv
   LIBS_PRIVATE opencv_imgproc PkgConfig::CAIRO PkgConfig::FONTCONFIG pugixml::pugixml)
 stipple_layer(methods FOLDER src/methods PUBLIC core params PRIVATE util
   LIBS_PUBLIC opencv_core LIBS_PRIVATE opencv_imgproc opencv_flann nlohmann_json::nlohmann_json Threads::Threads)
-stipple_layer(pipeline FOLDER src/pipeline PUBLIC core model io render styles PRIVATE util filters
+stipple_layer(pipeline FOLDER src/pipeline PUBLIC core model model_cv io render styles PRIVATE util filters
   LIBS_PUBLIC opencv_core LIBS_PRIVATE opencv_imgproc Threads::Threads)
 target_include_directories(stipple_pipeline SYSTEM PRIVATE ${STIPPLE_OIIO_INCLUDES})  # fmt, header-only
 # The paper's section 5: an environment map to point lights, through the sample stage.
-stipple_layer(lights FOLDER src/lights PUBLIC core model pipeline LIBS_PUBLIC opencv_core LIBS_PRIVATE opencv_imgproc)
-stipple_layer(compare FOLDER src/compare PUBLIC core model params methods pipeline io render PRIVATE util styles
+stipple_layer(lights FOLDER src/lights PUBLIC core model pipeline PRIVATE model_cv LIBS_PUBLIC opencv_core LIBS_PRIVATE opencv_imgproc)
+stipple_layer(compare FOLDER src/compare PUBLIC core model params methods pipeline io render PRIVATE util styles model_cv
   LIBS_PUBLIC opencv_core LIBS_PRIVATE opencv_imgproc PkgConfig::CAIRO PkgConfig::LCMS2 nlohmann_json::nlohmann_json
   Threads::Threads)
-stipple_layer(cli FOLDER src/cli PRIVATE core util params model filters io render styles methods lights pipeline compare
+stipple_layer(cli FOLDER src/cli PRIVATE core util params model model_cv filters io render styles methods lights pipeline compare
   LIBS_PRIVATE opencv_core PkgConfig::CAIRO CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads
   EXCLUDE "src/cli/main\\.cpp$")
 target_compile_definitions(stipple_cli PRIVATE STIPPLE_VERSION="${PROJECT_VERSION}")
@@ -111,7 +114,7 @@ stipple_write_layer_table()
 # Everything but the OpenImageIO code, for the tests, the benchmarks and the Python module.
 add_library(stipple_adapters INTERFACE)
 target_link_libraries(stipple_adapters INTERFACE stipple_cli stipple_compare stipple_pipeline stipple_lights
-  stipple_methods stipple_styles stipple_render stipple_io stipple_filters stipple_params stipple_model stipple_util stipple_core
+  stipple_methods stipple_styles stipple_render stipple_io stipple_filters stipple_params stipple_model_cv stipple_model stipple_util stipple_core
   ${OpenCV_LIBS} ${CMAKE_DL_LIBS} PkgConfig::CAIRO PkgConfig::LCMS2 PkgConfig::FONTCONFIG CLI11::CLI11
   nlohmann_json::nlohmann_json Threads::Threads pugixml::pugixml PNG::PNG JPEG::JPEG)
 target_include_directories(stipple_adapters SYSTEM INTERFACE ${OpenCV_INCLUDE_DIRS} ${STIPPLE_OIIO_INCLUDES})

@@ -4,8 +4,9 @@
 The table (stipple_layers.txt, written by cmake/stipple_layers.cmake) names each
 layer, its folder, and the layers it links PUBLIC and PRIVATE. A source in a layer's
 folder may include its own folder's headers, those of the layers it names, and
-those those layers pass on PUBLIC. The core may include standard headers only.
-Fails, naming file and line, on any other include, and on a cycle in the table.
+those those layers pass on PUBLIC. A layer marked standard-only (the core, the
+model) includes no library's header but the standard library's. Fails, naming file
+and line, on any other include, and on a cycle in the table.
 
 usage: check_layers.py TABLE SOURCE_ROOT
 """
@@ -23,9 +24,11 @@ def read_table(path):
             continue
         words = line.split()
         name, folder = words[0], words[1]
+        flags = words[2:words.index("public:")]
         public = words[words.index("public:") + 1:words.index("private:")]
         private = words[words.index("private:") + 1:]
-        layers[name] = {"folder": folder, "public": public, "private": private}
+        layers[name] = {"folder": folder, "public": public, "private": private,
+                        "standard_only": "standard-only" in flags}
     return layers
 
 
@@ -71,8 +74,8 @@ def allowed_layers(layers, name):
     return allowed
 
 
-# POSIX headers the core may use: memory advice for fresh buffers (core/fresh_memory.cpp),
-# a system call, not a library.
+# POSIX headers a standard-only layer may use: memory advice for fresh buffers
+# (core/fresh_memory.cpp), a system call, not a library.
 CORE_SYSTEM_HEADERS = {"sys/mman.h"}
 
 
@@ -94,11 +97,14 @@ def check(layers, root):
                 kind, header = match.groups()
                 where = f"{source.relative_to(root)}:{number}"
                 if kind == "<":
-                    if name == "core" and not is_standard_header(header):
-                        problems.append(f"{where}: the core includes <{header}>: the standard library only")
+                    if layer["standard_only"] and not is_standard_header(header):
+                        problems.append(f"{where}: the {name} includes <{header}>: the standard library only")
                     continue
                 target = by_folder_name.get(header.split("/")[0]) if "/" in header else name
                 if target is None:
+                    if layer["standard_only"]:
+                        problems.append(f"{where}: the {name} includes \"{header}\", no layer's header: "
+                                        "the standard library and its layers only")
                     continue  # not a layer's header (tests/, a generated .inc)
                 if target not in allowed:
                     problems.append(f"{where}: {name} includes \"{header}\" of layer {target}, "

@@ -10,8 +10,8 @@ from pathlib import Path
 CHECKER = Path(__file__).with_name("check_layers.py")
 
 TABLE = """# layer folder public: ... private: ...
-core src/core public:  private: 
-model src/model public: core private: 
+core src/core standard-only public:  private: 
+model src/model standard-only public: core private: 
 render src/render public: model private: core
 styles styles public: model private: 
 """
@@ -33,6 +33,7 @@ class CheckLayersTest(unittest.TestCase):
         "src/core/geometry.hpp": "#pragma once\n#include <cmath>\n",
         "src/model/marks.hpp": '#include "core/geometry.hpp"\n',
         "src/render/svg.cpp": '#include "render/svg.hpp"\n#include "model/marks.hpp"\n#include "core/geometry.hpp"\n',
+        "src/render/raster.cpp": "#include <opencv2/core.hpp>  // a layer not marked standard-only links libraries\n",
         "styles/dots.cpp": '#include "model/marks.hpp"\n#include "core/geometry.hpp"  // public through model\n',
     }
 
@@ -63,8 +64,30 @@ class CheckLayersTest(unittest.TestCase):
         self.assertEqual(result.returncode, 1)
         self.assertIn("src/core/sampler.cpp:2: the core includes <opencv2/core.hpp>", result.stderr)
 
+    def test_a_library_header_in_the_model_fails(self):
+        files = dict(self.clean)
+        files["src/model/importance_map.hpp"] = '#pragma once\n#include <vector>\n#include <opencv2/core.hpp>\n'
+        result = self.run_checker(self.tree(files))
+        self.assertEqual(result.returncode, 1)
+        self.assertIn("src/model/importance_map.hpp:3: the model includes <opencv2/core.hpp>", result.stderr)
+
+    def test_a_quoted_header_of_no_layer_in_the_model_fails(self):
+        files = dict(self.clean)
+        files["src/model/drawing.hpp"] = '#include "core/geometry.hpp"\n#include "opencv2/core.hpp"\n'
+        result = self.run_checker(self.tree(files))
+        self.assertEqual(result.returncode, 1)
+        self.assertIn('src/model/drawing.hpp:2: the model includes "opencv2/core.hpp", no layer\'s header', result.stderr)
+
+    def test_the_model_may_not_include_a_higher_layer(self):
+        files = dict(self.clean)
+        files["src/model/marks.hpp"] = '#include "core/geometry.hpp"\n#include "render/svg.hpp"\n'
+        result = self.run_checker(self.tree(files))
+        self.assertEqual(result.returncode, 1)
+        self.assertIn('src/model/marks.hpp:2: model includes "render/svg.hpp" of layer render', result.stderr)
+
     def test_a_cycle_in_the_table_fails(self):
-        table = TABLE.replace("model src/model public: core private: ", "model src/model public: core private: render")
+        table = TABLE.replace("model src/model standard-only public: core private: ",
+                              "model src/model standard-only public: core private: render")
         result = self.run_checker(self.tree(self.clean, table))
         self.assertEqual(result.returncode, 1)
         self.assertIn("a cycle: model -> render -> model", result.stderr)

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cmath>
 
+#include "model_cv/importance_mat.hpp"
 #include "util/error.hpp"
 
 namespace stipple::python {
@@ -54,12 +55,14 @@ ImportanceMap importanceMapOf(const py::array& array, const std::string& what) {
   const bool wrappable = isFloat32(array) && array.strides(1) == sizeof(float) &&
                          rowBytes >= static_cast<py::ssize_t>(cols * sizeof(float)) && rowBytes % sizeof(float) == 0;
   if (wrappable) {
-    map.values = cv::Mat(rows, cols, CV_32FC1, const_cast<void*>(array.data()), static_cast<size_t>(rowBytes));
+    map.values = FloatImage(static_cast<float*>(const_cast<void*>(array.data())), cols, rows,
+                            static_cast<std::ptrdiff_t>(rowBytes / sizeof(float)), nullptr);  // borrowed
   } else {
     const auto converted = py::array_t<float, py::array::c_style | py::array::forcecast>::ensure(array);
-    cv::Mat(rows, cols, CV_32FC1, const_cast<float*>(converted.data())).copyTo(map.values);
+    map.values = FloatImage(cols, rows);
+    cv::Mat(rows, cols, CV_32FC1, const_cast<float*>(converted.data())).copyTo(matOf(map));
   }
-  checkValues(map.values, what);
+  checkValues(matOf(map), what);
   map.domain = SamplingDomain::forImage(cols, rows);
   return map;
 }
@@ -83,13 +86,12 @@ cv::Mat radianceOf(const py::array& array, const std::string& what) {
   return radiance;
 }
 
-py::array_t<float> arrayOf(const cv::Mat& values) {
-  CV_Assert(values.type() == CV_32FC1);
-  auto* owner = new cv::Mat(values);  // shares the pixels, keeps them alive
-  py::capsule release(owner, [](void* p) { delete static_cast<cv::Mat*>(p); });
-  return py::array_t<float>({values.rows, values.cols},
-                            {static_cast<py::ssize_t>(values.step[0]), static_cast<py::ssize_t>(sizeof(float))},
-                            owner->ptr<float>(0), release);
+py::array_t<float> arrayOf(const FloatImage& values) {
+  auto* owner = new FloatImage(values);  // shares the pixels, keeps them alive
+  py::capsule release(owner, [](void* p) { delete static_cast<FloatImage*>(p); });
+  return py::array_t<float>({values.height(), values.width()},
+                            {static_cast<py::ssize_t>(values.stride() * sizeof(float)), static_cast<py::ssize_t>(sizeof(float))},
+                            owner->data(), release);
 }
 
 std::vector<Vec2> pointsOf(const py::array& points, const std::string& what) {

@@ -4,6 +4,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
@@ -25,8 +26,8 @@ ImportanceMap importanceMapOf(const py::array& array, const std::string& what);
 // An environment map: (H, W, 3) linear RGB or (H, W) grey, as CV_32FC3 (a copy).
 cv::Mat radianceOf(const py::array& array, const std::string& what);
 
-// A map's values as a float32 array that owns them (no copy: the array keeps the cv::Mat).
-py::array_t<float> arrayOf(const cv::Mat& values);
+// A map's values as a float32 array that owns them (no copy: the array keeps the pixels).
+py::array_t<float> arrayOf(const FloatImage& values);
 
 // Points from an (N, 2) array of x, y, or a structured array with fields x and y
 // (what stipple.sample returns). ValueError for NaN or infinite coordinates.

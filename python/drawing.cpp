@@ -46,7 +46,7 @@ std::vector<float> pointImportance(const py::array& points, const std::vector<Ve
   for (const Vec2& p : positions) {
     const int x = std::clamp(static_cast<int>(std::floor(p.x)), 0, map.width() - 1);
     const int y = std::clamp(static_cast<int>(std::floor(p.y)), 0, map.height() - 1);
-    values.push_back(map.values.at<float>(y, x));
+    values.push_back(map.values.at(x, y));
   }
   return values;
 }
@@ -54,7 +54,7 @@ std::vector<float> pointImportance(const py::array& points, const std::vector<Ve
 size_t draw(const py::array& points, const py::array& importance, const std::string& path, const DrawArguments& a) {
   const OutputOptions options = outputOptions(a);
   checkOutput(path, options);
-  checkStyle(options);
+  const PreparedStyle style(options);  // checked before the arrays are read, resolved once
   const ImportanceMap map = importanceMapOf(importance, "importance");
   const std::vector<Vec2> positions = pointsOf(points, "points");
   const std::vector<float> values = pointImportance(points, positions, map);
@@ -67,7 +67,7 @@ size_t draw(const py::array& points, const py::array& importance, const std::str
   layer.relaxed = a.relaxed;
   for (size_t i = 0; i < positions.size(); ++i) layer.points.push_back({positions[i], values[i]});
   py::gil_scoped_release unlocked;
-  return writeDrawing(drawing, path, options).marks;
+  return writeDrawing(drawing, path, options, style).marks;
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "model_cv/importance_mat.hpp"
+
 namespace stipple {
 
 std::vector<ParamSpec> orientationParams(const std::string& orientDefault, double angleDefault) {
@@ -49,7 +51,7 @@ std::vector<double> markAngles(const StyleInput& input, const StyleOptions& opti
   std::vector<double> angles(input.layer.points.size(), fallback);
   const ImportanceMap* map = input.layer.map;
   if (orient == "fixed" || !map || map->values.empty()) return angles;
-  const StructureTensor t = structureTensor(map->values, options.number("sigma"));
+  const StructureTensor t = structureTensor(matOf(*map), options.number("sigma"));
   const double quarterTurn = orient == "edge" ? kPi / 2 : 0;
   for (size_t i = 0; i < angles.size(); ++i) {
     const Vec2 p = input.layer.points[i].position;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <iterator>
 
+#include "model_cv/importance_mat.hpp"
+
 namespace stipple {
 
 std::vector<ParamSpec> withSharedParams(std::vector<ParamSpec> own, double modulateDefault, double calibrateDefault) {
@@ -50,7 +52,7 @@ double toneArea(const StyleInput& input) {
   const size_t n = input.layer.points.size();
   if (n == 0) return 0;
   if (!input.layer.map) return kPi * 0.25;  // no map: one-pixel dots
-  return cv::sum(input.layer.map->values)[0] / static_cast<double>(n);
+  return cv::sum(matOf(*input.layer.map))[0] / static_cast<double>(n);
 }
 
 // Where a filter overshoots (I > 1) points are denser than full darkness needs.

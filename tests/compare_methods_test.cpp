@@ -9,6 +9,7 @@
 
 #include "compare/compare_runner.hpp"
 #include "compare/dot_raster.hpp"
+#include "model_cv/importance_mat.hpp"
 #include "pipeline/drawing_output.hpp"
 #include "test_support.hpp"
 #include "util/error.hpp"
@@ -132,7 +133,7 @@ std::string methodCsv(const std::string& method, const std::string& image, size_
   const MethodOutput output = selectMethods(settings, {method}).front().run(input);
   EXPECT_EQ(output.points.size(), points) << method;
   ImportanceMap map;
-  map.values = input.darkness;
+  map.values = floatImageOf(input.darkness);
   map.domain = input.domain;
   writeDrawing(methodDrawing(output, map), path, OutputOptions{});
   return testing::readFile(path);

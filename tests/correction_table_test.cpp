@@ -13,6 +13,7 @@
 #include "core/default_correction_table.hpp"
 #include "core/metrics.hpp"
 #include "core/tiling.hpp"
+#include "model_cv/importance_mat.hpp"
 #include "pipeline/importance_source.hpp"
 #include "methods/lut_learning.hpp"
 #include "util/error.hpp"
@@ -429,7 +430,7 @@ TEST(CorrectionTable, FewerClosePairsWhereTheLevelChangesOnAPhoto) {
   ImportanceOptions options;
   const ImportanceMap map = loadImportance(std::string(STIPPLE_SOURCE_DIR) + "/samples/camera.png", options).front();
   cv::Mat darkness;
-  cv::min(cv::max(map.values, 0.0), 1.0, darkness);
+  cv::min(cv::max(matOf(map), 0.0), 1.0, darkness);
   std::vector<float> pixels(darkness.begin<float>(), darkness.end<float>());
   const TransitionFractions f = closePairFractions(pixels, darkness.cols, darkness.rows, 25000);
   // Measured raw 0.0095, damped 0.026, undamped 0.087.

@@ -17,7 +17,7 @@ namespace stipple::fixtures {
 
 inline ImportanceMap constantMap(int width, int height, float darkness) {
   ImportanceMap map;
-  map.values = cv::Mat(height, width, CV_32FC1, cv::Scalar(darkness));
+  map.values = FloatImage(width, height, darkness);
   map.domain = SamplingDomain::forImage(width, height);
   return map;
 }
@@ -28,7 +28,7 @@ inline ImportanceMap photoLikeMap(int width, int height) {
   ImportanceMap map = constantMap(width, height, 0);
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x)
-      map.values.at<float>(y, x) =
+      map.values.at(x, y) =
           static_cast<float>(0.1 + 0.7 * x / width + 0.15 * std::sin(0.05 * (x + y)));
   return map;
 }

@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/max_pyramid.hpp"
+#include "model_cv/importance_mat.hpp"
 #include "pipeline/stipple_job.hpp"
 #include "test_support.hpp"
 
@@ -113,7 +114,7 @@ TEST(EnvironmentLights, NearestCellIsExact) {
 TEST(EnvironmentLights, PointsAreTheSampleStagesPoints) {
   const cv::Mat radiance = skyWithSun(256, 128, {60, 30});
   const ImportanceMap map = lightImportance(radiance);
-  ASSERT_EQ(map.values.size(), radiance.size());
+  ASSERT_EQ(matOf(map).size(), radiance.size());
   EXPECT_EQ(map.domain.referenceSize, SamplingDomain::forImage(256, 128).referenceSize);
   for (const CorrectionTable* table : {&defaultCorrectionTable(), static_cast<const CorrectionTable*>(nullptr)}) {
     LightsOptions options;

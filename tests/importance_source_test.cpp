@@ -13,6 +13,7 @@
 #include "core/max_pyramid.hpp"
 #include "core/sampler.hpp"
 #include "io/image_input.hpp"
+#include "model_cv/importance_mat.hpp"
 #include "tests/test_support.hpp"
 #include "util/error.hpp"
 
@@ -67,7 +68,7 @@ TEST_P(EveryFormat, GivesTheDarknessOfTheLinearLight) {
   ImportanceReport report;
   const std::vector<ImportanceMap> maps = load(dir / f.file, {}, ColorMode::Luminance, &report);
   ASSERT_EQ(maps.size(), 1u);
-  expectDarkness(maps[0].values, kLinearRamp, f.tolerance);
+  expectDarkness(matOf(maps[0]), kLinearRamp, f.tolerance);
   EXPECT_FALSE(report.highDynamicRange);
   EXPECT_EQ(report.steps.size(), 1u) << "nothing but the read may run without filters";
   EXPECT_DOUBLE_EQ(maps[0].domain.referenceSize, 4);
@@ -126,14 +127,15 @@ TEST(HdrRule, AFloatFileAboveOneIsToneMappedAutomaticallyAndSaysSo) {
   ASSERT_EQ(report.warnings.size(), 1u);
   EXPECT_NE(report.warnings[0].find("tone mapped with tonemap=reinhard"), std::string::npos);
   // Without it the whole sky (>= 1 above x ~ 21) would be white: no dots at all.
-  EXPECT_GT(maps[0].values.at<float>(6, 24), 0.05f);
+  EXPECT_GT(maps[0].values.at(24, 6), 0.05f);
 }
 
 TEST(HdrRule, NoneGivesExactlyTheClampedDarkness) {
   TempDir dir;
   const std::string path = writeHdrScene(dir, "sun.exr");
   ImportanceReport report;
-  const cv::Mat values = load(path, {"none"}, ColorMode::Luminance, &report)[0].values;
+  const ImportanceMap map = load(path, {"none"}, ColorMode::Luminance, &report)[0];
+  const cv::Mat values = matOf(map);
   EXPECT_EQ(report.steps.size(), 1u);  // only the read
   const LinearImage light = readLinearImage(path);
   for (int y = 0; y < values.rows; ++y)
@@ -146,7 +148,8 @@ TEST(HdrRule, NoneGivesExactlyOneMinusLinearLuminance) {
   TempDir dir;
   writeImage(dir / "c.exr", 4, 1, 3, {0.2f, 0.5f, 0.9f, 1, 0, 0, 0, 0, 1, 3000, 2, 5}, OIIO::TypeDesc::FLOAT);
   ImportanceReport report;
-  const cv::Mat values = load(dir / "c.exr", {"none"}, ColorMode::Luminance, &report)[0].values;
+  const ImportanceMap map = load(dir / "c.exr", {"none"}, ColorMode::Luminance, &report)[0];
+  const cv::Mat values = matOf(map);
   EXPECT_TRUE(report.highDynamicRange);
   EXPECT_TRUE(report.warnings.empty()) << "none: no automatic tone mapping";
   EXPECT_NEAR(values.at<float>(0, 0), 1 - 0.4651f, 1e-6f);
@@ -162,20 +165,22 @@ TEST(InputTransfer, ALinearScanGivesOneMinusItsNumbers) {
   options.filters = {"none"};
   options.transfer = parseInputTransfer("linear");
   ImportanceReport report;
-  const cv::Mat values = loadImportance(dir / "scan.tif", options, &report)[0].values;
+  const ImportanceMap map = loadImportance(dir / "scan.tif", options, &report)[0];
+  const cv::Mat values = matOf(map);
   EXPECT_NEAR(values.at<float>(0, 0), 0.75f, 1e-4f);
   EXPECT_NEAR(values.at<float>(0, 1), 0.25f, 1e-4f);
   EXPECT_NE(report.steps[0].find("decoded linear"), std::string::npos) << report.steps[0];
   // Without it the same file is sRGB: much darker midtones, so more importance.
-  EXPECT_GT(load(dir / "scan.tif", {"none"})[0].values.at<float>(0, 0), 0.9f);
+  EXPECT_GT(load(dir / "scan.tif", {"none"})[0].values.at(0, 0), 0.9f);
 }
 
 TEST(HdrRule, NoneCombinesWithOtherFilters) {
   TempDir dir;
   const std::string path = writeHdrScene(dir, "sun.exr");
   ImportanceReport report;
-  const cv::Mat raw = load(path, {"none"})[0].values;
-  const cv::Mat squared = load(path, {"none", "gamma=2"}, ColorMode::Luminance, &report)[0].values;
+  const ImportanceMap rawMap = load(path, {"none"})[0];
+  const ImportanceMap squaredMap = load(path, {"none", "gamma=2"}, ColorMode::Luminance, &report)[0];
+  const cv::Mat raw = matOf(rawMap), squared = matOf(squaredMap);
   EXPECT_EQ(report.steps.size(), 2u);  // the read and gamma: no tone mapping
   EXPECT_LT(cv::norm(squared, raw.mul(raw), cv::NORM_INF), 1e-6);
 }
@@ -200,7 +205,7 @@ bool toneMapped(const std::string& path, const std::vector<std::string>& filters
   const bool logged = std::any_of(report.steps.begin(), report.steps.end(),
                                   [](const std::string& step) { return step.find("tonemap") != std::string::npos; });
   double change = 0;
-  for (size_t i = 0; i < maps.size(); ++i) change = std::max(change, cv::norm(maps[i].values, plain[i].values, cv::NORM_INF));
+  for (size_t i = 0; i < maps.size(); ++i) change = std::max(change, cv::norm(matOf(maps[i]), matOf(plain[i]), cv::NORM_INF));
   EXPECT_EQ(logged, change > 1e-6) << path << ": a tone-mapping step is logged iff the map changes";
   return logged;
 }
@@ -282,8 +287,8 @@ TEST(Chain, RunsOnlyWhatItNamesInTheGivenOrder) {
   TempDir dir;
   writeImage(dir / "g.exr", 1, 1, 1, {0.5f}, OIIO::TypeDesc::FLOAT);
   // darkness 0.5 -> gamma 2 -> 0.25 -> invert -> 0.75; the other order: 0.5 -> 0.5 -> 0.25.
-  EXPECT_NEAR(load(dir / "g.exr", {"gamma=2", "invert"})[0].values.at<float>(0, 0), 0.75f, 1e-6f);
-  EXPECT_NEAR(load(dir / "g.exr", {"invert", "gamma=2"})[0].values.at<float>(0, 0), 0.25f, 1e-6f);
+  EXPECT_NEAR(load(dir / "g.exr", {"gamma=2", "invert"})[0].values.at(0, 0), 0.75f, 1e-6f);
+  EXPECT_NEAR(load(dir / "g.exr", {"invert", "gamma=2"})[0].values.at(0, 0), 0.25f, 1e-6f);
 }
 
 TEST(Chain, AFilterThatDoesNotFitTheImageNamesTheFile) {
@@ -311,9 +316,9 @@ TEST(Inks, RgbGivesCyanMagentaYellowFromTheChannels) {
   ASSERT_EQ(maps.size(), 3u);
   EXPECT_EQ(maps[0].name, "cyan");
   EXPECT_EQ(maps[2].name, "yellow");
-  EXPECT_NEAR(maps[0].values.at<float>(0, 0), 0.8f, 1e-6f);
-  EXPECT_NEAR(maps[1].values.at<float>(0, 0), 0.5f, 1e-6f);
-  EXPECT_NEAR(maps[2].values.at<float>(0, 0), 0.1f, 1e-6f);
+  EXPECT_NEAR(maps[0].values.at(0, 0), 0.8f, 1e-6f);
+  EXPECT_NEAR(maps[1].values.at(0, 0), 0.5f, 1e-6f);
+  EXPECT_NEAR(maps[2].values.at(0, 0), 0.1f, 1e-6f);
   EXPECT_EQ(maps[1].inkRgb[0], 1);
   EXPECT_EQ(maps[1].inkRgb[1], 0);
 }
@@ -348,13 +353,13 @@ TEST(Inks, CmykPutsTheGreyPartIntoBlack) {
   const std::vector<ImportanceMap> maps = load(dir / "c.exr", {}, ColorMode::Cmyk);
   ASSERT_EQ(maps.size(), 4u);
   EXPECT_EQ(maps[3].name, "black");
-  const float black = maps[3].values.at<float>(0, 0);
+  const float black = maps[3].values.at(0, 0);
   EXPECT_NEAR(black, 0.1f, 1e-6f);  // 1 - max(0.2, 0.5, 0.9)
-  EXPECT_NEAR(maps[0].values.at<float>(0, 0), 1 - 0.2f / 0.9f, 1e-6f);
-  EXPECT_NEAR(maps[1].values.at<float>(0, 0), 1 - 0.5f / 0.9f, 1e-6f);
-  EXPECT_NEAR(maps[2].values.at<float>(0, 0), 0.0f, 1e-6f);
+  EXPECT_NEAR(maps[0].values.at(0, 0), 1 - 0.2f / 0.9f, 1e-6f);
+  EXPECT_NEAR(maps[1].values.at(0, 0), 1 - 0.5f / 0.9f, 1e-6f);
+  EXPECT_NEAR(maps[2].values.at(0, 0), 0.0f, 1e-6f);
   for (int c = 0; c < 3; ++c)
-    EXPECT_NEAR((1 - maps[static_cast<size_t>(c)].values.at<float>(0, 0)) * (1 - black), light[c], 1e-6f) << c;
+    EXPECT_NEAR((1 - maps[static_cast<size_t>(c)].values.at(0, 0)) * (1 - black), light[c], 1e-6f) << c;
   for (size_t i = 1; i < maps.size(); ++i)  // each ink on its own part of the tiling
     EXPECT_NE(maps[i].domain.origin.x, maps[i - 1].domain.origin.x) << maps[i].name;
 }
@@ -363,7 +368,7 @@ TEST(ZeroImportance, AWhiteImageGivesAZeroMapNotACrash) {
   TempDir dir;
   writeImage(dir / "w.png", 8, 8, 1, std::vector<float>(64, 1.0f), OIIO::TypeDesc::UINT8);
   const std::vector<ImportanceMap> maps = load(dir / "w.png", {"blur=2", "unsharp=1", "gamma=2", "dog"});
-  EXPECT_EQ(cv::countNonZero(maps[0].values), 0);
+  EXPECT_EQ(cv::countNonZero(matOf(maps[0])), 0);
   saveImportance(maps[0], dir / "zero.png");
   EXPECT_EQ(cv::norm(readLinearImage(dir / "zero.png").pixels, cv::NORM_INF), 0);
   saveImportance(maps[0], dir / "zero.exr");
@@ -375,7 +380,7 @@ TEST(ZeroImportance, AWhiteImageGivesAZeroMapNotACrash) {
 
 ImportanceMap knownMap(std::vector<float> values, int width) {
   ImportanceMap map;
-  map.values = cv::Mat(static_cast<int>(values.size()) / width, width, CV_32FC1, values.data()).clone();
+  map.values = floatImageOf(cv::Mat(static_cast<int>(values.size()) / width, width, CV_32FC1, values.data()).clone());
   map.domain = SamplingDomain::forImage(map.width(), map.height());
   return map;
 }
@@ -397,7 +402,7 @@ TEST(SaveImportance, ExrKeepsTheFloatsExactly) {
   TempDir dir;
   const ImportanceMap map = knownMap({0.0f, 0.123456789f, 0.5f, 1.0f, 2.75f, 1e-7f}, 3);
   saveImportance(map, dir / "m.exr");
-  EXPECT_EQ(cv::norm(readBack(dir / "m.exr"), map.values, cv::NORM_INF), 0);
+  EXPECT_EQ(cv::norm(readBack(dir / "m.exr"), matOf(map), cv::NORM_INF), 0);
 }
 
 // 16-bit linear: every value within half a step of 1/65535, and tagged linear so that
@@ -407,7 +412,7 @@ TEST(SaveImportance, PngIsSixteenBitLinear) {
   const ImportanceMap map = knownMap({0.0f, 0.123456789f, 0.5f, 1.0f, 0.75f, 1e-3f}, 3);
   saveImportance(map, dir / "m.png");
   std::string description;
-  EXPECT_LE(cv::norm(readBack(dir / "m.png", &description), map.values, cv::NORM_INF), 0.5 / 65535 + 1e-7);
+  EXPECT_LE(cv::norm(readBack(dir / "m.png", &description), matOf(map), cv::NORM_INF), 0.5 / 65535 + 1e-7);
   EXPECT_EQ(description, "stipple importance map: value = importance * 1");
   const LinearImage again = readLinearImage(dir / "m.png");
   EXPECT_EQ(again.decoding, "linear");
@@ -420,9 +425,9 @@ TEST(SaveImportance, PngScalesAMapAboveOneAndSaysBy) {
   saveImportance(map, dir / "m.png");
   std::string description;
   const cv::Mat saved = readBack(dir / "m.png", &description);
-  EXPECT_LE(cv::norm(saved, map.values / 4, cv::NORM_INF), 0.5 / 65535 + 1e-7);
+  EXPECT_LE(cv::norm(saved, matOf(map) / 4, cv::NORM_INF), 0.5 / 65535 + 1e-7);
   EXPECT_EQ(description, "stipple importance map: value = importance * 0.25");
-  EXPECT_EQ(map.values.at<float>(1, 0), 4.0f) << "the map itself, which is then sampled, stays as it was";
+  EXPECT_EQ(map.values.at(0, 1), 4.0f) << "the map itself, which is then sampled, stays as it was";
 }
 
 TEST(SaveImportance, OtherExtensionsAreRefusedAndNothingIsLeft) {
@@ -454,8 +459,8 @@ TEST(Chain, ALeadingCropReadDirectlyEqualsTheCropFilter) {
       const ImportanceMap b = load(path, {"none", "luminance", crop}, ColorMode::Luminance, &filtered)[0];
       EXPECT_EQ(direct.steps.back(), crop + " (while reading)");
       EXPECT_EQ(filtered.steps.back(), crop);
-      ASSERT_EQ(a.values.size(), b.values.size()) << path;
-      EXPECT_EQ(cv::norm(a.values, b.values, cv::NORM_INF), 0) << path;
+      ASSERT_EQ(matOf(a).size(), matOf(b).size()) << path;
+      EXPECT_EQ(cv::norm(matOf(a), matOf(b), cv::NORM_INF), 0) << path;
       EXPECT_EQ(a.domain.origin.x, b.domain.origin.x);
       EXPECT_EQ(a.domain.origin.y, b.domain.origin.y);
       EXPECT_EQ(a.domain.referenceSize, 150);
@@ -519,8 +524,9 @@ TEST(ImportanceSource, PerceptualToneIsOneMinusTheSrgbValue) {
   writeImage(dir / "grey.png", 4, 2, 3, rgb, OIIO::TypeDesc::UINT16);
   ImportanceOptions options;
   options.tone = Tone::Perceptual;
-  const cv::Mat perceptual = loadImportance(dir / "grey.png", options).front().values;
-  const cv::Mat linear = load(dir / "grey.png").front().values;
+  const ImportanceMap perceptualMap = loadImportance(dir / "grey.png", options).front();
+  const ImportanceMap linearMap = load(dir / "grey.png").front();
+  const cv::Mat perceptual = matOf(perceptualMap), linear = matOf(linearMap);
   for (int i = 0; i < 8; ++i) {
     EXPECT_NEAR(perceptual.at<float>(i / 4, i % 4), 1 - encoded[i], 1e-3) << "pixel " << i;
     EXPECT_NEAR(linear.at<float>(i / 4, i % 4), 1 - srgbToLinear(encoded[i]), 1e-3) << "pixel " << i;
@@ -529,7 +535,7 @@ TEST(ImportanceSource, PerceptualToneIsOneMinusTheSrgbValue) {
   options.colorMode = ColorMode::Rgb;
   const std::vector<ImportanceMap> inks = loadImportance(dir / "grey.png", options);
   ASSERT_EQ(inks.size(), 3u);
-  for (const ImportanceMap& ink : inks) EXPECT_NEAR(ink.values.at<float>(0, 2), 0.55, 1e-3) << ink.name;
+  for (const ImportanceMap& ink : inks) EXPECT_NEAR(ink.values.at(2, 0), 0.55, 1e-3) << ink.name;
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include "compare/colour_difference.hpp"
 #include "io/image_input.hpp"
+#include "model_cv/importance_mat.hpp"
 #include "tests/drawing_fixtures.hpp"
 #include "tests/test_support.hpp"
 #include "util/error.hpp"
@@ -113,7 +114,7 @@ TEST_F(PngOutput, AntialiasedAndKeepsTheDarkness) {
   // Eye filter (docs/quality-metrics.md): Gaussian σ = 3 px at this dot spacing (≈ 4 px).
   cv::Mat seen, wanted;
   cv::GaussianBlur(darkness, seen, cv::Size(0, 0), 3);
-  cv::GaussianBlur(map.values, wanted, cv::Size(0, 0), 3);
+  cv::GaussianBlur(matOf(map), wanted, cv::Size(0, 0), 3);
   const cv::Rect inner(16, 16, 400 - 32, 300 - 32);  // the borders lose ink to the blur
   EXPECT_NEAR(cv::mean(seen(inner))[0], cv::mean(wanted(inner))[0], 0.03);
   cv::Mat error;
@@ -125,7 +126,7 @@ TEST_F(PngOutput, AntialiasedAndKeepsTheDarkness) {
 // strokes) and importance-scaled ones (glyph, modulate=0.7) overlap more and
 // come out lighter (docs/styles.md gives the measured values).
 TEST_F(PngOutput, EveryStyleKeepsTheMeanDarkness) {
-  const double wanted = cv::mean(map.values)[0];
+  const double wanted = cv::mean(matOf(map))[0];
   const std::pair<const char*, double> tolerances[] = {
       {"dots", 0.02}, {"squares", 0.02}, {"ellipses", 0.03}, {"strokes", 0.05}, {"glyph", 0.07}};
   for (const auto& [style, tolerance] : tolerances) {
@@ -139,7 +140,7 @@ TEST_F(PngOutput, EveryStyleKeepsTheMeanDarkness) {
 }
 
 TEST_F(PngOutput, CalibrationBringsEveryStyleToTheMeanDarkness) {
-  const double wanted = cv::mean(map.values)[0];
+  const double wanted = cv::mean(matOf(map))[0];
   for (const char* style : {"ellipses", "strokes", "glyph"}) {
     OutputOptions o;
     o.style = style;
@@ -155,7 +156,7 @@ TEST_F(PngOutput, InvertDrawsWhiteMarksOnBlack) {
   drawing.invert = true;
   writeDrawing(drawing, path, {});
   const double brightness = 1 - cv::mean(fixtures::readDarkness(path))[0];
-  EXPECT_NEAR(brightness, cv::mean(map.values)[0], 0.04);
+  EXPECT_NEAR(brightness, cv::mean(matOf(map))[0], 0.04);
 }
 
 TEST(PngColour, InkLayersMixLikeInksOnPaper) {

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +17,7 @@
 #include "core/max_pyramid.hpp"
 #include "core/metrics.hpp"
 #include "test_support.hpp"
+#include "util/error.hpp"
 
 namespace stipple {
 namespace {
@@ -105,6 +108,28 @@ TEST(StippleJob, MainJobRelaxesForMagnitudeAsForCount) {
   EXPECT_EQ(byCount.relaxIterationsRun, kDefaultRelaxIterations);
   EXPECT_EQ(byMagnitude.relaxIterationsRun, kDefaultRelaxIterations);
   EXPECT_GT(byMagnitude.points, 3500u);
+}
+
+// A batch resolves its style once (cli/app.cpp makes one PreparedStyle and hands it to
+// every image's runStippleJob): each image is drawn from the preset as first read, so
+// a preset removed after that does not stop the second image.
+TEST(StippleJob, ImagesOfABatchUseTheStyleResolvedOnceNotThePresetFile) {
+  testing::TempDir dir;
+  const std::string preset = dir / "look.txt";
+  { std::ofstream(preset) << "style=ellipses\naspect=3\n"; }
+  StippleJob job;
+  job.points = 500;
+  job.output.style = preset;
+  const PreparedStyle style(job.output);
+  ASSERT_TRUE(std::filesystem::remove(preset));
+  for (const std::string name : {"a.svg", "b.svg"}) {
+    const StippleReport r = runStippleJob(testing::samplePath("camera.png"), dir / name, job, style);
+    const std::string svg = testing::readFile(dir / name);
+    EXPECT_GT(r.points, 400u) << name;
+    EXPECT_GT(testing::occurrences(svg, "<ellipse"), 400u) << name << ": the preset's ellipses";
+  }
+  // The file is gone: resolving the style again, per image, would have failed.
+  EXPECT_THROW(runStippleJob(testing::samplePath("camera.png"), dir / "c.svg", job), UserError);
 }
 
 // The one rule of the "importance is zero everywhere" warning: said when points were

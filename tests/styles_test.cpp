@@ -7,6 +7,7 @@
 #include <pugixml.hpp>
 
 #include "render/mark_outlines.hpp"
+#include "model_cv/importance_mat.hpp"
 #include "styles/glyph_outline.hpp"
 #include "styles/style.hpp"
 #include "tests/drawing_fixtures.hpp"
@@ -63,7 +64,7 @@ TEST(Styles, EveryStyleRendersOneMarkPerPointToEveryFormat) {
 TEST(Styles, WithoutOverlapCompensationEveryShapeCarriesTheSameInk) {
   const ImportanceMap map = fixtures::photoLikeMap(200, 150);
   const Drawing drawing = fixtures::drawingOf(map, 2000);
-  const double ink = cv::sum(cv::min(map.values, 1.0f))[0];  // ∫ min(I, 1) dA
+  const double ink = cv::sum(cv::min(matOf(map), 1.0f))[0];  // ∫ min(I, 1) dA
   for (const StyleInfo& info : styleCatalogue())
     EXPECT_NEAR(totalArea(marksOf(info.name, drawing.layers[0], 200, 150, {"overlap=0", "border=0"})), ink, 0.02 * ink)
         << info.name;
@@ -74,12 +75,12 @@ TEST(Styles, WithoutOverlapCompensationEveryShapeCarriesTheSameInk) {
 // ∫ min(I, 1): the tone elsewhere does not change (it was divided by the peak).
 TEST(Styles, ImportanceAboveOneIsFullDarknessForTheInk) {
   ImportanceMap map = fixtures::photoLikeMap(200, 150);
-  map.values = cv::Mat(map.values * 2.0);  // 0.2 .. 1.9: half the map above 1
+  map.values = floatImageOf(cv::Mat(matOf(map) * 2.0));  // 0.2 .. 1.9: half the map above 1
   const Drawing drawing = fixtures::drawingOf(map, 3000);
-  const double ink = cv::sum(cv::min(map.values, 1.0f))[0];
+  const double ink = cv::sum(cv::min(matOf(map), 1.0f))[0];
   EXPECT_NEAR(totalArea(marksOf("dots", drawing.layers[0], 200, 150, {"overlap=0", "border=0"})), ink, 0.02 * ink);
   const MarkLayer marks = marksOf("dots", drawing.layers[0], 200, 150, {"overlap=0", "border=0"});
-  const double areaPerUnit = cv::sum(map.values)[0] / 3000;  // ∫I / N: the area at I <= 1
+  const double areaPerUnit = cv::sum(matOf(map))[0] / 3000;  // ∫I / N: the area at I <= 1
   for (size_t i = 0; i < marks.marks.size(); ++i) {
     const double importance = drawing.layers[0].points[i].importance;
     const double area = kPi * marks.marks[i].radius * marks.marks[i].radius;
@@ -100,7 +101,7 @@ TEST(Styles, MinMaxRadiiFollowImportance) {
 TEST(Styles, OrientedMarksFollowTheStructureTensor) {
   ImportanceMap stripes = fixtures::constantMap(64, 64, 0);
   for (int y = 0; y < 64; ++y)
-    for (int x = 0; x < 64; ++x) stripes.values.at<float>(y, x) = 0.5f + 0.4f * std::sin(x * 0.4f);  // varies along x
+    for (int x = 0; x < 64; ++x) stripes.values.at(x, y) = 0.5f + 0.4f * std::sin(x * 0.4f);  // varies along x
   Layer layer;
   layer.map = &stripes;
   for (int i = 8; i < 56; i += 8) layer.points.push_back({{static_cast<double>(i), 32.0}, 0.5f});

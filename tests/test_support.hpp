@@ -83,6 +83,13 @@ inline int lineCount(const std::string& text) {
   return n;
 }
 
+// How often `what` occurs in `text` (marks of one kind in an SVG: "<ellipse").
+inline size_t occurrences(const std::string& text, const std::string& what) {
+  size_t n = 0;
+  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
 // A path as one shell word. (Built by appending: GCC 12 warns falsely on "'" + s.)
 inline std::string quoted(const std::string& s) {
   std::string q = "'";

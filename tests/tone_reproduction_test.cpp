@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "io/image_input.hpp"
+#include "model_cv/importance_mat.hpp"
 #include "pipeline/importance_source.hpp"
 #include "pipeline/stipple_job.hpp"
 #include "styles/style.hpp"
@@ -88,11 +89,11 @@ BlurredTone blurredToneAgainstMap(const std::string& path, const ImportanceMap& 
   cv::Mat darkness = fixtures::readDarkness(path);
   EXPECT_FALSE(darkness.empty()) << path;
   if (darkness.empty()) return {1, 1};
-  cv::resize(darkness, darkness, map.values.size(), 0, 0, cv::INTER_AREA);  // the mean of the light
+  cv::resize(darkness, darkness, matOf(map).size(), 0, 0, cv::INTER_AREA);  // the mean of the light
   const double sigma = 2 * std::sqrt(static_cast<double>(map.width()) * map.height() / static_cast<double>(marks));
   cv::Mat seen, wanted;
   cv::GaussianBlur(darkness, seen, cv::Size(0, 0), sigma);
-  cv::GaussianBlur(cv::min(map.values, 1.0f), wanted, cv::Size(0, 0), sigma);
+  cv::GaussianBlur(cv::min(matOf(map), 1.0f), wanted, cv::Size(0, 0), sigma);
   const int margin = static_cast<int>(std::ceil(2 * sigma));
   const cv::Rect inner(margin, margin, map.width() - 2 * margin, map.height() - 2 * margin);
   const cv::Mat difference = seen(inner) - wanted(inner);
@@ -185,8 +186,8 @@ TEST(ToneReproduction, FiltersThatOvershootKeepTheClippedTone) {
     options.filters = chain;
     const ImportanceMap map = loadImportance(photo, options).front();
     double peak = 0;
-    cv::minMaxLoc(map.values, nullptr, &peak);
-    const double wanted = cv::mean(cv::min(map.values, 1.0f))[0];
+    cv::minMaxLoc(matOf(map), nullptr, &peak);
+    const double wanted = cv::mean(cv::min(matOf(map), 1.0f))[0];
     const std::string path = testing::temporaryPath("overshoot.png");
     writeDrawing(fixtures::drawingOf(map, 20000, true), path, {});
     const double rendered = meanDarknessOfPng(path);

@@ -77,7 +77,7 @@ std::vector<std::string> reportFiles(const CompareOptions& o, const std::vector<
 }
 
 void writeReport(const CompareOptions& o, const MethodInput& input, const std::vector<MethodRow>& rows,
-                 const ReportContext& context) {
+                 const ReportContext& context, const std::optional<PreparedStyle>& style) {
   const fs::path dir(o.output);
   writeFileAtomically((dir / "results.csv").string(), resultsCsv(rows));
   writeFileAtomically((dir / "results.json").string(), resultsJson(rows, context));
@@ -88,12 +88,12 @@ void writeReport(const CompareOptions& o, const MethodInput& input, const std::v
   writeErrorPlot(rows, plot, (dir / "error-vs-time.png").string());
   writeRenderings(rows, o.output);
   writeContactSheet(input.darkness, rows, (dir / "side-by-side.png").string());
-  writeStyledRenderings(rows, input, o.styled, o.output);
+  writeStyledRenderings(rows, input, o.styled, style, o.output);
 }
 
 void runCompare(const CompareOptions& o) {
   if (o.output.empty()) throw UserError("compare needs an output folder: -o FOLDER");
-  checkStyledRenderings(o.styled);
+  const std::optional<PreparedStyle> style = checkStyledRenderings(o.styled);  // its preset read once
   CompareSettings settings;
   CorrectionTable table;
   const Selection selection = chooseMethods(o, settings, table);
@@ -110,7 +110,7 @@ void runCompare(const CompareOptions& o) {
     if (!o.quiet) std::cerr << "stipple: running " << name << '\n';
   };
   const std::vector<MethodRow> rows = runComparison(input, selection.methods, run, progress);
-  writeReport(o, input, rows, context);
+  writeReport(o, input, rows, context, style);
   // A colour image also gets the colour methods, measured in colour (docs/compare.md).
   const ColourInput colour = loadColourInput(o.input, o.filters, o.points);
   std::vector<ColourRow> colourRows;

@@ -11,6 +11,7 @@
 #include "compare/image_error.hpp"
 #include "pipeline/importance_source.hpp"
 #include "methods/error_diffusion.hpp"
+#include "model_cv/importance_mat.hpp"
 #include "pipeline/stipple_job.hpp"
 #include "pipeline/drawing_output.hpp"
 
@@ -19,17 +20,17 @@ namespace stipple {
 namespace {
 
 bool hasColour(const std::vector<ImportanceMap>& rgb) {
-  return cv::norm(rgb[0].values, rgb[1].values, cv::NORM_INF) > 0 || cv::norm(rgb[0].values, rgb[2].values, cv::NORM_INF) > 0;
+  return cv::norm(matOf(rgb[0]), matOf(rgb[1]), cv::NORM_INF) > 0 || cv::norm(matOf(rgb[0]), matOf(rgb[2]), cv::NORM_INF) > 0;
 }
 
 // The maps clamped to [0, 1]: a halftone cannot show more (as the grey comparison).
 void clampInks(std::vector<ImportanceMap>& inks) {
-  for (ImportanceMap& ink : inks) ink.values = cv::min(cv::max(ink.values, 0.0), 1.0);
+  for (ImportanceMap& ink : inks) ink.values = floatImageOf(cv::min(cv::max(matOf(ink), 0.0), 1.0));
 }
 
 double inkIntegral(const std::vector<ImportanceMap>& inks) {
   double sum = 0;
-  for (const ImportanceMap& ink : inks) sum += cv::sum(ink.values)[0];
+  for (const ImportanceMap& ink : inks) sum += cv::sum(matOf(ink))[0];
   return sum;
 }
 
@@ -65,11 +66,11 @@ std::vector<cv::Mat> halftoneLayers(const std::vector<ImportanceMap>& inks, cons
   std::vector<cv::Mat> layers(inks.size());
   DiffusionOptions options;
   if (black) {
-    layers.back() = diffuseError(inks.back().values, kernel);
+    layers.back() = diffuseError(matOf(inks.back()), kernel);
     options.alreadyDark = &layers.back();
   }
   for (size_t i = 0; i < colours; ++i) {
-    const cv::Mat darkness = black ? 1.0 - (1.0 - inks[i].values).mul(1.0 - inks.back().values) : inks[i].values;
+    const cv::Mat darkness = black ? 1.0 - (1.0 - matOf(inks[i])).mul(1.0 - matOf(inks.back())) : matOf(inks[i]);
     layers[i] = diffuseError(darkness, kernel, options);
   }
   return layers;
@@ -126,7 +127,7 @@ ColourInput loadColourInput(const std::string& path, const std::vector<std::stri
   clampInks(input.rgbInks);
   clampInks(input.cmykInks);
   std::vector<cv::Mat> channels;
-  for (const ImportanceMap& ink : input.rgbInks) channels.push_back(1.0 - ink.values);
+  for (const ImportanceMap& ink : input.rgbInks) channels.push_back(1.0 - matOf(ink));
   cv::merge(channels, input.light);
   const double dotArea = std::numbers::pi * 1.5 * 1.5;  // compare_runner's kDefaultDotRadius
   input.points = points > 0 ? points : static_cast<size_t>(std::lround(inkIntegral(input.cmykInks) / dotArea));

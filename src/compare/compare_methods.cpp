@@ -2,11 +2,11 @@
 
 #include <algorithm>
 
-#include "model/importance_map.hpp"
 #include "methods/blue_noise_matrix.hpp"
 #include "methods/cdf_sampling.hpp"
 #include "methods/lloyd.hpp"
 #include "methods/ordered_dither.hpp"
+#include "model_cv/importance_mat.hpp"
 #include "pipeline/stipple_job.hpp"
 #include "util/error.hpp"
 
@@ -42,7 +42,7 @@ StippleJob placement(const CorrectionTable* table, int relaxIterations, unsigned
 // the method's map, with the importance the main job draws them by.
 MethodOutput stageOutput(const MethodInput& in, const StippleJob& job, bool relaxed) {
   ImportanceMap map;
-  map.values = in.darkness;
+  map.values = floatImageOf(in.darkness);
   map.domain = in.domain;
   StippleReport report;
   const Layer layer = sampleLayer(map, in.points, job, report);

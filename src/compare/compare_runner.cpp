@@ -6,7 +6,7 @@
 #include <numbers>
 
 #include "compare/dot_raster.hpp"
-#include "model/importance_map.hpp"
+#include "model_cv/importance_mat.hpp"
 #include "pipeline/drawing_output.hpp"
 #include "pipeline/importance_source.hpp"
 #include "util/error.hpp"
@@ -68,7 +68,7 @@ MethodInput loadMethodInput(const std::string& path, const std::vector<std::stri
     throw UserError(path + ": image too small to compare (" + std::to_string(maps.front().width()) + "x" +
                     std::to_string(maps.front().height()) + "; at least 11x11)");
   MethodInput input;
-  cv::min(cv::max(maps.front().values, 0.0), 1.0, input.darkness);
+  cv::min(cv::max(matOf(maps.front()), 0.0), 1.0, input.darkness);
   input.darkness = input.darkness.clone();  // continuous, whatever the filters did
   input.domain = maps.front().domain;
   return input;
@@ -95,7 +95,7 @@ Drawing methodDrawing(const MethodOutput& output, const ImportanceMap& map) {
   const bool kept = output.importance.size() == output.points.size();
   for (size_t i = 0; i < output.points.size(); ++i) {
     const Vec2 p = output.points[i];
-    layer.points.push_back({p, kept ? output.importance[i] : map.values.at<float>(static_cast<int>(p.y), static_cast<int>(p.x))});
+    layer.points.push_back({p, kept ? output.importance[i] : map.values.at(static_cast<int>(p.x), static_cast<int>(p.y))});
   }
   return drawing;
 }
@@ -105,7 +105,7 @@ Drawing methodDrawing(const MethodOutput& output, const ImportanceMap& map) {
 cv::Mat renderedDarkness(const MethodOutput& output, const MethodInput& input) {
   if (!output.isStipple()) return output.halftone;
   ImportanceMap map;
-  map.values = input.darkness;
+  map.values = floatImageOf(input.darkness);
   map.domain = input.domain;
   static const PreparedStyle defaultStyle{OutputOptions{}};  // resolved once, not per rendering
   return drawingDarkness(methodDrawing(output, map), defaultStyle);

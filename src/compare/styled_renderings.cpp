@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "model_cv/importance_mat.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
 
@@ -26,25 +27,25 @@ OutputOptions drawingOptions(const StyledRenderings& styled, int width, int heig
 
 }  // namespace
 
-void checkStyledRenderings(const StyledRenderings& styled) {
-  if (styled.style.empty()) return;
+std::optional<PreparedStyle> checkStyledRenderings(const StyledRenderings& styled) {
+  if (styled.style.empty()) return std::nullopt;
   if (styled.format != "png" && styled.format != "svg" && styled.format != "pdf")
     throw UserError("--style-format " + styled.format + ": want png, svg or pdf");
-  checkStyle(drawingOptions(styled, 1, 1));
+  return PreparedStyle(drawingOptions(styled, 1, 1));  // the style does not depend on the size
 }
 
 void writeStyledRenderings(const std::vector<MethodRow>& rows, const MethodInput& input,
-                           const StyledRenderings& styled, const std::string& folder) {
-  if (styled.style.empty()) return;
+                           const StyledRenderings& styled, const std::optional<PreparedStyle>& style,
+                           const std::string& folder) {
+  if (styled.style.empty() || !style) return;
   const fs::path dir = fs::path(folder) / fs::path(styled.style).stem();
   createOutputFolder(dir);
   ImportanceMap map;
-  map.values = input.darkness;
+  map.values = floatImageOf(input.darkness);
   map.domain = input.domain;
   const OutputOptions options = drawingOptions(styled, input.darkness.cols, input.darkness.rows);
-  const PreparedStyle style(options);  // once for every method's drawing
   for (const MethodRow& row : rows)
-    writeStyled(style.apply(methodDrawing(row.output, map)), (dir / (row.name + "." + styled.format)).string(), options);
+    writeStyled(style->apply(methodDrawing(row.output, map)), (dir / (row.name + "." + styled.format)).string(), options);
 }
 
 }  // namespace stipple

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "model_cv/importance_mat.hpp"
 #include "pipeline/stipple_job.hpp"
 
 namespace stipple {
@@ -82,7 +83,7 @@ Direction latLongDirection(double u, double v, int width, int height) {
 
 ImportanceMap lightImportance(const cv::Mat& radiance) {
   ImportanceMap map;
-  map.values = solidAngleWeightedLuminance(radiance);
+  map.values = floatImageOf(solidAngleWeightedLuminance(radiance));
   map.domain = SamplingDomain::forImage(map.width(), map.height());
   map.name = "light";
   return map;

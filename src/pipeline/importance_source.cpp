@@ -12,6 +12,7 @@
 #include "filters/luminance.hpp"
 #include "io/image_input.hpp"
 #include "io/image_output.hpp"
+#include "model_cv/importance_mat.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
 #include "util/text.hpp"
@@ -125,21 +126,11 @@ void runSteps(const std::vector<FilterStep>& steps, FilterImage& image, const st
   }
 }
 
-ImportanceMap inkMap(cv::Mat values, const SamplingDomain& domain, const Ink& ink) {
-  ImportanceMap map;
-  map.values = std::move(values);
-  map.domain = domain;
-  map.name = ink.name;
-  std::copy(ink.rgb, ink.rgb + 3, map.inkRgb);
-  return map;
-}
-
-// Maps named and coloured by the mode's inks, in order.
-std::vector<ImportanceMap> inkMaps(std::vector<cv::Mat> darkness, const SamplingDomain& domain, ColorMode mode) {
-  const std::vector<Ink> inks = inksOf(mode);
-  std::vector<ImportanceMap> maps;
-  for (size_t i = 0; i < inks.size(); ++i) maps.push_back(inkMap(std::move(darkness[i]), domain, inks[i]));
-  return maps;
+// One darkness image per ink, each in the light's place in the tiling.
+std::vector<FilterImage> inkImages(std::vector<cv::Mat> darkness, const SamplingDomain& domain) {
+  std::vector<FilterImage> inks;
+  for (cv::Mat& values : darkness) inks.push_back({std::move(values), domain});
+  return inks;
 }
 
 std::vector<cv::Mat> colourChannels(const cv::Mat& light) {
@@ -155,7 +146,7 @@ std::vector<cv::Mat> colourChannels(const cv::Mat& light) {
 // B = (1 - y)(1 - k). Full grey-component replacement: black takes all it can,
 // 1 - k = max(R, G, B), and the colour inks the rest, c = 1 - R / max(R, G, B)
 // (so at least one of them is 0); the product is then exactly the colour.
-std::vector<ImportanceMap> cmykMaps(const cv::Mat& light, const SamplingDomain& domain, Tone tone) {
+std::vector<FilterImage> cmykInks(const cv::Mat& light, const SamplingDomain& domain, Tone tone) {
   std::vector<cv::Mat> ink = colourChannels(light);
   for (cv::Mat& channel : ink) channel = 1.0 - darknessOf(channel, tone);  // light as the tone sees it
   const cv::Mat brightest = cv::max(cv::max(ink[0], ink[1]), ink[2]);
@@ -167,45 +158,53 @@ std::vector<ImportanceMap> cmykMaps(const cv::Mat& light, const SamplingDomain& 
     channel = colour;
   }
   ink.push_back(black);
-  return inkMaps(std::move(ink), domain, ColorMode::Cmyk);
+  return inkImages(std::move(ink), domain);
 }
 
 // Each ink sampled from its own part of the tiling, so that its dots do not
 // sit on the other inks' (the same tiling put every ink's dots on the same
 // places, hiding colour inks under black): ink i's map is moved by i times an
 // offset no lattice translation matches, a few percent of the image's size.
-void decorrelateInks(std::vector<ImportanceMap>& maps) {
-  for (size_t i = 1; i < maps.size(); ++i) {
-    const double shift = static_cast<double>(i) * maps[i].domain.referenceSize;
-    maps[i].domain.origin = maps[i].domain.origin + Vec2{0.0618034 * shift, 0.0381966 * shift};
+void decorrelateInks(std::vector<FilterImage>& inks) {
+  for (size_t i = 1; i < inks.size(); ++i) {
+    const double shift = static_cast<double>(i) * inks[i].domain.referenceSize;
+    inks[i].domain.origin = inks[i].domain.origin + Vec2{0.0618034 * shift, 0.0381966 * shift};
   }
 }
 
-std::vector<ImportanceMap> darknessMaps(const FilterImage& light, ColorMode mode, Tone tone) {
+// The darkness of each of the mode's inks, in the order of inksOf(mode).
+std::vector<FilterImage> darknessImages(const FilterImage& light, ColorMode mode, Tone tone) {
   if (mode == ColorMode::Cmyk) {
-    std::vector<ImportanceMap> maps = cmykMaps(light.pixels, light.domain, tone);
-    decorrelateInks(maps);
-    return maps;
+    std::vector<FilterImage> inks = cmykInks(light.pixels, light.domain, tone);
+    decorrelateInks(inks);
+    return inks;
   }
   if (mode == ColorMode::Rgb) {  // ideal inks: each takes one channel, so c = 1 - R holds with overlaps too
     std::vector<cv::Mat> ink = colourChannels(light.pixels);
     for (cv::Mat& channel : ink) channel = darknessOf(channel, tone);
-    std::vector<ImportanceMap> maps = inkMaps(std::move(ink), light.domain, ColorMode::Rgb);
-    decorrelateInks(maps);
-    return maps;
+    std::vector<FilterImage> inks = inkImages(std::move(ink), light.domain);
+    decorrelateInks(inks);
+    return inks;
   }
   cv::Mat luminance = light.pixels;
   if (luminance.channels() == 3)
     cv::transform(luminance, luminance, cv::Matx13f(kRec709Weights[0], kRec709Weights[1], kRec709Weights[2]));
-  return inkMaps({darknessOf(luminance, tone)}, light.domain, ColorMode::Luminance);
+  return inkImages({darknessOf(luminance, tone)}, light.domain);
 }
 
 // The sampler's precondition: finite and >= 0. Filters keep it; this is the last guard.
-// A crop view is copied out so the full-size buffer behind it is released.
-void finish(ImportanceMap& map) {
-  cv::patchNaNs(map.values, 0);
-  clampValues(map.values, 0, HUGE_VALF);
-  if (!map.values.isContinuous()) map.values = map.values.clone();
+// A crop view is copied out so the full-size buffer behind it is released. The map
+// then takes the pixels over, without a copy.
+ImportanceMap finishedMap(FilterImage image, const Ink& ink) {
+  cv::patchNaNs(image.pixels, 0);
+  clampValues(image.pixels, 0, HUGE_VALF);
+  if (!image.pixels.isContinuous()) image.pixels = image.pixels.clone();
+  ImportanceMap map;
+  map.values = floatImageOf(std::move(image.pixels));
+  map.domain = image.domain;
+  map.name = ink.name;
+  std::copy(ink.rgb, ink.rgb + 3, map.inkRgb);
+  return map;
 }
 
 }  // namespace
@@ -259,15 +258,14 @@ std::vector<ImportanceMap> loadImportance(const std::string& path, const Importa
     plan.light.erase(plan.light.begin());
   }
   runSteps(plan.light, light, path, &r.steps);
-  std::vector<ImportanceMap> maps = darknessMaps(light, options.colorMode, options.tone);
+  std::vector<FilterImage> inks = darknessImages(light, options.colorMode, options.tone);
   if (options.tone == Tone::Perceptual) r.steps.push_back("darkness 1 - sRGB value (--tone perceptual)");
   light.pixels.release();
-  for (size_t i = 0; i < maps.size(); ++i) {
-    FilterImage layer{maps[i].values, maps[i].domain};
-    runSteps(plan.importance, layer, path, i == 0 ? &r.steps : nullptr);
-    maps[i].values = layer.pixels;
-    maps[i].domain = layer.domain;
-    finish(maps[i]);
+  const std::vector<Ink> named = inksOf(options.colorMode);
+  std::vector<ImportanceMap> maps;
+  for (size_t i = 0; i < inks.size(); ++i) {
+    runSteps(plan.importance, inks[i], path, i == 0 ? &r.steps : nullptr);
+    maps.push_back(finishedMap(std::move(inks[i]), named[i]));
   }
   return maps;
 }
@@ -289,13 +287,14 @@ void saveImportance(const ImportanceMap& map, const std::string& path) {
   // unless the map goes above 1 (unsharp overshoot), then 1 / its peak, stated in
   // the file's description.
   image.stringAttributes = {{"oiio:ColorSpace", "linear"}};
-  cv::Mat pixels = map.values.isContinuous() ? map.values : map.values.clone();
+  const cv::Mat values = matOf(map);
+  cv::Mat pixels = values.isContinuous() ? values : values.clone();
   if (!exr) {
     double peak = 0;
-    cv::minMaxLoc(map.values, nullptr, &peak);
+    cv::minMaxLoc(values, nullptr, &peak);
     // A new buffer: assigning the expression to `pixels` would write through into the
     // map it shares data with, which is then sampled.
-    if (peak > 1) pixels = cv::Mat(map.values / peak);
+    if (peak > 1) pixels = cv::Mat(values / peak);
     image.stringAttributes.emplace_back("ImageDescription",
                                         OIIO::Strutil::fmt::format("stipple importance map: value = importance * {:g}",
                                                                    peak > 1 ? 1 / peak : 1.0));

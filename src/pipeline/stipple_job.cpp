@@ -14,6 +14,7 @@
 #include "core/max_pyramid.hpp"
 #include "core/sampler.hpp"
 #include "io/image_input.hpp"
+#include "model_cv/importance_mat.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
 
@@ -92,7 +93,7 @@ void warnIfNoPoints(const std::string& input, size_t imagePoints, const StippleJ
 std::vector<size_t> pointsPerInk(const std::vector<ImportanceMap>& maps, size_t total) {
   std::vector<double> ink;
   double sum = 0;
-  for (const ImportanceMap& map : maps) sum += ink.emplace_back(cv::sum(map.values)[0]);
+  for (const ImportanceMap& map : maps) sum += ink.emplace_back(cv::sum(matOf(map))[0]);
   std::vector<size_t> counts(maps.size(), 0);
   if (!(sum > 0)) return counts;
   std::vector<std::pair<double, size_t>> remainders;

@@ -213,9 +213,9 @@ std::vector<Sample> placeBand(BandSource& source, int y0, int y1, const StippleJ
 }
 
 // The style declares whether it draws band by band, and each option whether it needs
-// every mark at once (styles/style.hpp, params/param.hpp).
-void checkStreamableStyle(const OutputOptions& output) {
-  const ResolvedStyle style = resolveStyle(output.style, output.styleOptions);
+// every mark at once (styles/style.hpp, params/param.hpp). Resolved here, once a run.
+ResolvedStyle streamableStyle(const OutputOptions& output) {
+  ResolvedStyle style = resolveStyle(output.style, output.styleOptions);
   if (!style.info->streamable) {
     std::string names;
     for (const StyleInfo& info : styleCatalogue())
@@ -226,9 +226,11 @@ void checkStreamableStyle(const OutputOptions& output) {
     for (const Param& p : style.info->params)
       if (p.wholeDrawing && option.rfind(p.name + "=", 0) == 0)
         throw UserError("--style-opt " + option + " needs every mark of the drawing: not with --band-rows");
+  return style;
 }
 
-void checkStreamable(const StippleJob& job, const StreamOptions& stream) {
+// The run's style, once everything else about the run is known to stream.
+ResolvedStyle checkStreamable(const StippleJob& job, const StreamOptions& stream) {
   if (stream.bandRows <= 0) throw UserError("--band-rows must be at least 1");
   if (job.importance.colorMode != ColorMode::Luminance)
     throw UserError("a streamed run (--band-rows) draws one ink: leave --color at luminance");
@@ -239,7 +241,7 @@ void checkStreamable(const StippleJob& job, const StreamOptions& stream) {
     throw UserError("a streamed run (--band-rows) does not relax across bands yet: give --relax 0 "
                     "(the relaxation table still moves the points)");
   if (!job.saveImportancePath.empty()) throw UserError("--save-importance needs the whole map: not with --band-rows");
-  checkStreamableStyle(job.output);
+  return streamableStyle(job.output);
 }
 
 StreamPlan planFor(BandSource& source, const StippleJob& job, const StreamOptions& stream) {
@@ -345,9 +347,9 @@ StreamPlan parseStreamPlan(const std::string& text, const std::string& path) {
 
 StippleReport runStreamedJob(const std::string& input, const std::string& output, const StippleJob& job,
                              const StreamOptions& stream) {
-  checkStreamable(job, stream);
+  const ResolvedStyle resolved = checkStreamable(job, stream);
   checkOutput(output, job.output);
-  const PreparedStyle style(job.output);  // checked, and resolved once for every band
+  const PreparedStyle style(resolved);  // checked, and resolved once for every band
   StippleReport report;
   auto start = std::chrono::steady_clock::now();
   BandSource source(input, job, stream.bandRows, report.warnings);

@@ -47,8 +47,9 @@ void applyInk(MarkLayer& out, const Layer& layer, const std::optional<RGB>& ink,
 
 }  // namespace
 
-PreparedStyle::PreparedStyle(const OutputOptions& o) {
-  const ResolvedStyle resolved = resolveStyle(o.style, o.styleOptions);
+PreparedStyle::PreparedStyle(const OutputOptions& o) : PreparedStyle(resolveStyle(o.style, o.styleOptions)) {}
+
+PreparedStyle::PreparedStyle(const ResolvedStyle& resolved) {
   options_ = std::make_shared<const StyleOptions>(resolved.info->name, resolved.info->params, resolved.keyValues);
   style_ = resolved.info->make(*options_);  // a glyph style reads its SVG or font here
   if (!options_->text("ink").empty()) ink_ = parseInk(options_->text("ink"));

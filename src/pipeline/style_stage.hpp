@@ -16,6 +16,8 @@ class PreparedStyle {
   // Throws UserError for an unknown style or preset, a bad style option or ink, or a
   // glyph file that cannot be read: made before long work, it is the style check.
   explicit PreparedStyle(const OutputOptions& options);
+  // From a style resolved already (its preset read), for a caller that checked it first.
+  explicit PreparedStyle(const ResolvedStyle& resolved);
 
   // Each layer's marks, calibrated (calibrate=N) and inked (the map's ink, or ink=).
   StyledDrawing apply(const Drawing& drawing) const;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "model_cv/importance_mat.hpp"
 #include "render/drawing.hpp"
 
 namespace stipple {
@@ -28,7 +29,7 @@ void calibrateTone(MarkLayer& marks, const Layer& layer, int width, int height, 
   // A few mark spacings: the scale at which the eye sees tone rather than marks.
   const double spacing = std::sqrt(static_cast<double>(width) * height / static_cast<double>(marks.marks.size()));
   const double sigma = std::clamp(2 * spacing, 1.0, 50.0);
-  const cv::Mat wanted = eyeFiltered(cv::min(layer.map->values, 1.0), sigma);  // inkDarkness
+  const cv::Mat wanted = eyeFiltered(cv::min(matOf(*layer.map), 1.0), sigma);  // inkDarkness
   for (int round = 0; round < rounds; ++round) {
     const cv::Mat seen = eyeFiltered(coverageOf(marks, width, height), sigma);
     for (Mark& m : marks.marks) {

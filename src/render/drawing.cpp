@@ -150,7 +150,7 @@ Layer rasterLayer(const cv::Mat& dots, const ImportanceMap* map) {
   for (int y = 0; y < dots.rows; ++y)
     for (int x = 0; x < dots.cols; ++x) {
       if (!dots.at<uint8_t>(y, x)) continue;
-      const float importance = map ? map->values.at<float>(y, x) : 1.0f;
+      const float importance = map ? map->values.at(x, y) : 1.0f;
       layer.points.push_back({{x + 0.5, y + 0.5}, importance});
     }
   return layer;
