@@ -87,7 +87,7 @@ stipple_layer(styles FOLDER styles PUBLIC model params PRIVATE util core model_c
   LIBS_PRIVATE opencv_imgproc PkgConfig::CAIRO PkgConfig::FONTCONFIG pugixml::pugixml)
 stipple_layer(methods FOLDER src/methods PUBLIC core params PRIVATE util
   LIBS_PUBLIC opencv_core LIBS_PRIVATE opencv_imgproc opencv_flann nlohmann_json::nlohmann_json Threads::Threads)
-stipple_layer(pipeline FOLDER src/pipeline PUBLIC core model model_cv io render styles PRIVATE util filters
+stipple_layer(pipeline FOLDER src/pipeline PUBLIC core model io render styles PRIVATE util filters model_cv
   LIBS_PUBLIC opencv_core LIBS_PRIVATE opencv_imgproc Threads::Threads)
 target_include_directories(stipple_pipeline SYSTEM PRIVATE ${STIPPLE_OIIO_INCLUDES})  # fmt, header-only
 # The paper's section 5: an environment map to point lights, through the sample stage.
@@ -95,7 +95,7 @@ stipple_layer(lights FOLDER src/lights PUBLIC core model pipeline PRIVATE model_
 stipple_layer(compare FOLDER src/compare PUBLIC core model params methods pipeline io render PRIVATE util styles model_cv
   LIBS_PUBLIC opencv_core LIBS_PRIVATE opencv_imgproc PkgConfig::CAIRO PkgConfig::LCMS2 nlohmann_json::nlohmann_json
   Threads::Threads)
-stipple_layer(cli FOLDER src/cli PRIVATE core util params model model_cv filters io render styles methods lights pipeline compare
+stipple_layer(cli FOLDER src/cli PRIVATE core util params model filters io render styles methods lights pipeline compare
   LIBS_PRIVATE opencv_core PkgConfig::CAIRO CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads
   EXCLUDE "src/cli/main\\.cpp$")
 target_compile_definitions(stipple_cli PRIVATE STIPPLE_VERSION="${PROJECT_VERSION}")
