@@ -11,6 +11,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,6 +20,7 @@
 #include "core/max_pyramid.hpp"
 #include "core/metrics.hpp"
 #include "test_support.hpp"
+#include "util/error.hpp"
 
 namespace stipple {
 namespace {
@@ -147,6 +150,28 @@ TEST(StippleJob, CsvRunHoldsFewBytesAPoint) {
   ASSERT_GT(many, 0);
   EXPECT_EQ(testing::lineCount(testing::readFile(dir / "out.csv")), 1000001);
   EXPECT_LT((many - few) / 1e6, 60.0) << "peak " << many / 1e6 << " MB against " << few / 1e6 << " MB";
+}
+
+// A batch resolves its style once (cli/app.cpp makes one PreparedStyle and hands it to
+// every image's runStippleJob): each image is drawn from the preset as first read, so
+// a preset removed after that does not stop the second image.
+TEST(StippleJob, ImagesOfABatchUseTheStyleResolvedOnceNotThePresetFile) {
+  testing::TempDir dir;
+  const std::string preset = dir / "look.txt";
+  { std::ofstream(preset) << "style=ellipses\naspect=3\n"; }
+  StippleJob job;
+  job.points = 500;
+  job.output.style = preset;
+  const PreparedStyle style(job.output);
+  ASSERT_TRUE(std::filesystem::remove(preset));
+  for (const std::string name : {"a.svg", "b.svg"}) {
+    const StippleReport r = runStippleJob(testing::samplePath("camera.png"), dir / name, job, style);
+    const std::string svg = testing::readFile(dir / name);
+    EXPECT_GT(r.points, 400u) << name;
+    EXPECT_GT(testing::occurrences(svg, "<ellipse"), 400u) << name << ": the preset's ellipses";
+  }
+  // The file is gone: resolving the style again, per image, would have failed.
+  EXPECT_THROW(runStippleJob(testing::samplePath("camera.png"), dir / "c.svg", job), UserError);
 }
 
 // The one rule of the "importance is zero everywhere" warning: said when points were

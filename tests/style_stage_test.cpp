@@ -25,7 +25,8 @@ struct TwoInks {
   Drawing drawing;
   TwoInks() {
     cyan.name = "cyan", magenta.name = "magenta";
-    magenta.values *= 1.5;
+    for (int y = 0; y < magenta.height(); ++y)
+      for (int x = 0; x < magenta.width(); ++x) magenta.values.at(x, y) *= 1.5f;
     drawing = fixtures::drawingOf(cyan, 150000, true);
     drawing.layers.push_back(fixtures::sampledLayer(magenta, 70000, false));
   }

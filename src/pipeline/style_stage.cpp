@@ -6,6 +6,7 @@
 #include <map>
 #include <string>
 
+#include "model_cv/importance_mat.hpp"
 #include "pipeline/tone_calibration.hpp"
 #include "util/error.hpp"
 
@@ -47,8 +48,9 @@ void applyInk(MarkLayer& out, const Layer& layer, const std::optional<RGB>& ink,
 
 }  // namespace
 
-PreparedStyle::PreparedStyle(const OutputOptions& o) {
-  const ResolvedStyle resolved = resolveStyle(o.style, o.styleOptions);
+PreparedStyle::PreparedStyle(const OutputOptions& o) : PreparedStyle(resolveStyle(o.style, o.styleOptions)) {}
+
+PreparedStyle::PreparedStyle(const ResolvedStyle& resolved) {
   options_ = std::make_shared<const StyleOptions>(resolved.info->name, resolved.info->params, resolved.keyValues);
   style_ = resolved.info->make(*options_);  // a glyph style reads its SVG or font here
   if (!options_->text("ink").empty()) ink_ = parseInk(options_->text("ink"));
@@ -86,7 +88,7 @@ StyledDrawing PreparedStyle::apply(const Drawing& d) const {
 MarkPieces::MarkPieces(const PreparedStyle& style, Drawing drawing) : style_(style), drawing_(std::move(drawing)) {
   // The totals the style takes from the whole layer (toneArea), by the same sum.
   for (const Layer& layer : drawing_.layers)
-    totals_.push_back({cv::sum(layer.map->values)[0], layer.points.size()});
+    totals_.push_back({cv::sum(matOf(*layer.map))[0], layer.points.size()});
 }
 
 // An empty band of each layer, styled: what apply gives without marks.
