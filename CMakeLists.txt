@@ -196,6 +196,10 @@ target_compile_definitions(stipple_tests PRIVATE
   STIPPLE_EXE="$<TARGET_FILE:stipple>" STIPPLE_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   STIPPLE_MODULE_DIR="${STIPPLE_MODULE_DIR}")
 add_dependencies(stipple_tests stipple)
+# The streamed benchmark's 1.2-gigapixel image, by the tests' own writer (scripts/bench-streamed.sh).
+add_executable(stipple_write_large_tiff tests/tools/write_large_tiff.cpp)
+target_link_libraries(stipple_write_large_tiff PRIVATE OpenImageIO::OpenImageIO)
+add_dependencies(stipple_tests stipple_write_large_tiff)
 # A few ctest entries, each a GoogleTest shard of the test binary (cmake/discover_test_suites.cmake),
 # listed after each build of it: a process per suite paid 90 start-ups of 0.6 s.
 set(STIPPLE_SUITES_FILE ${CMAKE_CURRENT_BINARY_DIR}/stipple_tests_suites.cmake)

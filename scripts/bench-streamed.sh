@@ -1,6 +1,6 @@
 #!/bin/bash
 # Throughput of a streamed run on a 1.2-gigapixel image (docs/cluster.md): writes a
-# 40000 x 30000 8-bit tiled TIFF (zip) with the test binary's writer, then stipples it
+# 40000 x 30000 8-bit tiled TIFF (zip) with the tests' writer (stipple_write_large_tiff), then stipples it
 # with --band-rows under /usr/bin/time: wall time, pixels/s, points/s, peak RSS.
 # Usage: scripts/bench-streamed.sh [BUILD_DIR] [WORK_DIR]   (needs ~1.5 GB in WORK_DIR)
 set -euo pipefail
@@ -9,8 +9,7 @@ size=${STIPPLE_BENCH_SIZE:-40000x30000} points=${STIPPLE_BENCH_POINTS:-2000000} 
 mkdir -p "$work"
 image="$work/large-$size.tif"
 if [ ! -e "$image" ]; then
-  STIPPLE_BENCH_IMAGE="$image" STIPPLE_BENCH_SIZE="$size" "$build/stipple_tests" \
-    --gtest_filter=StreamedJob.DISABLED_WriteBenchImage --gtest_also_run_disabled_tests >/dev/null
+  "$build/stipple_write_large_tiff" "$image" "$size"
 fi
 pixels=$(( ${size%x*} * ${size#*x} ))
 run() {  # run NAME ARGS...: one streamed run, timed

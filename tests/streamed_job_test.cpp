@@ -14,6 +14,7 @@
 #include "render/scene.hpp"
 #include "render/streamed_drawing.hpp"
 #include "styles/style.hpp"
+#include "large_tiff.hpp"
 #include "test_support.hpp"
 #include "util/error.hpp"
 
@@ -288,27 +289,6 @@ TEST(StreamedJob, RefusesStylesAndOptionsByWhatTheyDeclare) {
 
 // A grey gradient with circles, `w` x `h`, 8-bit, written as a tiled TIFF a row of
 // tiles at a time: the test never holds the picture either.
-void writeLargeTiff(const std::string& path, int w, int h) {
-  constexpr int kTile = 256;
-  auto out = OIIO::ImageOutput::create(path);
-  ASSERT_TRUE(out);
-  OIIO::ImageSpec spec(w, h, 1, OIIO::TypeDesc::UINT8);
-  spec.tile_width = spec.tile_height = kTile;
-  spec.attribute("compression", "zip");
-  ASSERT_TRUE(out->open(path, spec)) << out->geterror();
-  std::vector<unsigned char> rows(static_cast<size_t>(w) * kTile);
-  for (int y0 = 0; y0 < h; y0 += kTile) {
-    const int y1 = std::min(h, y0 + kTile);
-    for (int y = y0; y < y1; ++y)
-      for (int x = 0; x < w; ++x) {
-        const double ring = 0.5 + 0.5 * std::cos(std::hypot(x - w / 2.0, y - h / 2.0) / 300.0);
-        rows[static_cast<size_t>(y - y0) * w + x] = static_cast<unsigned char>(40 + 200 * ring * x / w);
-      }
-    ASSERT_TRUE(out->write_tiles(0, w, y0, y1, 0, 1, OIIO::TypeDesc::UINT8, rows.data())) << out->geterror();
-  }
-  ASSERT_TRUE(out->close()) << out->geterror();
-}
-
 // 8000 x 6000 (48 megapixels): the in-memory run's float map alone is 192 MB. Under an
 // address-space limit (ulimit -v) of 600 MB, of which the process takes about 480 MB before
 // it reads a pixel (the image module's ~200 libraries mapped, OpenImageIO's threads), the
@@ -319,7 +299,7 @@ void writeLargeTiff(const std::string& path, int w, int h) {
 TEST(StreamedJob, StipplesAnImageLargerThanTheMemoryItIsAllowed) {
   TempDir dir;
   const std::string image = dir / "large.tif";
-  writeLargeTiff(image, 8000, 6000);
+  testing::writeLargeTiff(image, 8000, 6000);
   const std::string limit = "ulimit -v 600000; ";
   const std::string run = testing::quoted(image) + " -n 200000 --relax 0 -j 1 -o ";
   const auto memory = testing::runCommand(limit + testing::quoted(STIPPLE_EXE) + " " + run + testing::quoted(dir / "memory.csv"));
@@ -331,24 +311,13 @@ TEST(StreamedJob, StipplesAnImageLargerThanTheMemoryItIsAllowed) {
   std::cerr << streamed.err;
 }
 
-// Not a test: scripts/bench-streamed.sh's way to write its 40000 x 30000 image
-// (STIPPLE_BENCH_IMAGE=path, STIPPLE_BENCH_SIZE=WxH) without holding it.
-TEST(StreamedJob, DISABLED_WriteBenchImage) {
-  const char* path = std::getenv("STIPPLE_BENCH_IMAGE");
-  const char* size = std::getenv("STIPPLE_BENCH_SIZE");
-  ASSERT_TRUE(path && size) << "set STIPPLE_BENCH_IMAGE and STIPPLE_BENCH_SIZE=WxH";
-  int w = 0, h = 0;
-  ASSERT_EQ(std::sscanf(size, "%dx%d", &w, &h), 2);
-  writeLargeTiff(path, w, h);
-}
-
 // The band reader gives exactly the rows the whole read gives: a tiled TIFF (bands not
 // on tile rows) and a scanline file shown turned (EXIF orientation 6: a band of rows
 // is a band of the file's columns).
 TEST(ImageBands, RowsEqualTheWholeReadsRows) {
   TempDir dir;
   const std::string tiled = dir / "tiled.tif";
-  writeLargeTiff(tiled, 700, 530);
+  testing::writeLargeTiff(tiled, 700, 530);
   const std::string turned = dir / "turned.tif";
   {
     std::vector<float> pixels(300 * 200 * 3);
