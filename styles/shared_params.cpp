@@ -52,7 +52,7 @@ double toneArea(const StyleInput& input) {
   const size_t n = input.layer.points.size();
   if (n == 0) return 0;
   if (!input.layer.map) return kPi * 0.25;  // no map: one-pixel dots
-  return cv::sum(matOf(*input.layer.map))[0] / static_cast<double>(n);
+  return importanceSum(*input.layer.map) / static_cast<double>(n);
 }
 
 // Where a filter overshoots (I > 1) points are denser than full darkness needs.

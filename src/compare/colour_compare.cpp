@@ -30,7 +30,7 @@ void clampInks(std::vector<ImportanceMap>& inks) {
 
 double inkIntegral(const std::vector<ImportanceMap>& inks) {
   double sum = 0;
-  for (const ImportanceMap& ink : inks) sum += cv::sum(matOf(ink))[0];
+  for (const ImportanceMap& ink : inks) sum += importanceSum(ink);
   return sum;
 }
 

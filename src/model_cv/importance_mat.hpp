@@ -29,6 +29,10 @@ inline cv::Mat matOf(const ImportanceMap& map) { return matOf(map.values); }
 cv::Mat matOf(const FloatImage&&) = delete;
 cv::Mat matOf(const ImportanceMap&&) = delete;
 
+// ∫I over the map's pixels: the one sum behind the points per ink and the tone
+// rule's mark area, so that a layer styled whole and styled by pieces agree.
+inline double importanceSum(const ImportanceMap& map) { return cv::sum(matOf(map))[0]; }
+
 // The matrix's pixels as an image, shared with it (the image keeps the matrix's
 // reference count): a filter's result becomes the map without a copy.
 inline FloatImage floatImageOf(cv::Mat values) {

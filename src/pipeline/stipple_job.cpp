@@ -93,7 +93,7 @@ void warnIfNoPoints(const std::string& input, size_t imagePoints, const StippleJ
 std::vector<size_t> pointsPerInk(const std::vector<ImportanceMap>& maps, size_t total) {
   std::vector<double> ink;
   double sum = 0;
-  for (const ImportanceMap& map : maps) sum += ink.emplace_back(cv::sum(matOf(map))[0]);
+  for (const ImportanceMap& map : maps) sum += ink.emplace_back(importanceSum(map));
   std::vector<size_t> counts(maps.size(), 0);
   if (!(sum > 0)) return counts;
   std::vector<std::pair<double, size_t>> remainders;

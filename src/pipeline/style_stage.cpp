@@ -88,7 +88,7 @@ StyledDrawing PreparedStyle::apply(const Drawing& d) const {
 MarkPieces::MarkPieces(const PreparedStyle& style, Drawing drawing) : style_(style), drawing_(std::move(drawing)) {
   // The totals the style takes from the whole layer (toneArea), by the same sum.
   for (const Layer& layer : drawing_.layers)
-    totals_.push_back({cv::sum(matOf(*layer.map))[0], layer.points.size()});
+    totals_.push_back({importanceSum(*layer.map), layer.points.size()});
 }
 
 // An empty band of each layer, styled: what apply gives without marks.

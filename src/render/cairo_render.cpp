@@ -212,11 +212,15 @@ void drawDiscCoverage(CoverageMask& mask, const Scene& scene, size_t i, double d
   cairo_surface_mark_dirty(mask.surface);
 }
 
-// A draft is sampled when every layer is dots (no pen paths), at most 2^25 pixels (8 bytes each).
+// Every layer is dots and no pen draws them: the PNG can be drawn as disc coverage.
+bool onlyDiscs(const Scene& scene) {
+  return !scene.plotter && std::all_of(scene.layers.begin(), scene.layers.end(),
+                                       [](const MarkLayer& layer) { return layer.shape == MarkShape::Circle; });
+}
+
+// A draft is sampled when it is only discs, at most 2^25 pixels (8 bytes each).
 bool draftsAsDiscs(const Scene& scene, int w, int h) {
-  return !scene.plotter && static_cast<double>(w) * h <= 33554432 &&
-         std::all_of(scene.layers.begin(), scene.layers.end(),
-                     [](const MarkLayer& layer) { return layer.shape == MarkShape::Circle; });
+  return onlyDiscs(scene) && static_cast<double>(w) * h <= 33554432;
 }
 
 // Linear light -> 8-bit sRGB through a table fine enough for the darkest steps
@@ -363,9 +367,7 @@ PngRaster pngRasterOf(const Scene& scene, double dpi, std::optional<double> mean
                           : subpixelsPerPixel(scene, meanRadius, dpi, r.width, r.height, kMaxPixels,
                                               static_cast<int>(kCairoLimit));
   r.channels = isGrey(scene) ? 1 : 3;
-  r.inStrips = !r.sampled && !scene.plotter &&
-               std::all_of(scene.layers.begin(), scene.layers.end(),
-                           [](const MarkLayer& layer) { return layer.shape == MarkShape::Circle; });
+  r.inStrips = !r.sampled && onlyDiscs(scene);
   const double subpixelsPerRow = static_cast<double>(r.width) * r.subpixels * r.subpixels;
   const double rows = std::min(kStripSubpixels / subpixelsPerRow, high * kStripMarks / std::max<double>(1, marks));
   r.stripRows = r.inStrips ? static_cast<int>(std::clamp(std::floor(rows), 1.0, high)) : r.height;
