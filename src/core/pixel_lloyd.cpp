@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <new>
 #include <stdexcept>
 
+#include "core/fresh_memory.hpp"
 #include "core/parallel_for.hpp"
 
 namespace stipple {
@@ -31,6 +33,15 @@ using Moments = PixelLloyd::Moments;
 // energy is summed in the same order for any thread count.
 constexpr size_t kChunkPoints = 1024;
 
+// Rows of the row sums per task of their build.
+constexpr int kRowsPerTask = 16;
+
+// The row sums are fresh memory on every relaxation: 2 MB aligned and advised
+// for huge pages when large, one page fault maps 2 MB instead of 4 KB (on this
+// project's virtual machine a 4 KB fault costs about 8 µs).
+constexpr size_t kHugePage = size_t{1} << 21;
+constexpr size_t kCacheLine = 64;
+
 // Keeps the part of the convex polygon `in` where a · u ≤ c.
 void clipBelow(const std::vector<Vec2>& in, std::vector<Vec2>& out, Vec2 a, double c) {
   out.clear();
@@ -43,41 +54,65 @@ void clipBelow(const std::vector<Vec2>& in, std::vector<Vec2>& out, Vec2 a, doub
   }
 }
 
+// Whether the half-plane a · u ≤ c leaves out a vertex of `polygon` (when it
+// does not, clipBelow would return the polygon as it is).
+bool cuts(const std::vector<Vec2>& polygon, Vec2 a, double c) {
+  for (const Vec2& v : polygon)
+    if (dot(a, v) - c > 0) return true;
+  return false;
+}
+
 }  // namespace
 
-PixelLloyd::PixelLloyd(ImportanceView density, size_t pointCount) : density_(density) {
+void PixelLloyd::RowSumsRelease::operator()(RowSums* sums) const {
+  ::operator delete[](sums, std::align_val_t{alignment});
+}
+
+PixelLloyd::PixelLloyd(ImportanceView density, size_t pointCount, unsigned threads) : density_(density) {
   if (density.empty()) return;
-  size_t massive = 0;
-  for (int y = 0; y < density.height; ++y)
-    for (int x = 0; x < density.width; ++x) massive += density.at(x, y) > 0;
+  const size_t massive = buildRowSums(threads);
   const double count = static_cast<double>(std::max<size_t>(pointCount, 1));
   const double spacing = std::sqrt(static_cast<double>(std::max<size_t>(massive, 1)) / count);
   bucket_ = std::clamp(static_cast<int>(std::lround(kBucketSpacings * spacing)), 1,
                        std::max(density.width, density.height));
   gridWidth_ = (density.width + bucket_ - 1) / bucket_;
   gridHeight_ = (density.height + bucket_ - 1) / bucket_;
-  buildRowSums();
 }
 
 // The density w is constant on each pixel, so along a row ∫w, ∫w x, ∫w x²
 // from the row's start are piecewise polynomials known from their values at
-// the pixels' left sides.
-void PixelLloyd::buildRowSums() {
-  rowSums_.resize(static_cast<size_t>(density_.width) * density_.height);
-  for (int y = 0; y < density_.height; ++y) {
-    RowSums sums;
-    RowSums* row = &rowSums_[static_cast<size_t>(y) * density_.width];
-    for (int x = 0; x < density_.width; ++x) {
-      const double w = density_.at(x, y);
-      row[x] = sums;
-      row[x].density = w;
-      row[x].massive = w > 0 ? 1.0 : 0.0;
-      sums.w += w;
-      sums.wx += w * (x + 0.5);
-      sums.wxx += w * (3.0 * x * x + 3.0 * x + 1) / 3;
-      sums.area += w > 0;
+// the pixels' left sides. Rows are independent: bands of them are built on
+// `threads`. Returns the count of pixels of non-zero importance.
+size_t PixelLloyd::buildRowSums(unsigned threads) {
+  const size_t width = static_cast<size_t>(density_.width);
+  const size_t bytes = width * density_.height * sizeof(RowSums);
+  const size_t alignment = bytes >= 2 * kHugePage ? kHugePage : kCacheLine;
+  const size_t allocated = (bytes + alignment - 1) / alignment * alignment;
+  // Not value-initialized: every element is written below.
+  rowSums_ = {static_cast<RowSums*>(::operator new[](allocated, std::align_val_t{alignment})), {alignment}};
+  adviseHugePages(rowSums_.get(), allocated);
+  const int tasks = (density_.height + kRowsPerTask - 1) / kRowsPerTask;
+  std::vector<size_t> massive(static_cast<size_t>(tasks), 0);
+  parallelFor(static_cast<size_t>(tasks), threads, [&](size_t task) {
+    const int rowEnd = std::min(density_.height, static_cast<int>(task + 1) * kRowsPerTask);
+    for (int y = static_cast<int>(task) * kRowsPerTask; y < rowEnd; ++y) {
+      double w = 0, wx = 0, wxx = 0;
+      int area = 0;
+      RowSums* row = &rowSums_[y * width];
+      for (int x = 0; x < density_.width; ++x) {
+        const float d = density_.at(x, y);
+        row[x] = {w, wx, wxx, static_cast<float>(area), d};
+        w += d;
+        wx += d * (x + 0.5);
+        wxx += d * (3.0 * x * x + 3.0 * x + 1) / 3;
+        area += d > 0;
+      }
+      massive[task] += static_cast<size_t>(area);
     }
-  }
+  });
+  size_t total = 0;
+  for (size_t m : massive) total += m;
+  return total;
 }
 
 void PixelLloyd::buildBuckets(const std::vector<Vec2>& points) {
@@ -140,7 +175,7 @@ bool PixelLloyd::cellOf(size_t k, Scratch& scratch) const {
               if (j < k) return false;
               continue;
             }
-            if (d >= limit) continue;
+            if (d >= limit || !cuts(cell, a, d / 2)) continue;
             clipBelow(cell, scratch.clipped, a, d / 2);  // nearer p than sorted_[j]
             std::swap(cell, scratch.clipped);
             if (cell.size() < 3) return false;
@@ -186,15 +221,16 @@ void PixelLloyd::integrateEdge(Vec2 a, Vec2 b, Moments& m) const {
     const int px = std::clamp(column, 0, maxX), py = std::clamp(row, 0, maxY);
     const RowSums& s = rowSums_[static_cast<size_t>(py) * density_.width + px];
     const double c = px, weight = dy * (t1 - t0) / 2, span = t1 - t0;
+    const double density = s.density, massive = s.density > 0 ? 1.0 : 0.0;
     for (double g : {g0, g1}) {
       const double t = t0 + span * g;
       const double x = a.x + dx * t, y = a.y + dy * t, u = x - c;
-      const double f = s.w + s.density * u;
+      const double f = s.w + density * u;
       m.mass += weight * f;
-      m.x += weight * (s.wx + s.density * u * (x + c) * 0.5);
+      m.x += weight * (s.wx + density * u * (x + c) * 0.5);
       m.y += weight * y * f;
-      m.xx += weight * (s.wxx + s.density * u * (x * x + x * c + c * c) * (1.0 / 3) + y * y * f);
-      m.area += weight * (s.area + s.massive * u);
+      m.xx += weight * (s.wxx + density * u * (x * x + x * c + c * c) * (1.0 / 3) + y * y * f);
+      m.area += weight * (s.area + massive * u);
     }
     if (t1 == tx) kx += stepX, tx = (kx - a.x) / dx, column += stepX;
     if (t1 == ty) ky += stepY, ty = (ky - a.y) / dy, row += stepY;
@@ -272,7 +308,7 @@ RelaxIteration PixelLloyd::step(std::vector<Vec2>& points, double overRelaxation
 RelaxReport relaxPoints(ImportanceView density, std::vector<Vec2>& points, const RelaxOptions& options) {
   RelaxReport report;
   if (options.iterations <= 0 || points.empty() || density.empty()) return report;
-  PixelLloyd lloyd(density, points.size());
+  PixelLloyd lloyd(density, points.size(), options.threads);
   for (int i = 0; i < options.iterations; ++i) {
     report.iterations.push_back(lloyd.step(points, options.overRelaxation, options.threads));
     if (report.iterations.back().rmsMovement < options.tolerance) {

@@ -11,6 +11,7 @@
 // for any thread count.
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "core/geometry.hpp"
@@ -44,8 +45,8 @@ struct RelaxReport {
 
 class PixelLloyd {
  public:
-  // `pointCount` sets the bucket size.
-  PixelLloyd(ImportanceView density, size_t pointCount);
+  // `pointCount` sets the bucket size; `threads` build the row sums.
+  PixelLloyd(ImportanceView density, size_t pointCount, unsigned threads = 1);
 
   // One iteration; points must lie inside [0, width) x [0, height) and stay there.
   RelaxIteration step(std::vector<Vec2>& points, double overRelaxation = 1.0, unsigned threads = 1);
@@ -59,17 +60,23 @@ class PixelLloyd {
     double mass = 0, x = 0, y = 0, xx = 0, area = 0;
   };
   // Along each row, from the row's left end to the left side of each pixel:
-  // ∫w, ∫w x, ∫w x² and the count of pixels of non-zero importance; with the
-  // pixel's own w and whether it is non-zero.
+  // ∫w, ∫w x, ∫w x² and the count of pixels of non-zero importance (exact as
+  // a float up to 2^24 pixels), with the pixel's own w (the map's float):
+  // 32 bytes a pixel, two to a cache line.
   struct RowSums {
-    double w = 0, wx = 0, wxx = 0, area = 0, density = 0, massive = 0;
+    double w, wx, wxx;
+    float area, density;
   };
 
  private:
   struct Scratch {
     std::vector<Vec2> polygon, clipped;
   };
-  void buildRowSums();
+  struct RowSumsRelease {  // frees what buildRowSums allocated at this alignment
+    size_t alignment;
+    void operator()(RowSums* sums) const;
+  };
+  size_t buildRowSums(unsigned threads);
   void buildBuckets(const std::vector<Vec2>& points);
   double accumulate(const std::vector<Vec2>& points, unsigned threads);
   double accumulateChunk(size_t begin, size_t end, Scratch& scratch);
@@ -79,7 +86,7 @@ class PixelLloyd {
   ImportanceView density_;
   int bucket_ = 1;  // pixels per bucket side
   int gridWidth_ = 0, gridHeight_ = 0;
-  std::vector<RowSums> rowSums_;  // width × height
+  std::unique_ptr<RowSums[], RowSumsRelease> rowSums_;  // width × height
   // Points sorted by bucket: bucketStart_[b] .. bucketStart_[b + 1] in sorted_/sortedIndex_.
   std::vector<uint32_t> bucketStart_;
   std::vector<Vec2> sorted_;
