@@ -84,6 +84,8 @@ PixelLloyd::PixelLloyd(ImportanceView density, size_t pointCount, unsigned threa
 // the pixels' left sides. Rows are independent: bands of them are built on
 // `threads`. Returns the count of pixels of non-zero importance.
 size_t PixelLloyd::buildRowSums(unsigned threads) {
+  // A row's count of non-zero pixels is a float, exact up to 2^24.
+  if (density_.width > (1 << 24)) throw std::length_error("pixel Lloyd: rows longer than 2^24 pixels");
   const size_t width = static_cast<size_t>(density_.width);
   const size_t bytes = width * density_.height * sizeof(RowSums);
   const size_t alignment = bytes >= 2 * kHugePage ? kHugePage : kCacheLine;
