@@ -68,9 +68,9 @@ def test_float64_and_float32_give_the_same_points():
 
 
 def test_result_does_not_depend_on_threads():
-    values = ramp(1500, 1200)
-    one = stipple.sample(values, n=200000, threads=1)
-    assert np.array_equal(one, stipple.sample(values, n=200000, threads=2))
+    values = ramp(800, 600)  # 250000 points: the sampler's two bands, and the relaxation's chunks
+    one = stipple.sample(values, n=250000, threads=1)
+    assert np.array_equal(one, stipple.sample(values, n=250000, threads=2))
 
 
 def progress_during(call):
@@ -93,9 +93,11 @@ def progress_during(call):
 
 
 def test_gil_is_released_while_sampling_and_the_result_is_the_same():
+    # One scope releases the GIL around sampling and relaxation alike: sampling alone, with
+    # enough points to last a while, shows it (the counter's slice outside the call is fixed).
     values = ramp(2000, 1500)
-    released, counted_released = progress_during(lambda: stipple.sample(values, n=400000, threads=1))
-    held, counted_held = progress_during(lambda: stipple._sample_holding_gil(values, n=400000, threads=1))
+    released, counted_released = progress_during(lambda: stipple.sample(values, n=1000000, relax=0, threads=1))
+    held, counted_held = progress_during(lambda: stipple._sample_holding_gil(values, n=1000000, relax=0, threads=1))
     assert np.array_equal(released, held)
     # Holding the GIL, the counter stands still (the measurement works); released, it runs on.
     assert counted_released > 10000
