@@ -220,11 +220,13 @@ set_tests_properties(cluster_recipes PROPERTIES COST 30)  # seconds: ctest -j st
 
 # `stipple preview` in a real browser (Debian's chromium, chromium-driver, python3-selenium,
 # hence Debian's python3): exit 77, a skip, when they are missing. Screenshots go to
-# $STIPPLE_SCREENSHOTS when set; docs/preview.md's latency figures come from a longer run.
+# $STIPPLE_SCREENSHOTS when set; docs/preview.md's latency figures come from a longer run
+# (scripts/bench-preview.sh), which also times 200 000 points (about 10 s of a loaded run here).
 find_program(STIPPLE_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(STIPPLE_SYSTEM_PYTHON)
   add_test(NAME preview_browser COMMAND ${STIPPLE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tests/preview_browser_test.py
-    --stipple $<TARGET_FILE:stipple> --image ${CMAKE_CURRENT_SOURCE_DIR}/samples/camera.png --latency-runs 1)
+    --stipple $<TARGET_FILE:stipple> --image ${CMAKE_CURRENT_SOURCE_DIR}/samples/camera.png --latency-runs 1
+    --png-200k-runs 0)
   set_tests_properties(preview_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 COST 60)
 endif()
 

@@ -267,6 +267,9 @@ def main():
     parser.add_argument("--screenshots", default=os.environ.get("STIPPLE_SCREENSHOTS", ""))
     parser.add_argument("--latency-runs", type=int, default=int(os.environ.get("STIPPLE_LATENCY_RUNS", "15")))
     parser.add_argument("--latency-out", default="", help="write the latency medians here as JSON")
+    parser.add_argument("--png-200k-runs", type=int, default=None,
+                        help="runs at 200 000 points as a PNG picture (default: a third of --latency-runs, "
+                             "at least 1; ctest gives 0: the 20 000-point runs check the same)")
     parser.add_argument("--svg-200k-runs", type=int, default=0,
                         help="also time 200 000 points as an SVG picture (slow in the browser)")
     args = parser.parse_args()
@@ -315,7 +318,8 @@ def main():
         Select(driver.find_element("name", "style")).select_by_value("dots")
         latency = []
         for points, picture, runs in ((20000, "png", args.latency_runs), (20000, "svg", args.latency_runs),
-                                      (200000, "png", max(1, args.latency_runs // 3)),
+                                      (200000, "png", max(1, args.latency_runs // 3)
+                                       if args.png_200k_runs is None else args.png_200k_runs),
                                       (200000, "svg", args.svg_200k_runs)):
             if runs:
                 latency += measure_latency(driver, points, picture, runs)
