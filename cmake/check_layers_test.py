@@ -1,13 +1,16 @@
 #!/usr/bin/env python3
 """The layer check on small made-up trees: it passes a clean one and fails, naming
 the file and line, on each kind of wrong include and on a cycle in the table."""
-import subprocess
+import contextlib
+import io
 import sys
 import tempfile
+import types
 import unittest
 from pathlib import Path
 
-CHECKER = Path(__file__).with_name("check_layers.py")
+sys.path.insert(0, str(Path(__file__).parent))
+import check_layers  # noqa: E402  (its main() in this process: a python3 start per case cost 0.2 s)
 
 TABLE = """# layer folder public: ... private: ...
 core src/core standard-only public:  private: 
@@ -27,7 +30,10 @@ class CheckLayersTest(unittest.TestCase):
         return root
 
     def run_checker(self, root):
-        return subprocess.run([sys.executable, CHECKER, root / "layers.txt", root], capture_output=True, text=True)
+        out, err = io.StringIO(), io.StringIO()
+        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+            code = check_layers.main(["check_layers.py", str(root / "layers.txt"), str(root)])
+        return types.SimpleNamespace(returncode=code, stdout=out.getvalue(), stderr=err.getvalue())
 
     clean = {
         "src/core/geometry.hpp": "#pragma once\n#include <cmath>\n",
