@@ -35,6 +35,16 @@ def camera():
     return CAMERA
 
 
+@pytest.fixture(scope="session")
+def camera_importance_exr(run_cli, tmp_path_factory):
+    """The command line's own map of camera.png, through --save-importance (EXR keeps the floats
+    exactly); made once: each such run loads the image module (about 0.8 s of CPU)."""
+    folder = tmp_path_factory.mktemp("camera-importance")
+    exr = folder / "importance.exr"
+    run_cli(CAMERA, "-n", "10", "-o", folder / "x.csv", "--save-importance", exr)
+    return exr
+
+
 def csv_rows(points):
     """The lines `-o points.csv` writes for these points: x,y,radius with 4 decimals."""
     return [f"{p['x']:.4f},{p['y']:.4f},{p['radius']:.4f}" for p in points]

@@ -12,9 +12,10 @@ def saved_importance(run_cli, camera, tmp_path, *args):
 
 
 @pytest.mark.parametrize("filters", [[], ["gamma=1.8"], ["none"], ["resize=0.5"]])
-def test_the_map_the_command_line_samples(run_cli, camera, tmp_path, filters):
+def test_the_map_the_command_line_samples(run_cli, camera, tmp_path, request, filters):
     args = [a for f in filters for a in ("--filter", f)]
-    exr = saved_importance(run_cli, camera, tmp_path, *args)
+    exr = saved_importance(run_cli, camera, tmp_path, *args) if filters else request.getfixturevalue(
+        "camera_importance_exr")
     values = stipple.importance(str(camera), filters)
     assert values.dtype == np.float32 and values.ndim == 2 and values.flags.c_contiguous
     # Read back through the same reader with defaults off: the EXR's floats are the importance.

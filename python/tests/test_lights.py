@@ -5,9 +5,8 @@ import numpy as np
 import stipple
 
 
-def test_lights_agree_with_the_command_line(run_cli, camera, tmp_path):
-    exr = tmp_path / "map.exr"
-    run_cli(camera, "-n", "10", "-o", tmp_path / "x.csv", "--save-importance", exr)
+def test_lights_agree_with_the_command_line(run_cli, camera, camera_importance_exr, tmp_path):
+    exr = camera_importance_exr
     out = tmp_path / "lights.csv"
     run_cli("lights", exr, "-n", "50", "-o", out)
     with open(out) as f:
