@@ -54,9 +54,25 @@ void writePng(const std::string& path, int w, int h, int colorType, int bits, co
   std::fclose(file);
 }
 
+// An Exif APP1 segment, little-endian: IFD0 with Orientation `orientation` (none if 0)
+// and, when `colorSpace` is not 0, an Exif IFD with that ColorSpace.
+std::vector<unsigned char> exifSegment(int orientation, int colorSpace) {
+  std::vector<unsigned char> s{'E', 'x', 'i', 'f', 0, 0, 'I', 'I', 42, 0, 8, 0, 0, 0};
+  auto u16 = [&](unsigned v) { s.insert(s.end(), {static_cast<unsigned char>(v), static_cast<unsigned char>(v >> 8)}); };
+  auto u32 = [&](unsigned v) { u16(v & 0xffff), u16(v >> 16); };
+  auto entry = [&](unsigned tag, unsigned type, unsigned value) { u16(tag), u16(type), u32(1), u32(value); };
+  const unsigned entries = (orientation ? 1 : 0) + (colorSpace ? 1 : 0);
+  u16(entries);
+  if (orientation) entry(0x0112, 3, static_cast<unsigned>(orientation));
+  if (colorSpace) entry(0x8769, 4, 8 + 2 + entries * 12 + 4);  // the Exif IFD right after IFD0
+  u32(0);
+  if (colorSpace) u16(1), entry(0xA001, 3, static_cast<unsigned>(colorSpace)), u32(0);
+  return s;
+}
+
 // One JPEG written through libjpeg: `components` 1 (grey), 3 (RGB) or 4 (CMYK).
 void writeJpeg(const std::string& path, int w, int h, int components, const std::vector<unsigned char>& samples,
-               bool progressive = false, bool exif = false) {
+               bool progressive = false, const std::vector<unsigned char>& app1 = {}) {
   FILE* file = std::fopen(path.c_str(), "wb");
   ASSERT_NE(file, nullptr);
   jpeg_compress_struct info{};
@@ -70,11 +86,7 @@ void writeJpeg(const std::string& path, int w, int h, int components, const std:
   jpeg_set_quality(&info, 85, TRUE);
   if (progressive) jpeg_simple_progression(&info);
   jpeg_start_compress(&info, TRUE);
-  if (exif) {  // Exif with orientation 1, little-endian TIFF header, one IFD entry
-    const unsigned char app1[] = {'E', 'x', 'i', 'f', 0, 0, 'I', 'I', 42, 0, 8, 0, 0, 0, 1, 0,
-                                  0x12, 0x01, 3, 0, 1, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0};
-    jpeg_write_marker(&info, JPEG_APP0 + 1, app1, sizeof app1);
-  }
+  if (!app1.empty()) jpeg_write_marker(&info, JPEG_APP0 + 1, app1.data(), static_cast<unsigned>(app1.size()));
   for (int y = 0; y < h; ++y) {
     JSAMPROW row = const_cast<JSAMPROW>(samples.data() + static_cast<size_t>(y) * w * components);
     jpeg_write_scanlines(&info, &row, 1);
@@ -237,13 +249,36 @@ TEST(DirectJpeg, BaselineProgressiveAndGreyReadAsOpenImageIoReadsThem) {
   for (const char* name : {"rgb.jpg", "progressive.jpg", "grey.jpg"}) expectReadAsOiioReads(dir / name);
 }
 
-TEST(DirectJpeg, CmykExifAndTruncatedFilesAreLeftToOpenImageIo) {
+// Most photos carry Exif (a camera's, or what OpenImageIO writes): when it says "as
+// shown, sRGB", or nothing of the reading, the file is read here, as OpenImageIO reads it.
+TEST(DirectJpeg, ExifThatChangesNothingIsReadAsOpenImageIoReadsIt) {
+  TempDir dir;
+  const int w = 23, h = 17;
+  writeJpeg(dir / "upright.jpg", w, h, 3, bytes(ramp(w, h, 3, 255)), false, exifSegment(1, 0));
+  writeJpeg(dir / "srgb.jpg", w, h, 3, bytes(ramp(w, h, 3, 255)), false, exifSegment(1, 1));
+  writeJpeg(dir / "colour-space-only.jpg", w, h, 1, bytes(ramp(w, h, 1, 255)), false, exifSegment(0, 1));
+  for (const char* name : {"upright.jpg", "srgb.jpg", "colour-space-only.jpg"}) expectReadAsOiioReads(dir / name);
+  testing::writeImage(dir / "by-oiio.jpg", w, h, 3, std::vector<float>(static_cast<size_t>(w) * h * 3, 0.25f));
+  expectReadAsOiioReads(dir / "by-oiio.jpg");
+}
+
+TEST(DirectJpeg, CmykOrientedOddExifAndTruncatedFilesAreLeftToOpenImageIo) {
   TempDir dir;
   const int w = 21, h = 18;
   writeJpeg(dir / "cmyk.jpg", w, h, 4, bytes(ramp(w, h, 4, 255)));
   expectDeclinedAndReadByOiio(dir / "cmyk.jpg");
-  writeJpeg(dir / "exif.jpg", w, h, 3, bytes(ramp(w, h, 3, 255)), false, true);
-  expectDeclinedAndReadByOiio(dir / "exif.jpg");
+  writeJpeg(dir / "turned.jpg", w, h, 3, bytes(ramp(w, h, 3, 255)), false, exifSegment(6, 1));
+  expectDeclinedAndReadByOiio(dir / "turned.jpg");
+  EXPECT_EQ(readLinearImage(dir / "turned.jpg").orientation, 6);
+  writeJpeg(dir / "uncalibrated.jpg", w, h, 3, bytes(ramp(w, h, 3, 255)), false, exifSegment(1, 0xffff));
+  expectDeclinedAndReadByOiio(dir / "uncalibrated.jpg");
+  std::vector<unsigned char> cutExif = exifSegment(1, 1);
+  cutExif.resize(cutExif.size() - 10);  // the Exif IFD runs past the segment's end
+  writeJpeg(dir / "cut-exif.jpg", w, h, 3, bytes(ramp(w, h, 3, 255)), false, cutExif);
+  expectDeclinedAndReadByOiio(dir / "cut-exif.jpg");
+  const std::string xmp = "http://ns.adobe.com/xap/1.0/";
+  writeJpeg(dir / "xmp.jpg", w, h, 3, bytes(ramp(w, h, 3, 255)), false, {xmp.c_str(), xmp.c_str() + xmp.size() + 1});
+  expectDeclinedAndReadByOiio(dir / "xmp.jpg");
   writeJpeg(dir / "whole.jpg", 64, 64, 3, bytes(ramp(64, 64, 3, 255)));
   const std::string whole = testing::readFile(dir / "whole.jpg");
   std::ofstream(dir / "cut.jpg", std::ios::binary) << whole.substr(0, whole.size() / 2);
