@@ -10,6 +10,7 @@
 #include <benchmark/benchmark.h>
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -19,6 +20,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -29,7 +31,10 @@ namespace {
 namespace fs = std::filesystem;
 
 // Runs `exe args...` and returns its standard output; `ok` is false unless it exits with 0.
-std::string runForOutput(const std::string& exe, const std::vector<std::string>& args, bool& ok) {
+// `cpuSeconds`, when given, receives the child's user + system time (wait4): on a shared
+// machine the wall time of a child includes the other processes' share of the cores.
+std::string runForOutput(const std::string& exe, const std::vector<std::string>& args, bool& ok,
+                         double* cpuSeconds = nullptr) {
   std::vector<char*> argv{const_cast<char*>(exe.c_str())};
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -50,24 +55,33 @@ std::string runForOutput(const std::string& exe, const std::vector<std::string>&
   for (ssize_t n; (n = read(out[0], buffer, sizeof buffer)) > 0;) text.append(buffer, static_cast<size_t>(n));
   close(out[0]);
   int status = 0;
-  ok = failed == 0 && waitpid(pid, &status, 0) == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  rusage usage{};
+  ok = failed == 0 && wait4(pid, &status, 0, &usage) == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  if (cpuSeconds)
+    *cpuSeconds = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+                  1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
   return text;
 }
 
 std::string thisExecutable() { return fs::read_symlink("/proc/self/exe").string(); }
 
-// The sampler's first call in a fresh process: the child's own timing of that call.
+// The sampler's first call in a fresh process: the child's own timing of that call,
+// wall seconds and then (where the child prints them) its CPU seconds.
 void freshSampler(benchmark::State& state, const std::string& exe) {
   const auto count = static_cast<size_t>(state.range(0));
-  double total = 0;
+  double total = 0, totalCpu = 0;
   for (auto _ : state) {
     bool ok = false;
-    const std::string seconds = runForOutput(exe, {"--fresh-sample", std::to_string(count)}, ok);
-    if (!ok || seconds.empty()) return state.SkipWithError((exe + " --fresh-sample failed").c_str());
-    state.SetIterationTime(std::stod(seconds));
-    total += std::stod(seconds);
+    std::istringstream printed(runForOutput(exe, {"--fresh-sample", std::to_string(count)}, ok));
+    double seconds = 0, cpu = 0;
+    if (!ok || !(printed >> seconds)) return state.SkipWithError((exe + " --fresh-sample failed").c_str());
+    state.SetIterationTime(seconds);
+    total += seconds;
+    totalCpu += printed >> cpu ? cpu : 0;
   }
-  state.counters["points_per_s"] = static_cast<double>(count) * static_cast<double>(state.iterations()) / total;
+  const double points = static_cast<double>(count) * static_cast<double>(state.iterations());
+  state.counters["points_per_s"] = points / total;
+  if (totalCpu > 0) state.counters["points_per_cpu_s"] = points / totalCpu;
 }
 
 // A 12 MP JPEG (4000 x 3000) made once in the temporary folder from a photo of
@@ -89,19 +103,24 @@ const std::string& twelveMegapixelJpeg() {
   return path;
 }
 
-void endToEnd(benchmark::State& state, const std::string& exe, const std::string& extension) {
+// `relax`: the default 3 (the cost a user meets), or 0 (everything but the relaxation).
+void endToEnd(benchmark::State& state, const std::string& exe, const std::string& extension, unsigned relax) {
   const std::string& input = twelveMegapixelJpeg();
   if (input.empty()) return state.SkipWithError("no 12 MP photo: python3-skimage's data is missing");
   const std::string output = (fs::temp_directory_path() / ("stipple-bench-e2e" + extension)).string();
   const std::string points = std::to_string(state.range(0));
+  double cpu = 0;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
     bool ok = false;
-    runForOutput(exe, {input, "-n", points, "-j", "1", "-o", output}, ok);
+    double childCpu = 0;
+    runForOutput(exe, {input, "-n", points, "-j", "1", "--relax", std::to_string(relax), "-o", output}, ok, &childCpu);
     if (!ok) return state.SkipWithError((exe + " failed on the 12 MP photo").c_str());
     state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    cpu += childCpu;
   }
   state.counters["bytes"] = static_cast<double>(fs::file_size(output));
+  state.counters["cpu_ms"] = 1e3 * cpu / static_cast<double>(state.iterations());
 }
 
 void registerFor(const std::string& label, const std::string& bench, const std::string& exe) {
@@ -109,10 +128,12 @@ void registerFor(const std::string& label, const std::string& bench, const std::
     benchmark::RegisterBenchmark(("BM_FreshSampler/" + label).c_str(), freshSampler, bench)
         ->Arg(1'000'000)->Arg(10'000'000)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
   if (exe.empty()) return;
-  for (const char* extension : {".png", ".svg", ".csv"})
-    benchmark::RegisterBenchmark(("BM_EndToEnd12MP/" + label + "/" + (extension + 1)).c_str(), endToEnd, exe,
-                                 std::string(extension))
-        ->Arg(100)->Arg(100'000)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
+  for (const unsigned relax : {3u, 0u})
+    for (const char* extension : {".png", ".svg", ".csv"}) {
+      const std::string name = "BM_EndToEnd12MP/" + label + "/" + (extension + 1) + (relax == 3 ? "" : "/relax0");
+      benchmark::RegisterBenchmark(name.c_str(), endToEnd, exe, std::string(extension), relax)
+          ->Arg(100)->Arg(100'000)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(1);
+    }
 }
 
 const bool registered = [] {

@@ -2,6 +2,7 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -74,16 +75,25 @@ void BM_SamplePhotoTwoThreads(benchmark::State& state) {
 }
 BENCHMARK(BM_SamplePhotoTwoThreads)->Arg(1'000'000)->Arg(10'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+double processCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 // The child of BM_FreshSampler (fresh_process_bench.cpp): one sampleCount call on
-// the synthetic photo in this fresh process, its seconds printed on stdout.
+// the synthetic photo in this fresh process, its wall and CPU seconds (the
+// page faults' kernel time included) printed on stdout.
 int freshSample(size_t count) {
   const std::vector<float> photo = syntheticPhoto(2048, 1536);
   const MaxPyramid pyramid(ImportanceView{photo.data(), 2048, 1536, 2048});
+  const double startCpu = processCpuSeconds();
   const auto start = std::chrono::steady_clock::now();
   const SampleSet set = sampleCount(pyramid, count, SamplingDomain::forImage(2048, 1536));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double cpu = processCpuSeconds() - startCpu;
   if (set.samples.size() != count) return 1;
-  std::printf("%.6f\n", seconds);
+  std::printf("%.6f %.6f\n", seconds, cpu);
   return 0;
 }
 
