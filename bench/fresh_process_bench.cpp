@@ -1,7 +1,8 @@
 // Speed as a user meets it, each run a fresh process: the sampler's first call
 // at 10^6 and 10^7 points (the first touch of its memory included: the child
 // is `stipple_bench --fresh-sample N`, see sampler_bench.cpp), and a 12 MP JPEG
-// end to end (`stipple photo.jpg -n N -o out.{png,svg,csv}`, one thread).
+// end to end (`stipple photo.jpg -n N -o out.{png,svg,csv}`, one thread, at the default
+// --relax 3 and at --relax 0), with the child's CPU time beside the wall time.
 //
 // To compare with another build side by side in the same run, name its binaries in
 // STIPPLE_FRESH_OTHER_BENCH (a stipple_bench, or any program taking --fresh-sample N

@@ -3,8 +3,9 @@
 // on the common formats does not open the OpenImageIO module (io/image_codec.hpp: about
 // 200 libraries, 0.6 s). A reader takes only what it reads exactly as OpenImageIO does
 // (the same libraries with the same settings, the rules of io/image_input.hpp through
-// io/sample_decoding.hpp) and declines the rest: interlaced PNG, Exif, XMP or other
-// metadata that may change the reading (an orientation), CMYK JPEG, any library error or warning, a picture over
+// io/sample_decoding.hpp) and declines the rest: interlaced PNG, metadata that may change
+// the reading (PNG Exif or text, JPEG XMP, JPEG Exif but for orientation and colour space
+// 1, "as shown, sRGB"), CMYK JPEG, any library error or warning, a picture over
 // the pixel limit, anything but a regular file. The module then reads the file as
 // before, and gives the error messages it gave.
 #include <optional>
