@@ -247,7 +247,7 @@ TEST(StreamedJob, RefusesWhatItCannotStreamInOneLine) {
   const std::string image = testing::quoted(samplePath("camera.png")) + " --band-rows 64 ";
   for (const auto& [args, says] : std::vector<std::pair<std::string, std::string>>{
            {"-o " + testing::quoted(dir / "a.svg"), "--relax 0"},
-           {"--relax 0 -o " + testing::quoted(dir / "a.pdf"), "writes .svg, .csv or .png"},
+           {"--relax 0 -o -", "writes .svg, .csv, .pdf or .png files"},
            {"--relax 0 --tile 1/2 -o " + testing::quoted(dir / "a.png"), "--tile writes .svg or .csv tiles"},
            {"--relax 0 --filter blur=2 -o " + testing::quoted(dir / "a.svg"), "no --filter"},
            {"--relax 0 --color cmyk -o " + testing::quoted(dir / "a.svg"), "one ink"},

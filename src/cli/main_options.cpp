@@ -103,7 +103,7 @@ std::vector<Param> batchOptions() {
 // pipeline/streamed_job.hpp, docs/cluster.md.
 std::vector<Param> streamOptions() {
   return {
-      integerParam("band-rows", "Stream one image too large for memory in bands of R rows (SVG or CSV; --relax 0, "
+      integerParam("band-rows", "Stream one image too large for memory in bands of R rows (SVG, CSV, PDF, PNG; --relax 0, "
                    "dots): memory holds one band, not the image", 0, 1, 1 << 24).spelled({"--band-rows"}).notSet(),
       textParam("tile", "K/N: draw only the K-th of N tiles (whole bands) of one image, for 'stipple merge'")
           .spelled({"--tile"}),

@@ -372,8 +372,9 @@ StippleReport runStreamedJob(const std::string& input, const std::string& output
                              const StreamOptions& stream) {
   const ResolvedStyle resolved = checkStreamable(job, stream);
   checkOutput(output, job.output);
-  if (stream.tile.count > 1 && std::filesystem::path(output).extension() == ".png")
-    throw UserError(output + ": --tile writes .svg or .csv tiles, which stipple merge joins; a PNG is one run's");
+  const std::filesystem::path extension = std::filesystem::path(output).extension();
+  if (stream.tile.count > 1 && (extension == ".png" || extension == ".pdf"))
+    throw UserError(output + ": --tile writes .svg or .csv tiles, which stipple merge joins; a PNG or PDF is one run's");
   const PreparedStyle style(resolved);  // checked, and resolved once for every band
   StippleReport report;
   auto start = std::chrono::steady_clock::now();

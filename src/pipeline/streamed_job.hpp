@@ -47,7 +47,7 @@ StreamPlan parseStreamPlan(const std::string& text, const std::string& path);
 // Bands [first, last) of tile K/N among `bands`.
 std::pair<int, int> tileBands(int bands, TileChoice tile);
 
-// Streams `input` to `output` (.svg, .csv or .png). UserError for what cannot be streamed:
+// Streams `input` to `output` (.svg, .csv, .pdf or .png). UserError for what cannot be streamed:
 // colour modes, filters (each band's importance is the plain darkness), relaxation
 // iterations (--relax 0), styles other than dots, calibrate/modulate, --plotter.
 StippleReport runStreamedJob(const std::string& input, const std::string& output, const StippleJob& job,

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <memory>
 #include <optional>
+#include <tuple>
 #include <vector>
 
 #include "render/disc_coverage.hpp"
@@ -78,7 +79,11 @@ void drawDots(cairo_t* cr, const MarkLayer& layer) {
   std::vector<std::pair<double, Vec2>> dots;
   dots.reserve(layer.marks.size());
   for (const Mark& m : layer.marks) dots.push_back({std::round(m.radius * 1e3) / 1e3, m.center});
-  std::sort(dots.begin(), dots.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  // In a total order (radius, then position): the same dots in any order, as a streamed
+  // run gives them band by band, make the same strokes, the same bytes.
+  std::sort(dots.begin(), dots.end(), [](const auto& a, const auto& b) {
+    return std::tie(a.first, a.second.y, a.second.x) < std::tie(b.first, b.second.y, b.second.x);
+  });
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
   for (size_t i = 0; i < dots.size();) {
     const double radius = dots[i].first;
@@ -110,11 +115,14 @@ void drawMarkLayer(cairo_t* cr, const MarkLayer& layer, Surface surface) {
   cairo_stroke(cr);
 }
 
-// Draws the scene into a context whose user space is map pixels.
-void drawScene(cairo_t* cr, const Scene& scene, Surface surface) {
+void paintPaper(cairo_t* cr, const Scene& scene) {
   const RGB paper = scene.paper();
   cairo_set_source_rgb(cr, paper.r, paper.g, paper.b);
   cairo_paint(cr);
+}
+
+// Draws the scene's layers into a context whose user space is map pixels.
+void drawLayers(cairo_t* cr, const Scene& scene, Surface surface) {
   for (size_t i = 0; i < scene.layers.size(); ++i) {
     // Each layer is drawn whole, then mixed with the others like inks on
     // paper (multiply) or lights on black (screen).
@@ -312,25 +320,49 @@ cv::Mat coverageOf(const MarkLayer& layer, int width, int height) {
   return coverage;
 }
 
-void writePdf(const Scene& scene, const std::string& path) {
+struct PdfPage::State {
+  cairo_surface_t* surface = nullptr;
+  cairo_t* cr = nullptr;
+  ~State() {
+    if (cr) cairo_destroy(cr);
+    if (surface) cairo_surface_destroy(surface);
+  }
+};
+
+PdfPage::PdfPage(const Scene& page, const std::string& path) : state_(std::make_unique<State>()), path_(path) {
   // PDF 1.7 Annex C: page sides of at most 14400 units (200 in), beyond which readers clip or refuse.
   constexpr double kMaxPagePt = 14400;
-  if (scene.page.widthPt() > kMaxPagePt + 1e-6 || scene.page.heightPt() > kMaxPagePt + 1e-6)
-    throw UserError(path + ": a PDF page of " + std::to_string(std::lround(scene.page.widthMm)) + " x " +
-                    std::to_string(std::lround(scene.page.heightMm)) +
+  if (page.page.widthPt() > kMaxPagePt + 1e-6 || page.page.heightPt() > kMaxPagePt + 1e-6)
+    throw UserError(path + ": a PDF page of " + std::to_string(std::lround(page.page.widthMm)) + " x " +
+                    std::to_string(std::lround(page.page.heightMm)) +
                     " mm is too large (at most 5080 mm, 200 in, a side): lower the size, or write SVG");
-  cairo_surface_t* surface = cairo_pdf_surface_create(path.c_str(), scene.page.widthPt(), scene.page.heightPt());
+  state_->surface = cairo_pdf_surface_create(path.c_str(), page.page.widthPt(), page.page.heightPt());
   // An empty creation date makes Cairo leave /CreationDate out, the only part of its PDF
   // that changes from run to run: the same drawing is then the same bytes, like SVG and PNG.
-  cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATE_DATE, "");
-  cairo_t* cr = cairo_create(surface);
-  placeOnPage(cr, scene.page, 72 / 25.4);
-  drawScene(cr, scene, Surface::Vector);
-  cairo_destroy(cr);
-  cairo_surface_finish(surface);
-  const cairo_status_t status = cairo_surface_status(surface);
-  cairo_surface_destroy(surface);
-  check(status, path);
+  cairo_pdf_surface_set_metadata(state_->surface, CAIRO_PDF_METADATA_CREATE_DATE, "");
+  state_->cr = cairo_create(state_->surface);
+  placeOnPage(state_->cr, page.page, 72 / 25.4);
+  paintPaper(state_->cr, page);
+}
+
+PdfPage::~PdfPage() = default;
+
+void PdfPage::draw(const Scene& marks) {
+  drawLayers(state_->cr, marks, Surface::Vector);
+  check(cairo_status(state_->cr), path_);  // Cairo's NO_MEMORY, say
+}
+
+void PdfPage::finish() {
+  cairo_destroy(state_->cr);
+  state_->cr = nullptr;
+  cairo_surface_finish(state_->surface);
+  check(cairo_surface_status(state_->surface), path_);
+}
+
+void writePdf(const Scene& scene, const std::string& path) {
+  PdfPage page(scene, path);
+  page.draw(scene);
+  page.finish();
 }
 
 namespace {

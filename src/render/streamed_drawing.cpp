@@ -44,11 +44,12 @@ StreamedDrawing::StreamedDrawing(const std::string& path, const OutputOptions& o
                                  bool invert, MarksOfDrawing marksOf, const std::string& note, OpenPngRows openPng)
     : path_(path), options_(options), marksOf_(std::move(marksOf)), width_(width), height_(height), invert_(invert),
       svg_(std::filesystem::path(path).extension() == ".svg"), png_(std::filesystem::path(path).extension() == ".png"),
-      note_(note), file_(path), openPng_(std::move(openPng)) {
-  if (path == "-" || (!svg_ && !(png_ && openPng_) && std::filesystem::path(path).extension() != ".csv"))
-    throw UserError(path + ": a streamed run writes .svg, .csv or .png files (PDF needs every mark at once)");
+      pdf_(std::filesystem::path(path).extension() == ".pdf"), note_(note), file_(path),
+      openPng_(std::move(openPng)) {
+  if (path == "-" || (!svg_ && !pdf_ && !(png_ && openPng_) && std::filesystem::path(path).extension() != ".csv"))
+    throw UserError(path + ": a streamed run writes .svg, .csv, .pdf or .png files");
   if (options.plotter) throw UserError("--plotter orders every mark of the drawing: it cannot be streamed");
-  if (png_) return;  // the PNG writer opens its own file, once the PNG's size is known
+  if (png_ || pdf_) return;  // their writers open their own files (a PNG once its size is known)
   out_ = std::fopen(file_.temporaryPath().c_str(), "wb");
   if (!out_) throw UserError(withReason(path + ": cannot write", errno));
 }
@@ -83,6 +84,7 @@ void StreamedDrawing::write(const std::string& text) {
 
 void StreamedDrawing::addBand(const Layer& band, std::pair<int, int> rows) {
   if (png_) return addPngBand(band, rows);
+  if (pdf_) return addPdfBand(band);
   DrawingParts parts = splitDrawing(documentOf(band), svg_, path_);
   if (!started_) {
     write(parts.header);
@@ -139,6 +141,30 @@ void StreamedDrawing::addPngBand(const Layer& band, std::pair<int, int> rows) {
   writePngStrips(stripsReachedByRows(raster_, *pngScene_, dpi, below, below).first);
 }
 
+// The band's dots join the page's (40 bytes each), drawn at the end: writePdf strokes
+// every dot of one radius at once, in one order, and so does this. Cairo would hold
+// them anyway: it records a PDF page whole until the page is finished.
+void StreamedDrawing::addPdfBand(const Layer& band) {
+  Scene scene = sceneOf(band);
+  if (!started_) {
+    try {
+      pdfPage_ = std::make_unique<PdfPage>(scene, file_.temporaryPath().string());
+    } catch (const UserError& e) {
+      throw UserError(file_.userMessage(e.what()));
+    }
+    pngScene_ = std::make_unique<Scene>();
+    pngScene_->page = scene.page;
+    pngScene_->invert = scene.invert;
+    for (const MarkLayer& layer : scene.layers) pngScene_->layers.push_back(withoutMarks(layer));
+    started_ = true;
+  }
+  for (size_t i = 0; i < scene.layers.size(); ++i) {
+    std::vector<Mark>& marks = pngScene_->layers[i].marks;
+    marks.insert(marks.end(), scene.layers[i].marks.begin(), scene.layers[i].marks.end());
+  }
+  marks_ += band.points.size();
+}
+
 void StreamedDrawing::writePngStrips(int end) {
   std::vector<unsigned char> rows;
   for (; nextStrip_ < end; ++nextStrip_) {
@@ -161,6 +187,16 @@ void StreamedDrawing::finish() {
   if (png_) {
     writePngStrips(raster_.strips());
     return pngRows_->finish();
+  }
+  if (pdf_) {
+    try {
+      pdfPage_->draw(*pngScene_);
+      pngScene_.reset();  // the marks, once Cairo holds them
+      pdfPage_->finish();
+    } catch (const UserError& e) {
+      throw UserError(file_.userMessage(e.what()));
+    }
+    return file_.commit();
   }
   if (svg_) write("</g>\n</svg>\n");
   std::FILE* out = out_;

@@ -1,7 +1,9 @@
 #pragma once
 // A drawing written band by band (streamed runs, pipeline/streamed_job.hpp): the
 // same bytes as writeDrawing writes for the whole layer, with only one band's marks
-// in memory. SVG, CSV and PNG, one layer, no --plotter (its tour needs every mark).
+// in memory. SVG, CSV and PNG, one layer, no --plotter (its tour needs every mark);
+// PDF too: the bands' dots are kept (40 bytes each, no map) and drawn into Cairo's page
+// at the end, as writePdf draws them (Cairo records a page whole until it is finished).
 #include <cstdio>
 #include <functional>
 #include <map>
@@ -52,6 +54,26 @@ void drawPngStrip(const PngRaster& raster, const Scene& scene, double dpi, int s
                   const std::vector<MarkLayer>& layers, unsigned char* out, const std::string& path);
 MarkLayer withoutMarks(const MarkLayer& layer);
 
+// A one-page PDF drawn in pieces (render/cairo_render.cpp; writePdf is one piece): the
+// page and its paper from `page` (its marks are not looked at), then each draw()'s
+// layers as writePdf draws layers. Cairo records the page until finish() writes it, so
+// its memory grows with the marks drawn; nothing else is held. Throws UserError naming
+// `path` (a page too large, Cairo's errors).
+class PdfPage {
+ public:
+  PdfPage(const Scene& page, const std::string& path);
+  ~PdfPage();  // unfinished: Cairo's file is left for the caller's temporary to remove
+  PdfPage(const PdfPage&) = delete;
+  PdfPage& operator=(const PdfPage&) = delete;
+  void draw(const Scene& marks);
+  void finish();
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+  std::string path_;
+};
+
 // Where a streamed PNG's rows go: the I/O layer's row writer (io/image_output.hpp's
 // SrgbPngWriter), opened with the PNG's size; rows top first; finish() makes the file appear.
 class PngRows {
@@ -92,13 +114,14 @@ class StreamedDrawing {
   Scene sceneOf(const Layer& band) const;
   std::string documentOf(const Layer& band) const;
   void addPngBand(const Layer& band, std::pair<int, int> rows);
+  void addPdfBand(const Layer& band);
   void writePngStrips(int end);
 
   std::string path_;
   OutputOptions options_;
   MarksOfDrawing marksOf_;
   int width_, height_;
-  bool invert_, svg_, png_;
+  bool invert_, svg_, png_, pdf_;
   std::string note_;
   ImportanceMap ink_;  // the layer's name and colour, no pixels
   AtomicFile file_;
@@ -108,13 +131,15 @@ class StreamedDrawing {
   // PNG
   OpenPngRows openPng_;
   std::unique_ptr<PngRows> pngRows_;
-  std::unique_ptr<Scene> pngScene_;  // the page and the layers' inks
+  std::unique_ptr<Scene> pngScene_;  // the page and the layers' inks (PNG); a PDF's marks too
   PngRaster raster_;
   double radiusSum_ = 0;
   size_t measured_ = 0;
   std::map<int, std::vector<MarkLayer>> pending_;  // strip -> the marks that reach it, by layer
   int nextStrip_ = 0;                              // strips before it are written
   double reachUp_ = 0;                             // the farthest a disc reached above its band's first row
+  // PDF (after file_: an unfinished page is written by Cairo as it is destroyed, then removed)
+  std::unique_ptr<PdfPage> pdfPage_;
 };
 
 // The SVG's or CSV's parts: header (through the layer's opening tag, or the CSV's
