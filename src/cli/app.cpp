@@ -22,6 +22,7 @@
 #include "cli/list_command.hpp"
 #include "cli/lut_command.hpp"
 #include "cli/main_options.hpp"
+#include "cli/memory_failure.hpp"
 #include "cli/merge_command.hpp"
 #include "cli/preview_command.hpp"
 #include "core/parallel_for.hpp"
@@ -176,7 +177,14 @@ int runStreamed(const CommandLine& c, StippleJob& job) {
   if (o.flag("skip-existing") && fs::exists(output)) return 0;
   refuseOverwritingInputs({output}, {c.inputs[0]});
   job.samplerThreads = o.integer("threads") ? o.integer("threads") : defaultThreadCount();
-  const StippleReport r = runStreamedJob(c.inputs[0], output, job, stream);
+  const StippleReport r = [&] {
+    try {
+      return runStreamedJob(c.inputs[0], output, job, stream);
+    } catch (const std::exception& e) {  // the output's temporary is gone with the job
+      if (auto line = memoryFailureLine(e, c.inputs[0], MemoryAdvice::Streamed)) throw UserError(*line);
+      throw;
+    }
+  }();
   const bool quiet = o.flag("quiet");
   const int verbosity = o.integer("verbose");
   if (!quiet)
@@ -229,8 +237,10 @@ int runStipple(const CommandLine& c) {
       } catch (const std::exception& e) {
         ++failed;
         std::lock_guard lock(stderrLock);
-        std::cerr << (progress ? "\r" : "") << "stipple: " << messageLine(e.what(), {items[i].input, outputs[i]})
-                  << '\n';
+        const std::optional<std::string> memory =
+            memoryFailureLine(e, items[i].input, batch ? MemoryAdvice::Batch : MemoryAdvice::WholeImage);
+        std::cerr << (progress ? "\r" : "") << "stipple: "
+                  << messageLine(memory ? *memory : e.what(), {items[i].input, outputs[i]}) << '\n';
       }
     }
     ++done;
@@ -294,6 +304,13 @@ int runCommandLine(int argc, char** argv) {
     std::cerr << "stipple: " << commandLineMessage(e, arguments) << '\n';
     return e.get_exit_code();
   } catch (const std::exception& e) {
+    // Out of memory outside an image's job (the table, the style, a subcommand's setup).
+    if (isOutOfMemory(e)) {
+      const std::string line = c.inputs.size() == 1 ? outOfMemoryLine(c.inputs[0], MemoryAdvice::WholeImage)
+                                                    : "not enough memory for this run";
+      std::cerr << "stipple: " << messageLine(line, arguments) << '\n';
+      return 1;
+    }
     std::cerr << "stipple: " << commandLineMessage(e, arguments) << '\n';
     return 1;
   }

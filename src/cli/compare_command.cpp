@@ -1,5 +1,6 @@
 #include "cli/compare_command.hpp"
 #include "cli/lut_command.hpp"
+#include "cli/memory_failure.hpp"
 #include "cli/option_checks.hpp"
 #include "params/param_cli.hpp"
 
@@ -187,7 +188,15 @@ void registerCompareCommand(CLI::App& app) {
   auto values = std::make_shared<ParamValues>(compareOptionParams(), "compare", "option");
   CLI::App* cmd = app.add_subcommand("compare", kCompareSummary);
   addParamOptions(*cmd, *values);
-  cmd->callback([values] { runCompare(compareOptions(*values)); });
+  cmd->callback([values] {
+    const CompareOptions options = compareOptions(*values);
+    try {
+      runCompare(options);
+    } catch (const std::exception& e) {  // the report's temporaries and folders are gone with it
+      if (auto line = memoryFailureLine(e, options.input, MemoryAdvice::Compare)) throw UserError(*line);
+      throw;
+    }
+  });
 }
 
 }  // namespace stipple

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <iostream>
 #include <mutex>
+#include <new>
 #include <string>
 #include <string_view>
 
@@ -24,7 +25,13 @@ namespace {
 std::string g_pending;
 
 ssize_t writeFiltered(void*, const char* data, size_t size) {
-  g_pending.append(data, size);
+  // Called from C code (stdio), which an exception must not cross: with no memory for
+  // the buffer, the text goes out unfiltered.
+  try {
+    g_pending.append(data, size);
+  } catch (const std::bad_alloc&) {
+    return write(STDERR_FILENO, data, size);
+  }
   for (size_t end; (end = g_pending.find('\n')) != std::string::npos; g_pending.erase(0, end + 1)) {
     const bool fromLibpng = g_pending.rfind("libpng error: ", 0) == 0 || g_pending.rfind("libpng warning: ", 0) == 0;
     if (!fromLibpng && write(STDERR_FILENO, g_pending.data(), end + 1) < 0) break;
@@ -55,7 +62,14 @@ int runProgram(int argc, char** argv) {
     filterLibraryStderr();
     installTemporaryCleanup();
   });
-  const int status = runCommandLine(argc, argv);
+  int status = 1;
+  try {
+    status = runCommandLine(argc, argv);
+  } catch (const std::bad_alloc&) {  // no memory even for the error's line: a fixed one
+    const char line[] = "stipple: not enough memory\n";
+    if (write(STDERR_FILENO, line, sizeof line - 1) < 0) return 1;
+    return 1;
+  }
   // What went to standard output must have arrived (a full disk, a closed stdout).
   if (!std::cout.flush() || std::fflush(stdout) != 0) {
     std::cerr << "stipple: cannot write standard output: " << std::strerror(errno) << '\n';

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <exception>
 #include <mutex>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -35,7 +36,15 @@ void parallelForWithSlot(size_t count, unsigned threads, Work&& work) {
   };
   const size_t workers = std::clamp<size_t>(threads, 1, std::max<size_t>(count, 1));
   std::vector<std::thread> pool;
-  for (size_t t = 1; t < workers; ++t) pool.emplace_back(worker, static_cast<unsigned>(t));
+  pool.reserve(workers);
+  // A thread the system cannot create (std::system_error, EAGAIN: no memory for its
+  // stack, or the process limit) is left out: the others take its tasks, and the
+  // results do not depend on the thread count. An escaping exception would have
+  // destroyed the joinable threads already started, which is std::terminate.
+  try {
+    for (size_t t = 1; t < workers; ++t) pool.emplace_back(worker, static_cast<unsigned>(t));
+  } catch (const std::system_error&) {
+  }
   worker(0);
   for (std::thread& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);

@@ -1,6 +1,8 @@
 #include "io/image_codec.hpp"
 
 #include <dlfcn.h>
+#include <sys/mman.h>
+#include <sys/resource.h>
 
 #include <OpenImageIO/oiioversion.h>
 
@@ -8,6 +10,7 @@
 #include <atomic>
 #include <filesystem>
 #include <mutex>
+#include <new>
 #include <optional>
 #include <set>
 #include <system_error>
@@ -51,7 +54,22 @@ std::vector<std::filesystem::path> moduleCandidates() {
   return out;
 }
 
+// Under an address-space limit (ulimit -v) the module's ~200 libraries may not fit, and
+// one of them (log4cplus) starts a thread from its initialiser, whose failure there is
+// std::terminate, past any handler. So the room is tried first, with a reservation that
+// costs nothing (no access, no backing): loading added 402 MB of address space and 4
+// threads on Debian 12's OpenImageIO 2.4 (VmSize before and after); 416 MB leaves a margin.
+void requireRoomForTheModule() {
+  rlimit limit{};
+  if (getrlimit(RLIMIT_AS, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY) return;
+  constexpr size_t kModuleAddressSpace = size_t{416} << 20;
+  void* room = mmap(nullptr, kModuleAddressSpace, PROT_NONE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+  if (room == MAP_FAILED) throw std::bad_alloc();
+  munmap(room, kModuleAddressSpace);
+}
+
 const ImageCodec* openModule() {
+  requireRoomForTheModule();
   std::string tried, reason = "not found";
   for (const std::filesystem::path& candidate : moduleCandidates()) {
     tried += (tried.empty() ? "" : ", ") + candidate.string();
