@@ -7,6 +7,8 @@
 
 #include <opencv2/core.hpp>
 
+#include <algorithm>
+#include <filesystem>
 #include <new>
 #include <system_error>
 
@@ -68,6 +70,87 @@ void expectCleanFailure(const RunResult& r, const std::string& image, const Temp
 
 std::string limited(int kilobytes, const std::string& args) {
   return "ulimit -v " + std::to_string(kilobytes) + "; " + quoted(STIPPLE_EXE) + " " + args;
+}
+
+// A 4000 x 3000 grey ramp (48 MB a float map): the binary alone maps about 50 MB.
+std::string writeRamp(const TempDir& dir, const std::string& name, int width = 4000, int height = 3000) {
+  std::vector<float> pixels(static_cast<size_t>(width) * height);
+  for (size_t i = 0; i < pixels.size(); ++i) pixels[i] = static_cast<float>(i % width) / static_cast<float>(width);
+  const std::string path = dir / name;
+  testing::writeImage(path, width, height, 1, pixels);
+  return path;
+}
+
+// Under 60, 75 and 90 MB the in-memory run fails at different allocations (OpenCV's,
+// the standard library's; bisected on the 2-core VM, it fails under 110 MB and succeeds
+// under 115 MB); the drawing as CSV and as PDF.
+TEST(MemoryFailure, InMemoryRunFailsInOneLineUnderEveryLimit) {
+  TempDir dir;
+  const std::string image = writeRamp(dir, "ramp.png");
+  for (const int limit : {60000, 75000, 90000})
+    for (const std::string output : {"out.csv", "out.pdf"}) {
+      const auto r = testing::runCommand(limited(limit, quoted(image) + " -n 20000 --relax 0 -o " + quoted(dir / output)));
+      expectCleanFailure(r, image, dir, {"ramp.png"}, std::to_string(limit) + " KB, " + output);
+      EXPECT_NE(r.err.find("4000 x 3000 importance map (48 MB a map of floats): try --band-rows 256"), std::string::npos)
+          << r.err;
+    }
+}
+
+// The image module's ~200 libraries need about 400 MB of address space, and one of them
+// starts a thread as it loads: under 300 MB it could not be mapped ("reinstall stipple"),
+// under 400 MB that thread's failure was std::terminate. Both are now one line.
+TEST(MemoryFailure, AnImageModuleThatDoesNotFitIsOneLine) {
+  TempDir dir;
+  const std::string image = dir / "small.tif";
+  testing::writeLargeTiff(image, 600, 400);
+  for (const int limit : {300000, 400000}) {
+    const auto r = testing::runCommand(limited(limit, quoted(image) + " -n 2000 --relax 0 -o " + quoted(dir / "a.svg")));
+    expectCleanFailure(r, image, dir, {"small.tif"}, std::to_string(limit) + " KB");
+  }
+  // Streamed, the module reads every band: the same line, with the streamed run's advice.
+  const auto streamed = testing::runCommand(
+      limited(400000, quoted(image) + " -n 2000 --relax 0 --band-rows 64 -o " + quoted(dir / "a.svg")));
+  expectCleanFailure(streamed, image, dir, {"small.tif"}, "streamed");
+}
+
+// A streamed run whose band does not fit (one band of the whole image, after the module
+// is loaded), and compare on an image too large: one line each, nothing written.
+TEST(MemoryFailure, StreamedAndCompareRunsFailInOneLine) {
+  TempDir dir;
+  const std::string image = writeRamp(dir, "ramp.png");
+  const auto streamed = testing::runCommand(
+      limited(500000, quoted(image) + " -n 20000 --relax 0 --band-rows 100000 -o " + quoted(dir / "a.svg")));
+  expectCleanFailure(streamed, image, dir, {"ramp.png"}, "streamed");
+  EXPECT_NE(streamed.err.find("try a smaller --band-rows"), std::string::npos) << streamed.err;
+  const auto compare = testing::runCommand(limited(90000, "compare -q " + quoted(image) + " -o " + quoted(dir / "report")));
+  expectCleanFailure(compare, image, dir, {"ramp.png"}, "compare");
+}
+
+// In a batch the image that does not fit is named, the others are written.
+TEST(MemoryFailure, BatchNamesTheImageThatFailed) {
+  TempDir dir;
+  const std::string large = writeRamp(dir, "large.png"), small = writeRamp(dir, "small.png", 300, 200);
+  const auto r = testing::runCommand(limited(90000, quoted(large) + " " + quoted(small) + " -n 2000 --relax 0 -j 1 -o " +
+                                                        quoted(dir / "out/") + " --format csv"));
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_EQ(r.err, "stipple: " + large + ": not enough memory for its 4000 x 3000 importance map (48 MB a map of "
+                   "floats): try fewer images at once (-j 1), or this one alone with --band-rows 256\n"
+                   "stipple: 1 written, 0 skipped, 1 failed\n");
+  std::vector<std::string> written;
+  for (const auto& e : std::filesystem::directory_iterator(dir / "out")) written.push_back(e.path().filename());
+  EXPECT_EQ(written, std::vector<std::string>{"small.csv"});
+}
+
+// A thread the system cannot create (a 3 GB stack under a 2.5 GB address space: every
+// pthread_create fails) is left out: the run goes on with the threads it has, and its
+// output is the unlimited run's. (It was "stipple: Resource temporarily unavailable".)
+TEST(MemoryFailure, ThreadsTheSystemCannotCreateAreLeftOut) {
+  TempDir dir;
+  const std::string run = quoted(testing::samplePath("camera.png")) + " -n 5000 --relax 2 -j 4 -o ";
+  const auto r = testing::runCommand("ulimit -s 3000000; " + limited(2500000, run + quoted(dir / "a.csv")));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  ASSERT_EQ(testing::runStipple(run + quoted(dir / "b.csv")).exitCode, 0);
+  EXPECT_EQ(testing::readFile(dir / "a.csv"), testing::readFile(dir / "b.csv"));
 }
 
 }  // namespace
