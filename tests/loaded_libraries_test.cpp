@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <set>
 #include <sstream>
 #include <string>
@@ -87,6 +88,29 @@ TEST(LoadedLibraries, PngRunOpensNoModuleOtherFormatsDo) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(loaded.count("stipple_oiio.so"), 1u) << listed(loaded);
   EXPECT_TRUE(anyStartsWith(loaded, "libOpenImageIO.so")) << listed(loaded);
+}
+
+// A folder of PNGs and JPEGs is listed and read without the module: the binary knows
+// their extensions (it reads them itself); another extension asks OpenImageIO.
+TEST(LoadedLibraries, FolderOfPngsAndJpegsOpensNoModule) {
+  TempDir dir;
+  const fs::path in = dir / "in", out = dir / "out", out2 = dir / "out2";
+  fs::create_directories(in);
+  fs::copy_file(samplePath("camera.png"), in / "a.png");
+  fs::copy_file(samplePath("camera.png"), in / "b.PNG");
+  RunResult r;
+  const std::set<std::string> loaded =
+      loadedBy(quoted(in) + " -n 100 --relax 0 --format csv -o " + quoted(out.string() + "/"), r);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(fs::exists(out / "a.csv") && fs::exists(out / "b.csv")) << r.err;
+  EXPECT_EQ(loaded.count("stipple_oiio.so"), 0u) << listed(loaded);
+  EXPECT_FALSE(anyStartsWith(loaded, "libOpenImageIO")) << listed(loaded);
+  std::ofstream(in / "notes.txt") << "not an image\n";
+  const std::set<std::string> asked =
+      loadedBy(quoted(in) + " -n 100 --relax 0 --format csv -o " + quoted(out2.string() + "/"), r);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_FALSE(fs::exists(out2 / "notes.csv"));
+  EXPECT_EQ(asked.count("stipple_oiio.so"), 1u) << listed(asked);
 }
 
 // The binary alone, without the module beside it: one line naming the module, no output.

@@ -43,7 +43,10 @@ void addFolder(const fs::path& folder, bool recursive, std::vector<BatchItem>& i
 }  // namespace
 
 bool isReadableImageExtension(const std::string& extension) {
-  return readableImageExtensions().count(lowercase(extension)) > 0;
+  const std::string lower = lowercase(extension);
+  // The binary reads these itself: a folder of them is listed without the image module.
+  if (lower == ".png" || lower == ".jpg" || lower == ".jpeg") return true;
+  return readableImageExtensions().count(lower) > 0;
 }
 
 std::vector<BatchItem> expandInputs(const std::vector<std::string>& arguments, bool recursive) {
