@@ -68,8 +68,24 @@ void expectCleanFailure(const RunResult& r, const std::string& image, const Temp
   EXPECT_EQ(left, inputs) << what << ": an output or a temporary is left";
 }
 
+// OpenBLAS, where it is the system's BLAS (OpenCV links LAPACK), maps large buffers and
+// starts threads as it loads, before main, and exits 130 if it cannot: its threads are
+// left off, as they are not what these tests are about.
 std::string limited(int kilobytes, const std::string& args) {
-  return "ulimit -v " + std::to_string(kilobytes) + "; " + quoted(STIPPLE_EXE) + " " + args;
+  return "ulimit -v " + std::to_string(kilobytes) + "; OPENBLAS_NUM_THREADS=1 " + quoted(STIPPLE_EXE) + " " + args;
+}
+
+// The smallest limit (in steps of 5 MB) under which the binary starts at all: its
+// libraries alone need about 50 MB on the 2-core VM, more where OpenBLAS is the BLAS.
+// The in-memory limits below are set above it, since a run that cannot start has no
+// line to print (the dynamic loader's error is the system's).
+int startingKb() {
+  static const int kilobytes = [] {
+    for (int limit = 20000; limit < 300000; limit += 5000)
+      if (testing::runCommand(limited(limit, "--version")).exitCode == 0) return limit;
+    return 300000;
+  }();
+  return kilobytes;
 }
 
 // A 4000 x 3000 grey ramp (48 MB a float map): the binary alone maps about 50 MB.
@@ -81,13 +97,13 @@ std::string writeRamp(const TempDir& dir, const std::string& name, int width = 4
   return path;
 }
 
-// Under 60, 75 and 90 MB the in-memory run fails at different allocations (OpenCV's,
-// the standard library's; bisected on the 2-core VM, it fails under 110 MB and succeeds
-// under 115 MB); the drawing as CSV and as PDF.
+// 10, 25 and 40 MB above where the binary starts, the in-memory run fails at different
+// allocations (OpenCV's, the standard library's; bisected on the 2-core VM, where it
+// starts under 50 MB, it fails under 110 MB and succeeds under 115 MB); as CSV and PDF.
 TEST(MemoryFailure, InMemoryRunFailsInOneLineUnderEveryLimit) {
   TempDir dir;
   const std::string image = writeRamp(dir, "ramp.png");
-  for (const int limit : {60000, 75000, 90000})
+  for (const int limit : {startingKb() + 10000, startingKb() + 25000, startingKb() + 40000})
     for (const std::string output : {"out.csv", "out.pdf"}) {
       const auto r = testing::runCommand(limited(limit, quoted(image) + " -n 20000 --relax 0 -o " + quoted(dir / output)));
       expectCleanFailure(r, image, dir, {"ramp.png"}, std::to_string(limit) + " KB, " + output);
@@ -122,7 +138,7 @@ TEST(MemoryFailure, StreamedAndCompareRunsFailInOneLine) {
       limited(500000, quoted(image) + " -n 20000 --relax 0 --band-rows 100000 -o " + quoted(dir / "a.svg")));
   expectCleanFailure(streamed, image, dir, {"ramp.png"}, "streamed");
   EXPECT_NE(streamed.err.find("try a smaller --band-rows"), std::string::npos) << streamed.err;
-  const auto compare = testing::runCommand(limited(90000, "compare -q " + quoted(image) + " -o " + quoted(dir / "report")));
+  const auto compare = testing::runCommand(limited(startingKb() + 40000, "compare -q " + quoted(image) + " -o " + quoted(dir / "report")));
   expectCleanFailure(compare, image, dir, {"ramp.png"}, "compare");
 }
 
@@ -130,7 +146,7 @@ TEST(MemoryFailure, StreamedAndCompareRunsFailInOneLine) {
 TEST(MemoryFailure, BatchNamesTheImageThatFailed) {
   TempDir dir;
   const std::string large = writeRamp(dir, "large.png"), small = writeRamp(dir, "small.png", 300, 200);
-  const auto r = testing::runCommand(limited(90000, quoted(large) + " " + quoted(small) + " -n 2000 --relax 0 -j 1 -o " +
+  const auto r = testing::runCommand(limited(startingKb() + 40000, quoted(large) + " " + quoted(small) + " -n 2000 --relax 0 -j 1 -o " +
                                                         quoted(dir / "out/") + " --format csv"));
   EXPECT_EQ(r.exitCode, 1) << r.err;
   EXPECT_EQ(r.err, "stipple: " + large + ": not enough memory for its 4000 x 3000 importance map (48 MB a map of "
