@@ -99,4 +99,32 @@ inline cv::Mat readDarkness(const std::string& path) {
   return 1.0f - light;
 }
 
+// The photo-like map (400 x 300) and its 6000 relaxed dots drawn for a pen plotter,
+// 200 mm wide at 300 dpi, pen 0.3 mm, read back as darkness. Drawn once per process
+// (to `scratchPng` at the first call): PngPlotter compares it with the filled drawing,
+// ToneReproduction with the map, and the two suites share a ctest entry
+// (kSuitesTogether in cmake/discover_test_suites.cmake).
+struct PlottedPhoto {
+  ImportanceMap map;
+  Drawing drawing;  // its layer points at `map`
+  OutputOptions options;
+  cv::Mat darkness;
+};
+
+inline const PlottedPhoto& plottedPhotoLike(const std::string& scratchPng) {
+  static const PlottedPhoto* const plotted = [&] {
+    auto* p = new PlottedPhoto;  // never freed: the drawing points into it until exit
+    p->map = photoLikeMap(400, 300);
+    p->drawing = drawingOf(p->map, 6000, true);
+    p->options.widthMm = 200;
+    p->options.dpi = 300;
+    p->options.plotter = true;
+    p->options.plotterSeconds = 0.2;
+    writeDrawing(p->drawing, scratchPng, p->options);
+    p->darkness = readDarkness(scratchPng);
+    return p;
+  }();
+  return *plotted;
+}
+
 }  // namespace stipple::fixtures

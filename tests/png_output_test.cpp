@@ -231,20 +231,16 @@ TEST(PngTone, HalfCoveredPixelIsHalfTheLight) {
 // stroked paths put down the ink of the filled drawing (one loop per dot, a
 // hollow ring, drew 26 % less). 200 mm wide, pen 0.3 mm: dots 0.4-1.2 mm across.
 TEST(PngPlotter, FilledPenDotsCarryTheInkOfTheDrawing) {
-  const ImportanceMap map = fixtures::photoLikeMap(400, 300);
-  const Drawing drawing = fixtures::drawingOf(map, 6000, true);
-  OutputOptions o;
-  o.widthMm = 200;
-  o.dpi = 300;
+  const fixtures::PlottedPhoto& plot = fixtures::plottedPhotoLike(testing::temporaryPath("plotted.png"));
+  const double plotted = cv::mean(plot.darkness)[0];
+  OutputOptions o = plot.options;
+  o.plotter = false;
   const std::string path = testing::temporaryPath("plotter.png");
-  writeDrawing(drawing, path, o);
+  writeDrawing(plot.drawing, path, o);
   const double filled = cv::mean(fixtures::readDarkness(path))[0];
   o.plotter = true;
-  o.plotterSeconds = 0.2;
-  writeDrawing(drawing, path, o);
-  const double plotted = cv::mean(fixtures::readDarkness(path))[0];
   o.styleOptions = {"pendots=loop"};
-  writeDrawing(drawing, path, o);
+  writeDrawing(plot.drawing, path, o);
   const double rings = cv::mean(fixtures::readDarkness(path))[0];
   std::printf("ink coverage: filled drawing %.4f, plotted (filled dots) %.4f, plotted rings %.4f\n", filled, plotted,
               rings);

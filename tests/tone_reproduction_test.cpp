@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "io/image_input.hpp"
@@ -85,9 +86,8 @@ struct BlurredTone {
   double error = 0;  // mean |blurred drawing − blurred input|
 };
 
-BlurredTone blurredToneAgainstMap(const std::string& path, const ImportanceMap& map, size_t marks) {
-  cv::Mat darkness = fixtures::readDarkness(path);
-  EXPECT_FALSE(darkness.empty()) << path;
+BlurredTone blurredToneAgainstMap(cv::Mat darkness, const ImportanceMap& map, size_t marks) {
+  EXPECT_FALSE(darkness.empty());
   if (darkness.empty()) return {1, 1};
   cv::resize(darkness, darkness, matOf(map).size(), 0, 0, cv::INTER_AREA);  // the mean of the light
   const double sigma = 2 * std::sqrt(static_cast<double>(map.width()) * map.height() / static_cast<double>(marks));
@@ -110,7 +110,7 @@ TEST_P(StyleTone, DefaultKeepsTheInputsTone) {
   o.dpi = 2 * 96.0;
   const std::string path = testing::temporaryPath("style-tone.png");
   writeDrawing(fixtures::drawingOf(map, kMarks, true), path, o);
-  const BlurredTone tone = blurredToneAgainstMap(path, map, kMarks);
+  const BlurredTone tone = blurredToneAgainstMap(fixtures::readDarkness(path), map, kMarks);
   std::printf("%-9s blurred tone: bias %+.4f, mean |error| %.4f\n", GetParam().c_str(), tone.bias, tone.error);
   EXPECT_NEAR(tone.bias, 0, kStyleToneBias);
   EXPECT_LT(tone.error, kStyleToneError);
@@ -121,16 +121,9 @@ TEST_P(StyleTone, DefaultKeepsTheInputsTone) {
 // 300 dpi, pen 0.3 mm, dots 0.4-1.2 mm across (PngPlotter compares it with
 // the filled drawing; this with the map).
 TEST(ToneReproduction, PlottedDotsKeepTheMapsTone) {
-  const ImportanceMap map = fixtures::photoLikeMap(400, 300);
-  constexpr size_t kMarks = 6000;
-  OutputOptions o;
-  o.widthMm = 200;
-  o.dpi = 300;
-  o.plotter = true;
-  o.plotterSeconds = 0.2;
-  const std::string path = testing::temporaryPath("plotted-tone.png");
-  writeDrawing(fixtures::drawingOf(map, kMarks, true), path, o);
-  const BlurredTone tone = blurredToneAgainstMap(path, map, kMarks);
+  const fixtures::PlottedPhoto& plot = fixtures::plottedPhotoLike(testing::temporaryPath("plotted.png"));
+  ASSERT_TRUE(plot.options.plotter);
+  const BlurredTone tone = blurredToneAgainstMap(plot.darkness, plot.map, plot.drawing.layers.front().points.size());
   std::printf("plotted dots, blurred tone: bias %+.4f, mean |error| %.4f\n", tone.bias, tone.error);
   EXPECT_NEAR(tone.bias, 0, kStyleToneBias);
   EXPECT_LT(tone.error, kStyleToneError);
@@ -145,23 +138,25 @@ std::vector<std::string> styleNames() {
 INSTANTIATE_TEST_SUITE_P(EveryStyle, StyleTone, ::testing::ValuesIn(styleNames()),
                          [](const auto& style) { return style.param; });
 
-// From 10^3 to 10^6 dots on a 512^2 image (10^6: four dots a pixel, radius
-// 0.3 px) the default PNG, read in linear light as a viewer shows it, keeps the
-// tone of a flat sRGB 120 patch: sub-pixel dots are drawn with subpixels (they
-// lost ink: linear 0.28 for 0.19 at 10^6).
-TEST(ToneReproduction, PngKeepsTheToneFromAThousandToAMillionDots) {
+// From 10^3 dots on a 512^2 image (radius about 7 px) to four dots a pixel
+// (radius 0.3 px; 10^6 on 512^2, here 2^18 on 256^2, which draws the same dots
+// on a quarter of the area) the default PNG, read in linear light as a viewer
+// shows it, keeps the tone of a flat sRGB 120 patch: sub-pixel dots are drawn
+// with subpixels (they lost ink: linear 0.28 for 0.19 at 10^6).
+TEST(ToneReproduction, PngKeepsTheToneFromAThousandDotsToFourAPixel) {
   const double reflectance = srgbToLinear(120 / 255.0f);
-  const ImportanceMap map = fixtures::constantMap(512, 512, static_cast<float>(1 - reflectance));
-  for (size_t count : {1000u, 10000u, 100000u, 1000000u}) {
+  const std::pair<int, size_t> cases[] = {{512, 1000}, {512, 10000}, {512, 100000}, {256, 4 * 256 * 256}};
+  for (const auto& [size, count] : cases) {
+    const ImportanceMap map = fixtures::constantMap(size, size, static_cast<float>(1 - reflectance));
     const std::string path = testing::temporaryPath("million.png");
     writeDrawing(fixtures::drawingOf(map, count, true), path, {});
     const cv::Mat light = fixtures::readLinearLight(path);
-    ASSERT_EQ(light.size(), cv::Size(512, 512)) << "the PNG keeps its size";
+    ASSERT_EQ(light.size(), cv::Size(size, size)) << "the PNG keeps its size";
     cv::Mat seen;
-    const double sigma = std::max(2.0, 2 * std::sqrt(512.0 * 512 / static_cast<double>(count)));
+    const double sigma = std::max(2.0, 2 * std::sqrt(static_cast<double>(size) * size / static_cast<double>(count)));
     cv::GaussianBlur(light, seen, cv::Size(0, 0), sigma, sigma, cv::BORDER_REFLECT);
     const double mean = cv::mean(seen)[0];
-    std::printf("%zu dots: blurred linear reflectance %.4f (target %.4f)\n", count, mean, reflectance);
+    std::printf("%zu dots on %d^2: blurred linear reflectance %.4f (target %.4f)\n", count, size, mean, reflectance);
     EXPECT_NEAR(mean, reflectance, 0.02) << count << " dots";
   }
 }
