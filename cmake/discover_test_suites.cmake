@@ -11,15 +11,22 @@
 if(NOT SHARDS)
   set(SHARDS 8)
 endif()
-# Suite, milliseconds: the suites that take 0.3 s or more, from `stipple_tests --gtest_brief=0`
-# (the sum of their tests' times) on the 2-core VM; remeasure when a suite grows.
+# Suite, milliseconds of CPU: the suites that take 0.25 s or more on the 2-core VM, from
+# `stipple_tests --gtest_output=json:...` (the sum of their tests' times, scaled by the run's
+# user + system time over its summed test times, since the VM is shared and wall time is
+# inflated; two runs averaged); remeasure when a suite grows.
 set(kSuiteMs
-  ToneReproduction 9500  LutLearning 5300  DotCounts/ToneReproduction 4700  ColourSeparation 4400
-  PngPlotter 4000  StreamedJob 4000  Sampler 3100  Cli 2900  ExtremeCases 2700  LutRefinement 2400
-  FullDisk 2200  CliImportance 2200  Replacing 1900  Signals 1900  ReadFile 1700  NamedPipes 1500
-  Numbers 1500  PreviewServerTest 1100  PreviewDraftTone 1100  PngOutput 1000  CompareCommand 700
-  StippleJob 600  LoadedLibraries 600  Glyphs 600  PdfOutput 500  Limits 400  CliRoughEdges 300)
+  StreamedJob 11900  ToneReproduction 8500  LutLearning 5600  ColourSeparation 4900
+  DotCounts/ToneReproduction 4100  PngPlotter 4100  StreamedPdf 4000  LutRefinement 3800  MarkPieces 3300
+  MemoryFailure 3200  Sampler 3000  Cli 2900  ExtremeCases 2900  Signals 2100  CliImportance 2000
+  LoadedLibraries 1800  PreviewDraftTone 1700  StippleJob 1700  Replacing 1600  FullDisk 1600  PngOutput 1500
+  CompareCommand 1100  TileEdgeLines 1100  Numbers 900  NamedPipes 900  SvgOutput 800  PreviewServerTest 500
+  PlotterOrder 500  EveryStyle/StyleTone 400  PdfOutput 400  ReadFile 400  CliRoughEdges 400  PixelLloyd 400
+  Styles 300  Glyphs 300  Lloyd 300)
 set(kDefaultTestMs 15)
+# Follower, leader: suites that share a fixture built once per process
+# (tests/drawing_fixtures.hpp) go to the leader's shard, their costs summed.
+set(kSuitesTogether PngPlotter ToneReproduction)
 set(listing "${OUTPUT}.json")
 execute_process(COMMAND "${TEST_EXECUTABLE}" --gtest_list_tests "--gtest_output=json:${listing}"
   WORKING_DIRECTORY "${WORKING_DIRECTORY}" RESULT_VARIABLE result OUTPUT_QUIET TIMEOUT 60)
@@ -42,12 +49,36 @@ foreach(i RANGE ${lastSuite})
     math(EXPR index "${known} + 1")
     list(GET kSuiteMs ${index} cost)
   endif()
+  set(cost_${suite} ${cost})
+endforeach()
+# The followers' costs joined to their leaders' (a leader not in the binary leaves the follower alone).
+set(names_together "")
+list(LENGTH kSuitesTogether pairs)
+math(EXPR lastPair "${pairs} / 2 - 1")
+foreach(p RANGE ${lastPair})
+  math(EXPR f "${p} * 2")
+  math(EXPR l "${p} * 2 + 1")
+  list(GET kSuitesTogether ${f} follower)
+  list(GET kSuitesTogether ${l} leader)
+  if(DEFINED cost_${follower} AND DEFINED cost_${leader})
+    math(EXPR cost_${leader} "${cost_${leader}} + ${cost_${follower}}")
+    string(APPEND joined_${leader} ",${follower}")
+    list(APPEND names_together ${follower})
+  endif()
+endforeach()
+foreach(i RANGE ${lastSuite})
+  string(JSON suite GET "${json}" testsuites ${i} name)
+  list(FIND names_together "${suite}" follows)
+  if(NOT follows EQUAL -1)
+    continue()
+  endif()
+  set(cost ${cost_${suite}})
   string(LENGTH "${cost}" digits)
   while(digits LESS 9)
     string(PREPEND cost "0")
     math(EXPR digits "${digits} + 1")
   endwhile()
-  list(APPEND costed "${cost}|${suite}")
+  list(APPEND costed "${cost}|${suite}${joined_${suite}}")
 endforeach()
 list(SORT costed ORDER DESCENDING)
 foreach(shard RANGE ${lastShard})
@@ -58,6 +89,7 @@ foreach(entry IN LISTS costed)
   string(REPLACE "|" ";" entry "${entry}")
   list(GET entry 0 cost)
   list(GET entry 1 suite)
+  string(REPLACE "," ";" suite "${suite}")
   string(REGEX REPLACE "^0+([0-9])" "\\1" cost "${cost}")
   set(least 0)
   foreach(shard RANGE ${lastShard})
