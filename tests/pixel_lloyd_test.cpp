@@ -220,6 +220,60 @@ TEST(PixelLloyd, StepIsTheExactPolygonLloydStep) {
   EXPECT_LT(worst, 1e-4);  // cv::Subdiv2D takes the points as floats
 }
 
+// The centroid of the Voronoi cell of points[i] in [0, w] x [0, h], by brute
+// force: the rectangle cut by the bisector with every other point.
+Vec2 bruteForceCentroid(const std::vector<Vec2>& points, size_t i, double w, double h) {
+  std::vector<Vec2> cell{{0, 0}, {w, 0}, {w, h}, {0, h}};
+  for (size_t j = 0; j < points.size(); ++j) {
+    if (j == i) continue;
+    const Vec2 normal = points[j] - points[i], middle = 0.5 * (points[i] + points[j]);
+    auto beyond = [&](Vec2 v) { return dot(normal, v - middle); };  // > 0: nearer points[j]
+    std::vector<Vec2> kept;
+    for (size_t v = 0; v < cell.size(); ++v) {
+      const Vec2 from = cell[v], to = cell[(v + 1) % cell.size()];
+      const double sFrom = beyond(from), sTo = beyond(to);
+      if (sFrom <= 0) kept.push_back(from);
+      if ((sFrom <= 0) != (sTo <= 0)) kept.push_back(from + (sFrom / (sFrom - sTo)) * (to - from));
+    }
+    cell = std::move(kept);
+  }
+  double area = 0;
+  Vec2 moment;
+  for (size_t v = 0; v < cell.size(); ++v) {
+    const Vec2 from = cell[v], to = cell[(v + 1) % cell.size()];
+    const double c = cross(from, to);
+    area += c / 2;
+    moment = moment + (c / 6) * (from + to);
+  }
+  return (1 / area) * moment;
+}
+
+// The cell search stops at the security radius (no farther bucket can hold a
+// point nearer than twice the cell's farthest vertex) and skips buckets whose
+// nearest side is beyond it: on uniform points, and on tight clusters next to
+// nearly empty space (cells many buckets wide), every cell is still the one
+// clipped by every other point.
+TEST(PixelLloyd, CellsAreThoseClippedByEveryOtherPoint) {
+  const Map map = constantMap(120, 90, 1);
+  std::mt19937 random(9);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::vector<Vec2> uniform, clustered;
+  for (int i = 0; i < 700; ++i) uniform.push_back({120 * unit(random), 90 * unit(random)});
+  for (Vec2 centre : {Vec2{10, 12}, Vec2{60, 45}, Vec2{111, 80}})
+    for (int i = 0; i < 150; ++i)
+      clustered.push_back({centre.x + 6 * unit(random) - 3, centre.y + 6 * unit(random) - 3});
+  for (int i = 0; i < 40; ++i) clustered.push_back({120 * unit(random), 90 * unit(random)});
+  for (const std::vector<Vec2>* start : {&uniform, &clustered}) {
+    std::vector<Vec2> points = *start;
+    PixelLloyd lloyd(map.view(), points.size());
+    lloyd.step(points);
+    double worst = 0;
+    for (size_t i = 0; i < points.size(); ++i)
+      worst = std::max(worst, length(points[i] - bruteForceCentroid(*start, i, 120, 90)));
+    EXPECT_LT(worst, 1e-7) << (start == &uniform ? "uniform" : "clustered");
+  }
+}
+
 // docs/quality-metrics.md, "Close pairs where the density changes": the
 // default placement (table, then the default relaxation) has no more close
 // pairs among the steepest 10 % of points than raw Penrose sampling.

@@ -42,24 +42,38 @@ constexpr int kRowsPerTask = 16;
 constexpr size_t kHugePage = size_t{1} << 21;
 constexpr size_t kCacheLine = 64;
 
-// Keeps the part of the convex polygon `in` where a · u ≤ c.
-void clipBelow(const std::vector<Vec2>& in, std::vector<Vec2>& out, Vec2 a, double c) {
-  out.clear();
-  const size_t n = in.size();
-  for (size_t i = 0; i < n; ++i) {
-    const Vec2 p = in[i], q = in[i + 1 == n ? 0 : i + 1];
-    const double fp = dot(a, p) - c, fq = dot(a, q) - c;
-    if (fp <= 0) out.push_back(p);
-    if ((fp <= 0) != (fq <= 0)) out.push_back(p + (fp / (fp - fq)) * (q - p));
-  }
-}
+// What clipBelow returns when the line leaves out no vertex.
+constexpr size_t kUncut = std::numeric_limits<size_t>::max();
 
-// Whether the half-plane a · u ≤ c leaves out a vertex of `polygon` (when it
-// does not, clipBelow would return the polygon as it is).
-bool cuts(const std::vector<Vec2>& polygon, Vec2 a, double c) {
-  for (const Vec2& v : polygon)
-    if (dot(a, v) - c > 0) return true;
-  return false;
+// The convex polygon in[0 .. n) clipped to a · u ≤ c, into out (room for
+// n + 1 vertices: a line cuts at most one vertex's worth in). `side` holds
+// room for n values. Returns the clipped count and sets `farthest` to its
+// largest |v|², or kUncut when no vertex lies beyond the line (out is then not
+// written: the clip would return the polygon as it is). The same operations,
+// in the same order, as clipping edge by edge: each vertex's a · v − c is
+// computed once and reused.
+size_t clipBelow(const Vec2* in, size_t n, double* side, Vec2* out, Vec2 a, double c, double& farthest) {
+  bool cut = false;
+  for (size_t i = 0; i < n; ++i) {
+    side[i] = dot(a, in[i]) - c;
+    cut |= side[i] > 0;
+  }
+  if (!cut) return kUncut;
+  size_t count = 0;
+  double r = 0;
+  auto keep = [&](Vec2 v) {
+    out[count++] = v;
+    r = std::max(r, dot(v, v));
+  };
+  for (size_t i = 0; i < n; ++i) {
+    const size_t j = i + 1 == n ? 0 : i + 1;
+    const Vec2 p = in[i], q = in[j];
+    const double fp = side[i], fq = side[j];
+    if (fp <= 0) keep(p);
+    if ((fp <= 0) != (fq <= 0)) keep(p + (fp / (fp - fq)) * (q - p));
+  }
+  farthest = r;
+  return count;
 }
 
 }  // namespace
@@ -142,46 +156,62 @@ void PixelLloyd::buildBuckets(const std::vector<Vec2>& points) {
 }
 
 // The Voronoi cell of sorted point k inside the map, in coordinates relative
-// to the point (into scratch.polygon, counter-clockwise as the map's corners
-// (0,0), (W,0), (W,H), (0,H)): the map clipped by the bisectors with the
-// points of the rings of buckets around it, until no farther ring can hold a
-// point nearer than twice the cell's farthest corner. False if the cell is
-// empty (a repeated point loses to the first in bucket order).
-bool PixelLloyd::cellOf(size_t k, Scratch& scratch) const {
+// to the point (into scratch.polygon[0 .. returned count), counter-clockwise
+// as the map's corners (0,0), (W,0), (W,H), (0,H)): the map clipped by the
+// bisectors with the points of the rings of buckets around it, until no
+// farther ring can hold a point nearer than twice the cell's farthest corner.
+// 0 if the cell is empty (a repeated point loses to the first in bucket order).
+size_t PixelLloyd::cellOf(size_t k, Scratch& scratch) const {
   const Vec2 p = sorted_[k];
-  std::vector<Vec2>& cell = scratch.polygon;
-  cell.assign({{-p.x, -p.y}, {density_.width - p.x, -p.y}, {density_.width - p.x, density_.height - p.y},
-               {-p.x, density_.height - p.y}});
-  auto reach = [&] {  // (2 × the farthest corner)²
-    double r = 0;
-    for (const Vec2& v : cell) r = std::max(r, dot(v, v));
-    return 4 * r;
-  };
-  double limit = reach();
+  std::vector<Vec2>* cell = &scratch.polygon;
+  std::vector<Vec2>* clipped = &scratch.clipped;
+  if (cell->size() < 4) cell->resize(4);
+  (*cell)[0] = {-p.x, -p.y};
+  (*cell)[1] = {density_.width - p.x, -p.y};
+  (*cell)[2] = {density_.width - p.x, density_.height - p.y};
+  (*cell)[3] = {-p.x, density_.height - p.y};
+  size_t n = 4;
+  double farthest = 0;  // the largest |v|² of the cell's vertices
+  for (size_t i = 0; i < n; ++i) farthest = std::max(farthest, dot((*cell)[i], (*cell)[i]));
+  double limit = 4 * farthest;  // (2 × the farthest corner)²
   const int cx = std::min(static_cast<int>(p.x) / bucket_, gridWidth_ - 1);
   const int cy = std::min(static_cast<int>(p.y) / bucket_, gridHeight_ - 1);
   const int maxRing = std::max(gridWidth_, gridHeight_);
   const double inf = std::numeric_limits<double>::infinity();
+  // A lower bound of |q − p| along one axis for q in bucket column (or row)
+  // b, as computed (rounding is monotonic): when the bounds' squares reach
+  // the limit, no point of the bucket would pass `d < limit` below.
+  auto gap = [&](int b, int c, double v) {
+    return b > c ? b * bucket_ - v : b < c ? v - (b + 1) * bucket_ : 0.0;
+  };
   for (int ring = 0; ring <= maxRing; ++ring) {
     const int y0 = std::max(cy - ring, 0), y1 = std::min(cy + ring, gridHeight_ - 1);
     for (int by = y0; by <= y1; ++by) {
       const bool edgeRow = by == cy - ring || by == cy + ring;
+      const double gapY = gap(by, cy, p.y), gapY2 = gapY * gapY;
+      if (edgeRow && gapY2 > 0 && gapY2 >= limit) continue;
       for (int bx = cx - ring; bx <= cx + ring; bx += edgeRow ? 1 : 2 * ring) {
-        if (bx >= 0 && bx < gridWidth_) {
+        const double gapX = gap(bx, cx, p.x), least = gapX * gapX + gapY2;
+        if (bx >= 0 && bx < gridWidth_ && !(least > 0 && least >= limit)) {
           const size_t b = static_cast<size_t>(by) * gridWidth_ + bx;
           for (uint32_t j = bucketStart_[b]; j < bucketStart_[b + 1]; ++j) {
             if (j == k) continue;
             const Vec2 a = sorted_[j] - p;
             const double d = dot(a, a);
             if (d == 0) {
-              if (j < k) return false;
+              if (j < k) return 0;
               continue;
             }
-            if (d >= limit || !cuts(cell, a, d / 2)) continue;
-            clipBelow(cell, scratch.clipped, a, d / 2);  // nearer p than sorted_[j]
-            std::swap(cell, scratch.clipped);
-            if (cell.size() < 3) return false;
-            limit = reach();
+            if (d >= limit) continue;
+            if (clipped->size() < n + 1) clipped->resize(n + 1);
+            if (scratch.side.size() < n) scratch.side.resize(n);
+            // Nearer p than sorted_[j].
+            const size_t kept = clipBelow(cell->data(), n, scratch.side.data(), clipped->data(), a, d / 2, farthest);
+            if (kept == kUncut) continue;
+            std::swap(cell, clipped);
+            n = kept;
+            if (n < 3) return 0;
+            limit = 4 * farthest;
           }
         }
         if (ring == 0) break;
@@ -195,7 +225,8 @@ bool PixelLloyd::cellOf(size_t k, Scratch& scratch) const {
                   cy + ring < gridHeight_ - 1 ? (cy + ring + 1) * bucket_ - p.y : inf});
     if (squared(outside) >= limit) break;
   }
-  return true;
+  if (cell != &scratch.polygon) std::swap(scratch.polygon, scratch.clipped);
+  return n;
 }
 
 // Adds to m the line integrals along the edge a → b whose sum over a closed
@@ -217,27 +248,33 @@ void PixelLloyd::integrateEdge(Vec2 a, Vec2 b, Moments& m) const {
   // The pixel the piece lies in, stepped as the edge crosses its sides.
   int column = static_cast<int>(dx > 0 ? std::floor(a.x) : std::ceil(a.x) - 1);
   int row = static_cast<int>(dy > 0 ? std::floor(a.y) : std::ceil(a.y) - 1);
+  // The sums in locals (the stores through m would chain every addition
+  // through memory); each is added to in the same order as into m.
+  double mass = m.mass, mx = m.x, my = m.y, mxx = m.xx, area = m.area;
+  const RowSums* sums = rowSums_.get();
+  const size_t width = static_cast<size_t>(density_.width);
   double t0 = 0;
   while (t0 < 1) {
     const double t1 = std::min(std::min(tx, ty), 1.0);
     const int px = std::clamp(column, 0, maxX), py = std::clamp(row, 0, maxY);
-    const RowSums& s = rowSums_[static_cast<size_t>(py) * density_.width + px];
+    const RowSums& s = sums[static_cast<size_t>(py) * width + px];
     const double c = px, weight = dy * (t1 - t0) / 2, span = t1 - t0;
     const double density = s.density, massive = s.density > 0 ? 1.0 : 0.0;
     for (double g : {g0, g1}) {
       const double t = t0 + span * g;
       const double x = a.x + dx * t, y = a.y + dy * t, u = x - c;
       const double f = s.w + density * u;
-      m.mass += weight * f;
-      m.x += weight * (s.wx + density * u * (x + c) * 0.5);
-      m.y += weight * y * f;
-      m.xx += weight * (s.wxx + density * u * (x * x + x * c + c * c) * (1.0 / 3) + y * y * f);
-      m.area += weight * (s.area + massive * u);
+      mass += weight * f;
+      mx += weight * (s.wx + density * u * (x + c) * 0.5);
+      my += weight * y * f;
+      mxx += weight * (s.wxx + density * u * (x * x + x * c + c * c) * (1.0 / 3) + y * y * f);
+      area += weight * (s.area + massive * u);
     }
     if (t1 == tx) kx += stepX, tx = (kx - a.x) / dx, column += stepX;
     if (t1 == ty) ky += stepY, ty = (ky - a.y) / dy, row += stepY;
     t0 = t1;
   }
+  m = {mass, mx, my, mxx, area};
 }
 
 // The moments and energy of the cells of sorted points begin .. end.
@@ -245,11 +282,10 @@ double PixelLloyd::accumulateChunk(size_t begin, size_t end, Scratch& scratch) {
   double energy = 0;
   for (size_t k = begin; k < end; ++k) {
     Moments m;
-    if (cellOf(k, scratch)) {
+    if (const size_t n = cellOf(k, scratch)) {
       const Vec2 p = sorted_[k];
-      const std::vector<Vec2>& cell = scratch.polygon;
-      for (size_t i = 0; i < cell.size(); ++i)
-        integrateEdge(p + cell[i], p + cell[i + 1 == cell.size() ? 0 : i + 1], m);
+      const Vec2* cell = scratch.polygon.data();
+      for (size_t i = 0; i < n; ++i) integrateEdge(p + cell[i], p + cell[i + 1 == n ? 0 : i + 1], m);
       if (m.mass > 0) energy += m.xx - 2 * (p.x * m.x + p.y * m.y) + dot(p, p) * m.mass;
     }
     moments_[k] = m;

@@ -69,8 +69,9 @@ class PixelLloyd {
   };
 
  private:
-  struct Scratch {
+  struct Scratch {  // grown as needed, never shrunk: no allocation per cell
     std::vector<Vec2> polygon, clipped;
+    std::vector<double> side;  // each vertex's signed distance to the clipping line
   };
   struct RowSumsRelease {  // frees what buildRowSums allocated at this alignment
     size_t alignment;
@@ -80,7 +81,7 @@ class PixelLloyd {
   void buildBuckets(const std::vector<Vec2>& points);
   double accumulate(const std::vector<Vec2>& points, unsigned threads);
   double accumulateChunk(size_t begin, size_t end, Scratch& scratch);
-  bool cellOf(size_t k, Scratch& scratch) const;
+  size_t cellOf(size_t k, Scratch& scratch) const;
   void integrateEdge(Vec2 a, Vec2 b, Moments& m) const;
 
   ImportanceView density_;
