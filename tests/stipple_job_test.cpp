@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -59,12 +60,14 @@ TEST(StippleJob, MagnitudeAndCountGoThroughTheSameDampedTableAndRelaxation) {
   ASSERT_GT(byMagnitude.set.samples.size(), 2500u);
   EXPECT_EQ(byMagnitude.set.magnitude, m);
   EXPECT_EQ(byMagnitude.relax.iterations.size(), byCount.relax.iterations.size());
-  EXPECT_EQ(byMagnitude.relax.iterations.size(), static_cast<size_t>(kDefaultRelaxIterations));
+  EXPECT_GE(byMagnitude.relax.iterations.size(), static_cast<size_t>(kDefaultRelaxIterations));
 
   // -m by hand: the damped table (as sampleCountCorrected damps), then the default relaxation.
   RelaxOptions relax;
   relax.iterations = kDefaultRelaxIterations;
   relax.overRelaxation = kDefaultRelaxStep;
+  relax.extraIterations = kDefaultRelaxExtraIterations;
+  relax.continueAbove = kDefaultRelaxContinueAbove;
   const ImportanceView view = map.view();
   CorrectedSet damped = correctEvery(sampleByMagnitude(pyramid, m, domain), *table, map.width, map.height, &view);
   relaxSamples(map.view(), damped.samples, relax);
@@ -98,6 +101,49 @@ TEST(StippleJob, DefaultPlacementKeepsEveryBorderBandsShare) {
     }
   }
   std::printf("worst |band density - 1|: %.3f\n", worst);
+}
+
+// Texture at the scale of the point spacing (per-pixel noise, like grass.png)
+// converges more slowly: the default runs a fourth iteration there, and it
+// closes a good part of what three leave to a long relaxation (CVT energy,
+// which Lloyd lowers).
+TEST(StippleJob, DefaultRelaxesFineTextureOnceMore) {
+  constexpr int kSide = 192;
+  std::vector<float> texture(static_cast<size_t>(kSide) * kSide);
+  uint32_t state = 12345;
+  for (float& v : texture) {
+    state = state * 1664525u + 1013904223u;
+    v = 0.15f + 0.85f * static_cast<float>(state >> 8) / 16777216.0f;
+  }
+  const ImportanceView view{texture.data(), kSide, kSide, kSide};
+  const MaxPyramid pyramid(view);
+  const SamplingDomain domain = SamplingDomain::forImage(kSide, kSide);
+  const CorrectionTable* table = &defaultCorrectionTable();
+  const PlacedPoints placed = placePoints(pyramid, view, 3000, domain, table, kDefaultRelaxIterations, 1);
+  ASSERT_EQ(placed.relax.iterations.size(), static_cast<size_t>(kDefaultRelaxIterations + 1));
+  EXPECT_GT(placed.relax.iterations[kDefaultRelaxIterations - 1].rmsMovement, kDefaultRelaxContinueAbove);
+
+  auto positions = [](const std::vector<Sample>& samples) {
+    std::vector<Vec2> points;
+    for (const Sample& s : samples) points.push_back(s.position);
+    return points;
+  };
+  RelaxOptions three;
+  three.iterations = kDefaultRelaxIterations;
+  three.overRelaxation = kDefaultRelaxStep;
+  std::vector<Vec2> before = positions(placePoints(pyramid, view, 3000, domain, table, 0, 1).set.samples);
+  std::vector<Vec2> afterThree = before, reference = before;
+  relaxPoints(view, afterThree, three);
+  RelaxOptions longRun;
+  longRun.iterations = 20;
+  longRun.tolerance = 0;
+  relaxPoints(view, reference, longRun);
+  PixelLloyd lloyd(view, before.size());
+  const double eThree = lloyd.energy(afterThree), eDefault = lloyd.energy(positions(placed.set.samples));
+  const double eReference = lloyd.energy(reference);
+  std::printf("CVT energy: 3 iterations %.1f, default %.1f, 20 plain Lloyd %.1f\n", eThree, eDefault, eReference);
+  EXPECT_LT(eDefault - eReference, 0.8 * (eThree - eReference));
+
 }
 
 TEST(StippleJob, MainJobRelaxesForMagnitudeAsForCount) {

@@ -120,7 +120,7 @@ void addStippling(std::vector<CompareMethod>& methods, const CompareSettings& s)
                        }});
   }
   methods.push_back({"default", "what 'stipple IMAGE -n N' draws: Penrose, the built-in table, then " +
-                                     std::to_string(kDefaultRelaxIterations) + " fast Lloyd iterations",
+                                     std::to_string(kDefaultRelaxIterations) + " fast Lloyd iterations (one more where fine texture still moves)",
                      MethodFamily::Stippling, {correctionParam("table"), relaxParam(kDefaultRelaxIterations)},
                      [](const MethodInput& in) {
                        StippleJob job;  // the main command's defaults, on its default threads

@@ -311,7 +311,9 @@ RelaxReport relaxPoints(ImportanceView density, std::vector<Vec2>& points, const
   RelaxReport report;
   if (options.iterations <= 0 || points.empty() || density.empty()) return report;
   PixelLloyd lloyd(density, points.size(), options.threads);
-  for (int i = 0; i < options.iterations; ++i) {
+  const int most = options.iterations + std::max(0, options.extraIterations);
+  for (int i = 0; i < most; ++i) {
+    if (i >= options.iterations && !(report.iterations.back().rmsMovement > options.continueAbove)) break;
     report.iterations.push_back(lloyd.step(points, options.overRelaxation, options.threads));
     if (report.iterations.back().rmsMovement < options.tolerance) {
       report.converged = i + 1 < options.iterations;

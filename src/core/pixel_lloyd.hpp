@@ -28,6 +28,11 @@ struct RelaxOptions {
   // Step factor ω: p += ω (centroid − p). 1 = plain Lloyd (the only value whose
   // energy is sure to decrease); values in (1, 2) over-relax.
   double overRelaxation = 1.0;
+  // After `iterations`, up to this many more while the last one still moved
+  // the points by more than `continueAbove` (root-mean-square, in spacings):
+  // texture at the scale of the spacing converges more slowly.
+  int extraIterations = 0;
+  double continueAbove = 0;
   unsigned threads = 1;
 };
 

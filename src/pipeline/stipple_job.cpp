@@ -31,6 +31,10 @@ RelaxOptions relaxOptions(int iterations, unsigned threads, double step) {
   options.iterations = iterations;
   options.threads = threads;
   options.overRelaxation = step;
+  if (iterations == kDefaultRelaxIterations) {
+    options.extraIterations = kDefaultRelaxExtraIterations;
+    options.continueAbove = kDefaultRelaxContinueAbove;
+  }
   return options;
 }
 

@@ -19,6 +19,12 @@ namespace stipple {
 // 2 do not on camera.png).
 inline constexpr int kDefaultRelaxIterations = 3;
 inline constexpr double kDefaultRelaxStep = 1.7;
+// With the default K, one more iteration where the third still moved the
+// points by more than this (rms, in spacings): fine texture (grass, gravel,
+// page) converges more slowly and missed the target by 1 dB (section 9,
+// "Texture at the spacing").
+inline constexpr int kDefaultRelaxExtraIterations = 1;
+inline constexpr double kDefaultRelaxContinueAbove = 0.035;
 
 struct StippleJob {
   ImportanceOptions importance;
