@@ -12,6 +12,7 @@
 
 #include "core/fresh_memory.hpp"
 #include "core/max_pyramid.hpp"
+#include "core/reduced_density.hpp"
 #include "core/sampler.hpp"
 #include "io/image_input.hpp"
 #include "model_cv/importance_mat.hpp"
@@ -163,7 +164,9 @@ PlacedPoints placePoints(const MaxPyramid& pyramid, ImportanceView density, Poin
     }
   }
   const auto start = std::chrono::steady_clock::now();
-  placed.relax = relaxSamples(density, placed.set.samples, relaxOptions(relaxIterations, threads, relaxStep));
+  // On a box-reduced copy of the map when it has far more pixels than points: the
+  // relaxation then costs about the points, not the map (core/reduced_density.hpp).
+  placed.relax = relaxSamplesReduced(density, placed.set.samples, relaxOptions(relaxIterations, threads, relaxStep));
   placed.relaxSeconds = secondsSince(start);
   return placed;
 }

@@ -239,8 +239,11 @@ class SrgbEncoder {
     for (size_t i = 0; i < table_.size(); ++i)
       table_[i] = static_cast<unsigned char>(std::lround(255 * linearToSrgb(static_cast<double>(i) / 65535)));
   }
+  // std::lround without its library call: v + 0.5 is exact in double for a float v in
+  // [0, 65535], and truncation rounds it as lround does (half away from zero).
   unsigned char operator()(float linear) const {
-    return table_[static_cast<size_t>(std::lround(std::clamp(linear, 0.0f, 1.0f) * 65535))];
+    const float v = std::clamp(linear, 0.0f, 1.0f) * 65535;
+    return table_[static_cast<size_t>(static_cast<double>(v) + 0.5)];
   }
 
  private:
