@@ -410,20 +410,19 @@ TransitionFractions closePairFractions(const std::vector<float>& pixels, int wid
 }
 
 // The share of the steepest 10 % with a neighbour closer than half the local
-// spacing (closePairsWhereDensityChanges): the damped table against raw
-// Penrose and against the table applied as on constant importance.
+// spacing (closePairsWhereDensityChanges): the table (damped, and its close
+// pairs shortened: core/pair_shortening.hpp) against raw Penrose and against
+// the table applied as on constant importance.
 TEST(CorrectionTable, FewerClosePairsWhereTheLevelChanges) {
   // Ramp: measured 0 for all three.
   const TransitionFractions ramp = closePairFractions(transitionMap(false), 384, 384, 20000);
   EXPECT_LE(ramp.table, ramp.raw);
-  // Steps: measured raw 0.020, damped 0.040, undamped 0.050 with the tiling's
-  // rows along the (vertical) stripes; turned by 9 degrees, raw 0.018, damped
-  // 0.041 and undamped 0.044: the damping still helps, less. Not yet as good as raw
-  // Penrose (docs/relaxation.md says what is left).
+  // Steps: measured raw 0.0178, table 0.0167, undamped 0.0437 (damped alone,
+  // before the pair rule: 0.041).
   const TransitionFractions steps = closePairFractions(transitionMap(true), 384, 384, 20000);
-  std::printf("steps: close pairs raw %.4f, damped %.4f, undamped %.4f\n", steps.raw, steps.table, steps.undamped);
+  std::printf("steps: close pairs raw %.4f, table %.4f, undamped %.4f\n", steps.raw, steps.table, steps.undamped);
   EXPECT_LT(steps.table, steps.undamped);
-  EXPECT_LT(steps.table, steps.raw + 0.025);
+  EXPECT_LE(steps.table, steps.raw);
 }
 
 TEST(CorrectionTable, FewerClosePairsWhereTheLevelChangesOnAPhoto) {
@@ -433,9 +432,10 @@ TEST(CorrectionTable, FewerClosePairsWhereTheLevelChangesOnAPhoto) {
   cv::min(cv::max(matOf(map), 0.0), 1.0, darkness);
   std::vector<float> pixels(darkness.begin<float>(), darkness.end<float>());
   const TransitionFractions f = closePairFractions(pixels, darkness.cols, darkness.rows, 25000);
-  // Measured raw 0.0095, damped 0.026, undamped 0.087.
+  std::printf("camera: close pairs raw %.4f, table %.4f, undamped %.4f\n", f.raw, f.table, f.undamped);
+  // Measured raw 0.0087, table 0.0065, undamped 0.1035 (damped alone, before the pair rule: 0.026).
   EXPECT_LT(f.table, 0.4 * f.undamped);
-  EXPECT_LT(f.table, f.raw + 0.02);
+  EXPECT_LE(f.table, f.raw);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "core/corrected_sampling.hpp"
 
 #include "core/exact_count.hpp"
+#include "core/pair_shortening.hpp"
 
 namespace stipple {
 
@@ -28,12 +29,23 @@ Vec2 correctedInside(Corrector& correct, const Sample& s, Rect image, size_t& ke
 }  // namespace
 
 CorrectedSet correctEvery(SampleSet set, const CorrectionTable& table, int width, int height,
-                          const ImportanceView* map) {
+                          const ImportanceView* map, PairRule pairs) {
   const Rect image{0, 0, static_cast<double>(width), static_cast<double>(height)};
   Corrector correct(table, set.magnitude, set.rootScale, map);
   CorrectedSet result;
   result.magnitude = set.magnitude;
-  for (Sample& s : set.samples) s.position = correctedInside(correct, s, image, result.dropped);
+  result.rootScale = set.rootScale;
+  const bool shorten = map != nullptr && pairs == PairRule::Shorten;
+  std::vector<TableMove> moves;
+  if (shorten) moves.reserve(set.samples.size());
+  for (Sample& s : set.samples) {
+    const Vec2 sampled = s.position;
+    s.position = correctedInside(correct, s, image, result.dropped);
+    if (shorten) moves.push_back(tableMove(sampled, s.position));
+  }
+  if (shorten)
+    shortenClosePairs(set.samples, moves, densityPerImportance(set.magnitude, set.rootScale),
+                      pairShorteningFor(set.samples.size(), image.width() * image.height()), map);
   result.samples = std::move(set.samples);
   return result;
 }
@@ -47,14 +59,22 @@ CorrectedSet sampleCountCorrected(const MaxPyramid& importance, size_t count, co
   ExactCountRule rule(set.samples, count, set.magnitude);
   CorrectedSet result;
   result.magnitude = rule.magnitude();
+  result.rootScale = set.rootScale;
   if (table == nullptr) {
     keepAdmitted(set.samples, rule, [](Sample&) {});
   } else {
     const ImportanceView& map = importance.base();
     const Rect image{0, 0, static_cast<double>(map.width), static_cast<double>(map.height)};
     Corrector correct(*table, result.magnitude, set.rootScale, &map);
-    keepAdmitted(set.samples, rule,
-                 [&](Sample& s) { s.position = correctedInside(correct, s, image, result.dropped); });
+    std::vector<TableMove> moves;
+    moves.reserve(count);
+    keepAdmitted(set.samples, rule, [&](Sample& s) {
+      const Vec2 sampled = s.position;
+      s.position = correctedInside(correct, s, image, result.dropped);
+      moves.push_back(tableMove(sampled, s.position));
+    });
+    shortenClosePairs(set.samples, moves, densityPerImportance(result.magnitude, set.rootScale),
+                      pairShorteningFor(set.samples.size(), image.width() * image.height()), &map);
   }
   result.samples = std::move(set.samples);
   return result;

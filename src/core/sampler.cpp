@@ -202,6 +202,10 @@ double expectedCount(double importanceIntegral, double magnitude, const Sampling
   return magnitude * importanceIntegral / (2 * rootArea(domain));
 }
 
+double densityPerImportance(double magnitude, double rootScale) {
+  return magnitude / (2 * triangleArea(rootTile(rootScale / 2)));  // rootTile(s) has scale 2s
+}
+
 double magnitudeForCount(double importanceIntegral, double count, const SamplingDomain& domain) {
   return importanceIntegral > 0 ? count * 2 * rootArea(domain) / importanceIntegral : 0;
 }

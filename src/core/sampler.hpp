@@ -51,6 +51,8 @@ SampleSet sampleCount(const MaxPyramid& importance, size_t count, const Sampling
 // Expected number of points: m · ∫I dA / (2 · area(root)) (section 5).
 double expectedCount(double importanceIntegral, double magnitude, const SamplingDomain& domain);
 double magnitudeForCount(double importanceIntegral, double count, const SamplingDomain& domain);
+// Points a pixel where I = 1, for a set of this magnitude and root scale: m / (2 · area(root)).
+double densityPerImportance(double magnitude, double rootScale);
 
 // The point's tile carried from its birth level to its local level k(T)
 // (section 6): its frame (u(dir), u(dir + 5)), scale s_k, and structural index.

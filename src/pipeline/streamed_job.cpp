@@ -15,7 +15,9 @@
 #include <sstream>
 
 #include "core/max_pyramid.hpp"
+#include "core/pair_shortening.hpp"
 #include "core/sampler.hpp"
+#include "core/tiling.hpp"
 #include "filters/luminance.hpp"
 #include "io/image_input.hpp"
 #include "io/image_output.hpp"
@@ -47,8 +49,10 @@ struct BandMap {
   cv::Mat values;
   int top = 0, y0 = 0, y1 = 0;
   int width() const { return values.cols; }
-  ImportanceView core() const {
-    return {values.ptr<float>(y0 - top), values.cols, y1 - y0, static_cast<std::ptrdiff_t>(values.step1())};
+  ImportanceView core() const { return rows(y0, y1); }
+  // Rows [r0, r1) of the picture, which the band must hold.
+  ImportanceView rows(int r0, int r1) const {
+    return {values.ptr<float>(r0 - top), values.cols, r1 - r0, static_cast<std::ptrdiff_t>(values.step1())};
   }
   // The picture's frame, `height` rows, of which only [top, bottom) may be looked at:
   // the table's probes in image coordinates, with the image's edges where it has them.
@@ -184,32 +188,71 @@ int haloShortfall(const std::vector<Sample>& samples, double magnitude, double r
   return need > 0 ? static_cast<int>(std::ceil(need)) : 0;
 }
 
+// The points of rows [r0, r1) as the in-memory run has them: sampled in image
+// coordinates, then the -n rank cut.
+SampleSet sampleRows(const BandMap& band, int r0, int r1, const StreamPlan& plan, unsigned threads) {
+  const SamplingDomain domain{static_cast<double>(std::max(plan.width, plan.height)), {0, static_cast<double>(r0)}};
+  SampleSet set;
+  set.rootScale = rootTile(domain.referenceSize).scale;
+  if (r1 > r0) set = sampleByMagnitude(MaxPyramid(band.rows(r0, r1)), plan.magnitude, domain, threads);
+  size_t kept = 0;
+  const RankKey cut{plan.cutRatio, plan.cutValue};
+  for (Sample s : set.samples) {
+    if (plan.cut && !(rankOf(s) < cut)) continue;
+    s.position.y += r0;  // exact: the sampler subtracted it
+    set.samples[kept++] = s;
+  }
+  set.samples.resize(kept);
+  set.magnitude = plan.cut ? plan.cutRatio : plan.magnitude;
+  return set;
+}
+
+// The table's moves of a band and of the points around it, then their close pairs
+// shortened as the in-memory run shortens them: the band's points come first.
+std::vector<Sample> correctWithHalo(SampleSet band, SampleSet around, const BandMap& map, const StippleJob& job,
+                                    const StreamPlan& plan, const PairShortening& pairs, StippleReport& report) {
+  const size_t bandPoints = band.samples.size();
+  std::vector<Vec2> sampled;
+  for (const SampleSet* set : {&band, &around})
+    for (const Sample& s : set->samples) sampled.push_back(s.position);
+  const ImportanceView frame = map.inImageFrame(plan.height);
+  const auto rule = PairRule::LeaveToCaller;
+  CorrectedSet corrected = correctEvery(std::move(band), *job.correction, plan.width, plan.height, &frame, rule);
+  report.dropped += corrected.dropped;
+  CorrectedSet rest = correctEvery(std::move(around), *job.correction, plan.width, plan.height, &frame, rule);
+  std::vector<Sample>& points = corrected.samples;
+  points.insert(points.end(), rest.samples.begin(), rest.samples.end());
+  std::vector<TableMove> moves(points.size());
+  for (size_t i = 0; i < points.size(); ++i) moves[i] = tableMove(sampled[i], points[i].position);
+  shortenClosePairs(points, moves, densityPerImportance(corrected.magnitude, corrected.rootScale), pairs, &frame);
+  points.resize(bandPoints);
+  return std::move(points);
+}
+
 // The band's points as the in-memory run places them: sampled in image coordinates,
-// the -n rank cut, then the table (with its look at the importance around each point).
+// the -n rank cut, then the table (with its look at the importance around each
+// point) and the pair rule, which needs the points within its reach of the band:
+// those rows are sampled too, and their points dropped after.
 std::vector<Sample> placeBand(BandSource& source, int y0, int y1, const StippleJob& job, unsigned threads,
                               const StreamPlan& plan, StippleReport& report) {
-  for (int halo = job.correction ? kFirstHaloRows : 0;;) {
-    const BandMap band = source.read(y0, y1, halo);
-    const MaxPyramid pyramid(band.core());
-    SampleSet set = sampleByMagnitude(pyramid, plan.magnitude, band.domain(plan.height), threads);
-    size_t kept = 0;
-    const RankKey cut{plan.cutRatio, plan.cutValue};
-    for (Sample s : set.samples) {
-      if (plan.cut && !(rankOf(s) < cut)) continue;
-      s.position.y += y0;  // exact: the sampler subtracted it
-      set.samples[kept++] = s;
-    }
-    set.samples.resize(kept);
-    if (plan.cut) set.magnitude = plan.cutRatio;
-    if (!job.correction) return std::move(set.samples);
-    if (const int more = haloShortfall(set.samples, set.magnitude, set.rootScale, band, plan.height)) {
+  if (!job.correction) return sampleRows(source.read(y0, y1, 0), y0, y1, plan, threads).samples;
+  const PairShortening pairs = pairShorteningFor(plan.points, static_cast<double>(plan.width) * plan.height);
+  const int reach = static_cast<int>(std::ceil(pairShorteningReach(pairs))) + 1;
+  const int w0 = std::max(0, y0 - reach), w1 = std::min(plan.height, y1 + reach);
+  // The rows the pair rule's probes look at, beyond the table's.
+  for (int halo = std::max(kFirstHaloRows, static_cast<int>(std::ceil(pairs.probeDistance)) + 2);;) {
+    const BandMap map = source.read(w0, w1, halo);
+    SampleSet band = sampleRows(map, y0, y1, plan, threads);
+    SampleSet around = sampleRows(map, w0, y0, plan, threads);
+    SampleSet below = sampleRows(map, y1, w1, plan, threads);
+    around.samples.insert(around.samples.end(), below.samples.begin(), below.samples.end());
+    const int more = std::max(haloShortfall(band.samples, band.magnitude, band.rootScale, map, plan.height),
+                              haloShortfall(around.samples, band.magnitude, band.rootScale, map, plan.height));
+    if (more > 0) {
       halo += more;
       continue;
     }
-    const ImportanceView frame = band.inImageFrame(plan.height);
-    CorrectedSet corrected = correctEvery(std::move(set), *job.correction, plan.width, plan.height, &frame);
-    report.dropped += corrected.dropped;
-    return std::move(corrected.samples);
+    return correctWithHalo(std::move(band), std::move(around), map, job, plan, pairs, report);
   }
 }
 

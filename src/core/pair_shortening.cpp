@@ -1,0 +1,191 @@
+#include "core/pair_shortening.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "core/metrics.hpp"
+
+namespace stipple {
+
+namespace {
+
+// The points bucketed by a uniform grid of cells, by a counting sort: the
+// points of cell c are order[start[c] .. start[c + 1]).
+class CellGrid {
+ public:
+  template <class Position>
+  CellGrid(size_t count, Position&& position, double cell) : cell_(cell) {
+    Vec2 high = origin_ = position(0);
+    for (size_t i = 0; i < count; ++i) {
+      const Vec2 p = position(i);
+      origin_ = {std::min(origin_.x, p.x), std::min(origin_.y, p.y)};
+      high = {std::max(high.x, p.x), std::max(high.y, p.y)};
+    }
+    columns_ = column(high.x) + 1, rows_ = row(high.y) + 1;
+    start_.assign(static_cast<size_t>(columns_) * static_cast<size_t>(rows_) + 1, 0);
+    for (size_t i = 0; i < count; ++i) ++start_[cellOf(position(i)) + 1];
+    for (size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+    order_.resize(count);
+    for (size_t i = 0; i < count; ++i) order_[start_[cellOf(position(i))]++] = static_cast<uint32_t>(i);
+    // Each cell's start moved to its end: shift back by one cell.
+    for (size_t c = start_.size() - 1; c > 0; --c) start_[c] = start_[c - 1];
+    start_[0] = 0;
+  }
+
+  // Calls visit(j) for every point in the cells that the disc of `radius` about p touches.
+  template <class Visit>
+  void forEachNear(Vec2 p, double radius, Visit&& visit) const {
+    const int cx0 = std::max(0, column(p.x - radius)), cx1 = std::min(columns_ - 1, column(p.x + radius));
+    const int cy0 = std::max(0, row(p.y - radius)), cy1 = std::min(rows_ - 1, row(p.y + radius));
+    for (int cy = cy0; cy <= cy1; ++cy) {
+      const size_t first = static_cast<size_t>(cy) * static_cast<size_t>(columns_);
+      for (uint32_t k = start_[first + static_cast<size_t>(cx0)]; k < start_[first + static_cast<size_t>(cx1) + 1]; ++k)
+        visit(order_[k]);
+    }
+  }
+
+ private:
+  int column(double x) const { return static_cast<int>(std::floor((x - origin_.x) / cell_)); }
+  int row(double y) const { return static_cast<int>(std::floor((y - origin_.y) / cell_)); }
+  size_t cellOf(Vec2 p) const {
+    return static_cast<size_t>(row(p.y)) * static_cast<size_t>(columns_) + static_cast<size_t>(column(p.x));
+  }
+
+  double cell_;
+  Vec2 origin_;
+  int columns_ = 1, rows_ = 1;
+  std::vector<uint32_t> start_, order_;
+};
+
+// The smallest f in [0, 1] with |a + f·b| = d, given |a| > d > |a + b|.
+double fractionAtDistance(Vec2 a, Vec2 b, double d) {
+  const double bb = dot(b, b), ab = dot(a, b), excess = dot(a, a) - d * d;
+  const double root = (-ab - std::sqrt(std::max(0.0, ab * ab - bb * excess))) / bb;
+  return std::clamp(root, 0.0, 1.0);
+}
+
+// A cell of about the separation at the points' mean spacing, and no more cells
+// than half the points (the grid costs 4 bytes a cell).
+double cellSize(const std::vector<Sample>& samples, const std::vector<float>& spacing, double separation) {
+  double sum = 0;
+  Vec2 low = samples[0].position, high = low;
+  for (size_t i = 0; i < samples.size(); ++i) {
+    sum += spacing[i];
+    const Vec2 p = samples[i].position;
+    low = {std::min(low.x, p.x), std::min(low.y, p.y)};
+    high = {std::max(high.x, p.x), std::max(high.y, p.y)};
+  }
+  const double count = static_cast<double>(samples.size());
+  const double area = (high.x - low.x + 1) * (high.y - low.y + 1);
+  return std::max(separation * sum / count, std::sqrt(2 * area / count));
+}
+
+// The mean importance at p and 8 probes `distance` about it, inside the map.
+double probedMean(const ImportanceView& map, Vec2 p, double distance) {
+  double sum = 0;
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int x = std::clamp(static_cast<int>(p.x + dx * distance), 0, map.width - 1);
+      const int y = std::clamp(static_cast<int>(p.y + dy * distance), 0, map.height - 1);
+      sum += map.at(x, y);
+    }
+  return sum / 9;
+}
+
+}  // namespace
+
+TableMove tableMove(Vec2 sampled, Vec2 corrected) {
+  return {static_cast<float>(corrected.x - sampled.x), static_cast<float>(corrected.y - sampled.y)};
+}
+
+size_t shortenClosePairs(std::vector<Sample>& samples, const std::vector<TableMove>& moves,
+                         double densityPerImportance, const PairShortening& options, const ImportanceView* map) {
+  const size_t n = samples.size();
+  if (n < 2) return 0;
+  std::vector<float> spacing(n), kept(n, 1.0f), factor(n);
+  auto moveOf = [&](size_t i) { return Vec2{moves[i][0], moves[i][1]}; };
+  auto sampledAt = [&](size_t i) { return samples[i].position - moveOf(i); };
+  // Spacing 0 marks a point that takes no part: none of its own, or above the caps.
+  for (size_t i = 0; i < n; ++i) {
+    const double importance = map ? std::min<double>(samples[i].importance,
+                                                     probedMean(*map, sampledAt(i), options.probeDistance))
+                                  : samples[i].importance;
+    const double density = densityPerImportance * importance;
+    const double own = density > 0 ? hexagonalSpacing(density) : 0;
+    const bool takesPart = own <= options.largestSpacing && length(moveOf(i)) <= options.longestMove;
+    spacing[i] = takesPart ? static_cast<float>(own) : 0.0f;
+  }
+  // Where a point is now: its corrected position, less the part of its move it gave up.
+  auto position = [&](size_t i) {
+    return kept[i] == 1 ? samples[i].position : samples[i].position - (1.0 - kept[i]) * moveOf(i);
+  };
+  // The pair's rule, the same for (i, j) and (j, i) to the bit: every term changes sign.
+  auto shortenPair = [&](size_t i, size_t j, Vec2 here) {
+    const Vec2 gap = here - position(j);
+    const Vec2 sampledGap = sampledAt(i) - sampledAt(j);
+    const double d = std::min(options.separation * std::max(spacing[i], spacing[j]), 0.999 * length(sampledGap));
+    if (dot(gap, gap) >= d * d) return;
+    const auto f = static_cast<float>(fractionAtDistance(sampledGap, gap - sampledGap, d));
+    factor[i] = std::min(factor[i], f), factor[j] = std::min(factor[j], f);
+  };
+  const double cell = cellSize(samples, spacing, options.separation);
+  const double widest = options.separation * *std::max_element(spacing.begin(), spacing.end());
+  std::vector<uint32_t> shortenedLastRound;
+  for (int round = 0; round < options.rounds; ++round) {
+    const CellGrid grid(n, position, cell);
+    std::fill(factor.begin(), factor.end(), 1.0f);
+    if (round == 0) {
+      // Every close pair is found from its point with the larger spacing, whose disc holds the other.
+      for (size_t i = 0; i < n; ++i) {
+        if (spacing[i] == 0) continue;
+        const Vec2 here = position(i);
+        grid.forEachNear(here, options.separation * spacing[i], [&](uint32_t j) {
+          if (j != i && spacing[j] != 0 && (spacing[j] < spacing[i] || (spacing[j] == spacing[i] && j > i)))
+            shortenPair(i, j, here);
+        });
+      }
+    } else {
+      // A pair can be close now only if one of its points was shortened in the last
+      // round: the others are where they were when no pair of them was close.
+      for (uint32_t i : shortenedLastRound) {
+        const Vec2 here = position(i);
+        grid.forEachNear(here, widest, [&](uint32_t j) {
+          if (j != i && spacing[j] != 0) shortenPair(i, j, here);
+        });
+      }
+    }
+    shortenedLastRound.clear();
+    for (size_t i = 0; i < n; ++i)
+      if (factor[i] < 1) kept[i] *= factor[i], shortenedLastRound.push_back(static_cast<uint32_t>(i));
+    if (shortenedLastRound.empty()) break;
+  }
+  size_t shortened = 0;
+  for (size_t i = 0; i < n; ++i)
+    if (kept[i] < 1) samples[i].position = position(i), ++shortened;
+  return shortened;
+}
+
+namespace {
+// Measured on twelve photos (docs/relaxation.md, section 8): no change in any
+// printed figure from no caps; 4 and 2 gave the same.
+constexpr double kSpacingCap = 4, kMoveCap = 2;
+}  // namespace
+
+PairShortening pairShorteningFor(size_t points, double area) {
+  PairShortening options;
+  if (points == 0 || !(area > 0)) return options;
+  const double mean = hexagonalSpacing(static_cast<double>(points) / area);
+  options.largestSpacing = kSpacingCap * mean;
+  options.longestMove = kMoveCap * mean;
+  options.probeDistance = mean;
+  return options;
+}
+
+// A pair interacts only when its sampled points are within separation × spacing
+// plus both moves; a round carries an outcome one such step further.
+double pairShorteningReach(const PairShortening& options) {
+  return options.rounds * (options.separation * options.largestSpacing + 2 * options.longestMove);
+}
+
+}  // namespace stipple
