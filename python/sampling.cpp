@@ -46,7 +46,7 @@ StippleJob jobOf(const SampleArguments& a, CorrectionTable& loaded) {
   if (a.n) job.points = static_cast<size_t>(*a.n);
   job.magnitude = a.magnitude;
   job.correction = tableOf(a.table, loaded);
-  job.relaxIterations = a.relax.value_or(kDefaultRelaxIterations);
+  if (a.relax) relaxExactly(job, *a.relax);  // as --relax K: exactly K
   checkRange("relax (--relax)", job.relaxIterations, 0, 1000);
   job.relaxStep = a.relaxStep;
   checkRange("relax_step (--relax-step)", job.relaxStep, 1, 1.9);

@@ -319,6 +319,29 @@ TEST(CliRelaxation, DefaultTableMovesPointsAndKeepsTheCount) {
   EXPECT_FALSE(fs::exists(dir / "x.csv"));
 }
 
+// The default's extra iteration where fine texture still moves is the default's: a given
+// --relax 3 runs 3 (-v counts them). The texture: per-pixel noise of darkness 0.15-1 as
+// float (linear light 1 - darkness), where the default runs 4 at 3000 points.
+TEST(CliRelaxation, GivenRelaxRunsExactlyThatMany) {
+  TempDir dir;
+  constexpr int kSide = 192;
+  std::vector<float> light(static_cast<size_t>(kSide) * kSide);
+  uint32_t state = 12345;
+  for (float& v : light) {
+    state = state * 1664525u + 1013904223u;
+    v = 0.85f * (1.0f - static_cast<float>(state >> 8) / 16777216.0f);
+  }
+  writeImage(dir / "texture.exr", kSide, kSide, 1, light, OIIO::TypeDesc::FLOAT);
+  const std::string in = quoted(dir / "texture.exr") + " -n 3000 -v -o " + quoted(dir / "out.csv");
+  const RunResult byDefault = runStipple(in), given = runStipple(in + " --relax 3");
+  const RunResult four = runStipple(in + " --relax 4");
+  ASSERT_EQ(byDefault.exitCode, 0) << byDefault.err;
+  ASSERT_EQ(given.exitCode, 0) << given.err;
+  EXPECT_NE(byDefault.err.find(", 4 iterations)"), std::string::npos) << byDefault.err;
+  EXPECT_NE(given.err.find(", 3 iterations)"), std::string::npos) << given.err;
+  EXPECT_NE(four.err.find(", 4 iterations)"), std::string::npos) << four.err;  // no fifth either
+}
+
 // -v says what the importance went through, so a user can see that nothing else ran.
 TEST(Cli, VerboseListsTheImportanceStepsThatRan) {
   TempDir dir;

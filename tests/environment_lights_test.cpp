@@ -127,7 +127,7 @@ TEST(EnvironmentLights, PointsAreTheSampleStagesPoints) {
     StippleReport report;
     const Layer layer = sampleLayer(map, 300, job, report);
     const MaxPyramid pyramid(map.view());
-    const PlacedPoints placed = placePoints(pyramid, map.view(), 300, map.domain, table, 0, 1);
+    const PlacedPoints placed = placePoints(pyramid, map.view(), 300, map.domain, table, RelaxOptions{});
     ASSERT_EQ(r.lights.size(), layer.points.size());
     ASSERT_EQ(r.lights.size(), placed.set.samples.size());
     for (size_t i = 0; i < r.lights.size(); ++i) {

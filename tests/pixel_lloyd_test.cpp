@@ -288,8 +288,8 @@ TEST(PixelLloyd, ClosePairsAtLevelTransitionsNoMoreThanRawPenrose) {
   };
   const size_t count = 8000;
   const std::vector<Vec2> raw = positions(sampleCount(pyramid, count, domain).samples);
-  const PlacedPoints placed = placePoints(pyramid, map.view(), count, domain, &defaultCorrectionTable(),
-                                          kDefaultRelaxIterations, 2);
+  const PlacedPoints placed =
+      placePoints(pyramid, map.view(), count, domain, &defaultCorrectionTable(), defaultRelaxOptions(2));
   ASSERT_EQ(placed.set.samples.size(), count);
   const ClosePairStats before = closePairsWhereDensityChanges(raw, map.view());
   const ClosePairStats after = closePairsWhereDensityChanges(positions(placed.set.samples), map.view());

@@ -52,22 +52,18 @@ TEST(StippleJob, MagnitudeAndCountGoThroughTheSameDampedTableAndRelaxation) {
   const MaxPyramid pyramid(map.view());
   const SamplingDomain domain = SamplingDomain::forImage(map.width, map.height);
   const CorrectionTable* table = &defaultCorrectionTable();
-  const PlacedPoints byCount = placePoints(pyramid, map.view(), 3000, domain, table, kDefaultRelaxIterations, 1);
+  const PlacedPoints byCount = placePoints(pyramid, map.view(), 3000, domain, table, defaultRelaxOptions());
   ASSERT_EQ(byCount.set.samples.size(), 3000u);
   const double m = byCount.set.magnitude;
   const PlacedPoints byMagnitude =
-      placePoints(pyramid, map.view(), PointRequest::atMagnitude(m), domain, table, kDefaultRelaxIterations, 1);
+      placePoints(pyramid, map.view(), PointRequest::atMagnitude(m), domain, table, defaultRelaxOptions());
   ASSERT_GT(byMagnitude.set.samples.size(), 2500u);
   EXPECT_EQ(byMagnitude.set.magnitude, m);
   EXPECT_EQ(byMagnitude.relax.iterations.size(), byCount.relax.iterations.size());
   EXPECT_GE(byMagnitude.relax.iterations.size(), static_cast<size_t>(kDefaultRelaxIterations));
 
   // -m by hand: the damped table (as sampleCountCorrected damps), then the default relaxation.
-  RelaxOptions relax;
-  relax.iterations = kDefaultRelaxIterations;
-  relax.overRelaxation = kDefaultRelaxStep;
-  relax.extraIterations = kDefaultRelaxExtraIterations;
-  relax.continueAbove = kDefaultRelaxContinueAbove;
+  const RelaxOptions relax = defaultRelaxOptions();
   const ImportanceView view = map.view();
   CorrectedSet damped = correctEvery(sampleByMagnitude(pyramid, m, domain), *table, map.width, map.height, &view);
   relaxSamples(map.view(), damped.samples, relax);
@@ -76,7 +72,8 @@ TEST(StippleJob, MagnitudeAndCountGoThroughTheSameDampedTableAndRelaxation) {
   CorrectedSet undamped = correctEvery(sampleByMagnitude(pyramid, m, domain), *table, map.width, map.height);
   relaxSamples(map.view(), undamped.samples, relax);
   EXPECT_FALSE(samePositions(byMagnitude.set.samples, undamped.samples));
-  const PlacedPoints unrelaxed = placePoints(pyramid, map.view(), PointRequest::atMagnitude(m), domain, table, 0, 1);
+  const PlacedPoints unrelaxed =
+      placePoints(pyramid, map.view(), PointRequest::atMagnitude(m), domain, table, RelaxOptions{});
   EXPECT_FALSE(samePositions(byMagnitude.set.samples, unrelaxed.set.samples));
 }
 
@@ -93,7 +90,7 @@ TEST(StippleJob, DefaultPlacementKeepsEveryBorderBandsShare) {
     const MaxPyramid pyramid(view);
     for (size_t count : {8000u, 20000u, 60000u}) {
       const PlacedPoints placed = placePoints(pyramid, view, count, SamplingDomain::forImage(w, h),
-                                              &defaultCorrectionTable(), kDefaultRelaxIterations, 1);
+                                              &defaultCorrectionTable(), defaultRelaxOptions());
       std::vector<Vec2> points;
       for (const Sample& s : placed.set.samples) points.push_back(s.position);
       const double band = std::sqrt(static_cast<double>(w) * h / static_cast<double>(count));
@@ -103,23 +100,32 @@ TEST(StippleJob, DefaultPlacementKeepsEveryBorderBandsShare) {
   std::printf("worst |band density - 1|: %.3f\n", worst);
 }
 
+// Per-pixel noise of importance 0.15-1 (like grass.png): texture at the scale of
+// the point spacing, where the default's rule fires at 3000 points.
+struct FineTexture {
+  static constexpr int kSide = 192;
+  std::vector<float> values;
+  FineTexture() : values(static_cast<size_t>(kSide) * kSide) {
+    uint32_t state = 12345;
+    for (float& v : values) {
+      state = state * 1664525u + 1013904223u;
+      v = 0.15f + 0.85f * static_cast<float>(state >> 8) / 16777216.0f;
+    }
+  }
+  ImportanceView view() const { return {values.data(), kSide, kSide, kSide}; }
+};
+
 // Texture at the scale of the point spacing (per-pixel noise, like grass.png)
 // converges more slowly: the default runs a fourth iteration there, and it
 // closes a good part of what three leave to a long relaxation (CVT energy,
 // which Lloyd lowers).
 TEST(StippleJob, DefaultRelaxesFineTextureOnceMore) {
-  constexpr int kSide = 192;
-  std::vector<float> texture(static_cast<size_t>(kSide) * kSide);
-  uint32_t state = 12345;
-  for (float& v : texture) {
-    state = state * 1664525u + 1013904223u;
-    v = 0.15f + 0.85f * static_cast<float>(state >> 8) / 16777216.0f;
-  }
-  const ImportanceView view{texture.data(), kSide, kSide, kSide};
+  const FineTexture texture;
+  const ImportanceView view = texture.view();
   const MaxPyramid pyramid(view);
-  const SamplingDomain domain = SamplingDomain::forImage(kSide, kSide);
+  const SamplingDomain domain = SamplingDomain::forImage(FineTexture::kSide, FineTexture::kSide);
   const CorrectionTable* table = &defaultCorrectionTable();
-  const PlacedPoints placed = placePoints(pyramid, view, 3000, domain, table, kDefaultRelaxIterations, 1);
+  const PlacedPoints placed = placePoints(pyramid, view, 3000, domain, table, defaultRelaxOptions());
   ASSERT_EQ(placed.relax.iterations.size(), static_cast<size_t>(kDefaultRelaxIterations + 1));
   EXPECT_GT(placed.relax.iterations[kDefaultRelaxIterations - 1].rmsMovement, kDefaultRelaxContinueAbove);
 
@@ -131,7 +137,7 @@ TEST(StippleJob, DefaultRelaxesFineTextureOnceMore) {
   RelaxOptions three;
   three.iterations = kDefaultRelaxIterations;
   three.overRelaxation = kDefaultRelaxStep;
-  std::vector<Vec2> before = positions(placePoints(pyramid, view, 3000, domain, table, 0, 1).set.samples);
+  std::vector<Vec2> before = positions(placePoints(pyramid, view, 3000, domain, table, RelaxOptions{}).set.samples);
   std::vector<Vec2> afterThree = before, reference = before;
   relaxPoints(view, afterThree, three);
   RelaxOptions longRun;
@@ -143,7 +149,33 @@ TEST(StippleJob, DefaultRelaxesFineTextureOnceMore) {
   const double eReference = lloyd.energy(reference);
   std::printf("CVT energy: 3 iterations %.1f, default %.1f, 20 plain Lloyd %.1f\n", eThree, eDefault, eReference);
   EXPECT_LT(eDefault - eReference, 0.8 * (eThree - eReference));
+}
 
+// The extra iteration is the default's, not the value K = 3's: a job given its K
+// (--relax K, relaxExactly) runs exactly K where the default runs one more.
+TEST(StippleJob, AGivenIterationCountRunsExactlyThatMany) {
+  const FineTexture texture;
+  ImportanceMap map;
+  map.values = FloatImage(FineTexture::kSide, FineTexture::kSide);
+  std::copy(texture.values.begin(), texture.values.end(), map.values.data());
+  map.domain = SamplingDomain::forImage(FineTexture::kSide, FineTexture::kSide);
+  StippleJob byDefault, given;
+  relaxExactly(given, kDefaultRelaxIterations);
+  StippleReport defaultReport, givenReport;
+  const Layer defaultLayer = sampleLayer(map, 3000, byDefault, defaultReport);
+  const Layer givenLayer = sampleLayer(map, 3000, given, givenReport);
+  EXPECT_EQ(defaultReport.relaxIterationsRun, kDefaultRelaxIterations + kDefaultRelaxExtraIterations);
+  EXPECT_EQ(givenReport.relaxIterationsRun, kDefaultRelaxIterations);
+  // And the points are those of exactly K iterations from the same start.
+  RelaxOptions three;
+  three.iterations = kDefaultRelaxIterations;
+  three.overRelaxation = kDefaultRelaxStep;
+  const MaxPyramid pyramid(map.view());
+  const PlacedPoints placed = placePoints(pyramid, map.view(), 3000, map.domain, &defaultCorrectionTable(), three);
+  ASSERT_EQ(givenLayer.points.size(), placed.set.samples.size());
+  for (size_t i = 0; i < placed.set.samples.size(); ++i)
+    ASSERT_EQ(std::memcmp(&givenLayer.points[i].position, &placed.set.samples[i].position, sizeof(Vec2)), 0) << i;
+  EXPECT_NE(std::memcmp(&defaultLayer.points[0].position, &givenLayer.points[0].position, sizeof(Vec2)), 0);
 }
 
 TEST(StippleJob, MainJobRelaxesForMagnitudeAsForCount) {

@@ -90,7 +90,7 @@ StippleJob jobFrom(const ParamValues& o) {
   job.importance.transfer = parseInputTransfer(o.text("input-transfer"));
   if (o.given("points")) job.points = static_cast<size_t>(o.number("points"));
   if (o.given("magnitude")) job.magnitude = o.number("magnitude");
-  job.relaxIterations = o.integer("relax");
+  if (o.given("relax")) relaxExactly(job, o.integer("relax"));  // else the default, with its extra iteration
   job.relaxStep = o.number("relax-step");
   job.invert = o.flag("invert");
   job.saveImportancePath = o.text("save-importance");

@@ -84,10 +84,11 @@ std::vector<Param> drawingOptions() {
 std::vector<Param> relaxationOptions() {
   return {
       integerParam("relax", "Iterations of fast weighted Lloyd relaxation after the table, stopping early once the "
-                   "points stop moving; at " + std::to_string(kDefaultRelaxIterations) + ", up to " +
-                   std::to_string(kDefaultRelaxExtraIterations) +
+                   "points stop moving; 0 = none. Not given: " + std::to_string(kDefaultRelaxIterations) +
+                   ", then up to " + std::to_string(kDefaultRelaxExtraIterations) +
                    " more while the last still moved them more than " + shortNumber(kDefaultRelaxContinueAbove) +
-                   " spacings (fine texture); 0 = none", kDefaultRelaxIterations, 0, 1000).spelled({"--relax"}),
+                   " spacings (fine texture); given: exactly that many", kDefaultRelaxIterations, 0, 1000)
+          .spelled({"--relax"}),
       numberParam("relax-step", "Step factor W of the relaxation, p += W * (centroid - p): 1 = plain Lloyd, up to 1.9 "
                   "over-relaxes", kDefaultRelaxStep, 1, 1.9).spelled({"--relax-step"}),
   };

@@ -32,6 +32,7 @@ std::string pointsKey(const StippleJob& job) {
   key.precision(17);
   key << job.points.value_or(kDefaultPoints) << ' ' << (job.magnitude ? *job.magnitude : -1.0) << ' '
       << static_cast<const void*>(job.correction) << ' ' << job.relaxIterations << ' ' << job.relaxStep << ' '
+      << job.relaxExtraIterations << ' ' << job.relaxContinueAbove << ' '
       << job.samplerThreads;
   return key.str();
 }

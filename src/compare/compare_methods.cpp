@@ -33,7 +33,7 @@ MethodOutput raster(cv::Mat halftone) { return {{}, std::move(halftone), false, 
 StippleJob placement(const CorrectionTable* table, int relaxIterations, unsigned threads) {
   StippleJob job;
   job.correction = table;
-  job.relaxIterations = relaxIterations;
+  relaxExactly(job, relaxIterations);
   job.samplerThreads = threads;
   return job;
 }

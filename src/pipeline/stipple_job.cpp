@@ -27,18 +27,6 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-RelaxOptions relaxOptions(int iterations, unsigned threads, double step) {
-  RelaxOptions options;
-  options.iterations = iterations;
-  options.threads = threads;
-  options.overRelaxation = step;
-  if (iterations == kDefaultRelaxIterations) {
-    options.extraIterations = kDefaultRelaxExtraIterations;
-    options.continueAbove = kDefaultRelaxContinueAbove;
-  }
-  return options;
-}
-
 void noteRelaxation(const RelaxReport& relax, double seconds, StippleReport& report) {
   report.relaxIterationsRun += static_cast<int>(relax.iterations.size());
   report.relaxSeconds += seconds;
@@ -55,7 +43,7 @@ std::vector<Sample> samplesAtMagnitude(const MaxPyramid& pyramid, const Importan
                                                "lower -m", *job.magnitude, expected,
                                                map.name == "ink" ? "" : " of " + map.name, kMaxPoints));
   PlacedPoints placed = placePoints(pyramid, map.view(), PointRequest::atMagnitude(*job.magnitude), map.domain,
-                                    job.correction, job.relaxIterations, job.samplerThreads, job.relaxStep);
+                                    job.correction, relaxOptionsOf(job));
   report.magnitude = placed.set.magnitude;
   report.dropped += placed.set.dropped;
   noteRelaxation(placed.relax, placed.relaxSeconds, report);
@@ -64,9 +52,7 @@ std::vector<Sample> samplesAtMagnitude(const MaxPyramid& pyramid, const Importan
 
 std::vector<Sample> samplesOfCount(const MaxPyramid& pyramid, const ImportanceMap& map, size_t count,
                                    const StippleJob& job, StippleReport& report) {
-  PlacedPoints placed =
-      placePoints(pyramid, map.view(), count, map.domain, job.correction, job.relaxIterations, job.samplerThreads,
-                  job.relaxStep);
+  PlacedPoints placed = placePoints(pyramid, map.view(), count, map.domain, job.correction, relaxOptionsOf(job));
   report.magnitude = placed.set.magnitude;
   report.dropped += placed.set.dropped;
   report.countKept = true;
@@ -152,9 +138,31 @@ void checkMapPixelLimit(const std::string& input, const ImportanceMap& map) {
 
 unsigned defaultThreadCount() { return std::max(1u, std::thread::hardware_concurrency()); }
 
+void relaxExactly(StippleJob& job, int iterations) {
+  job.relaxIterations = iterations;
+  job.relaxExtraIterations = 0;
+  job.relaxContinueAbove = 0;
+}
+
+RelaxOptions relaxOptionsOf(const StippleJob& job) {
+  RelaxOptions options;
+  options.iterations = job.relaxIterations;
+  options.overRelaxation = job.relaxStep;
+  options.extraIterations = job.relaxExtraIterations;
+  options.continueAbove = job.relaxContinueAbove;
+  options.threads = job.samplerThreads;
+  return options;
+}
+
+RelaxOptions defaultRelaxOptions(unsigned threads) {
+  StippleJob job;
+  job.samplerThreads = threads;
+  return relaxOptionsOf(job);
+}
+
 PlacedPoints placePoints(const MaxPyramid& pyramid, ImportanceView density, PointRequest request,
-                         const SamplingDomain& domain, const CorrectionTable* table, int relaxIterations,
-                         unsigned threads, double relaxStep) {
+                         const SamplingDomain& domain, const CorrectionTable* table, const RelaxOptions& relax) {
+  const unsigned threads = relax.threads;
   PlacedPoints placed;
   if (!request.magnitude) {
     placed.set = sampleCountCorrected(pyramid, request.count, domain, table, threads);
@@ -170,7 +178,7 @@ PlacedPoints placePoints(const MaxPyramid& pyramid, ImportanceView density, Poin
   const auto start = std::chrono::steady_clock::now();
   // On a box-reduced copy of the map when it has far more pixels than points: the
   // relaxation then costs about the points, not the map (core/reduced_density.hpp).
-  placed.relax = relaxSamplesReduced(density, placed.set.samples, relaxOptions(relaxIterations, threads, relaxStep));
+  placed.relax = relaxSamplesReduced(density, placed.set.samples, relax);
   placed.relaxSeconds = secondsSince(start);
   return placed;
 }

@@ -19,10 +19,10 @@ namespace stipple {
 // 2 do not on camera.png).
 inline constexpr int kDefaultRelaxIterations = 3;
 inline constexpr double kDefaultRelaxStep = 1.7;
-// With the default K, one more iteration where the third still moved the
-// points by more than this (rms, in spacings): fine texture (grass, gravel,
-// page) converges more slowly and missed the target by 1 dB (section 9,
-// "Texture at the spacing").
+// The default (no --relax given) runs one more iteration where the third still
+// moved the points by more than this (rms, in spacings): fine texture (grass,
+// gravel, page) converges more slowly and missed the target by 1 dB (section 9,
+// "Texture at the spacing"). An explicit --relax K runs exactly K.
 inline constexpr int kDefaultRelaxExtraIterations = 1;
 inline constexpr double kDefaultRelaxContinueAbove = 0.035;
 
@@ -35,6 +35,10 @@ struct StippleJob {
   const CorrectionTable* correction = &defaultCorrectionTable();
   int relaxIterations = kDefaultRelaxIterations;  // --relax K; 0 = none
   double relaxStep = kDefaultRelaxStep;            // --relax-step W; 1 = plain Lloyd
+  // The default's extra iterations while fine texture still moves; none once
+  // --relax K is given (relaxExactly).
+  int relaxExtraIterations = kDefaultRelaxExtraIterations;
+  double relaxContinueAbove = kDefaultRelaxContinueAbove;
   OutputOptions output;
   std::string saveImportancePath;
   bool invert = false;              // white marks on black
@@ -62,6 +66,13 @@ struct StippleReport {
 // Threads of one image's bands when -j is not given: every core.
 unsigned defaultThreadCount();
 
+// --relax K given: exactly K iterations, without the default's extra ones.
+void relaxExactly(StippleJob& job, int iterations);
+// The relaxation `job` asks for, on its sampler's threads.
+RelaxOptions relaxOptionsOf(const StippleJob& job);
+// The default's relaxation (a StippleJob's as made), on `threads` threads.
+RelaxOptions defaultRelaxOptions(unsigned threads = 1);
+
 // How many points to place: exactly `count` (-n), or with `magnitude` set
 // every point with value < m · I (-m).
 struct PointRequest {
@@ -79,16 +90,15 @@ struct PointRequest {
 // sampler's points (for -n exactly `count`, fewer only when the map cannot
 // give that many; for -m those the table moves out of the image are dropped),
 // moved by `table` (may be nullptr) damped where the importance changes, then
-// `relaxIterations` iterations of the fast Lloyd stage with step `relaxStep`.
-// `compare`'s method `default` calls this too.
+// relaxed by the fast Lloyd stage as `relax` says (RelaxOptions{}: not at all).
+// The sampler runs on relax.threads too. `compare`'s method `default` calls this too.
 struct PlacedPoints {
   CorrectedSet set;
   RelaxReport relax;
   double relaxSeconds = 0;
 };
 PlacedPoints placePoints(const MaxPyramid& pyramid, ImportanceView density, PointRequest request,
-                         const SamplingDomain& domain, const CorrectionTable* table, int relaxIterations,
-                         unsigned threads, double relaxStep = kDefaultRelaxStep);
+                         const SamplingDomain& domain, const CorrectionTable* table, const RelaxOptions& relax);
 
 // One map's points as runStippleJob places them (job.magnitude, else `count`),
 // before they become a drawing's layer: the samples keep their tiling values
