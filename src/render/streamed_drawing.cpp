@@ -104,31 +104,41 @@ void StreamedDrawing::measureBand(const Layer& band) {
     for (const Mark& m : layer.marks) radiusSum_ += equivalentRadius(layer, m), ++measured_;
 }
 
+// The page and the layers' inks, from the first band's scene, without its marks.
+void StreamedDrawing::startPageScene(const Scene& band) {
+  pageScene_ = std::make_unique<Scene>();
+  pageScene_->page = band.page;
+  pageScene_->invert = band.invert;
+  for (const MarkLayer& layer : band.layers) pageScene_->layers.push_back(withoutMarks(layer));
+}
+
+std::vector<MarkLayer> StreamedDrawing::inksWithoutMarks() const {
+  std::vector<MarkLayer> layers;
+  for (const MarkLayer& layer : pageScene_->layers) layers.push_back(withoutMarks(layer));
+  return layers;
+}
+
 void StreamedDrawing::addPngBand(const Layer& band, std::pair<int, int> rows) {
   const Scene scene = sceneOf(band);
   const double dpi = options_.dpi;
   if (!started_) {
-    pngScene_ = std::make_unique<Scene>();
-    pngScene_->page = scene.page;
-    pngScene_->invert = scene.invert;
-    for (const MarkLayer& layer : scene.layers) pngScene_->layers.push_back(withoutMarks(layer));
+    startPageScene(scene);
     const std::optional<double> mean =
         measured_ ? std::optional<double>(radiusSum_ / static_cast<double>(measured_)) : std::nullopt;
-    raster_ = pngRaster(*pngScene_, dpi, mean, measured_, path_);
+    raster_ = pngRaster(*pageScene_, dpi, mean, measured_, path_);
     if (!raster_.inStrips) throw UserError(path_ + ": a streamed PNG draws dots only");
     pngRows_ = openPng_(path_, raster_.width, raster_.height, raster_.channels);
     started_ = true;
   }
   for (size_t i = 0; i < scene.layers.size(); ++i)
     for (const Mark& m : scene.layers[i].marks) {
-      const auto [first, last] = stripsReached(raster_, *pngScene_, dpi, m);
+      const auto [first, last] = stripsReached(raster_, *pageScene_, dpi, m);
       if (first <= last && first < nextStrip_)
         throw UserError(path_ + ": a dot at row " + std::to_string(m.center.y) +
                         " reaches rows already written: give a larger --band-rows");
       for (int j = first; j <= last; ++j) {
         std::vector<MarkLayer>& layers = pending_[j];
-        if (layers.empty())
-          for (const MarkLayer& layer : pngScene_->layers) layers.push_back(withoutMarks(layer));
+        if (layers.empty()) layers = inksWithoutMarks();
         layers[i].marks.push_back(m);
       }
       reachUp_ = std::max(reachUp_, rows.first - (m.center.y - m.radius));
@@ -138,7 +148,7 @@ void StreamedDrawing::addPngBand(const Layer& band, std::pair<int, int> rows) {
   // so far has reached farther than reachUp_ above its band's first row (twice that,
   // and 64 rows, to spare; a dot that reaches farther is an error, above).
   const double below = rows.second - 64 - 2 * reachUp_;
-  writePngStrips(stripsReachedByRows(raster_, *pngScene_, dpi, below, below).first);
+  writePngStrips(stripsReachedByRows(raster_, *pageScene_, dpi, below, below).first);
 }
 
 // The band's dots join the page's (40 bytes each), drawn at the end: writePdf strokes
@@ -152,14 +162,11 @@ void StreamedDrawing::addPdfBand(const Layer& band) {
     } catch (const UserError& e) {
       throw UserError(file_.userMessage(e.what()));
     }
-    pngScene_ = std::make_unique<Scene>();
-    pngScene_->page = scene.page;
-    pngScene_->invert = scene.invert;
-    for (const MarkLayer& layer : scene.layers) pngScene_->layers.push_back(withoutMarks(layer));
+    startPageScene(scene);
     started_ = true;
   }
   for (size_t i = 0; i < scene.layers.size(); ++i) {
-    std::vector<Mark>& marks = pngScene_->layers[i].marks;
+    std::vector<Mark>& marks = pageScene_->layers[i].marks;
     marks.insert(marks.end(), scene.layers[i].marks.begin(), scene.layers[i].marks.end());
   }
   marks_ += band.points.size();
@@ -173,11 +180,11 @@ void StreamedDrawing::writePngStrips(int end) {
       layers = std::move(it->second);
       pending_.erase(it);
     } else {
-      for (const MarkLayer& layer : pngScene_->layers) layers.push_back(withoutMarks(layer));
+      layers = inksWithoutMarks();
     }
     const int count = std::min(raster_.stripRows, raster_.height - nextStrip_ * raster_.stripRows);
     rows.resize(static_cast<size_t>(count) * raster_.width * raster_.channels);
-    drawPngStrip(raster_, *pngScene_, options_.dpi, nextStrip_, layers, rows.data(), path_);
+    drawPngStrip(raster_, *pageScene_, options_.dpi, nextStrip_, layers, rows.data(), path_);
     pngRows_->write(rows.data(), count);
   }
 }
@@ -190,8 +197,8 @@ void StreamedDrawing::finish() {
   }
   if (pdf_) {
     try {
-      pdfPage_->draw(*pngScene_);
-      pngScene_.reset();  // the marks, once Cairo holds them
+      pdfPage_->draw(*pageScene_);
+      pageScene_.reset();  // the marks, once Cairo holds them
       pdfPage_->finish();
     } catch (const UserError& e) {
       throw UserError(file_.userMessage(e.what()));

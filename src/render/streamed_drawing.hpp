@@ -115,6 +115,8 @@ class StreamedDrawing {
   std::string documentOf(const Layer& band) const;
   void addPngBand(const Layer& band, std::pair<int, int> rows);
   void addPdfBand(const Layer& band);
+  void startPageScene(const Scene& band);
+  std::vector<MarkLayer> inksWithoutMarks() const;  // pageScene_'s layers, empty
   void writePngStrips(int end);
 
   std::string path_;
@@ -128,10 +130,12 @@ class StreamedDrawing {
   std::FILE* out_ = nullptr;
   bool started_ = false;
   size_t marks_ = 0;
+  // PNG and PDF: the page and the layers' inks; a PDF's also holds every band's marks
+  // until finish() draws them (a PNG's holds none: they wait in pending_ by strip).
+  std::unique_ptr<Scene> pageScene_;
   // PNG
   OpenPngRows openPng_;
   std::unique_ptr<PngRows> pngRows_;
-  std::unique_ptr<Scene> pngScene_;  // the page and the layers' inks (PNG); a PDF's marks too
   PngRaster raster_;
   double radiusSum_ = 0;
   size_t measured_ = 0;
