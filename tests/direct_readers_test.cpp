@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <jpeglib.h>
 
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <stdexcept>
@@ -284,6 +285,41 @@ TEST(DirectJpeg, CmykOrientedOddExifAndTruncatedFilesAreLeftToOpenImageIo) {
   std::ofstream(dir / "cut.jpg", std::ios::binary) << whole.substr(0, whole.size() / 2);
   EXPECT_FALSE(readDirectly(dir / "cut.jpg", {}, pixelLimit()).has_value());
   EXPECT_THROW(readLinearImage(dir / "cut.jpg"), UserError);
+}
+
+// The size alone: from the files the readers take, OpenImageIO's displayed size, even
+// cut in the pixel data (no pixel is read); nothing from the files they leave to it (an
+// orientation the header does not show, CMYK), other formats, or non-files.
+TEST(DirectReaders, SizeIsReadFromTheHeaderOfTheFilesTheyTake) {
+  TempDir dir;
+  const int w = 64, h = 48;
+  std::vector<unsigned char> noise(static_cast<size_t>(w) * h * 3);  // the scans, not the tables, are most of the file
+  uint32_t state = 7;
+  for (unsigned char& v : noise) v = static_cast<unsigned char>((state = state * 1664525u + 1013904223u) >> 24);
+  writeJpeg(dir / "rgb.jpg", w, h, 3, noise);
+  writeJpeg(dir / "progressive.jpg", w, h, 3, noise, true);
+  writeJpeg(dir / "turned.jpg", w, h, 3, bytes(ramp(w, h, 3, 255)), false, exifSegment(6, 1));
+  writeJpeg(dir / "cmyk.jpg", w, h, 4, bytes(ramp(w, h, 4, 255)));
+  writePng(dir / "exif.png", w, h, PNG_COLOR_TYPE_GRAY, 8, ramp(w, h, 1, 255), [](png_structp png, png_infop info) {
+    png_byte exif[] = {'I', 'I', 42, 0, 8, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+    png_set_eXIf_1(png, info, sizeof exif, exif);
+  });
+  const std::string camera = testing::samplePath("camera.png");
+  for (const std::string& path : {camera, dir / "rgb.jpg", dir / "progressive.jpg"}) {
+    EXPECT_EQ(readSizeDirectly(path, pixelLimit()), readLinearImageThroughOiio(path, {}, pixelLimit()).displayedSize)
+        << path;
+    const std::string whole = testing::readFile(path);
+    const std::string cut = dir / ("cut-" + std::filesystem::path(path).filename().string());
+    std::ofstream(cut, std::ios::binary) << whole.substr(0, whole.size() / 2);
+    EXPECT_FALSE(readDirectly(cut, {}, pixelLimit()).has_value()) << cut;
+    EXPECT_EQ(readSizeDirectly(cut, pixelLimit()), readSizeDirectly(path, pixelLimit())) << cut;
+  }
+  for (const std::string name : {"turned.jpg", "cmyk.jpg", "exif.png"})
+    EXPECT_FALSE(readSizeDirectly(dir / name, pixelLimit()).has_value()) << name;
+  EXPECT_FALSE(readSizeDirectly(camera, 1000).has_value());  // over the pixel limit, as readDirectly
+  testing::writeImage(dir / "grey.tif", 4, 4, 1, std::vector<float>(16, 0.5f));
+  EXPECT_FALSE(readSizeDirectly(dir / "grey.tif", pixelLimit()).has_value());
+  EXPECT_FALSE(readSizeDirectly(dir / "missing.png", pixelLimit()).has_value());
 }
 
 TEST(DirectReaders, OtherFormatsAndNonFilesAreNotTaken) {

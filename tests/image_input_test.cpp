@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <chrono>
 #include <zlib.h>
 
@@ -428,6 +430,32 @@ TEST(ImageInput, MissingEmptyTruncatedAndNonImageFilesAreUserErrors) {
     // OpenImageIO's JPEG reader decodes while opening; its own words name the problem.
     expectUserError(dir / "cut-" + name, name == "noise.png" ? "truncated or corrupt" : "Premature end of JPEG file");
   }
+}
+
+// The size as displayed from the header alone: a file cut in its pixel data still gives
+// it, by the binary's PNG and JPEG readers and by OpenImageIO (a TIFF, turned by its
+// orientation); a named pipe is refused at once, not read.
+TEST(ImageInput, DisplayedSizeIsReadFromTheHeaderAlone) {
+  TempDir dir;
+  std::vector<float> noise(96 * 64 * 3);  // does not compress: the pixel data is most of each file
+  uint32_t state = 7;
+  for (float& v : noise) v = static_cast<float>((state = state * 1664525u + 1013904223u) >> 8) / 16777216.0f;
+  writeImage(dir / "plain.png", 96, 64, 3, noise);
+  writeImage(dir / "plain.jpg", 96, 64, 3, noise);
+  writeImage(dir / "turned.tif", 96, 64, 3, noise, OIIO::TypeDesc::UINT8, {{"Orientation", 8}});
+  for (const auto& [name, shown] : {std::pair{"plain.png", cv::Size(96, 64)}, std::pair{"plain.jpg", cv::Size(96, 64)},
+                                    std::pair{"turned.tif", cv::Size(64, 96)}}) {
+    EXPECT_EQ(readDisplayedSize(dir / name), shown) << name;
+    const std::string whole = testing::readFile(dir / name), cut = dir / ("cut-" + std::string(name));
+    std::ofstream(cut, std::ios::binary) << whole.substr(0, whole.size() * 3 / 4);
+    EXPECT_THROW(readLinearImage(cut), UserError) << cut;
+    EXPECT_EQ(readDisplayedSize(cut), shown) << cut;
+  }
+  EXPECT_THROW(readDisplayedSize(dir / "missing.png"), UserError);
+  ASSERT_EQ(mkfifo((dir / "pipe.png").c_str(), 0600), 0);
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_THROW(readDisplayedSize(dir / "pipe.png"), UserError);
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1));  // no writer was waited for
 }
 
 // OpenEXR 3.1 allocated and cleared what a header attribute claims (2 GB, 15 s for the

@@ -24,14 +24,11 @@ bool isModuleMapFailure(const std::string& message) {
          (contains(message, "failed to map segment") || contains(message, "Cannot allocate memory"));
 }
 
-// The picture's size from its header, or nothing (not readable now, not a file): one
-// pixel of it read, by the binary's own PNG and JPEG readers where they take the file
-// (the image module may be what could not be mapped).
+// The picture's size from its header alone (no pixels: memory has run out), or nothing
+// (not readable now, not a file, the image module does not fit).
 std::optional<cv::Size> headerSize(const std::string& input) {
   try {
-    ReadOptions corner;
-    corner.region = [](cv::Size, bool) { return cv::Rect(0, 0, 1, 1); };
-    return readLinearImage(input, corner).displayedSize;
+    return readDisplayedSize(input);
   } catch (...) {
     return std::nullopt;
   }

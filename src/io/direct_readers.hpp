@@ -18,8 +18,14 @@ namespace stipple {
 // The image, or nothing when `path` is not a PNG or JPEG these readers take.
 std::optional<LinearImage> readDirectly(const std::string& path, const ReadOptions& options, double pixelLimit);
 
+// The picture's size from its header alone, no pixel decoded (readDisplayedSize), or
+// nothing when `path` is not a PNG or JPEG these readers take.
+std::optional<cv::Size> readSizeDirectly(const std::string& path, double pixelLimit);
+
 // Each reader alone (for the tests that compare them with OpenImageIO).
 std::optional<LinearImage> readPngDirectly(const std::string& path, const ReadOptions& options, double pixelLimit);
 std::optional<LinearImage> readJpegDirectly(const std::string& path, const ReadOptions& options, double pixelLimit);
+std::optional<cv::Size> readPngSizeDirectly(const std::string& path, double pixelLimit);
+std::optional<cv::Size> readJpegSizeDirectly(const std::string& path, double pixelLimit);
 
 }  // namespace stipple

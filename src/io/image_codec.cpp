@@ -113,6 +113,11 @@ LinearImage readLinearImage(const std::string& path, const ReadOptions& options)
   return imageCodec().read(path, options, pixelLimit());
 }
 
+cv::Size readDisplayedSize(const std::string& path) {
+  if (std::optional<cv::Size> size = readSizeDirectly(path, pixelLimit())) return *size;
+  return imageCodec().displayedSize(path, pixelLimit());
+}
+
 std::unique_ptr<ImageBands> openImageBands(const std::string& path, const ReadOptions& options, int bandRows) {
   return imageCodec().openBands(path, options, pixelLimit(), bandRows);
 }

@@ -21,6 +21,8 @@ class ImageCodec {
   virtual ~ImageCodec() = default;
   // readLinearImage's work (image_input.hpp), with the pixel limit to hold to.
   virtual LinearImage read(const std::string& path, const ReadOptions& options, double pixelLimit) const = 0;
+  // readDisplayedSize's work (image_input.hpp): the header alone, no pixel read.
+  virtual cv::Size displayedSize(const std::string& path, double pixelLimit) const = 0;
   // openImageBands's work (image_input.hpp), with the pixel limit a band holds to.
   virtual std::unique_ptr<ImageBands> openBands(const std::string& path, const ReadOptions& options, double pixelLimit,
                                                 int bandRows) const = 0;
@@ -45,6 +47,7 @@ const ImageCodec& imageCodec();
 LinearImage readLinearImageThroughOiio(const std::string& path, const ReadOptions& options, double pixelLimit);
 std::unique_ptr<ImageBands> openImageBandsThroughOiio(const std::string& path, const ReadOptions& options,
                                                       double pixelLimit, int bandRows);
+cv::Size displayedSizeThroughOiio(const std::string& path, double pixelLimit);
 
 }  // namespace stipple
 

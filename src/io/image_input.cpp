@@ -428,6 +428,11 @@ std::unique_ptr<ImageBands> openImageBandsThroughOiio(const std::string& path, c
   return std::make_unique<OiioBands>(openImageFile(path, path, pixelLimit, bandRows), options, path);
 }
 
+cv::Size displayedSizeThroughOiio(const std::string& path, double pixelLimit) {
+  if (checkReadable(path)) throw UserError(path + ": a named pipe is read once, by the run: no header to read again");
+  return openImageFile(path, path, pixelLimit).header.displayedSize;
+}
+
 LinearImage readLinearImageThroughOiio(const std::string& path, const ReadOptions& options, double pixelLimit) {
   if (!checkReadable(path)) return readImageFile(path, path, options, pixelLimit);
   const std::unique_ptr<MemoryFile> copy = pipeInMemory(path, pixelLimit);

@@ -68,6 +68,14 @@ struct LinearImage {
 // first (at most 16 bytes a pixel of the limit, waiting at most pipeWaitSeconds()).
 LinearImage readLinearImage(const std::string& path, const ReadOptions& options = {});
 
+// The picture's size as displayed (orientation applied), from its header alone: no pixel
+// is decoded, no pixel buffer made (what a message about a run that ran out of memory
+// can still afford). PNG and JPEG by the binary's own readers where they take the file
+// (without the module, which may be what did not fit), the rest by OpenImageIO
+// (ImageInput::open and its spec). Throws UserError naming the file, as readLinearImage
+// would for its header; a named pipe is not read (its bytes are the run's, once).
+cv::Size readDisplayedSize(const std::string& path);
+
 // One picture read a band of whole rows at a time, for pictures larger than memory
 // (pipeline/streamed_job.hpp). Each band is decoded as readLinearImage decodes the
 // picture, except that a float file's +Inf becomes the largest finite value of the band.

@@ -30,6 +30,8 @@ void onMessage(j_common_ptr info, int level) {
 
 // What a read needs that outlives libjpeg's longjmp: owned by the caller.
 struct JpegRead {
+  bool headerOnly = false;  // set: `size` alone, nothing decompressed
+  cv::Size size;
   JpegErrors errors;
   jpeg_decompress_struct info;
   std::unique_ptr<IntegerRows> rows;
@@ -106,6 +108,13 @@ bool readJpegFile(FILE* file, const ReadOptions& options, double pixelLimit, Jpe
   const bool declined = info.jpeg_color_space == JCS_CMYK || info.jpeg_color_space == JCS_YCCK ||
                         holdsOrientationMetadata(info) ||
                         static_cast<double>(info.image_width) * info.image_height > pixelLimit || read.errors.warned;
+  if (!declined && read.headerOnly) {
+    jpeg_calc_output_dimensions(&info);  // what jpeg_start_decompress would give, without decompressing
+    read.size = cv::Size(static_cast<int>(info.output_width), static_cast<int>(info.output_height));
+    const bool taken = (info.output_components == 1 || info.output_components == 3) && !read.errors.warned;
+    jpeg_destroy_decompress(&info);
+    return taken;
+  }
   if (!declined) {
     jpeg_start_decompress(&info);
     const int channels = info.output_components;
@@ -139,6 +148,15 @@ std::optional<LinearImage> readJpegDirectly(const std::string& path, const ReadO
   auto read = std::make_unique<JpegRead>();  // value-initialised: zeroed
   if (!readJpegFile(file.get(), options, pixelLimit, *read)) return std::nullopt;
   return read->rows->take();
+}
+
+std::optional<cv::Size> readJpegSizeDirectly(const std::string& path, double pixelLimit) {
+  const std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "rb"), std::fclose);
+  if (!file) return std::nullopt;
+  auto read = std::make_unique<JpegRead>();  // value-initialised: zeroed
+  read->headerOnly = true;
+  if (!readJpegFile(file.get(), ReadOptions{}, pixelLimit, *read)) return std::nullopt;
+  return read->size;
 }
 
 }  // namespace stipple

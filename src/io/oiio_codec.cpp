@@ -32,6 +32,10 @@ class OiioCodec final : public ImageCodec {
     return readLinearImageThroughOiio(path, options, pixelLimit);
   }
 
+  cv::Size displayedSize(const std::string& path, double pixelLimit) const override {
+    return displayedSizeThroughOiio(path, pixelLimit);
+  }
+
   std::unique_ptr<ImageBands> openBands(const std::string& path, const ReadOptions& options, double pixelLimit,
                                         int bandRows) const override {
     return openImageBandsThroughOiio(path, options, pixelLimit, bandRows);

@@ -60,6 +60,8 @@ bool textDecidesReading(png_structp png, png_infop info, std::string& colorSpace
 
 // What a read needs that outlives libpng's longjmp: owned by the caller.
 struct PngRead {
+  bool headerOnly = false;            // set: `size` alone, no rows made or read
+  cv::Size size;
   std::unique_ptr<IntegerRows> rows;  // made once the header is known
   std::vector<unsigned char> row;
   std::string colorSpace;
@@ -88,7 +90,8 @@ bool readPngFile(FILE* file, const ReadOptions& options, double pixelLimit, PngR
                         textDecidesReading(png, info, read.colorSpace) ||
                         static_cast<double>(width) * height > pixelLimit || channels < 1 || channels > 4 ||
                         (bits != 8 && bits != 16);
-  if (!declined) {
+  read.size = cv::Size(static_cast<int>(width), static_cast<int>(height));
+  if (!declined && !read.headerOnly) {
     try {  // the region asked for may be refused
       read.rows = std::make_unique<IntegerRows>(static_cast<int>(width), static_cast<int>(height), channels, bits,
                                                 read.colorSpace, read.gamma, options);
@@ -115,6 +118,15 @@ std::optional<LinearImage> readPngDirectly(const std::string& path, const ReadOp
   PngRead read;
   if (!readPngFile(file.get(), options, pixelLimit, read)) return std::nullopt;
   return read.rows->take();
+}
+
+std::optional<cv::Size> readPngSizeDirectly(const std::string& path, double pixelLimit) {
+  const std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "rb"), std::fclose);
+  if (!file) return std::nullopt;
+  PngRead read;
+  read.headerOnly = true;
+  if (!readPngFile(file.get(), ReadOptions{}, pixelLimit, read)) return std::nullopt;
+  return read.size;
 }
 
 }  // namespace stipple
