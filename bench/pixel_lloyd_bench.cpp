@@ -28,10 +28,7 @@ const ImportanceMap& cameraMap(int scale) {
 
 std::vector<Vec2> startingPoints(const ImportanceMap& map, size_t count) {
   const MaxPyramid pyramid(map.view());
-  std::vector<Vec2> points;
-  for (const Sample& s : sampleCountCorrected(pyramid, count, map.domain, &defaultCorrectionTable()).samples)
-    points.push_back(s.position);
-  return points;
+  return positionsOf(sampleCountCorrected(pyramid, count, map.domain, &defaultCorrectionTable()).samples);
 }
 
 // One iteration from the same start every time (the state is restored untimed).

@@ -398,9 +398,7 @@ TransitionFractions closePairFractions(const std::vector<float>& pixels, int wid
   const MaxPyramid pyramid(view);
   const SamplingDomain domain = SamplingDomain::forImage(width, height);
   auto fraction = [&](const std::vector<Sample>& samples) {
-    std::vector<Vec2> points;
-    for (const Sample& s : samples) points.push_back(s.position);
-    return closePairsWhereDensityChanges(points, view).steepFraction;
+    return closePairsWhereDensityChanges(positionsOf(samples), view).steepFraction;
   };
   const SampleSet raw = sampleCount(pyramid, count, domain);
   const CorrectedSet table = sampleCountCorrected(pyramid, count, domain, &defaultCorrectionTable());

@@ -47,8 +47,7 @@ TEST(LutRefinement, RaisesRhoMinOnItsTrainingPatchesAndLogsEveryRound) {
 
 NearestNeighbourStats freshPatchRho(const CorrectionTable& table, double positionInLevel, int variant) {
   const Patch patch = constantPatch(6000, positionInLevel, variant);
-  std::vector<Vec2> points;
-  for (const Sample& s : samplePatch(patch, &table).samples) points.push_back(s.position);
+  const std::vector<Vec2> points = positionsOf(samplePatch(patch, &table).samples);
   return nearestNeighbourRho(points, Rect{0, 0, static_cast<double>(patch.size), static_cast<double>(patch.size)});
 }
 
@@ -79,9 +78,7 @@ double freshPatchCvt(const CorrectionTable& table) {
   double sum = 0;
   for (int j = 0; j < 3; ++j) {
     const Patch patch = constantPatch(6000, (j + 0.5) / 3, 6000007 + 13 * j);
-    std::vector<Vec2> points;
-    for (const Sample& s : samplePatch(patch, &table).samples) points.push_back(s.position);
-    sum += normalisedCvtEnergy(points, patch.size);
+    sum += normalisedCvtEnergy(positionsOf(samplePatch(patch, &table).samples), patch.size);
   }
   return sum / 3;
 }

@@ -42,10 +42,8 @@ Map photoLikeMap(int width, int height) {
 
 std::vector<Vec2> penrosePoints(const Map& map, size_t count, const CorrectionTable* table) {
   const MaxPyramid pyramid(map.view());
-  std::vector<Vec2> points;
   const SamplingDomain domain = SamplingDomain::forImage(map.width, map.height);
-  for (const Sample& s : sampleCountCorrected(pyramid, count, domain, table).samples) points.push_back(s.position);
-  return points;
+  return positionsOf(sampleCountCorrected(pyramid, count, domain, table).samples);
 }
 
 TEST(PixelLloyd, SinglePointMovesToTheCentroidOfTheMap) {
@@ -281,18 +279,13 @@ TEST(PixelLloyd, ClosePairsAtLevelTransitionsNoMoreThanRawPenrose) {
   const Map map = photoLikeMap(400, 300);
   const MaxPyramid pyramid(map.view());
   const SamplingDomain domain = SamplingDomain::forImage(map.width, map.height);
-  auto positions = [](const std::vector<Sample>& samples) {
-    std::vector<Vec2> points;
-    for (const Sample& s : samples) points.push_back(s.position);
-    return points;
-  };
   const size_t count = 8000;
-  const std::vector<Vec2> raw = positions(sampleCount(pyramid, count, domain).samples);
+  const std::vector<Vec2> raw = positionsOf(sampleCount(pyramid, count, domain).samples);
   const PlacedPoints placed =
       placePoints(pyramid, map.view(), count, domain, &defaultCorrectionTable(), defaultRelaxOptions(2));
   ASSERT_EQ(placed.set.samples.size(), count);
   const ClosePairStats before = closePairsWhereDensityChanges(raw, map.view());
-  const ClosePairStats after = closePairsWhereDensityChanges(positions(placed.set.samples), map.view());
+  const ClosePairStats after = closePairsWhereDensityChanges(positionsOf(placed.set.samples), map.view());
   ASSERT_GT(after.steepCount, 500u);
   RecordProperty("raw_steep_close", static_cast<int>(before.steepClose));
   RecordProperty("relaxed_steep_close", static_cast<int>(after.steepClose));

@@ -117,20 +117,17 @@ TEST(ReducedDensity, ReducedRelaxationLowersTheEnergyOnTheFullMap) {
   for (size_t i = 0; i < values.size(); ++i) values[i] *= static_cast<int>(i % 403) < 201 ? 0.2f : 1.0f;
   std::vector<Sample> samples = randomSamples(map, 200, 7);  // 485 non-zero pixels a point: f = 5
   ASSERT_GT(relaxationReduction(massivePixels(map), samples.size()), 1);
-  std::vector<Vec2> before;
-  for (const Sample& s : samples) before.push_back(s.position);
+  const std::vector<Vec2> before = positionsOf(samples);
   RelaxOptions options;
   options.iterations = 5;
   const RelaxReport report = relaxSamplesReduced(map, samples, options);
   EXPECT_FALSE(report.iterations.empty());
-  std::vector<Vec2> after;
   for (const Sample& s : samples) {
     ASSERT_TRUE(s.position.x >= 0 && s.position.x < map.width && s.position.y >= 0 && s.position.y < map.height);
     EXPECT_EQ(s.importance, map.at(static_cast<int>(s.position.x), static_cast<int>(s.position.y)));
-    after.push_back(s.position);
   }
   PixelLloyd full(map, samples.size());
-  EXPECT_LT(full.energy(after), 0.7 * full.energy(before));
+  EXPECT_LT(full.energy(positionsOf(samples)), 0.7 * full.energy(before));
 }
 
 }  // namespace

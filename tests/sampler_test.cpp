@@ -44,6 +44,16 @@ std::map<uint64_t, Vec2> byValue(const SampleSet& set) {
   return out;
 }
 
+// positionsOf: every sample's position, in the samples' order.
+TEST(Sampler, PositionsOfKeepsEverySampleInOrder) {
+  std::vector<Sample> samples(3);
+  samples[0].position = {1.5, 2}, samples[1].position = {0, 7.25}, samples[2].position = {4, 0.5};
+  const std::vector<Vec2> points = positionsOf(samples);
+  ASSERT_EQ(points.size(), 3u);
+  for (size_t i = 0; i < 3; ++i) EXPECT_TRUE(points[i].x == samples[i].position.x && points[i].y == samples[i].position.y);
+  EXPECT_TRUE(positionsOf({}).empty());
+}
+
 TEST(Sampler, ConstantImportanceCountFollowsMagnitudeOverFourDecades) {
   const Map grey(256, 256, 0.5f);
   const MaxPyramid pyramid(grey.view());
@@ -257,8 +267,7 @@ TEST(Sampler, EveryBorderBandHoldsItsShareOfRawPoints) {
     const MaxPyramid pyramid(grey.view());
     for (size_t count : {8000u, 20000u, 60000u}) {
       const SampleSet set = sampleCount(pyramid, count, SamplingDomain::forImage(w, h));
-      std::vector<Vec2> points;
-      for (const Sample& s : set.samples) points.push_back(s.position);
+      const std::vector<Vec2> points = positionsOf(set.samples);
       const double band = 0.5 * std::sqrt(static_cast<double>(w) * h / static_cast<double>(count));
       worst = std::max(worst, testing::expectEveryBorderBandNear(points, w, h, band, kRawBandTolerance));
     }

@@ -91,8 +91,7 @@ TEST(StippleJob, DefaultPlacementKeepsEveryBorderBandsShare) {
     for (size_t count : {8000u, 20000u, 60000u}) {
       const PlacedPoints placed = placePoints(pyramid, view, count, SamplingDomain::forImage(w, h),
                                               &defaultCorrectionTable(), defaultRelaxOptions());
-      std::vector<Vec2> points;
-      for (const Sample& s : placed.set.samples) points.push_back(s.position);
+      const std::vector<Vec2> points = positionsOf(placed.set.samples);
       const double band = std::sqrt(static_cast<double>(w) * h / static_cast<double>(count));
       worst = std::max(worst, testing::expectEveryBorderBandNear(points, w, h, band, kTolerance));
     }
@@ -129,15 +128,10 @@ TEST(StippleJob, DefaultRelaxesFineTextureOnceMore) {
   ASSERT_EQ(placed.relax.iterations.size(), static_cast<size_t>(kDefaultRelaxIterations + 1));
   EXPECT_GT(placed.relax.iterations[kDefaultRelaxIterations - 1].rmsMovement, kDefaultRelaxContinueAbove);
 
-  auto positions = [](const std::vector<Sample>& samples) {
-    std::vector<Vec2> points;
-    for (const Sample& s : samples) points.push_back(s.position);
-    return points;
-  };
   RelaxOptions three;
   three.iterations = kDefaultRelaxIterations;
   three.overRelaxation = kDefaultRelaxStep;
-  std::vector<Vec2> before = positions(placePoints(pyramid, view, 3000, domain, table, RelaxOptions{}).set.samples);
+  std::vector<Vec2> before = positionsOf(placePoints(pyramid, view, 3000, domain, table, RelaxOptions{}).set.samples);
   std::vector<Vec2> afterThree = before, reference = before;
   relaxPoints(view, afterThree, three);
   RelaxOptions longRun;
@@ -145,7 +139,7 @@ TEST(StippleJob, DefaultRelaxesFineTextureOnceMore) {
   longRun.tolerance = 0;
   relaxPoints(view, reference, longRun);
   PixelLloyd lloyd(view, before.size());
-  const double eThree = lloyd.energy(afterThree), eDefault = lloyd.energy(positions(placed.set.samples));
+  const double eThree = lloyd.energy(afterThree), eDefault = lloyd.energy(positionsOf(placed.set.samples));
   const double eReference = lloyd.energy(reference);
   std::printf("CVT energy: 3 iterations %.1f, default %.1f, 20 plain Lloyd %.1f\n", eThree, eDefault, eReference);
   EXPECT_LT(eDefault - eReference, 0.8 * (eThree - eReference));

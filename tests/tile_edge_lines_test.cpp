@@ -95,9 +95,7 @@ std::vector<Vec2> flatPoints(const CorrectionTable* table) {
   const std::vector<float> pixels(static_cast<size_t>(kSide) * kSide, 0.5f);
   const MaxPyramid pyramid(ImportanceView{pixels.data(), kSide, kSide, kSide});
   const CorrectedSet set = sampleCountCorrected(pyramid, kPoints, SamplingDomain::forImage(kSide, kSide), table, 2);
-  std::vector<Vec2> points;
-  for (const Sample& s : set.samples) points.push_back(s.position);
-  return points;
+  return positionsOf(set.samples);
 }
 
 TEST(TileEdgeLines, LargeTilesEdgesCarryNoLineOfTheirOwnWithTheTable) {

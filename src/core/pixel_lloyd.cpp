@@ -361,9 +361,7 @@ RelaxReport relaxPoints(ImportanceView density, std::vector<Vec2>& points, const
 
 RelaxReport relaxSamples(ImportanceView density, std::vector<Sample>& samples, const RelaxOptions& options) {
   if (options.iterations <= 0 || samples.empty() || density.empty()) return {};
-  std::vector<Vec2> points;
-  points.reserve(samples.size());
-  for (const Sample& s : samples) points.push_back(s.position);
+  std::vector<Vec2> points = positionsOf(samples);
   RelaxReport report = relaxPoints(density, points, options);
   for (size_t i = 0; i < samples.size(); ++i) {
     samples[i].position = points[i];

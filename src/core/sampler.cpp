@@ -223,6 +223,13 @@ void mergeStats(SamplingStats& total, const SamplingStats& part) {
 
 }  // namespace
 
+std::vector<Vec2> positionsOf(const std::vector<Sample>& samples) {
+  std::vector<Vec2> points;
+  points.reserve(samples.size());
+  for (const Sample& s : samples) points.push_back(s.position);
+  return points;
+}
+
 SampleSet sampleByMagnitude(const MaxPyramid& importance, double magnitude, const SamplingDomain& domain,
                             unsigned threads) {
   SampleSet set;

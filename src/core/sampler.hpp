@@ -21,6 +21,9 @@ struct Sample {
 };
 static_assert(sizeof(Sample) == 32, "the sampler's output is memory-bound: keep a sample at 32 bytes");
 
+// The samples' positions, in their order.
+std::vector<Vec2> positionsOf(const std::vector<Sample>& samples);
+
 struct SamplingStats {
   size_t trianglesVisited = 0;  // triangles subdivided
   size_t candidates = 0;        // points emitted before selecting exactly N

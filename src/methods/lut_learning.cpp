@@ -101,12 +101,11 @@ RelaxedPatch relaxPatch(const Patch& patch, const std::vector<Sample>& samples, 
   const double size = patch.size;
   const double spacing = hexagonalSpacing(static_cast<double>(samples.size()) / (size * size));
   RelaxedPatch out;
-  out.relaxed.reserve(samples.size());
+  out.relaxed = positionsOf(samples);
   std::vector<uint8_t> fixed(samples.size());
   out.interior.resize(samples.size());
   for (size_t i = 0; i < samples.size(); ++i) {
     const double border = distanceToBorder(samples[i].position, size);
-    out.relaxed.push_back(samples[i].position);
     // Section 6, step 2: the patch is finite, so its border points are held fixed;
     // the points next to them feel the fixed ones and are not measured either.
     fixed[i] = border < settings.fixedBorder * spacing;
@@ -288,7 +287,7 @@ ConstantImportanceQuality measureConstantImportance(int size, size_t count, cons
   const CorrectedSet set = sampleCountCorrected(pyramid, count, SamplingDomain::forImage(size, size), table);
   ConstantImportanceQuality q;
   q.dropped = set.dropped;
-  for (const Sample& s : set.samples) q.points.push_back(s.position);
+  q.points = positionsOf(set.samples);
   q.rho = nearestNeighbourRho(q.points, Rect{0, 0, static_cast<double>(size), static_cast<double>(size)});
   return q;
 }

@@ -84,8 +84,7 @@ TrainingPatch trainingPatch(const Patch& patch, const CorrectionTable& table) {
   const PatchSamples sampled = samplePatch(patch, nullptr);
   TrainingPatch out;
   out.size = patch.size;
-  std::vector<Vec2> raw;
-  for (const Sample& s : sampled.samples) raw.push_back(s.position);
+  const std::vector<Vec2> raw = positionsOf(sampled.samples);
   out.density = densityFromImportance(raw, ImportanceView{patch.pixels.data(), patch.size, patch.size, patch.size});
   out.pixels = patch.pixels;
   out.constant = std::all_of(patch.pixels.begin(), patch.pixels.end(), [&](float v) { return v == patch.pixels[0]; });
