@@ -1,16 +1,12 @@
 #include "filters/blur.hpp"
 
-#include <opencv2/imgproc.hpp>
-
 namespace stipple {
 
 namespace {
 
-// Mirrored borders: no dark or light rim appears at the image edge.
-void applyBlur(FilterImage& image, const FilterArgs& args) {
-  const double sigma = args.number("sigma");
-  cv::GaussianBlur(image.pixels, image.pixels, cv::Size(0, 0), sigma, sigma, cv::BORDER_REFLECT);
-}
+void applyBlur(FilterImage& image, const FilterArgs& args) { blurMirrored(image.pixels, image.pixels, args.number("sigma")); }
+
+int blurReach(const FilterArgs& args) { return gaussianReach(args.number("sigma")); }
 
 }  // namespace
 
@@ -20,7 +16,8 @@ FilterInfo blurFilter() {
           "area stays the same on average.",
           FilterStage::Importance,
           {numberParam("sigma", "standard deviation in pixels", 1, 0.1, 500)},
-          applyBlur};
+          applyBlur,
+          {.streaming = streamsWithRowsAround(blurReach, "the rows the kernel reaches, about 4 sigma,")}};
 }
 
 }  // namespace stipple

@@ -16,7 +16,8 @@ FilterInfo brightnessFilter() {
           "Brightens (amount > 0) or darkens (amount < 0) the picture: importance - amount, clipped to [0, 1].",
           FilterStage::Importance,
           {numberParam("amount", "added to the brightness, in units of full white", 0, -1, 1)},
-          applyBrightness};
+          applyBrightness,
+          {.streaming = streamsPointwise()}};
 }
 
 }  // namespace stipple

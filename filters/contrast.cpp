@@ -17,7 +17,8 @@ FilterInfo contrastFilter() {
           "factor > 1 adds contrast.",
           FilterStage::Importance,
           {numberParam("factor", "contrast factor", 1, 0, 10), numberParam("pivot", "importance that stays fixed", 0.5, 0, 1)},
-          applyContrast};
+          applyContrast,
+          {.streaming = streamsPointwise()}};
 }
 
 }  // namespace stipple

@@ -41,7 +41,9 @@ FilterInfo cropFilter() {
            integerParam("width", "pixels", 0, 1, 1e6).notSet(),
            integerParam("height", "pixels", 0, 1, 1e6).notSet()},
           applyCrop,
-          {.readerRegion = cropRectangle}};
+          {.readerRegion = cropRectangle,
+           .streaming = needsTheWholePicture("it moves the picture's frame, of which the bands and the sampling "
+                                             "domain are cut; crop the file first")}};
 }
 
 }  // namespace stipple

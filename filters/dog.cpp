@@ -10,11 +10,14 @@ namespace {
 void applyDog(FilterImage& image, const FilterArgs& args) {
   const double sigma = args.number("sigma"), wide = sigma * args.number("ratio");
   cv::Mat broad;  // the one extra full-size buffer: the narrow blur is done in place
-  cv::GaussianBlur(image.pixels, broad, cv::Size(0, 0), wide, wide, cv::BORDER_REFLECT);
-  cv::GaussianBlur(image.pixels, image.pixels, cv::Size(0, 0), sigma, sigma, cv::BORDER_REFLECT);
+  blurMirrored(image.pixels, broad, wide);
+  blurMirrored(image.pixels, image.pixels, sigma);
   cv::absdiff(image.pixels, broad, image.pixels);
   image.pixels *= args.number("gain");
 }
+
+// The outer blur reaches farther than the inner one.
+int dogReach(const FilterArgs& args) { return gaussianReach(args.number("sigma") * args.number("ratio")); }
 
 }  // namespace
 
@@ -26,7 +29,8 @@ FilterInfo dogFilter() {
           {numberParam("sigma", "inner blur, pixels", 1, 0.1, 200),
            numberParam("ratio", "outer blur / inner blur", 1.6, 1.01, 20),
            numberParam("gain", "multiplies the edge strength", 4, 0.01, 1000)},
-          applyDog};
+          applyDog,
+          {.streaming = streamsWithRowsAround(dogReach, "the rows the outer blur's kernel reaches, about 4 ratio sigma,")}};
 }
 
 }  // namespace stipple

@@ -19,7 +19,7 @@ FilterInfo exposureFilter() {
           FilterStage::Light,
           {numberParam("stops", "exposure change in photographic stops", 0, -30, 30)},
           applyExposure,
-          {.mapsTone = true}};
+          {.mapsTone = true, .streaming = streamsPointwise()}};
 }
 
 }  // namespace stipple

@@ -1,5 +1,7 @@
 #include "filters/filter.hpp"
 
+#include <opencv2/imgproc.hpp>
+
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -20,7 +22,31 @@ void mapAffineClipped(cv::Mat& pixels, double scale, double offset) {
   clampValues(pixels, 0, 1);
 }
 
+BandStreaming streamsPointwise() { return {BandStreaming::Kind::Pointwise, nullptr, ""}; }
+
+BandStreaming streamsWithRowsAround(int (*rows)(const FilterArgs&), const char* which) {
+  return {BandStreaming::Kind::RowsAround, rows, which};
+}
+
+BandStreaming needsTheWholePicture(const char* why) { return {BandStreaming::Kind::WholePicture, nullptr, why}; }
+
+// Rounding half either way gives the same odd size once the low bit is set.
+int gaussianReach(double sigma) { return (static_cast<int>(std::lround(8 * sigma + 1)) | 1) / 2; }
+
+void blurMirrored(const cv::Mat& in, cv::Mat& out, double sigma) {
+  const int taps = 2 * gaussianReach(sigma) + 1;
+  cv::GaussianBlur(in, out, cv::Size(taps, taps), sigma, sigma, cv::BORDER_REFLECT);
+}
+
 namespace {
+
+// The docs' line on how a streamed run runs the filter.
+std::string streamingLine(const BandStreaming& s) {
+  if (s.kind == BandStreaming::Kind::Pointwise) return "Streamed (`--band-rows`): pixel by pixel.";
+  if (s.kind == BandStreaming::Kind::RowsAround)
+    return std::string("Streamed (`--band-rows`): band by band, with ") + s.note + " read around each band.";
+  return std::string("Not streamed (`--band-rows`): ") + s.note + ".";
+}
 
 const FilterInfo& findFilter(const std::string& name) {
   for (const FilterInfo& info : filterCatalogue())
@@ -79,7 +105,8 @@ const char* stageName(FilterStage s) {
 std::string filterCatalogueMarkdown() {
   std::ostringstream md;
   for (const FilterInfo& f : filterCatalogue()) {
-    md << "### " << f.name << "\n\n" << f.summary << " Stage: " << stageName(f.stage) << ".\n\n";
+    md << "### " << f.name << "\n\n" << f.summary << " Stage: " << stageName(f.stage) << ".\n\n"
+       << streamingLine(f.role.streaming) << "\n\n";
     if (f.params.empty()) {
       md << "No parameters.\n\n";
       continue;

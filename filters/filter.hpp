@@ -36,6 +36,23 @@ struct FilterImage {
 class FilterArgs;
 using FilterFn = void (*)(FilterImage&, const FilterArgs&);
 
+// How a streamed run (--band-rows, pipeline/streamed_job.cpp) may run a step on a band
+// of rows instead of the whole picture. A filter that declares nothing is refused.
+struct BandStreaming {
+  enum class Kind { WholePicture, Pointwise, RowsAround };
+  Kind kind = Kind::WholePicture;
+  // RowsAround: how many rows above and below a pixel its new value is computed from.
+  int (*rowsAround)(const FilterArgs&) = nullptr;
+  // RowsAround: those rows in words, for the docs; WholePicture: why, for the error.
+  const char* note = "it does not say how to run on a band of rows";
+};
+// Each pixel's new value from that pixel alone.
+BandStreaming streamsPointwise();
+// The rows `rows` gives (described by `which`) read around the band, cut away after.
+BandStreaming streamsWithRowsAround(int (*rows)(const FilterArgs&), const char* which);
+// Refused in a streamed run, for the reason `why`.
+BandStreaming needsTheWholePicture(const char* why);
+
 // What the chain planner (pipeline/importance_source.cpp) must know of a filter
 // besides its stage, declared by the filter itself so the planner names none.
 struct FilterRole {
@@ -47,6 +64,7 @@ struct FilterRole {
   std::array<float, 3> (*readerWeights)(const FilterArgs&) = nullptr;
   // The rectangle the reader may read instead of running the step, when it comes first.
   cv::Rect (*readerRegion)(cv::Size, const FilterArgs&) = nullptr;
+  BandStreaming streaming = {};  // how a streamed run runs the step
 };
 
 struct FilterInfo {
@@ -88,6 +106,14 @@ void clampValues(cv::Mat& pixels, double lo, double hi);
 // pixels = clamp(pixels * scale + offset, 0, 1), in place: the tone curve of
 // brightness, contrast and levels.
 void mapAffineClipped(cv::Mat& pixels, double scale, double offset);
+
+// The rows OpenCV's Gaussian kernel for `sigma` reaches on each side of a pixel: the
+// kernel is 2 r + 1 taps, r = round(8 sigma + 1, up to odd) / 2, about 4 sigma (the
+// size OpenCV itself picks for float images given none).
+int gaussianReach(double sigma);
+// A Gaussian blur of that size with mirrored borders (BORDER_REFLECT: no dark or light
+// rim at the image's edge), the one blur of blur, unsharp and dog. `in` may be `out`.
+void blurMirrored(const cv::Mat& in, cv::Mat& out, double sigma);
 
 // The catalogue as the Markdown reference section of docs/filters.md, and as
 // the plain text of `stipple list filters`.

@@ -14,7 +14,8 @@ FilterInfo gammaFilter() {
           "gamma < 1 darkens them. 0 and 1 stay fixed.",
           FilterStage::Importance,
           {numberParam("gamma", "the exponent", 1, 0.05, 20)},
-          applyGamma};
+          applyGamma,
+          {.streaming = streamsPointwise()}};
 }
 
 }  // namespace stipple

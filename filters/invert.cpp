@@ -15,7 +15,7 @@ FilterInfo invertFilter() {
   return {"invert",
           "1 - importance (importance first clipped to 1): light areas get the dots, for white dots on "
           "black. --invert appends it last.",
-          FilterStage::Importance, {}, applyInvert};
+          FilterStage::Importance, {}, applyInvert, {.streaming = streamsPointwise()}};
 }
 
 }  // namespace stipple

@@ -20,7 +20,8 @@ FilterInfo levelsFilter() {
           "black gets no dots, at or above white the most. levels=black:0,white:1 just clips to [0, 1].",
           FilterStage::Importance,
           {numberParam("black", "importance mapped to 0", 0, 0, 1), numberParam("white", "importance mapped to 1", 1, 0, 1)},
-          applyLevels};
+          applyLevels,
+          {.streaming = streamsPointwise()}};
 }
 
 }  // namespace stipple

@@ -33,7 +33,7 @@ FilterInfo luminanceFilter() {
            numberParam("g", "weight of green", 0.7152, 0, 1),
            numberParam("b", "weight of blue", 0.0722, 0, 1)},
           applyLuminance,
-          {.readerWeights = luminanceWeights}};
+          {.readerWeights = luminanceWeights, .streaming = streamsPointwise()}};
 }
 
 }  // namespace stipple

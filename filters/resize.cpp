@@ -49,7 +49,9 @@ FilterInfo resizeFilter() {
           {numberParam("scale", "size factor", 1, 0.001, 16),
            integerParam("width", "new width in pixels instead of scale", 0, 1, 100000).notSet(),
            integerParam("height", "new height in pixels instead of scale", 0, 1, 100000).notSet()},
-          applyResize};
+          applyResize,
+          {.streaming = needsTheWholePicture("it changes the picture's size, of which the bands and the sampling "
+                                             "domain are cut; resize the file first")}};
 }
 
 }  // namespace stipple

@@ -82,7 +82,11 @@ FilterInfo tonemapFilter() {
            numberParam("saturation", "colour saturation (drago, mantiuk)", 1, 0, 4),
            numberParam("scale", "contrast scale factor, best 0.65-0.85", 0.7, 0.01, 2, "mantiuk")},
           applyTonemap,
-          {.mapsTone = true, .needsColour = true, .hdrDefault = true}};
+          {.mapsTone = true,
+           .needsColour = true,
+           .hdrDefault = true,
+           .streaming = needsTheWholePicture("it compresses the light by the whole picture's peak and spread (and the "
+                                             "operators' global adaptation); tone map the file first")}};
 }
 
 }  // namespace stipple

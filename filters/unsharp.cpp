@@ -1,7 +1,5 @@
 #include "filters/unsharp.hpp"
 
-#include <opencv2/imgproc.hpp>
-
 #include <cmath>
 
 namespace stipple {
@@ -13,10 +11,12 @@ namespace {
 void applyUnsharp(FilterImage& image, const FilterArgs& args) {
   const double sigma = args.number("sigma"), amount = args.number("amount");
   cv::Mat blurred;
-  cv::GaussianBlur(image.pixels, blurred, cv::Size(0, 0), sigma, sigma, cv::BORDER_REFLECT);
+  blurMirrored(image.pixels, blurred, sigma);
   cv::addWeighted(image.pixels, 1 + amount, blurred, -amount, 0, image.pixels);
   clampValues(image.pixels, 0, HUGE_VALF);
 }
+
+int unsharpReach(const FilterArgs& args) { return gaussianReach(args.number("sigma")); }
 
 }  // namespace
 
@@ -25,7 +25,8 @@ FilterInfo unsharpFilter() {
           "Unsharp mask for edge emphasis: I + amount * (I - blur_sigma(I)), clipped below at 0.",
           FilterStage::Importance,
           {numberParam("sigma", "radius of the blur, pixels", 2, 0.1, 500), numberParam("amount", "strength", 1, 0, 20)},
-          applyUnsharp};
+          applyUnsharp,
+          {.streaming = streamsWithRowsAround(unsharpReach, "the rows the blur's kernel reaches, about 4 sigma,")}};
 }
 
 }  // namespace stipple

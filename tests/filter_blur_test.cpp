@@ -37,5 +37,32 @@ TEST(BlurFilter, SpreadsAnImpulseWithVarianceSigmaSquared) {
   EXPECT_NEAR(variance, 4.0, 0.02);
 }
 
+
+// The rows a streamed run reads around a band are the kernel's reach: an impulse's blur
+// is non-zero on exactly 2 r + 1 rows, r = gaussianReach(sigma).
+TEST(BlurFilter, TheKernelReachesGaussianReachRows) {
+  for (const double sigma : {0.1, 0.7, 1.0, 2.5, 3.3}) {
+    cv::Mat impulse = testing::constant(9, 81, 0.0f);
+    impulse.at<float>(40, 4) = 1;
+    const FilterImage blurred = testing::filtered("blur=" + std::to_string(sigma), impulse);
+    const int reach = gaussianReach(sigma);
+    EXPECT_GT(testing::at(blurred, 4, 40 - reach), 0) << sigma;
+    EXPECT_GT(testing::at(blurred, 4, 40 + reach), 0) << sigma;
+    EXPECT_EQ(testing::at(blurred, 4, 40 - reach - 1), 0) << sigma;
+    EXPECT_EQ(testing::at(blurred, 4, 40 + reach + 1), 0) << sigma;
+  }
+  EXPECT_EQ(gaussianReach(1), 4);
+  EXPECT_EQ(gaussianReach(2.5), 10);
+}
+
+// Declared band by band with the kernel's rows around: mirrored at the map's own top
+// and bottom, real rows elsewhere, any band equals the whole map's rows bit for bit.
+// (At sigma 0.1 the kernel's outer taps weigh e^-50 and change no float: its one row
+// around is then more than needed, so the smallest blur checked is 0.4.)
+TEST(BlurFilter, StreamsWithTheRowsItsKernelReaches) {
+  testing::expectStreamsAsDeclared("blur=2.5", testing::randomMap(31, 70));
+  testing::expectStreamsAsDeclared("blur=0.4", testing::randomMap(31, 20));
+}
+
 }  // namespace
 }  // namespace stipple

@@ -17,5 +17,10 @@ TEST(ContrastFilter, ClipsToZeroOne) {
   EXPECT_FLOAT_EQ(testing::at(testing::filtered("contrast=10", testing::constant(1, 1, 0.1f)), 0, 0), 0.0f);
 }
 
+
+// Declared pixel by pixel (a streamed run runs it on each band alone): any band of rows
+// is the same rows of the whole map, bit for bit.
+TEST(ContrastFilter, StreamsPixelByPixel) { testing::expectStreamsAsDeclared("contrast=factor:1.8,pivot:0.4", testing::randomMap(23, 40)); }
+
 }  // namespace
 }  // namespace stipple

@@ -28,5 +28,11 @@ TEST(DogFilter, AnImpulseGivesTheDifferenceOfTheGaussianPeaks) {
   EXPECT_NEAR(testing::at(edges, 30, 30), 0.75 / (8 * CV_PI), 0.0298 * 0.02);
 }
 
+
+// Declared band by band with the outer blur's rows around it (the inner one reaches less).
+TEST(DogFilter, StreamsWithTheRowsItsOuterBlurReaches) {
+  testing::expectStreamsAsDeclared("dog=sigma:1,ratio:2.2,gain:3", testing::randomMap(31, 60));
+}
+
 }  // namespace
 }  // namespace stipple

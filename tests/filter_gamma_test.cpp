@@ -17,5 +17,10 @@ TEST(GammaFilter, KeepsBlackAndWhiteAndLightensMidtones) {
   EXPECT_LT(testing::at(filtered("gamma=1.8", constant(1, 1, 0.5f)), 0, 0), 0.5f);
 }
 
+
+// Declared pixel by pixel (a streamed run runs it on each band alone): any band of rows
+// is the same rows of the whole map, bit for bit.
+TEST(GammaFilter, StreamsPixelByPixel) { testing::expectStreamsAsDeclared("gamma=1.7", testing::randomMap(23, 40)); }
+
 }  // namespace
 }  // namespace stipple

@@ -16,5 +16,10 @@ TEST(InvertFilter, TwiceIsTheIdentity) {
   EXPECT_LT(cv::norm(twice.pixels, original, cv::NORM_INF), 1e-6);
 }
 
+
+// Declared pixel by pixel (a streamed run runs it on each band alone): any band of rows
+// is the same rows of the whole map, bit for bit.
+TEST(InvertFilter, StreamsPixelByPixel) { testing::expectStreamsAsDeclared("invert", cv::Mat(testing::randomMap(23, 40) * 1.5)); }
+
 }  // namespace
 }  // namespace stipple

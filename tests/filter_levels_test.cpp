@@ -24,5 +24,10 @@ TEST(LevelsFilter, WhiteBelowBlackIsAUserError) {
   EXPECT_THROW(filtered("levels=black:0.6,white:0.6", constant(1, 1, 0.5f)), UserError);
 }
 
+
+// Declared pixel by pixel (a streamed run runs it on each band alone): any band of rows
+// is the same rows of the whole map, bit for bit.
+TEST(LevelsFilter, StreamsPixelByPixel) { testing::expectStreamsAsDeclared("levels=black:0.1,white:0.7", testing::randomMap(23, 40)); }
+
 }  // namespace
 }  // namespace stipple

@@ -20,5 +20,13 @@ TEST(LuminanceFilter, WeightsAreNormalisedSoWhiteStaysWhite) {
   EXPECT_THROW(testing::filtered("luminance=r:0,g:0,b:0", rgb(1, 1, 1)), UserError);
 }
 
+
+// Declared pixel by pixel: any band of rows of RGB light is the same rows of the whole.
+TEST(LuminanceFilter, StreamsPixelByPixel) {
+  cv::Mat light(40, 23, CV_32FC3);
+  cv::RNG(3).fill(light, cv::RNG::UNIFORM, 0.0, 1.0);
+  testing::expectStreamsAsDeclared("luminance=r:0.5,g:0.3,b:0.2", light);
+}
+
 }  // namespace
 }  // namespace stipple

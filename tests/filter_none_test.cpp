@@ -11,5 +11,10 @@ TEST(NoneFilter, ChangesNothing) {
   EXPECT_EQ(cv::norm(image.pixels, original, cv::NORM_INF), 0);
 }
 
+
+// Declared pixel by pixel (a streamed run runs it on each band alone): any band of rows
+// is the same rows of the whole map, bit for bit.
+TEST(NoneFilter, StreamsPixelByPixel) { testing::expectStreamsAsDeclared("none", testing::randomMap(23, 40)); }
+
 }  // namespace
 }  // namespace stipple

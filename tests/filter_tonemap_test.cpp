@@ -93,5 +93,15 @@ TEST(TonemapFilter, RunsTheNamedOpenCvOperator) {
   }
 }
 
+// Why a streamed run refuses it (BandStreaming::Kind::WholePicture): a band of rows
+// without the sun is mapped by its own peak, not the picture's, so its tones differ.
+TEST_P(EveryOperator, ABandAloneIsNotTheWholePicturesRows) {
+  const std::string spec = std::string("tonemap=") + GetParam();
+  EXPECT_EQ(parseFilterSpec(spec).info->role.streaming.kind, BandStreaming::Kind::WholePicture);
+  const cv::Mat scene = hdrScene();
+  const cv::Mat whole = testing::filtered(spec, scene.clone()).pixels;
+  EXPECT_GT(cv::norm(testing::filteredRows(spec, scene, 0, 4, 0), whole.rowRange(0, 4), cv::NORM_INF), 0.01);
+}
+
 }  // namespace
 }  // namespace stipple

@@ -28,5 +28,11 @@ TEST(UnsharpFilter, MatchesTheFormulaAtAStepEdge) {
   EXPECT_EQ(testing::at(sharp, 19, 1), 0.0f);  // its mirror image, 0.2 - 0.48155, clipped at 0
 }
 
+
+// Declared band by band with the blur's rows around it.
+TEST(UnsharpFilter, StreamsWithTheRowsItsBlurReaches) {
+  testing::expectStreamsAsDeclared("unsharp=sigma:1.5,amount:2", testing::randomMap(31, 60));
+}
+
 }  // namespace
 }  // namespace stipple

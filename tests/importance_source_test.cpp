@@ -250,7 +250,8 @@ TEST(HdrRule, EveryFilterIsPlannedByTheRoleItDeclares) {
 }
 
 // The automatic HDR step is the one filter that declares itself the default, and the
-// streamed job asks the chain, not the names, whether it runs any step.
+// streamed job asks the chain, not the names, whether light above 1 needs it and which
+// rows around a band its steps read.
 TEST(HdrRule, TheDefaultStepAndTheStepsThatRunComeFromTheRoles) {
   size_t defaults = 0;
   for (const FilterInfo& f : filterCatalogue())
@@ -260,16 +261,20 @@ TEST(HdrRule, TheDefaultStepAndTheStepsThatRunComeFromTheRoles) {
       EXPECT_EQ(f.stage, FilterStage::Light) << f.name;
     }
   EXPECT_EQ(defaults, 1u);
-  EXPECT_TRUE(chainRunsNoStep({}));
-  EXPECT_FALSE(chainTurnsDefaultsOff({}));
-  EXPECT_TRUE(chainRunsNoStep({"none"}));
-  EXPECT_TRUE(chainTurnsDefaultsOff({"none"}));
-  EXPECT_TRUE(chainRunsNoStep({"none", "none"}));
-  EXPECT_FALSE(chainRunsNoStep({"none", "blur=2"}));
-  EXPECT_TRUE(chainTurnsDefaultsOff({"none", "blur=2"}));
-  EXPECT_FALSE(chainRunsNoStep({"gamma=2"}));
-  EXPECT_FALSE(chainTurnsDefaultsOff({"tonemap"}));
-  EXPECT_THROW(chainRunsNoStep({"sharpen"}), UserError) << "an unknown filter is the user's error";
+  EXPECT_EQ(BandChain({}).rowsAround(), 0);
+  EXPECT_FALSE(BandChain({}).takesHighDynamicRange());
+  EXPECT_EQ(BandChain({"none"}).rowsAround(), 0);
+  EXPECT_TRUE(BandChain({"none"}).takesHighDynamicRange());
+  EXPECT_TRUE(BandChain({"exposure=-3"}).takesHighDynamicRange()) << "a step that maps the tone";
+  EXPECT_FALSE(BandChain({"gamma=2", "invert"}).takesHighDynamicRange());
+  EXPECT_EQ(BandChain({"none", "none"}).rowsAround(), 0);
+  EXPECT_EQ(BandChain({"none", "blur=2"}).rowsAround(), 8);
+  EXPECT_TRUE(BandChain({"none", "blur=2"}).takesHighDynamicRange());
+  EXPECT_EQ(BandChain({"gamma=2"}).rowsAround(), 0);
+  EXPECT_EQ(BandChain({"blur=1", "gamma=2", "unsharp=sigma:0.5"}).rowsAround(), 4 + 2) << "the steps' rows add up";
+  EXPECT_EQ(BandChain({"luminance=r:1,g:0,b:0"}).readerWeights()[0], 1.0f);
+  EXPECT_THROW(BandChain({"tonemap"}), UserError) << "it needs the whole picture";
+  EXPECT_THROW(BandChain({"sharpen"}), UserError) << "an unknown filter is the user's error";
 }
 
 TEST(Orientation, TheMapAndItsDomainAreThePictureAsShown) {

@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
@@ -255,6 +256,39 @@ inline cv::Mat stepEdge(int width, int height, float left, float right) {
 }
 
 inline float at(const FilterImage& image, int x, int y) { return image.pixels.at<float>(y, x); }
+
+// Rows [y0, y1) of `spec` run on `whole`, computed as a streamed run does: the step
+// run on those rows alone with `around` more on each side (as far as `whole` has them),
+// which are cut away after.
+inline cv::Mat filteredRows(const std::string& spec, const cv::Mat& whole, int y0, int y1, int around) {
+  const int top = std::max(0, y0 - around), bottom = std::min(whole.rows, y1 + around);
+  const cv::Mat window = filtered(spec, whole.rowRange(top, bottom).clone()).pixels;
+  return window.rowRange(y0 - top, window.rows - (bottom - y1));
+}
+
+// What the filter declares of itself for streamed runs holds on `whole`: every band of
+// 1, 7 and (its rows around + 5) rows, run with its declared rows around, is the same
+// rows of the whole run bit for bit; and the declared rows are all needed: a row fewer
+// changes a band in the middle.
+inline void expectStreamsAsDeclared(const std::string& spec, const cv::Mat& whole) {
+  const FilterStep step = parseFilterSpec(spec);
+  const BandStreaming& streaming = step.info->role.streaming;
+  ASSERT_NE(streaming.kind, BandStreaming::Kind::WholePicture) << spec;
+  const int around = streaming.kind == BandStreaming::Kind::RowsAround ? streaming.rowsAround(step.args) : 0;
+  const cv::Mat all = filtered(spec, whole.clone()).pixels;
+  for (const int rows : {1, 7, around + 5})
+    for (int y0 = 0; y0 < whole.rows; y0 += rows) {
+      const int y1 = std::min(whole.rows, y0 + rows);
+      const cv::Mat band = filteredRows(spec, whole, y0, y1, around);
+      ASSERT_EQ(band.size(), cv::Size(whole.cols, y1 - y0)) << spec;
+      EXPECT_EQ(cv::norm(band, all.rowRange(y0, y1), cv::NORM_INF), 0) << spec << ", rows " << y0 << " to " << y1;
+    }
+  if (around == 0) return;
+  const int middle = whole.rows / 2;
+  ASSERT_GT(middle - around, 0) << "a map taller than the rows around a band on both sides";
+  const cv::Mat fewer = filteredRows(spec, whole, middle, middle + 1, around - 1);
+  EXPECT_GT(cv::norm(fewer, all.rowRange(middle, middle + 1), cv::NORM_INF), 0) << spec << ": a row fewer is enough";
+}
 
 // Uniform random (white-noise) points, reproducible by seed.
 inline std::vector<Vec2> whiteNoise(size_t n, Rect r, unsigned seed) {

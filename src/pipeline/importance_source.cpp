@@ -193,11 +193,15 @@ std::vector<FilterImage> darknessImages(const FilterImage& light, ColorMode mode
 }
 
 // The sampler's precondition: finite and >= 0. Filters keep it; this is the last guard.
+void guardImportance(cv::Mat& pixels) {
+  cv::patchNaNs(pixels, 0);
+  clampValues(pixels, 0, HUGE_VALF);
+}
+
 // A crop view is copied out so the full-size buffer behind it is released. The map
 // then takes the pixels over, without a copy.
 ImportanceMap finishedMap(FilterImage image, const Ink& ink) {
-  cv::patchNaNs(image.pixels, 0);
-  clampValues(image.pixels, 0, HUGE_VALF);
+  guardImportance(image.pixels);
   if (!image.pixels.isContinuous()) image.pixels = image.pixels.clone();
   ImportanceMap map;
   map.values = floatImageOf(std::move(image.pixels));
@@ -229,11 +233,45 @@ std::vector<std::string> inkNames(ColorMode mode) {
   return names;
 }
 
-bool chainTurnsDefaultsOff(const std::vector<std::string>& filters) { return planChain(filters).defaultsOff; }
+struct BandChain::Steps {
+  ChainPlan plan;
+};
 
-bool chainRunsNoStep(const std::vector<std::string>& filters) {
-  const ChainPlan plan = planChain(filters);
-  return plan.light.empty() && plan.importance.empty();
+namespace {
+
+// The rows a step reads around a pixel; UserError for a step that needs the whole picture.
+int bandRowsOf(const FilterStep& step) {
+  const BandStreaming& streaming = step.info->role.streaming;
+  if (streaming.kind == BandStreaming::Kind::WholePicture)
+    throw UserError("a streamed run (--band-rows) cannot run --filter " + step.spec + ": " + streaming.note);
+  return streaming.kind == BandStreaming::Kind::RowsAround ? streaming.rowsAround(step.args) : 0;
+}
+
+}  // namespace
+
+BandChain::BandChain(const std::vector<std::string>& filters) : steps_(new Steps{planChain(filters)}) {
+  for (const auto* stage : {&steps_->plan.light, &steps_->plan.importance})
+    for (const FilterStep& step : *stage) rowsAround_ += bandRowsOf(step);
+}
+
+BandChain::~BandChain() = default;
+BandChain::BandChain(BandChain&&) noexcept = default;
+
+std::array<float, 3> BandChain::readerWeights() const { return steps_->plan.weights.value_or(kRec709Weights); }
+
+bool BandChain::takesHighDynamicRange() const { return steps_->plan.defaultsOff || steps_->plan.namesToneMapping; }
+
+// loadImportance's steps for one ink in luminance mode, on the band's rows. Each step
+// mirrors its borders at the band's edges as at the picture's: the rows cut away are
+// the ones those mirrored rows reach.
+cv::Mat BandChain::importance(cv::Mat light, Tone tone, int above, int below, const std::string& path) const {
+  const SamplingDomain domain = SamplingDomain::forImage(light.cols, light.rows);  // no streamed step moves it
+  FilterImage image{std::move(light), domain};
+  runSteps(steps_->plan.light, image, path, nullptr);
+  FilterImage ink = std::move(darknessImages(image, ColorMode::Luminance, tone).front());
+  runSteps(steps_->plan.importance, ink, path, nullptr);
+  guardImportance(ink.pixels);
+  return ink.pixels.rowRange(above, ink.pixels.rows - below);
 }
 
 std::vector<ImportanceMap> loadImportance(const std::string& path, const ImportanceOptions& options,

@@ -1,6 +1,8 @@
 #pragma once
 // file -> importance map(s): OpenImageIO input, linear light, then the filter chain
 // (filters/filter.hpp: light filters, darkness = 1 - light per ink, importance filters).
+#include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -58,12 +60,33 @@ struct ImportanceReport {
 std::vector<ImportanceMap> loadImportance(const std::string& path, const ImportanceOptions& options,
                                           ImportanceReport* report = nullptr);
 
-// Whether a step of the chain turns the automatic steps off (FilterRole::turnsDefaultsOff):
-// then no HDR default runs. UserError for a bad spec, as loadImportance says it.
-bool chainTurnsDefaultsOff(const std::vector<std::string>& filters);
-// Whether the chain runs no step on the pixels: none named, or only steps that turn the
-// defaults off. The streamed job takes the plain darkness of each band.
-bool chainRunsNoStep(const std::vector<std::string>& filters);
+// The chain as a streamed run (--band-rows) runs it, one band of rows at a time, each
+// step as its filter declares (FilterRole::streaming): a band's importance is then the
+// same rows of loadImportance's map (luminance mode). Light read with readerWeights().
+class BandChain {
+ public:
+  // UserError for a bad spec, as loadImportance says it, and naming the first step
+  // that needs the whole picture (tonemap, resize, crop), with the filter's reason.
+  explicit BandChain(const std::vector<std::string>& filters);
+  ~BandChain();
+  BandChain(BandChain&&) noexcept;
+  std::array<float, 3> readerWeights() const;
+  // A step maps the tone or turns the defaults off: light above 1 gets no automatic
+  // tone mapping (which needs the whole picture), as loadImportance decides it.
+  bool takesHighDynamicRange() const;
+  // The rows the steps read above and below a pixel, summed over the chain: a band's
+  // rows are exact when read with this many more on each side (or the picture's edge).
+  int rowsAround() const { return rowsAround_; }
+  // The importance of `light` (one channel, rows [top, bottom) of the picture) without
+  // its first `above` and last `below` rows, which were read only for the steps.
+  // UserError naming `path` for a step that finds the image unfit.
+  cv::Mat importance(cv::Mat light, Tone tone, int above, int below, const std::string& path) const;
+
+ private:
+  struct Steps;
+  std::unique_ptr<const Steps> steps_;
+  int rowsAround_ = 0;
+};
 
 enum class ImportanceFileType { Exr, Png };
 

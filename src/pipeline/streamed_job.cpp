@@ -16,10 +16,10 @@
 
 #include "core/max_pyramid.hpp"
 #include "core/sampler.hpp"
-#include "filters/luminance.hpp"
 #include "io/image_input.hpp"
 #include "io/image_output.hpp"
 #include "pipeline/drawing_output.hpp"
+#include "pipeline/importance_source.hpp"
 #include "render/streamed_drawing.hpp"
 #include "styles/style.hpp"
 #include "util/atomic_file.hpp"
@@ -64,34 +64,39 @@ struct BandMap {
 class BandSource {
  public:
   BandSource(const std::string& input, const StippleJob& job, int bandRows, std::vector<std::string>& warnings)
-      : input_(input), tone_(job.importance.tone), warnings_(warnings) {
+      : input_(input), tone_(job.importance.tone), chain_(job.importance.filters), warnings_(warnings) {
     ReadOptions options;
     options.transfer = job.importance.transfer;
-    options.luminanceWeights = kRec709Weights;
-    defaultsOff_ = chainTurnsDefaultsOff(job.importance.filters);
-    bands_ = openImageBands(input, options, bandRows + 2 * kFirstHaloRows);
+    options.luminanceWeights = chain_.readerWeights();
+    bands_ = openImageBands(input, options, bandRows + 2 * (kFirstHaloRows + chain_.rowsAround()));
   }
   int width() const { return bands_->size().width; }
   int height() const { return bands_->size().height; }
 
+  // Rows [y0 - halo, y1 + halo) of the importance (those in the picture). The filters'
+  // rows around them are read too, and cut away once the chain has run.
   BandMap read(int y0, int y1, int halo) {
     BandMap band;
     band.y0 = y0, band.y1 = y1;
     band.top = std::max(0, y0 - halo);
-    LinearImage light = bands_->rows(band.top, std::min(height(), y1 + halo));
+    const int bottom = std::min(height(), y1 + halo);
+    const int readTop = std::max(0, band.top - chain_.rowsAround());
+    const int readBottom = std::min(height(), bottom + chain_.rowsAround());
+    LinearImage light = bands_->rows(readTop, readBottom);
     for (const std::string& w : light.warnings)
       if (std::find(warnings_.begin(), warnings_.end(), w) == warnings_.end()) warnings_.push_back(w);
-    if (light.floatingPoint && light.peak > 1 && !defaultsOff_)
+    if (light.floatingPoint && light.peak > 1 && !chain_.takesHighDynamicRange())
       throw UserError(input_ + ": high dynamic range (values up to " + shortNumber(static_cast<float>(light.peak)) +
-                      "): a streamed run cannot tone map the whole picture; give --filter none or tone map it first");
-    band.values = darknessOf(light.pixels, tone_);
+                      "): a streamed run cannot tone map the whole picture; give --filter none or exposure, or "
+                      "tone map it first");
+    band.values = chain_.importance(std::move(light.pixels), tone_, band.top - readTop, readBottom - bottom, input_);
     return band;
   }
 
  private:
   std::string input_;
   Tone tone_;
-  bool defaultsOff_ = false;
+  BandChain chain_;
   std::vector<std::string>& warnings_;
   std::unique_ptr<ImageBands> bands_;
 };
@@ -235,9 +240,7 @@ ResolvedStyle checkStreamable(const StippleJob& job, const StreamOptions& stream
   if (stream.bandRows <= 0) throw UserError("--band-rows must be at least 1");
   if (job.importance.colorMode != ColorMode::Luminance)
     throw UserError("a streamed run (--band-rows) draws one ink: leave --color at luminance");
-  if (!chainRunsNoStep(job.importance.filters))
-    throw UserError("a streamed run (--band-rows) takes the plain darkness of each band: no --filter, --gamma or "
-                    "--invert (filters such as blur need the rows around a band)");
+  static_cast<void>(BandChain(job.importance.filters));  // a filter that needs the whole picture is named
   if (job.relaxIterations != 0)
     throw UserError("a streamed run (--band-rows) does not relax across bands yet: give --relax 0 "
                     "(the relaxation table still moves the points)");

@@ -48,7 +48,7 @@ StreamPlan parseStreamPlan(const std::string& text, const std::string& path);
 std::pair<int, int> tileBands(int bands, TileChoice tile);
 
 // Streams `input` to `output` (.svg, .csv, .pdf or .png). UserError for what cannot be streamed:
-// colour modes, filters (each band's importance is the plain darkness), relaxation
+// colour modes, filters that need the whole picture (BandChain), relaxation
 // iterations (--relax 0), styles other than dots, calibrate/modulate, --plotter.
 StippleReport runStreamedJob(const std::string& input, const std::string& output, const StippleJob& job,
                              const StreamOptions& stream);
