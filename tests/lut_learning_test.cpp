@@ -56,6 +56,17 @@ LutLearningSettings tinySettings() {
   return s;
 }
 
+// The table tinySettings() learns on one thread: made once per process, for the
+// determinism test (against two threads) and the tiny run's benefit.
+const CorrectionTable& tinyLearntOnOneThread() {
+  static const CorrectionTable table = [] {
+    LutLearningSettings s = tinySettings();
+    s.threads = 1;
+    return learnCorrectionTable(s);
+  }();
+  return table;
+}
+
 TEST(LutLearning, LearningIsDeterministicAndLogsEveryRound) {
   LutLearningSettings s = tinySettings();
   int rounds = 0, outers = 0;
@@ -73,9 +84,7 @@ TEST(LutLearning, LearningIsDeterministicAndLogsEveryRound) {
   const CorrectionTable a = learnCorrectionTable(s, log);
   EXPECT_EQ(rounds, 3 * 2 * 2);
   EXPECT_EQ(outers, 2);
-  s.threads = 1;
-  const CorrectionTable b = learnCorrectionTable(s);
-  EXPECT_EQ(formatCorrectionTable(a), formatCorrectionTable(b));
+  EXPECT_EQ(formatCorrectionTable(a), formatCorrectionTable(tinyLearntOnOneThread()));
   EXPECT_NE(a.provenance.find("iv-bins=3"), std::string::npos);
 }
 
@@ -111,7 +120,7 @@ TEST(LutLearning, WrongFramesDoWorse) {
 }
 
 TEST(LutLearning, EvenATinyLearningRunHelps) {
-  const CorrectionTable learnt = learnCorrectionTable(tinySettings());
+  const CorrectionTable& learnt = tinyLearntOnOneThread();
   const LutLearningSettings settings;
   const Patch fresh = constantPatch(2500, 0.5, 3000017);
   EXPECT_LT(meanDistanceToRelaxed(fresh, &learnt, settings), 0.9 * meanDistanceToRelaxed(fresh, nullptr, settings));

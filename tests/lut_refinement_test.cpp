@@ -31,9 +31,25 @@ SeparationSettings smallSettings() {
 // Starts from the shipped paper-size table: its Lloyd means leave close pairs.
 const CorrectionTable& startTable() { return *shippedCorrectionTable(8); }
 
-TEST(LutRefinement, RaisesRhoMinOnItsTrainingPatchesAndLogsEveryRound) {
+// The start table refined by smallSettings(), with its log: made once per process, for
+// the training-patch and the fresh-patch tests (the same 40 rounds each would run).
+struct LoggedRefinement {
+  CorrectionTable table;
   std::vector<SeparationRound> rounds;
-  const CorrectionTable refined = refineSeparation(startTable(), smallSettings(), [&](const SeparationRound& r) { rounds.push_back(r); });
+};
+
+const LoggedRefinement& smallRefinement() {
+  static const LoggedRefinement refinement = [] {
+    LoggedRefinement r;
+    r.table = refineSeparation(startTable(), smallSettings(), [&](const SeparationRound& round) { r.rounds.push_back(round); });
+    return r;
+  }();
+  return refinement;
+}
+
+TEST(LutRefinement, RaisesRhoMinOnItsTrainingPatchesAndLogsEveryRound) {
+  const std::vector<SeparationRound>& rounds = smallRefinement().rounds;
+  const CorrectionTable& refined = smallRefinement().table;
   ASSERT_EQ(rounds.size(), 41u);  // before each step, and after the last
   EXPECT_EQ(rounds.front().meanChange, 0);
   EXPECT_GT(rounds.back().meanChange, 0);
@@ -55,7 +71,7 @@ NearestNeighbourStats freshPatchRho(const CorrectionTable& table, double positio
 // Not fitting the training patches: on places in the tiling it never used,
 // the smallest ρ rises too (summed over three patches, T spread over the level).
 TEST(LutRefinement, RaisesRhoMinOnFreshPatches) {
-  const CorrectionTable refined = refineSeparation(startTable(), smallSettings());
+  const CorrectionTable& refined = smallRefinement().table;
   double before = 0, after = 0;
   for (int j = 0; j < 3; ++j) {
     before += freshPatchRho(startTable(), (j + 0.5) / 3, 6000007 + 13 * j).rhoMin;
