@@ -1,11 +1,13 @@
 # Writes OUTPUT: SHARDS ctest entries that together run every test of TEST_EXECUTABLE once,
 # each a list of whole suites (--gtest_filter=SuiteA.*:SuiteB.*), with TIMEOUT seconds each.
-# A few processes rather than one per suite or test: each start of the test binary costs a
-# share of a second. The suites are dealt out by cost, longest first, each to the shard with
-# the least so far (the few slow suites below, measured; any other suite counts
-# kDefaultTestMs a test), so that no shard is the long pole; each entry's COST is its sum
-# in seconds, so that ctest starts the long ones first. Each entry is labelled with the
-# suites it runs (`ctest -L Cli` runs those shards).
+# A few processes rather than one per suite or test: each start of the test binary costs
+# about 0.45 s of CPU (a test run alone against the same test twice in one process); not
+# fewer than 8, since the last shard to start is the run's tail (4 shards saved 1.8 s of
+# CPU but left one slot idle while the last ran). The suites are dealt out by cost, longest
+# first, each to the shard with the least so far (the few slow suites below, measured; any
+# other suite counts kDefaultTestMs a test), so that no shard is the long pole; each
+# entry's COST is its sum in seconds, so that ctest starts the long ones first. Each entry
+# is labelled with the suites it runs (`ctest -L Cli` runs those shards).
 # Run after each build of the test binary (CMakeLists.txt), as gtest_discover_tests is.
 #   cmake -DTEST_EXECUTABLE=... -DOUTPUT=... -DTIMEOUT=... -DWORKING_DIRECTORY=... [-DSHARDS=8] -P discover_test_suites.cmake
 if(NOT SHARDS)
@@ -14,15 +16,15 @@ endif()
 # Suite, milliseconds of CPU: the suites that take 0.25 s or more on the 2-core VM, from
 # `stipple_tests --gtest_output=json:...` (the sum of their tests' times, scaled by the run's
 # user + system time over its summed test times, since the VM is shared and wall time is
-# inflated; two runs averaged); remeasure when a suite grows.
+# inflated; one run of 526 tests, 69.9 s user + system at load 10, December 2026); remeasure
+# when a suite grows.
 set(kSuiteMs
-  StreamedJob 11900  ToneReproduction 8500  LutLearning 5600  ColourSeparation 4900
-  DotCounts/ToneReproduction 4100  PngPlotter 4100  StreamedPdf 4000  LutRefinement 3800  MarkPieces 3300
-  MemoryFailure 3200  Sampler 3000  Cli 2900  ExtremeCases 2900  Signals 2100  CliImportance 2000
-  LoadedLibraries 1800  PreviewDraftTone 1700  StippleJob 1700  Replacing 1600  FullDisk 1600  PngOutput 1500
-  CompareCommand 1100  TileEdgeLines 1100  Numbers 900  NamedPipes 900  SvgOutput 800  PreviewServerTest 500
-  PlotterOrder 500  EveryStyle/StyleTone 400  PdfOutput 400  ReadFile 400  CliRoughEdges 400  PixelLloyd 400
-  Styles 300  Glyphs 300  Lloyd 300)
+  StreamedJob 8400  ToneReproduction 5000  PngPlotter 4500  LutLearning 4000  ColourSeparation 3500
+  LutRefinement 3400  DotCounts/ToneReproduction 3300  Sampler 3000  Signals 2500  StreamedPdf 2500  FullDisk 2400
+  Cli 2200  MarkPieces 2000  MemoryFailure 2000  ExtremeCases 2000  Replacing 1800  StippleJob 1600
+  PreviewDraftTone 1500  CliImportance 1400  LoadedLibraries 1200  PngOutput 1200  NamedPipes 1100  Numbers 900
+  ReadFile 800  PreviewServerTest 800  CompareCommand 800  TileEdgeLines 800  SvgOutput 500  PlotterOrder 400
+  CliRoughEdges 400  PixelLloyd 400  EveryStyle/StyleTone 400  Glyphs 300  PdfOutput 300)
 set(kDefaultTestMs 15)
 # Follower, leader: suites that share a fixture built once per process
 # (tests/drawing_fixtures.hpp) go to the leader's shard, their costs summed.
