@@ -145,6 +145,19 @@ TEST(PairShortening, ABandWithThePointsWithinReachGetsTheWholeSetsOutcome) {
   EXPECT_GT(differ, 0u) << "without the halo the bands should differ somewhere";
 }
 
+// A streamed band reads the rows within the reach: a few hundred at most, even
+// when the points are few and far apart.
+TEST(PairShortening, TheRuleForARunCapsTheReach) {
+  const PairShortening many = pairShorteningFor(20000, 512.0 * 512);
+  EXPECT_NEAR(many.largestSpacing, 4 * hexagonalSpacing(20000 / (512.0 * 512)), 1e-12);
+  EXPECT_NEAR(many.probeDistance, hexagonalSpacing(20000 / (512.0 * 512)), 1e-12);
+  const PairShortening few = pairShorteningFor(10, 40000.0 * 30000);
+  EXPECT_EQ(few.largestSpacing, 32);
+  EXPECT_EQ(few.longestMove, 16);
+  EXPECT_LE(pairShorteningReach(few), 3 * (0.6 * 32 + 2 * 16));
+  EXPECT_TRUE(std::isinf(pairShorteningReach(PairShortening{})));
+}
+
 TEST(PairShortening, PointsAboveTheCapsTakeNoPart) {
   Sample a, b;
   a.importance = b.importance = 1;

@@ -168,17 +168,18 @@ size_t shortenClosePairs(std::vector<Sample>& samples, const std::vector<TableMo
 
 namespace {
 // Measured on twelve photos (docs/relaxation.md, section 8): no change in any
-// printed figure from no caps; 4 and 2 gave the same.
-constexpr double kSpacingCap = 4, kMoveCap = 2;
+// printed figure from no caps; 3 and 1.5 gave the same. The caps in pixels keep
+// a streamed band's halo within a few hundred rows when the points are few.
+constexpr double kSpacingCap = 4, kMoveCap = 2, kCapPixels = 32;
 }  // namespace
 
 PairShortening pairShorteningFor(size_t points, double area) {
   PairShortening options;
   if (points == 0 || !(area > 0)) return options;
   const double mean = hexagonalSpacing(static_cast<double>(points) / area);
-  options.largestSpacing = kSpacingCap * mean;
-  options.longestMove = kMoveCap * mean;
-  options.probeDistance = mean;
+  options.largestSpacing = std::min(kSpacingCap * mean, kCapPixels);
+  options.longestMove = std::min(kMoveCap * mean, kCapPixels / 2);
+  options.probeDistance = std::min(mean, kCapPixels);
   return options;
 }
 

@@ -25,7 +25,8 @@ struct PairShortening {
 };
 
 // The rule for `points` points on `area` pixels, in memory or streamed alike: points
-// with a spacing up to 3 mean spacings and a move up to 1.5 take part.
+// with a spacing up to 4 mean spacings (and 32 pixels) and a move up to 2 (and
+// 16 pixels) take part; the probes are a mean spacing (up to 32 pixels) apart.
 PairShortening pairShorteningFor(size_t points, double area);
 
 // A point's move by the table (corrected − sampled), in floats: a point costs

@@ -72,7 +72,9 @@ class BandSource {
     ReadOptions options;
     options.transfer = job.importance.transfer;
     options.luminanceWeights = chain_.readerWeights();
-    bands_ = openImageBands(input, options, bandRows + 2 * (kFirstHaloRows + chain_.rowsAround()));
+    // The rows a band's read may span: its own, the pair rule's points around it, the probes, the filters'.
+    const int pairRows = static_cast<int>(std::ceil(pairShorteningReach(pairShorteningFor(1, 1e18)))) + 1;
+    bands_ = openImageBands(input, options, bandRows + 2 * (pairRows + kFirstHaloRows + chain_.rowsAround()));
   }
   int width() const { return bands_->size().width; }
   int height() const { return bands_->size().height; }
