@@ -83,6 +83,17 @@ double overlapFactor(double t, bool relaxed) {
   return kCoverageX[n - 1] / t;
 }
 
+// A point of a relaxed layer that kept only part of the table's move (where the
+// importance changes: the damping and the pair rule) overlaps between a raw
+// and a relaxed point: the two measured factors, mixed by the share it kept.
+// On twelve photos at --relax 0 this took the tone bias from -0.009..-0.030
+// to -0.009..+0.005 (docs/relaxation.md, section 8, "Tone where the table is damped").
+double overlapFactorOf(const Stipple& point, double t, bool relaxed) {
+  if (!relaxed || point.tableShare >= 1) return overlapFactor(t, relaxed);
+  const double share = std::max(0.0f, point.tableShare);
+  return share * overlapFactor(t, true) + (1 - share) * overlapFactor(t, false);
+}
+
 // Share of a disc of radius `s` about `p` inside the frame [0, w] x [0, h]:
 // one minus the circular segments beyond each side (at a corner, where two
 // segments overlap, a little less than the truth).
@@ -137,7 +148,7 @@ std::vector<double> markAreas(const StyleInput& input, const StyleOptions& optio
   const bool overlap = options.number("overlap") > 0;
   for (size_t i = 0; i < t.size(); ++i)
     areas[i] = base * densityFactor(input.layer.points[i].importance) * ((1 - m) + (meanT > 0 ? m * t[i] / meanT : m)) *
-               (overlap ? overlapFactor(t[i], input.layer.relaxed) : 1);
+               (overlap ? overlapFactorOf(input.layer.points[i], t[i], input.layer.relaxed) : 1);
   if (options.number("border") > 0)
     for (size_t i = 0; i < t.size(); ++i)
       areas[i] *= borderFactor(input.layer.points[i].position, areas[i], input.width, input.height);

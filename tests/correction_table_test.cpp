@@ -438,3 +438,63 @@ TEST(CorrectionTable, FewerClosePairsWhereTheLevelChangesOnAPhoto) {
 
 }  // namespace
 }  // namespace stipple
+
+namespace stipple {
+namespace {
+
+// CorrectedSet::tableShares says how much of the table's full move each point
+// kept: the corrected point lies on the segment from where it was sampled to
+// where the undamped table would take it, at that share (0 for a point the
+// table would move out of the map, 1 where nothing damps or shortens it).
+// Returns the share of points that kept part, not all or none, of their move.
+double expectSharesAreTheMoveKept(const std::vector<float>& pixels, int size) {
+  const ImportanceView view{pixels.data(), size, size, size};
+  const MaxPyramid pyramid(view);
+  const SampleSet sampled = sampleCount(pyramid, 20000, SamplingDomain::forImage(size, size));
+  const CorrectionTable& table = defaultCorrectionTable();
+  const CorrectedSet corrected = correctEvery(sampled, table, size, size, &view);
+  EXPECT_EQ(corrected.tableShares.size(), sampled.samples.size());
+  if (corrected.tableShares.size() != sampled.samples.size()) return 0;
+  Corrector undamped(table, sampled.magnitude, sampled.rootScale);
+  size_t partial = 0, whole = 0;
+  for (size_t i = 0; i < sampled.samples.size(); ++i) {
+    const Vec2 from = sampled.samples[i].position, full = undamped(sampled.samples[i]) - from;
+    const Vec2 kept = corrected.samples[i].position - from;
+    const double share = corrected.tableShares[i];
+    EXPECT_GE(share, 0.0);
+    EXPECT_LE(share, 1.0);
+    EXPECT_NEAR(kept.x, share * full.x, 1e-5 * (1 + length(full))) << i;
+    EXPECT_NEAR(kept.y, share * full.y, 1e-5 * (1 + length(full))) << i;
+    partial += share > 0.01 && share < 0.99;
+    whole += share == 1.0f;
+  }
+  std::printf("%zu points: %zu kept part of their move, %zu all of it\n", sampled.samples.size(), partial, whole);
+  EXPECT_GT(whole, sampled.samples.size() / 2);
+  return static_cast<double>(partial) / static_cast<double>(sampled.samples.size());
+}
+
+// Measured: 0.0020 of the points on constant importance (the pair rule's few
+// pairs), 0.0198 on the steps.
+TEST(CorrectionTable, TableSharesAreThePartOfTheMoveEachPointKept) {
+  const double constant = expectSharesAreTheMoveKept(std::vector<float>(384 * 384, 0.4f), 384);
+  const double steps = expectSharesAreTheMoveKept(transitionMap(true), 384);
+  EXPECT_LT(constant, 0.005);
+  EXPECT_GT(steps, 5 * constant + 0.005);
+}
+
+// -n keeps the shares in its points' order, as -m does.
+TEST(CorrectionTable, CountedSetKeepsASharePerPointAndNoneWithoutTheTable) {
+  const std::vector<float> pixels = transitionMap(true);
+  const ImportanceView view{pixels.data(), 384, 384, 384};
+  const MaxPyramid pyramid(view);
+  const SamplingDomain domain = SamplingDomain::forImage(384, 384);
+  const CorrectedSet counted = sampleCountCorrected(pyramid, 20000, domain, &defaultCorrectionTable());
+  ASSERT_EQ(counted.tableShares.size(), counted.samples.size());
+  size_t partial = 0;
+  for (float share : counted.tableShares) partial += share > 0.01f && share < 0.99f;
+  EXPECT_GT(partial, counted.samples.size() / 100);
+  EXPECT_TRUE(sampleCountCorrected(pyramid, 20000, domain, nullptr).tableShares.empty());
+}
+
+}  // namespace
+}  // namespace stipple

@@ -41,7 +41,9 @@ inline Layer sampledLayer(const ImportanceMap& map, size_t n, bool relaxed = fal
   layer.map = &map;
   layer.relaxed = relaxed;
   const CorrectedSet set = sampleCountCorrected(pyramid, n, map.domain, relaxed ? &defaultCorrectionTable() : nullptr);
-  for (const Sample& s : set.samples) layer.points.push_back({s.position, s.importance});
+  const bool shared = set.tableShares.size() == set.samples.size();
+  for (size_t i = 0; i < set.samples.size(); ++i)
+    layer.points.push_back({set.samples[i].position, set.samples[i].importance, shared ? set.tableShares[i] : 1.0f});
   return layer;
 }
 

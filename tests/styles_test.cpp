@@ -88,6 +88,29 @@ TEST(Styles, ImportanceAboveOneIsFullDarknessForTheInk) {
   }
 }
 
+// A point of a relaxed layer that kept only a share of the table's move is
+// enlarged for overlap between a raw point and a relaxed one, in proportion;
+// dark points (t = 0.85), where the two coverage measurements differ most.
+TEST(Styles, PointsThatKeptPartOfTheTablesMoveOverlapBetweenRawAndRelaxed) {
+  const ImportanceMap map = fixtures::constantMap(200, 150, 0.85f);
+  Layer layer = fixtures::sampledLayer(map, 1500, true);
+  ASSERT_GT(layer.points.size(), 1000u);
+  auto radiiWith = [&](bool relaxed, float share) {
+    Layer copy = layer;
+    copy.relaxed = relaxed;
+    for (Stipple& s : copy.points) s.tableShare = share;
+    return marksOf("dots", copy, 200, 150, {"border=0"});
+  };
+  const MarkLayer raw = radiiWith(false, 1), relaxed = radiiWith(true, 1), none = radiiWith(true, 0),
+                  half = radiiWith(true, 0.5f);
+  for (size_t i = 0; i < layer.points.size(); ++i) {
+    const double a = raw.marks[i].radius * raw.marks[i].radius, b = relaxed.marks[i].radius * relaxed.marks[i].radius;
+    ASSERT_GT(a, 1.02 * b) << "raw points overlap more: larger marks";
+    EXPECT_NEAR(none.marks[i].radius, raw.marks[i].radius, 1e-9);
+    EXPECT_NEAR(half.marks[i].radius * half.marks[i].radius, 0.5 * (a + b), 1e-9 * a);
+  }
+}
+
 TEST(Styles, MinMaxRadiiFollowImportance) {
   Layer layer;
   layer.points = {{{1, 1}, 0.0f}, {{2, 2}, 1.0f}, {{3, 3}, 0.5f}};

@@ -116,6 +116,38 @@ TEST_P(StyleTone, DefaultKeepsTheInputsTone) {
   EXPECT_LT(tone.error, kStyleToneError);
 }
 
+// The table alone (--relax 0) on a photo: the points it damps where the
+// importance changes, or whose moves the pair rule shortens, overlap more than
+// relaxed points, so the tone rule mixes the raw and relaxed coverage by the
+// share of the move each kept (Stipple::tableShare). Judged as StyleTone judges
+// a style, against the same drawing with every share taken as 1 (the layer
+// drawn as relaxed everywhere, as before). Measured: bias +0.0035 and mean
+// |error| 0.0112 with the shares, -0.0071 and 0.0126 without.
+TEST(ToneReproduction, TableAloneKeepsAPhotosToneWhereItDamps) {
+  ImportanceOptions options;
+  const ImportanceMap map = loadImportance(std::string(STIPPLE_SOURCE_DIR) + "/samples/camera.png", options).front();
+  constexpr size_t kMarks = 25000;
+  Drawing drawing;
+  drawing.width = map.width();
+  drawing.height = map.height();
+  drawing.layers.push_back(fixtures::sampledLayer(map, kMarks, true));
+  OutputOptions o;
+  o.dpi = 2 * 96.0;
+  auto toneOf = [&](const Drawing& d) {
+    const std::string path = testing::temporaryPath("table-tone.png");
+    writeDrawing(d, path, o);
+    return blurredToneAgainstMap(fixtures::readDarkness(path), map, kMarks);
+  };
+  const BlurredTone shared = toneOf(drawing);
+  for (Stipple& s : drawing.layers[0].points) s.tableShare = 1;
+  const BlurredTone forced = toneOf(drawing);
+  std::printf("table alone on camera: bias %+.4f (error %.4f) with the shares, %+.4f (%.4f) without\n", shared.bias,
+              shared.error, forced.bias, forced.error);
+  EXPECT_LT(std::abs(shared.bias), std::abs(forced.bias) - 0.002);
+  EXPECT_LT(shared.error, forced.error);
+  EXPECT_NEAR(shared.bias, 0, kStyleToneBias);
+}
+
 // Pen-plotter output (dots filled with concentric loops a pen width apart)
 // keeps the map's tone, judged as StyleTone judges a style: 200 mm wide at
 // 300 dpi, pen 0.3 mm, dots 0.4-1.2 mm across (PngPlotter compares it with

@@ -50,9 +50,11 @@ MethodOutput stageOutput(const MethodInput& in, const StippleJob& job, bool rela
   output.relaxed = relaxed;
   output.points.reserve(layer.points.size());
   output.importance.reserve(layer.points.size());
+  output.tableShares.reserve(layer.points.size());
   for (const Stipple& s : layer.points) {
     output.points.push_back(s.position);
     output.importance.push_back(s.importance);
+    output.tableShares.push_back(s.tableShare);
   }
   return output;
 }
@@ -72,7 +74,7 @@ std::vector<Vec2> cdfPoints(const MethodInput& in, CdfSampler sampler, uint32_t 
 }
 
 MethodOutput stippleOutput(std::vector<Vec2> points, bool relaxed = false) {
-  return {std::move(points), {}, relaxed, {}};
+  return {std::move(points), {}, relaxed, {}, {}};
 }
 
 std::vector<Vec2> lloydPoints(const MethodInput& in, int iterations, bool fromRandom, uint32_t seed) {

@@ -32,6 +32,7 @@ struct MethodOutput {
   // The importance at each point as the main job's stage keeps it (the sampler's value);
   // empty for methods with their own placement: looked up in the map's pixel.
   std::vector<float> importance;
+  std::vector<float> tableShares;  // as the main job's stage keeps them (Stipple::tableShare); empty: 1
   bool isStipple() const { return halftone.empty(); }
 };
 

@@ -93,9 +93,11 @@ Drawing methodDrawing(const MethodOutput& output, const ImportanceMap& map) {
   layer.relaxed = output.relaxed;
   layer.points.reserve(output.points.size());
   const bool kept = output.importance.size() == output.points.size();
+  const bool shared = output.tableShares.size() == output.points.size();
   for (size_t i = 0; i < output.points.size(); ++i) {
     const Vec2 p = output.points[i];
-    layer.points.push_back({p, kept ? output.importance[i] : map.values.at(static_cast<int>(p.x), static_cast<int>(p.y))});
+    layer.points.push_back({p, kept ? output.importance[i] : map.values.at(static_cast<int>(p.x), static_cast<int>(p.y)),
+                            shared ? output.tableShares[i] : 1.0f});
   }
   return drawing;
 }

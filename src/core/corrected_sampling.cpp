@@ -18,11 +18,14 @@ namespace {
 // The corrected position, or the sampled one (inside the image) when the
 // correction would move the point out: a border point replaced by a spare
 // from anywhere left the border short of dots (the last rows drew 0.53 of the
-// image's darkness where the first drew 0.70). Counts the points kept in place.
-Vec2 correctedInside(Corrector& correct, const Sample& s, Rect image, size_t& keptInPlace) {
+// image's darkness where the first drew 0.70). Counts the points kept in place
+// and notes the share of its move the point kept.
+Vec2 correctedInside(Corrector& correct, const Sample& s, Rect image, size_t& keptInPlace, float& share) {
   const Vec2 moved = correct(s);
+  share = static_cast<float>(correct.lastWeight());
   if (image.contains(moved)) return moved;
   ++keptInPlace;
+  share = 0;
   return s.position;
 }
 
@@ -38,14 +41,19 @@ CorrectedSet correctEvery(SampleSet set, const CorrectionTable& table, int width
   const bool shorten = map != nullptr && pairs == PairRule::Shorten;
   std::vector<TableMove> moves;
   if (shorten) moves.reserve(set.samples.size());
-  for (Sample& s : set.samples) {
+  if (map) result.tableShares.resize(set.samples.size());
+  float share = 1;
+  for (size_t i = 0; i < set.samples.size(); ++i) {
+    Sample& s = set.samples[i];
     const Vec2 sampled = s.position;
-    s.position = correctedInside(correct, s, image, result.dropped);
+    s.position = correctedInside(correct, s, image, result.dropped, share);
+    if (map) result.tableShares[i] = share;
     if (shorten) moves.push_back(tableMove(sampled, s.position));
   }
   if (shorten)
     shortenClosePairs(set.samples, moves, densityPerImportance(set.magnitude, set.rootScale),
-                      pairShorteningFor(set.samples.size(), image.width() * image.height()), map);
+                      pairShorteningFor(set.samples.size(), image.width() * image.height()), map,
+                      &result.tableShares);
   result.samples = std::move(set.samples);
   return result;
 }
@@ -68,13 +76,15 @@ CorrectedSet sampleCountCorrected(const MaxPyramid& importance, size_t count, co
     Corrector correct(*table, result.magnitude, set.rootScale, &map);
     std::vector<TableMove> moves;
     moves.reserve(count);
+    result.tableShares.reserve(count);
     keepAdmitted(set.samples, rule, [&](Sample& s) {
       const Vec2 sampled = s.position;
-      s.position = correctedInside(correct, s, image, result.dropped);
+      s.position = correctedInside(correct, s, image, result.dropped, result.tableShares.emplace_back());
       moves.push_back(tableMove(sampled, s.position));
     });
     shortenClosePairs(set.samples, moves, densityPerImportance(result.magnitude, set.rootScale),
-                      pairShorteningFor(set.samples.size(), image.width() * image.height()), &map);
+                      pairShorteningFor(set.samples.size(), image.width() * image.height()), &map,
+                      &result.tableShares);
   }
   result.samples = std::move(set.samples);
   return result;

@@ -16,6 +16,11 @@ struct CorrectedSet {
   double magnitude = 0;
   double rootScale = 0;         // s0 of the root tile
   size_t dropped = 0;           // points the table would move out of the image, kept where sampled
+  // With a table and a map, the share of its move each point kept (1: all of it,
+  // as on constant importance; 0: none, where it was sampled), in the samples'
+  // order: the tone rule's overlap follows it (styles/shared_params.cpp).
+  // Empty: every point as the table moves it.
+  std::vector<float> tableShares;
 };
 
 // With the importance map, the table's moves are damped where it changes

@@ -22,6 +22,10 @@ class Corrector {
  public:
   Corrector(const CorrectionTable& table, double magnitude, double rootScale, const ImportanceView* map = nullptr);
 
+  // The share of the table's move the last call gave its point: the
+  // neighbourhood weight with a map, 1 without.
+  double lastWeight() const { return lastWeight_; }
+
   Vec2 operator()(const Sample& sample) {
     const Frame& frame = frameOf(sample.importance);
     if (frame.level < sample.birthLevel) [[unlikely]]  // only replacement points lie above T
@@ -45,12 +49,13 @@ class Corrector {
     if (slot.importance != importance) slot = computeFrame(importance);
     return slot;
   }
-  Vec2 moveInFrame(const Sample& s, const Frame& frame) const {
+  Vec2 moveInFrame(const Sample& s, const Frame& frame) {
     const int steps = frame.level - s.birthLevel;
     const auto dir = static_cast<size_t>(frameDirection(s.birthDir, steps));
     const Vec2 offset = frame.row[classOfCode_[topDigitsAtFrame(s.birthDigits, steps, digits_)]];
     // dir is in 0..19 and the direction table runs twice round: no modulo.
-    const double scale = map_ ? frame.scale * neighbourhoodWeight(s, frame.scale, dir) : frame.scale;
+    lastWeight_ = map_ ? neighbourhoodWeight(s, frame.scale, dir) : 1.0;
+    const double scale = frame.scale * lastWeight_;
     return s.position + scale * (offset.x * kDirections[dir] + offset.y * kDirections[dir + 5]);
   }
   double neighbourhoodWeight(const Sample& s, double scale, size_t dir) const;
@@ -68,6 +73,7 @@ class Corrector {
   std::vector<uint16_t> classOfCode_;  // structural index of every D-digit code
   std::vector<double> scales_;         // s_k for every level
   std::vector<Frame> recent_;          // direct-mapped by the importance's bits
+  double lastWeight_ = 1;
 };
 
 }  // namespace stipple

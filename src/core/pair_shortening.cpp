@@ -100,7 +100,8 @@ TableMove tableMove(Vec2 sampled, Vec2 corrected) {
 }
 
 size_t shortenClosePairs(std::vector<Sample>& samples, const std::vector<TableMove>& moves,
-                         double densityPerImportance, const PairShortening& options, const ImportanceView* map) {
+                         double densityPerImportance, const PairShortening& options, const ImportanceView* map,
+                         std::vector<float>* shares) {
   const size_t n = samples.size();
   if (n < 2) return 0;
   std::vector<float> spacing(n), kept(n, 1.0f), factor(n);
@@ -162,7 +163,10 @@ size_t shortenClosePairs(std::vector<Sample>& samples, const std::vector<TableMo
   }
   size_t shortened = 0;
   for (size_t i = 0; i < n; ++i)
-    if (kept[i] < 1) samples[i].position = position(i), ++shortened;
+    if (kept[i] < 1) {
+      samples[i].position = position(i), ++shortened;
+      if (shares) (*shares)[i] *= kept[i];
+    }
   return shortened;
 }
 

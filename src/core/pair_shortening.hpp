@@ -44,9 +44,11 @@ TableMove tableMove(Vec2 sampled, Vec2 corrected);
 // the points' order; a pair sampled closer than d may not come closer; a point
 // stays on the segment from sampled to corrected, and one with no close pair
 // keeps its corrected position bit for bit. Returns how many were shortened.
+// With `shares` (one a point), each is multiplied by the fraction of its move
+// the point kept.
 size_t shortenClosePairs(std::vector<Sample>& samples, const std::vector<TableMove>& moves,
                          double densityPerImportance, const PairShortening& options = {},
-                         const ImportanceView* map = nullptr);
+                         const ImportanceView* map = nullptr, std::vector<float>* shares = nullptr);
 
 // How far apart two sampled positions may be and one still change the other's
 // outcome: a band given the points within this of its rows gets its own points'

@@ -13,6 +13,10 @@ namespace stipple {
 struct Stipple {
   Vec2 position;     // map pixel coordinates
   float importance;  // I at the point, in the map's own units
+  // The share of the relaxation table's move the point kept (1: all, or moved
+  // by Lloyd; 0: where it was sampled). In a relaxed layer the tone rule's
+  // overlap follows it: kept points overlap as relaxed ones, others as raw.
+  float tableShare = 1;
 };
 
 struct Layer {

@@ -34,8 +34,8 @@ void noteRelaxation(const RelaxReport& relax, double seconds, StippleReport& rep
 
 // Every point with value < m · I, placed as -n places its points: each moved by
 // the table (unless that would take it out of the map), then relaxed.
-std::vector<Sample> samplesAtMagnitude(const MaxPyramid& pyramid, const ImportanceMap& map, const StippleJob& job,
-                                       StippleReport& report) {
+CorrectedSet samplesAtMagnitude(const MaxPyramid& pyramid, const ImportanceMap& map, const StippleJob& job,
+                                StippleReport& report) {
   // Bounded before sampling: -m 1e300 grew memory until std::bad_alloc.
   const double expected = expectedCount(pyramid.sum(), *job.magnitude, map.domain);
   if (!(expected <= static_cast<double>(kMaxPoints)))
@@ -47,11 +47,11 @@ std::vector<Sample> samplesAtMagnitude(const MaxPyramid& pyramid, const Importan
   report.magnitude = placed.set.magnitude;
   report.dropped += placed.set.dropped;
   noteRelaxation(placed.relax, placed.relaxSeconds, report);
-  return std::move(placed.set.samples);
+  return std::move(placed.set);
 }
 
-std::vector<Sample> samplesOfCount(const MaxPyramid& pyramid, const ImportanceMap& map, size_t count,
-                                   const StippleJob& job, StippleReport& report) {
+CorrectedSet samplesOfCount(const MaxPyramid& pyramid, const ImportanceMap& map, size_t count,
+                            const StippleJob& job, StippleReport& report) {
   PlacedPoints placed = placePoints(pyramid, map.view(), count, map.domain, job.correction, relaxOptionsOf(job));
   report.magnitude = placed.set.magnitude;
   report.dropped += placed.set.dropped;
@@ -60,7 +60,7 @@ std::vector<Sample> samplesOfCount(const MaxPyramid& pyramid, const ImportanceMa
   if (!placed.set.samples.empty() && placed.set.samples.size() < count)  // none at all has its own message
     report.warnings.push_back("the importance map gives only " + std::to_string(placed.set.samples.size()) +
                               " points, not " + std::to_string(count));
-  return std::move(placed.set.samples);
+  return std::move(placed.set);
 }
 
 // One ink: the path as given; several: photo-cyan.exr, photo-magenta.exr, ...
@@ -100,10 +100,23 @@ std::vector<size_t> pointsPerInk(const std::vector<ImportanceMap>& maps, size_t 
   return counts;
 }
 
-std::vector<Sample> placeSamples(const MaxPyramid& pyramid, const ImportanceMap& map, size_t count,
-                                 const StippleJob& job, StippleReport& report) {
+CorrectedSet placeCorrected(const MaxPyramid& pyramid, const ImportanceMap& map, size_t count, const StippleJob& job,
+                            StippleReport& report) {
   return job.magnitude ? samplesAtMagnitude(pyramid, map, job, report)
                        : samplesOfCount(pyramid, map, count, job, report);
+}
+
+std::vector<Sample> placeSamples(const MaxPyramid& pyramid, const ImportanceMap& map, size_t count,
+                                 const StippleJob& job, StippleReport& report) {
+  return std::move(placeCorrected(pyramid, map, count, job, report).samples);
+}
+
+void appendStipples(const CorrectedSet& placed, Layer& layer) {
+  const bool shared = placed.tableShares.size() == placed.samples.size();
+  layer.points.reserve(layer.points.size() + placed.samples.size());
+  for (size_t i = 0; i < placed.samples.size(); ++i)
+    layer.points.push_back({placed.samples[i].position, placed.samples[i].importance,
+                            shared ? placed.tableShares[i] : 1.0f});
 }
 
 Layer sampleLayer(const ImportanceMap& map, size_t count, const StippleJob& job, StippleReport& report) {
@@ -112,7 +125,9 @@ Layer sampleLayer(const ImportanceMap& map, size_t count, const StippleJob& job,
 
 Layer sampleLayer(const MaxPyramid& pyramid, const ImportanceMap& map, size_t count, const StippleJob& job,
                   StippleReport& report) {
-  std::vector<Sample> samples = placeSamples(pyramid, map, count, job, report);
+  CorrectedSet placed = placeCorrected(pyramid, map, count, job, report);
+  std::vector<Sample>& samples = placed.samples;
+  const bool shared = placed.tableShares.size() == samples.size();
   Layer layer;
   layer.map = &map;
   layer.relaxed = job.correction != nullptr || job.relaxIterations > 0;
@@ -122,7 +137,8 @@ Layer sampleLayer(const MaxPyramid& pyramid, const ImportanceMap& map, size_t co
   constexpr size_t kPiece = size_t{1} << 16;
   for (size_t begin = 0; begin < samples.size(); begin += kPiece) {
     const size_t end = std::min(samples.size(), begin + kPiece);
-    for (size_t i = begin; i < end; ++i) layer.points.push_back({samples[i].position, samples[i].importance});
+    for (size_t i = begin; i < end; ++i)
+      layer.points.push_back({samples[i].position, samples[i].importance, shared ? placed.tableShares[i] : 1.0f});
     copied.releaseBefore(samples.data() + end);
   }
   report.points += layer.points.size();
@@ -180,6 +196,7 @@ PlacedPoints placePoints(const MaxPyramid& pyramid, ImportanceView density, Poin
   // relaxation then costs about the points, not the map (core/reduced_density.hpp).
   placed.relax = relaxSamplesReduced(density, placed.set.samples, relax);
   placed.relaxSeconds = secondsSince(start);
+  if (!placed.relax.iterations.empty()) placed.set.tableShares.clear();  // Lloyd moved every point
   return placed;
 }
 

@@ -216,8 +216,8 @@ SampleSet sampleRows(const BandMap& band, int r0, int r1, const StreamPlan& plan
 
 // The table's moves of a band and of the points around it, then their close pairs
 // shortened as the in-memory run shortens them: the band's points come first.
-std::vector<Sample> correctWithHalo(SampleSet band, SampleSet around, const BandMap& map, const StippleJob& job,
-                                    const StreamPlan& plan, const PairShortening& pairs, StippleReport& report) {
+CorrectedSet correctWithHalo(SampleSet band, SampleSet around, const BandMap& map, const StippleJob& job,
+                             const StreamPlan& plan, const PairShortening& pairs, StippleReport& report) {
   const size_t bandPoints = band.samples.size();
   std::vector<Vec2> sampled;
   for (const SampleSet* set : {&band, &around})
@@ -229,20 +229,28 @@ std::vector<Sample> correctWithHalo(SampleSet band, SampleSet around, const Band
   CorrectedSet rest = correctEvery(std::move(around), *job.correction, plan.width, plan.height, &frame, rule);
   std::vector<Sample>& points = corrected.samples;
   points.insert(points.end(), rest.samples.begin(), rest.samples.end());
+  std::vector<float>& shares = corrected.tableShares;
+  shares.insert(shares.end(), rest.tableShares.begin(), rest.tableShares.end());
   std::vector<TableMove> moves(points.size());
   for (size_t i = 0; i < points.size(); ++i) moves[i] = tableMove(sampled[i], points[i].position);
-  shortenClosePairs(points, moves, densityPerImportance(corrected.magnitude, corrected.rootScale), pairs, &frame);
+  shortenClosePairs(points, moves, densityPerImportance(corrected.magnitude, corrected.rootScale), pairs, &frame,
+                    &shares);
   points.resize(bandPoints);
-  return std::move(points);
+  shares.resize(bandPoints);
+  return corrected;
 }
 
 // The band's points as the in-memory run places them: sampled in image coordinates,
 // the -n rank cut, then the table (with its look at the importance around each
 // point) and the pair rule, which needs the points within its reach of the band:
 // those rows are sampled too, and their points dropped after.
-std::vector<Sample> placeBand(BandSource& source, int y0, int y1, const StippleJob& job, unsigned threads,
-                              const StreamPlan& plan, StippleReport& report) {
-  if (!job.correction) return sampleRows(source.read(y0, y1, 0), y0, y1, plan, threads).samples;
+CorrectedSet placeBand(BandSource& source, int y0, int y1, const StippleJob& job, unsigned threads,
+                       const StreamPlan& plan, StippleReport& report) {
+  if (!job.correction) {
+    CorrectedSet raw;
+    raw.samples = sampleRows(source.read(y0, y1, 0), y0, y1, plan, threads).samples;
+    return raw;
+  }
   const PairShortening pairs = pairShorteningFor(plan.points, static_cast<double>(plan.width) * plan.height);
   const int reach = static_cast<int>(std::ceil(pairShorteningReach(pairs))) + 1;
   const int w0 = std::max(0, y0 - reach), w1 = std::min(plan.height, y1 + reach);
@@ -329,12 +337,11 @@ class PngFile : public PngRows {
 };
 
 // The band's points as the drawing takes them.
-Layer bandLayer(const std::vector<Sample>& samples, const StippleJob& job, const StreamPlan& plan) {
+Layer bandLayer(const CorrectedSet& placed, const StippleJob& job, const StreamPlan& plan) {
   Layer layer;
   layer.relaxed = job.correction != nullptr;
   layer.totals = Layer::Totals{plan.integral, plan.points};
-  layer.points.reserve(samples.size());
-  for (const Sample& s : samples) layer.points.push_back({s.position, s.importance});
+  appendStipples(placed, layer);
   return layer;
 }
 
@@ -454,9 +461,9 @@ StippleReport runStreamedJob(const std::string& input, const std::string& output
   }
   for (int b = first; b < last; ++b) {
     const auto [y0, y1] = rowsOf(b, plan.bandRows, plan.height);
-    const std::vector<Sample> samples = placeBand(source, y0, y1, job, job.samplerThreads, plan, report);
-    drawing.addBand(bandLayer(samples, job, plan), {y0, y1});
-    report.points += samples.size();
+    const CorrectedSet placed = placeBand(source, y0, y1, job, job.samplerThreads, plan, report);
+    drawing.addBand(bandLayer(placed, job, plan), {y0, y1});
+    report.points += placed.samples.size();
   }
   drawing.finish();
   outputs.commitAll();
