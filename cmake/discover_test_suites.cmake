@@ -14,17 +14,20 @@ if(NOT SHARDS)
   set(SHARDS 8)
 endif()
 # Suite, milliseconds of CPU: the suites that take 0.25 s or more on the 2-core VM, from
-# `stipple_tests --gtest_output=json:...` (the sum of their tests' times, scaled by the run's
-# user + system time over its summed test times, since the VM is shared and wall time is
-# inflated; one run of 526 tests, 69.9 s user + system at load 10, December 2026); remeasure
-# when a suite grows.
+# two ctest runs' logs (each suite's "ms total" line, the mean of the two, scaled by 0.19,
+# the median ratio of the earlier table's figures to these: at load 5-9 wall time is
+# inflated about fivefold); StreamedJob and StreamedFilters from a run of each alone
+# (user + system, less the 0.45 s start). December 2026; remeasure when a suite grows: a
+# suite missing here counts kDefaultTestMs a test, and StreamedFilters (added without a
+# figure) made one shard 82 s of a 236 s run, started last for its small COST.
 set(kSuiteMs
-  StreamedJob 8400  ToneReproduction 5000  PngPlotter 4500  LutLearning 4000  ColourSeparation 3500
-  LutRefinement 3400  DotCounts/ToneReproduction 3300  Sampler 3000  Signals 2500  StreamedPdf 2500  FullDisk 2400
-  Cli 2200  MarkPieces 2000  MemoryFailure 2000  ExtremeCases 2000  Replacing 1800  StippleJob 1600
-  PreviewDraftTone 1500  CliImportance 1400  LoadedLibraries 1200  PngOutput 1200  NamedPipes 1100  Numbers 900
-  ReadFile 800  PreviewServerTest 800  CompareCommand 800  TileEdgeLines 800  SvgOutput 500  PlotterOrder 400
-  CliRoughEdges 400  PixelLloyd 400  EveryStyle/StyleTone 400  Glyphs 300  PdfOutput 300)
+  StreamedJob 13000  StreamedFilters 7600  ToneReproduction 5400  DotCounts/ToneReproduction 3900
+  ColourSeparation 3900  LutLearning 3600  PngPlotter 3500  StreamedPdf 3300  Signals 2800  Sampler 2800
+  LutRefinement 2300  ExtremeCases 2100  MemoryFailure 1800  Cli 1800  StippleJob 1800  MarkPieces 1600
+  CliImportance 1500  FullDisk 1500  PreviewDraftTone 1500  LoadedLibraries 1400  Replacing 1300  PngOutput 1300
+  TileEdgeLines 1000  CompareCommand 800  Numbers 800  NamedPipes 700  SvgOutput 600  PlotterOrder 400
+  PdfOutput 400  PreviewServerTest 400  CliRoughEdges 400  CorrectionTable 400  PixelLloyd 400
+  EveryStyle/StyleTone 400  Glyphs 400  ReadFile 300  CompareMethods 300)
 set(kDefaultTestMs 15)
 # Follower, leader: suites that share a fixture built once per process
 # (tests/drawing_fixtures.hpp) go to the leader's shard, their costs summed.
