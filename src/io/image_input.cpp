@@ -174,10 +174,10 @@ class StripReader {
         strip_(spec_.tile_width > 0 ? spec_.tile_height * ((kStrip + spec_.tile_height - 1) / spec_.tile_height)
                                     : kStrip) {}
 
+  // `decoded`: decodingTable(kLevels, the file's decoder).
   template <typename Raw>
-  void readInteger(const std::function<float(float)>& decode, cv::Mat& out) {
+  void readInteger(const std::vector<float>& decoded, cv::Mat& out) {
     constexpr int kLevels = std::numeric_limits<Raw>::max() + 1;
-    const std::vector<float> decoded = decodingTable(kLevels, decode);
     const OIIO::TypeDesc type = sizeof(Raw) == 1 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16;
     std::vector<Raw> raw(static_cast<size_t>(strip_) * rowSamples());
     const Layout rowLayout = rgbRowLayout(l_);
@@ -334,6 +334,9 @@ struct OpenedImage {
   std::unique_ptr<OIIO::ImageInput> in;
   Layout layout;
   LinearImage header;  // every field but pixels, region, peak and warnings
+  // The integer samples' decoding table, made on the first read: a streamed run reads
+  // a band at a time, and 65536 powf a band was most of a thin band's read.
+  std::vector<float> decoded;
 };
 
 // `limitRows`: the pixel limit holds for the whole picture (0), or for bands of this many
@@ -380,10 +383,12 @@ LinearImage readRegion(OpenedImage& opened, const ReadOptions& options, const cv
     cv::minMaxLoc(image.pixels.reshape(1), nullptr, &image.peak);
   } else {
     const auto decode = decoderFor(spec, options.transfer, image.decoding);
-    if (spec.format.basetype == OIIO::TypeDesc::UINT8 || spec.format.basetype == OIIO::TypeDesc::INT8)
-      reader.readInteger<uint8_t>(decode, image.pixels);
+    const bool eightBit = spec.format.basetype == OIIO::TypeDesc::UINT8 || spec.format.basetype == OIIO::TypeDesc::INT8;
+    if (opened.decoded.empty()) opened.decoded = decodingTable(eightBit ? 256 : 65536, decode);
+    if (eightBit)
+      reader.readInteger<uint8_t>(opened.decoded, image.pixels);
     else
-      reader.readInteger<uint16_t>(decode, image.pixels);
+      reader.readInteger<uint16_t>(opened.decoded, image.pixels);
     image.peak = 1;
   }
   return image;
