@@ -1,9 +1,56 @@
 #include "core/corrected_sampling.hpp"
 
 #include "core/exact_count.hpp"
-#include "core/pair_shortening.hpp"
 
 namespace stipple {
+
+size_t correctPoints(std::vector<Sample>& points, size_t own, Corrector& correct, Rect image,
+                     const PairRuleRun* pairs) {
+  // A border point replaced by a spare from anywhere left the border short of
+  // dots (the last rows drew 0.53 of the image's darkness where the first drew
+  // 0.70): one the table would move out keeps its sampled position instead.
+  size_t keptInPlace = 0;
+  std::vector<TableMove> moves;
+  if (pairs) moves.reserve(points.size());
+  for (size_t i = 0; i < points.size(); ++i) {
+    Sample& s = points[i];
+    const Vec2 sampled = s.position, moved = correct(s);
+    if (image.contains(moved))
+      s.position = moved;
+    else if (i < own)
+      ++keptInPlace;
+    if (pairs) moves.push_back(tableMove(sampled, s.position));
+  }
+  if (pairs) shortenClosePairs(points, moves, pairs->densityPerImportance, pairs->options, pairs->map);
+  return keptInPlace;
+}
+
+namespace {
+
+// The rule for the whole of a set of `points` in `image`.
+PairRuleRun pairRuleFor(size_t points, Rect image, double magnitude, double rootScale, const ImportanceView& map) {
+  return {pairShorteningFor(points, image.width() * image.height()), densityPerImportance(magnitude, rootScale), &map};
+}
+
+}  // namespace
+
+CorrectedSet correctEvery(SampleSet set, const CorrectionTable& table, int width, int height,
+                          const ImportanceView* map) {
+  const Rect image{0, 0, static_cast<double>(width), static_cast<double>(height)};
+  Corrector correct(table, set.magnitude, set.rootScale, map);
+  CorrectedSet result;
+  result.magnitude = set.magnitude;
+  result.rootScale = set.rootScale;
+  const size_t n = set.samples.size();
+  if (map) {
+    const PairRuleRun pairs = pairRuleFor(n, image, set.magnitude, set.rootScale, *map);
+    result.dropped = correctPoints(set.samples, n, correct, image, &pairs);
+  } else {
+    result.dropped = correctPoints(set.samples, n, correct, image);
+  }
+  result.samples = std::move(set.samples);
+  return result;
+}
 
 // ---------------------------------------------------------------------------
 // Exactly N corrected points. The rule (documented in docs/relaxation.md):
@@ -12,47 +59,9 @@ namespace stipple {
 //    of sampleCount; every point is corrected with this m;
 // 3. the first N candidates are corrected; one the table would move out of
 //    the image keeps its sampled position (inside), so the border keeps its dots.
-
-namespace {
-
-// The corrected position, or the sampled one (inside the image) when the
-// correction would move the point out: a border point replaced by a spare
-// from anywhere left the border short of dots (the last rows drew 0.53 of the
-// image's darkness where the first drew 0.70). Counts the points kept in place.
-Vec2 correctedInside(Corrector& correct, const Sample& s, Rect image, size_t& keptInPlace) {
-  const Vec2 moved = correct(s);
-  if (image.contains(moved)) return moved;
-  ++keptInPlace;
-  return s.position;
-}
-
-}  // namespace
-
-CorrectedSet correctEvery(SampleSet set, const CorrectionTable& table, int width, int height,
-                          const ImportanceView* map, PairRule pairs) {
-  const Rect image{0, 0, static_cast<double>(width), static_cast<double>(height)};
-  Corrector correct(table, set.magnitude, set.rootScale, map);
-  CorrectedSet result;
-  result.magnitude = set.magnitude;
-  result.rootScale = set.rootScale;
-  const bool shorten = map != nullptr && pairs == PairRule::Shorten;
-  std::vector<TableMove> moves;
-  if (shorten) moves.reserve(set.samples.size());
-  for (Sample& s : set.samples) {
-    const Vec2 sampled = s.position;
-    s.position = correctedInside(correct, s, image, result.dropped);
-    if (shorten) moves.push_back(tableMove(sampled, s.position));
-  }
-  if (shorten)
-    shortenClosePairs(set.samples, moves, densityPerImportance(set.magnitude, set.rootScale),
-                      pairShorteningFor(set.samples.size(), image.width() * image.height()), map);
-  result.samples = std::move(set.samples);
-  return result;
-}
-
-// Steps 2 and 3 in the selection's own two passes over the candidates: the
-// first N are corrected and compacted in place, in candidate order. Without a
-// table the same rule keeps the same points: sampleCount's set.
+//
+// Steps 2 and 3: the first N are compacted in place, in candidate order, and
+// corrected. Without a table the same rule keeps the same points: sampleCount's set.
 CorrectedSet sampleCountCorrected(const MaxPyramid& importance, size_t count, const SamplingDomain& domain,
                                   const CorrectionTable* table, unsigned threads) {
   SampleSet set = sampleCandidates(importance, count, domain, threads);
@@ -60,21 +69,14 @@ CorrectedSet sampleCountCorrected(const MaxPyramid& importance, size_t count, co
   CorrectedSet result;
   result.magnitude = rule.magnitude();
   result.rootScale = set.rootScale;
-  if (table == nullptr) {
-    keepAdmitted(set.samples, rule, [](Sample&) {});
-  } else {
+  keepAdmitted(set.samples, rule, [](Sample&) {});
+  if (table != nullptr) {
     const ImportanceView& map = importance.base();
     const Rect image{0, 0, static_cast<double>(map.width), static_cast<double>(map.height)};
     Corrector correct(*table, result.magnitude, set.rootScale, &map);
-    std::vector<TableMove> moves;
-    moves.reserve(count);
-    keepAdmitted(set.samples, rule, [&](Sample& s) {
-      const Vec2 sampled = s.position;
-      s.position = correctedInside(correct, s, image, result.dropped);
-      moves.push_back(tableMove(sampled, s.position));
-    });
-    shortenClosePairs(set.samples, moves, densityPerImportance(result.magnitude, set.rootScale),
-                      pairShorteningFor(set.samples.size(), image.width() * image.height()), &map);
+    const size_t n = set.samples.size();
+    const PairRuleRun pairs = pairRuleFor(n, image, result.magnitude, set.rootScale, map);
+    result.dropped = correctPoints(set.samples, n, correct, image, &pairs);
   }
   result.samples = std::move(set.samples);
   return result;

@@ -7,6 +7,7 @@
 #include "core/corrector.hpp"
 #include "core/importance_view.hpp"
 #include "core/max_pyramid.hpp"
+#include "core/pair_shortening.hpp"
 #include "core/sampler.hpp"
 
 namespace stipple {
@@ -18,17 +19,28 @@ struct CorrectedSet {
   size_t dropped = 0;           // points the table would move out of the image, kept where sampled
 };
 
-// With the importance map, the table's moves are damped where it changes
-// (Corrector::neighbourhoodWeight) and shortened where they would make close
-// pairs (core/pair_shortening.hpp); a streamed band leaves the pairs to the
-// caller, which shortens them with the points of its halo.
-enum class PairRule { Shorten, LeaveToCaller };
-
 // Every point of `set` moved by the table at the set's magnitude; one that
 // the table would move out of [0,width) x [0,height) keeps its sampled
-// position and is counted in `dropped` (for `-m`). With `map`, as sampleCountCorrected does.
+// position and is counted in `dropped` (for `-m`). With `map`, the moves are
+// damped where the importance changes (Corrector::neighbourhoodWeight) and
+// shortened where they would make close pairs (core/pair_shortening.hpp).
 CorrectedSet correctEvery(SampleSet set, const CorrectionTable& table, int width, int height,
-                          const ImportanceView* map = nullptr, PairRule pairs = PairRule::Shorten);
+                          const ImportanceView* map = nullptr);
+
+// The pair rule as a run applies it: its options, the points a pixel at unit
+// importance (densityPerImportance), and the map its probes look at.
+struct PairRuleRun {
+  PairShortening options;
+  double densityPerImportance = 0;
+  const ImportanceView* map = nullptr;
+};
+
+// `points`, at their sampled positions, each moved by `correct` or left where
+// sampled when that would take it out of `image`; then, with `pairs`, their
+// close pairs shortened. Returns how many of the first `own` were left in place:
+// a streamed band's points come first, those of the rows around it after.
+size_t correctPoints(std::vector<Sample>& points, size_t own, Corrector& correct, Rect image,
+                     const PairRuleRun* pairs = nullptr);
 
 // Exactly `count` corrected points inside the map (fewer only when it cannot
 // give that many): sampleCount's set, each point moved by the table unless

@@ -4,69 +4,40 @@
 #include <cmath>
 #include <limits>
 
+#include "core/point_grid.hpp"
+
 namespace stipple {
 
 double hexagonalSpacing(double density) { return std::sqrt(2 / (std::sqrt(3.0) * density)); }
 
 namespace {
 
-// A uniform bucket grid over the domain for nearest-neighbour queries.
-class PointGrid {
- public:
-  PointGrid(const std::vector<Vec2>& points, Rect domain, double cellSize)
-      : points_(points), domain_(domain), cell_(cellSize) {
-    columns_ = std::max(1, static_cast<int>(std::ceil(domain.width() / cell_)));
-    rows_ = std::max(1, static_cast<int>(std::ceil(domain.height() / cell_)));
-    std::vector<int> counts(static_cast<size_t>(columns_) * rows_ + 1, 0);
-    for (const Vec2& p : points) ++counts[cellOf(p) + 1];
-    for (size_t i = 1; i < counts.size(); ++i) counts[i] += counts[i - 1];
-    start_ = counts;
-    order_.resize(points.size());
-    for (size_t i = 0; i < points.size(); ++i) order_[static_cast<size_t>(counts[cellOf(points[i])]++)] = static_cast<int>(i);
+// Distance from points[self] to its nearest other point (infinity if alone),
+// ring by ring of the grid's cells about it.
+double nearestDistance(const PointGrid& grid, const std::vector<Vec2>& points, size_t self) {
+  const Vec2 p = points[self];
+  const int cx = grid.column(p.x), cy = grid.row(p.y);
+  double best2 = std::numeric_limits<double>::infinity();
+  auto visit = [&](uint32_t j) {
+    if (j == self) return;
+    const Vec2 d = points[j] - p;
+    best2 = std::min(best2, dot(d, d));
+  };
+  const int maxRing = std::max(grid.columns(), grid.rows());
+  for (int ring = 0; ring <= maxRing; ++ring) {
+    for (int y = cy - ring; y <= cy + ring; ++y)
+      for (int x = cx - ring; x <= cx + ring; ++x)
+        if (std::max(std::abs(x - cx), std::abs(y - cy)) == ring) grid.forEachInCell(x, y, visit);
+    // Every cell beyond this ring is at least ring · cell away.
+    const double reach = ring * grid.cell();
+    if (best2 <= reach * reach) break;
   }
+  return std::sqrt(best2);
+}
 
-  // Distance from points[self] to its nearest other point (infinity if alone).
-  double nearestDistance(size_t self) const {
-    const Vec2 p = points_[self];
-    const int cx = column(p.x), cy = row(p.y);
-    double best2 = std::numeric_limits<double>::infinity();
-    const int maxRing = std::max(columns_, rows_);
-    for (int ring = 0; ring <= maxRing; ++ring) {
-      for (int y = cy - ring; y <= cy + ring; ++y)
-        for (int x = cx - ring; x <= cx + ring; ++x)
-          if (std::max(std::abs(x - cx), std::abs(y - cy)) == ring) best2 = std::min(best2, nearestInCell(x, y, self, p));
-      // Every cell beyond this ring is at least ring · cell away.
-      const double reach = ring * cell_;
-      if (best2 <= reach * reach) break;
-    }
-    return std::sqrt(best2);
-  }
-
- private:
-  int column(double x) const { return std::clamp(static_cast<int>((x - domain_.x0) / cell_), 0, columns_ - 1); }
-  int row(double y) const { return std::clamp(static_cast<int>((y - domain_.y0) / cell_), 0, rows_ - 1); }
-  int cellOf(Vec2 p) const { return row(p.y) * columns_ + column(p.x); }
-
-  double nearestInCell(int x, int y, size_t self, Vec2 p) const {
-    if (x < 0 || y < 0 || x >= columns_ || y >= rows_) return std::numeric_limits<double>::infinity();
-    double best2 = std::numeric_limits<double>::infinity();
-    const int c = y * columns_ + x;
-    for (int k = start_[static_cast<size_t>(c)]; k < start_[static_cast<size_t>(c) + 1]; ++k) {
-      const auto j = static_cast<size_t>(order_[static_cast<size_t>(k)]);
-      if (j == self) continue;
-      const Vec2 d = points_[j] - p;
-      best2 = std::min(best2, dot(d, d));
-    }
-    return best2;
-  }
-
-  const std::vector<Vec2>& points_;
-  Rect domain_;
-  double cell_;
-  int columns_ = 1, rows_ = 1;
-  std::vector<int> start_;  // first index in order_ of each cell (cells + 1 entries)
-  std::vector<int> order_;  // point indices grouped by cell
-};
+PointGrid gridOf(const std::vector<Vec2>& points, Rect domain, double cell) {
+  return PointGrid(points.size(), [&](size_t i) { return points[i]; }, domain, cell);
+}
 
 double distanceToBorder(Vec2 p, Rect r) { return std::min({p.x - r.x0, r.x1 - p.x, p.y - r.y0, r.y1 - p.y}); }
 
@@ -83,14 +54,14 @@ NearestNeighbourStats nearestNeighbourRho(const std::vector<Vec2>& points, Rect 
   NearestNeighbourStats stats;
   if (points.size() < 2) return stats;
   const double area = domain.width() * domain.height();
-  const PointGrid grid(points, domain, hexagonalSpacing(static_cast<double>(points.size()) / area));
+  const PointGrid grid = gridOf(points, domain, hexagonalSpacing(static_cast<double>(points.size()) / area));
   double sum = 0;
   stats.rhoMin = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < points.size(); ++i) {
     if (!(localDensity[i] > 0)) continue;
     const double spacing = hexagonalSpacing(localDensity[i]);
     if (distanceToBorder(points[i], domain) < borderSpacings * spacing) continue;
-    const double rho = grid.nearestDistance(i) / spacing;
+    const double rho = nearestDistance(grid, points, i) / spacing;
     stats.rhoMin = std::min(stats.rhoMin, rho);
     sum += rho;
     ++stats.measured;
@@ -195,7 +166,7 @@ ClosePairStats closePairsWhereDensityChanges(const std::vector<Vec2>& points, co
     return blurred[static_cast<size_t>(std::clamp(y, 0, h - 1)) * w + std::clamp(x, 0, w - 1)];
   };
 
-  const PointGrid grid(points, domain, meanSpacing);
+  const PointGrid grid = gridOf(points, domain, meanSpacing);
   std::vector<double> rho(points.size(), 0), steepness(points.size(), 0);
   std::vector<size_t> measured;
   for (size_t i = 0; i < points.size(); ++i) {
@@ -205,7 +176,7 @@ ClosePairStats closePairsWhereDensityChanges(const std::vector<Vec2>& points, co
     if (!(density > 0)) continue;
     const double spacing = hexagonalSpacing(density);
     if (distanceToBorder(points[i], domain) < options.borderSpacings * spacing) continue;
-    rho[i] = grid.nearestDistance(i) / spacing;
+    rho[i] = nearestDistance(grid, points, i) / spacing;
     steepness[i] = std::hypot(value(x + 1, y) - value(x - 1, y), value(x, y + 1) - value(x, y - 1)) / 2;
     measured.push_back(i);
   }

@@ -5,58 +5,23 @@
 #include <cstdint>
 
 #include "core/metrics.hpp"
+#include "core/point_grid.hpp"
 
 namespace stipple {
 
 namespace {
 
-// The points bucketed by a uniform grid of cells, by a counting sort: the
-// points of cell c are order[start[c] .. start[c + 1]).
-class CellGrid {
- public:
-  template <class Position>
-  CellGrid(size_t count, Position&& position, double cell) : cell_(cell) {
-    Vec2 high = origin_ = position(0);
-    for (size_t i = 0; i < count; ++i) {
-      const Vec2 p = position(i);
-      origin_ = {std::min(origin_.x, p.x), std::min(origin_.y, p.y)};
-      high = {std::max(high.x, p.x), std::max(high.y, p.y)};
-    }
-    columns_ = column(high.x) + 1, rows_ = row(high.y) + 1;
-    start_.assign(static_cast<size_t>(columns_) * static_cast<size_t>(rows_) + 1, 0);
-    for (size_t i = 0; i < count; ++i) ++start_[cellOf(position(i)) + 1];
-    for (size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
-    order_.resize(count);
-    for (size_t i = 0; i < count; ++i) order_[start_[cellOf(position(i))]++] = static_cast<uint32_t>(i);
-    // Each cell's start moved to its end: shift back by one cell.
-    for (size_t c = start_.size() - 1; c > 0; --c) start_[c] = start_[c - 1];
-    start_[0] = 0;
+// The smallest rectangle that holds the `count` points position(i).
+template <class Position>
+Rect boundsOf(size_t count, Position&& position) {
+  Vec2 low = position(0), high = low;
+  for (size_t i = 1; i < count; ++i) {
+    const Vec2 p = position(i);
+    low = {std::min(low.x, p.x), std::min(low.y, p.y)};
+    high = {std::max(high.x, p.x), std::max(high.y, p.y)};
   }
-
-  // Calls visit(j) for every point in the cells that the disc of `radius` about p touches.
-  template <class Visit>
-  void forEachNear(Vec2 p, double radius, Visit&& visit) const {
-    const int cx0 = std::max(0, column(p.x - radius)), cx1 = std::min(columns_ - 1, column(p.x + radius));
-    const int cy0 = std::max(0, row(p.y - radius)), cy1 = std::min(rows_ - 1, row(p.y + radius));
-    for (int cy = cy0; cy <= cy1; ++cy) {
-      const size_t first = static_cast<size_t>(cy) * static_cast<size_t>(columns_);
-      for (uint32_t k = start_[first + static_cast<size_t>(cx0)]; k < start_[first + static_cast<size_t>(cx1) + 1]; ++k)
-        visit(order_[k]);
-    }
-  }
-
- private:
-  int column(double x) const { return static_cast<int>(std::floor((x - origin_.x) / cell_)); }
-  int row(double y) const { return static_cast<int>(std::floor((y - origin_.y) / cell_)); }
-  size_t cellOf(Vec2 p) const {
-    return static_cast<size_t>(row(p.y)) * static_cast<size_t>(columns_) + static_cast<size_t>(column(p.x));
-  }
-
-  double cell_;
-  Vec2 origin_;
-  int columns_ = 1, rows_ = 1;
-  std::vector<uint32_t> start_, order_;
-};
+  return {low.x, low.y, high.x, high.y};
+}
 
 // The smallest f in [0, 1] with |a + f·b| = d, given |a| > d > |a + b|.
 double fractionAtDistance(Vec2 a, Vec2 b, double d) {
@@ -69,15 +34,10 @@ double fractionAtDistance(Vec2 a, Vec2 b, double d) {
 // than half the points (the grid costs 4 bytes a cell).
 double cellSize(const std::vector<Sample>& samples, const std::vector<float>& spacing, double separation) {
   double sum = 0;
-  Vec2 low = samples[0].position, high = low;
-  for (size_t i = 0; i < samples.size(); ++i) {
-    sum += spacing[i];
-    const Vec2 p = samples[i].position;
-    low = {std::min(low.x, p.x), std::min(low.y, p.y)};
-    high = {std::max(high.x, p.x), std::max(high.y, p.y)};
-  }
+  for (float s : spacing) sum += s;
+  const Rect bounds = boundsOf(samples.size(), [&](size_t i) { return samples[i].position; });
   const double count = static_cast<double>(samples.size());
-  const double area = (high.x - low.x + 1) * (high.y - low.y + 1);
+  const double area = (bounds.width() + 1) * (bounds.height() + 1);
   return std::max(separation * sum / count, std::sqrt(2 * area / count));
 }
 
@@ -133,7 +93,7 @@ size_t shortenClosePairs(std::vector<Sample>& samples, const std::vector<TableMo
   const double widest = options.separation * *std::max_element(spacing.begin(), spacing.end());
   std::vector<uint32_t> shortenedLastRound;
   for (int round = 0; round < options.rounds; ++round) {
-    const CellGrid grid(n, position, cell);
+    const PointGrid grid(n, position, boundsOf(n, position), cell);
     std::fill(factor.begin(), factor.end(), 1.0f);
     if (round == 0) {
       // Every close pair is found from its point with the larger spacing, whose disc holds the other.
@@ -181,6 +141,12 @@ PairShortening pairShorteningFor(size_t points, double area) {
   options.longestMove = std::min(kMoveCap * mean, kCapPixels / 2);
   options.probeDistance = std::min(mean, kCapPixels);
   return options;
+}
+
+double largestPairShorteningReach() {
+  PairShortening options;
+  options.largestSpacing = kCapPixels, options.longestMove = kCapPixels / 2;
+  return pairShorteningReach(options);
 }
 
 // A pair interacts only when its sampled points are within separation × spacing

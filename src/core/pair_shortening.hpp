@@ -52,5 +52,7 @@ size_t shortenClosePairs(std::vector<Sample>& samples, const std::vector<TableMo
 // outcome: a band given the points within this of its rows gets its own points'
 // outcome exactly (infinite without the caps).
 double pairShorteningReach(const PairShortening& options);
+// The reach of pairShorteningFor's rule for any run: its caps in pixels bound it.
+double largestPairShorteningReach();
 
 }  // namespace stipple

@@ -14,6 +14,7 @@
 #include <memory>
 #include <sstream>
 
+#include "core/corrected_sampling.hpp"
 #include "core/max_pyramid.hpp"
 #include "core/pair_shortening.hpp"
 #include "core/sampler.hpp"
@@ -73,7 +74,7 @@ class BandSource {
     options.transfer = job.importance.transfer;
     options.luminanceWeights = chain_.readerWeights();
     // The rows a band's read may span: its own, the pair rule's points around it, the probes, the filters'.
-    const int pairRows = static_cast<int>(std::ceil(pairShorteningReach(pairShorteningFor(1, 1e18)))) + 1;
+    const int pairRows = static_cast<int>(std::ceil(largestPairShorteningReach())) + 1;
     bands_ = openImageBands(input, options, bandRows + 2 * (pairRows + kFirstHaloRows + chain_.rowsAround()));
   }
   int width() const { return bands_->size().width; }
@@ -219,19 +220,13 @@ SampleSet sampleRows(const BandMap& band, int r0, int r1, const StreamPlan& plan
 std::vector<Sample> correctWithHalo(SampleSet band, SampleSet around, const BandMap& map, const StippleJob& job,
                                     const StreamPlan& plan, const PairShortening& pairs, StippleReport& report) {
   const size_t bandPoints = band.samples.size();
-  std::vector<Vec2> sampled;
-  for (const SampleSet* set : {&band, &around})
-    for (const Sample& s : set->samples) sampled.push_back(s.position);
+  std::vector<Sample>& points = band.samples;
+  points.insert(points.end(), around.samples.begin(), around.samples.end());
   const ImportanceView frame = map.inImageFrame(plan.height);
-  const auto rule = PairRule::LeaveToCaller;
-  CorrectedSet corrected = correctEvery(std::move(band), *job.correction, plan.width, plan.height, &frame, rule);
-  report.dropped += corrected.dropped;
-  CorrectedSet rest = correctEvery(std::move(around), *job.correction, plan.width, plan.height, &frame, rule);
-  std::vector<Sample>& points = corrected.samples;
-  points.insert(points.end(), rest.samples.begin(), rest.samples.end());
-  std::vector<TableMove> moves(points.size());
-  for (size_t i = 0; i < points.size(); ++i) moves[i] = tableMove(sampled[i], points[i].position);
-  shortenClosePairs(points, moves, densityPerImportance(corrected.magnitude, corrected.rootScale), pairs, &frame);
+  const Rect image{0, 0, static_cast<double>(plan.width), static_cast<double>(plan.height)};
+  Corrector correct(*job.correction, band.magnitude, band.rootScale, &frame);
+  const PairRuleRun rule{pairs, densityPerImportance(band.magnitude, band.rootScale), &frame};
+  report.dropped += correctPoints(points, bandPoints, correct, image, &rule);
   points.resize(bandPoints);
   return std::move(points);
 }
