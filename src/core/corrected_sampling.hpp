@@ -42,6 +42,19 @@ struct PairRuleRun {
 size_t correctPoints(std::vector<Sample>& points, size_t own, Corrector& correct, Rect image,
                      const PairRuleRun* pairs = nullptr);
 
+// How the in-memory run applies the rule: in bands of rows, each with the
+// points of `halo` rows around it (those within the rule's reach), so that the
+// rule's 30 or so bytes a point are held for one band at a time, not for the set.
+struct RuleBands {
+  int halosPerBand = 16;  // a band's rows: its halo's points add 2 / halosPerBand to the work
+  int halo = -1;          // rows: ceil(pairShorteningReach) + 1 unless set (fewer only to test it)
+};
+
+// correctPoints for every point of `samples`, band by band: the same positions
+// to the bit as for the whole set at once, when the halo is the rule's reach.
+size_t correctInBands(std::vector<Sample>& samples, Corrector& correct, Rect image, const PairRuleRun& pairs,
+                      const RuleBands& bands = {});
+
 // Exactly `count` corrected points inside the map (fewer only when it cannot
 // give that many): sampleCount's set, each point moved by the table unless
 // that would take it out of the map, damped and shortened as above;
