@@ -26,7 +26,7 @@ Param relaxParam(int iterations) {
   return integerParam("relax", "fast weighted Lloyd iterations after the table", iterations, 0, 1000);
 }
 
-MethodOutput raster(cv::Mat halftone) { return {{}, std::move(halftone), false, {}}; }
+MethodOutput raster(cv::Mat halftone) { return {{}, std::move(halftone), false, {}, {}}; }
 
 // The main job's placement settings (StippleJob's defaults) with the table, the
 // relaxation and the sampler's threads of a method.
