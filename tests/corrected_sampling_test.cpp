@@ -14,7 +14,7 @@ namespace {
 // A set's outcome: the positions and how many points the table left in place.
 struct Outcome {
   std::vector<Sample> samples;
-  std::vector<float> shares;  // of the table's move each point kept
+  std::vector<uint8_t> shares;  // of the table's move each point kept, in 255ths
   size_t dropped = 0;
 };
 
@@ -30,8 +30,9 @@ Outcome correctedSet(const ImportanceView& map, size_t count, const RuleBands* b
   const PairRuleRun rule{pairShorteningFor(set.samples.size(), image.width() * image.height()),
                          densityPerImportance(set.magnitude, set.rootScale), &map};
   Outcome outcome;
-  outcome.dropped = bands ? correctInBands(set.samples, correct, image, rule, *bands, &outcome.shares)
-                          : correctPoints(set.samples, set.samples.size(), correct, image, &rule, &outcome.shares);
+  RuleBands oneBand;  // taller than any image: correctPoints over the whole set
+  oneBand.halosPerBand = 1 << 20;
+  outcome.dropped = correctInBands(set.samples, correct, image, rule, bands ? *bands : oneBand, &outcome.shares);
   outcome.samples = std::move(set.samples);
   return outcome;
 }

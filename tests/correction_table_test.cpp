@@ -460,13 +460,11 @@ double expectSharesAreTheMoveKept(const std::vector<float>& pixels, int size) {
   for (size_t i = 0; i < sampled.samples.size(); ++i) {
     const Vec2 from = sampled.samples[i].position, full = undamped(sampled.samples[i]) - from;
     const Vec2 kept = corrected.samples[i].position - from;
-    const double share = corrected.tableShares[i];
-    EXPECT_GE(share, 0.0);
-    EXPECT_LE(share, 1.0);
-    EXPECT_NEAR(kept.x, share * full.x, 1e-5 * (1 + length(full))) << i;
-    EXPECT_NEAR(kept.y, share * full.y, 1e-5 * (1 + length(full))) << i;
+    const double share = corrected.shareOf(i);  // to 1/510: the shares are kept in 255ths
+    EXPECT_NEAR(kept.x, share * full.x, (1 / 510.0 + 1e-5) * (1 + length(full))) << i;
+    EXPECT_NEAR(kept.y, share * full.y, (1 / 510.0 + 1e-5) * (1 + length(full))) << i;
     partial += share > 0.01 && share < 0.99;
-    whole += share == 1.0f;
+    whole += corrected.tableShares[i] == 255;
   }
   std::printf("%zu points: %zu kept part of their move, %zu all of it\n", sampled.samples.size(), partial, whole);
   EXPECT_GT(whole, sampled.samples.size() / 2);
@@ -474,7 +472,7 @@ double expectSharesAreTheMoveKept(const std::vector<float>& pixels, int size) {
 }
 
 // Measured: 0.0020 of the points on constant importance (the pair rule's few
-// pairs), 0.0198 on the steps.
+// pairs), 0.0203 on the steps.
 TEST(CorrectionTable, TableSharesAreThePartOfTheMoveEachPointKept) {
   const double constant = expectSharesAreTheMoveKept(std::vector<float>(384 * 384, 0.4f), 384);
   const double steps = expectSharesAreTheMoveKept(transitionMap(true), 384);
@@ -491,7 +489,7 @@ TEST(CorrectionTable, CountedSetKeepsASharePerPointAndNoneWithoutTheTable) {
   const CorrectedSet counted = sampleCountCorrected(pyramid, 20000, domain, &defaultCorrectionTable());
   ASSERT_EQ(counted.tableShares.size(), counted.samples.size());
   size_t partial = 0;
-  for (float share : counted.tableShares) partial += share > 0.01f && share < 0.99f;
+  for (size_t i = 0; i < counted.samples.size(); ++i) partial += counted.shareOf(i) > 0.01f && counted.shareOf(i) < 0.99f;
   EXPECT_GT(partial, counted.samples.size() / 100);
   EXPECT_TRUE(sampleCountCorrected(pyramid, 20000, domain, nullptr).tableShares.empty());
 }

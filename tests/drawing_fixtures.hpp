@@ -41,9 +41,8 @@ inline Layer sampledLayer(const ImportanceMap& map, size_t n, bool relaxed = fal
   layer.map = &map;
   layer.relaxed = relaxed;
   const CorrectedSet set = sampleCountCorrected(pyramid, n, map.domain, relaxed ? &defaultCorrectionTable() : nullptr);
-  const bool shared = set.tableShares.size() == set.samples.size();
   for (size_t i = 0; i < set.samples.size(); ++i)
-    layer.points.push_back({set.samples[i].position, set.samples[i].importance, shared ? set.tableShares[i] : 1.0f});
+    layer.points.push_back({set.samples[i].position, set.samples[i].importance, set.shareOf(i)});
   return layer;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 
 #include "core/exact_count.hpp"
 
@@ -108,22 +109,25 @@ class Strips {
 // Band by band in row order. A band's last rows are the next band's halo, which
 // it must read as sampled: their outcome is written back once it has read them.
 size_t correctInBands(std::vector<Sample>& samples, Corrector& correct, Rect image, const PairRuleRun& pairs,
-                      const RuleBands& bands, std::vector<float>* shares) {
+                      const RuleBands& bands, std::vector<uint8_t>* shares) {
   const double reach = pairShorteningReach(pairs.options);
   const int height = static_cast<int>(std::ceil(image.height()));
   const int reachRows = static_cast<int>(std::ceil(std::min(reach, 1.0 * height))) + 1;
   const int halo = bands.halo >= 0 ? std::min(bands.halo, reachRows) : reachRows;
   const double bandRows = 1.0 * reachRows * std::max(1, bands.halosPerBand);
-  if (bandRows >= height || samples.size() < 2)
-    return correctPoints(samples, samples.size(), correct, image, &pairs, shares);
+  std::vector<float> bandShares;
+  std::vector<float>* ownShares = shares ? &bandShares : nullptr;
+  if (bandRows >= height || samples.size() < 2) {
+    const size_t dropped = correctPoints(samples, samples.size(), correct, image, &pairs, ownShares);
+    if (shares) std::transform(bandShares.begin(), bandShares.end(), std::back_inserter(*shares), shareByte);
+    return dropped;
+  }
   const Strips strips(samples, height, static_cast<int>(bandRows), halo);
   size_t dropped = 0;
   std::vector<Sample> points;
-  std::vector<float> bandShares;
-  if (shares) shares->assign(samples.size(), 1.0f);
-  std::vector<float>* ownShares = shares ? &bandShares : nullptr;
+  if (shares) shares->assign(samples.size(), 255);
   std::vector<Vec2> held;  // the outcome of the last band's last rows, in strip order
-  std::vector<float> heldShares;
+  std::vector<uint8_t> heldShares;
   std::pair<size_t, size_t> heldStrips{0, 0};
   auto writeHeld = [&] {
     size_t k = 0;
@@ -146,12 +150,12 @@ size_t correctInBands(std::vector<Sample>& samples, Corrector& correct, Rect ima
     heldStrips = strips.lastRows(b);
     size_t k = 0;
     strips.forEachPoint({strips.own(b).first, heldStrips.first}, [&](uint32_t i) {
-      if (shares) (*shares)[i] = bandShares[k];
+      if (shares) (*shares)[i] = shareByte(bandShares[k]);
       samples[i].position = points[k++].position;
     });
     for (; k < own; ++k) {
       held.push_back(points[k].position);
-      if (shares) heldShares.push_back(bandShares[k]);
+      if (shares) heldShares.push_back(shareByte(bandShares[k]));
     }
   }
   writeHeld();

@@ -1,7 +1,10 @@
 #pragma once
 // Sampled points moved by the correction table: all of a set (-m), or exactly
 // N (-n) by the sampler's own selection rule (core/exact_count.hpp).
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "core/corrector.hpp"
@@ -19,10 +22,12 @@ struct CorrectedSet {
   size_t dropped = 0;           // points the table would move out of the image, kept where sampled
   // With a table and a map, the share of its move each point kept (1: all of it,
   // as on constant importance; 0: none, where it was sampled), in the samples'
-  // order: the tone rule's overlap follows it (styles/shared_params.cpp).
-  // Empty: every point as the table moves it.
-  std::vector<float> tableShares;
+  // order, in 255ths (a byte a point: the 10^8-point run's memory): the tone
+  // rule's overlap follows it (styles/shared_params.cpp). Empty: all of it.
+  std::vector<uint8_t> tableShares;
+  float shareOf(size_t i) const { return tableShares.empty() ? 1.0f : tableShares[i] / 255.0f; }
 };
+inline uint8_t shareByte(float share) { return static_cast<uint8_t>(std::lround(255 * std::clamp(share, 0.0f, 1.0f))); }
 
 // Every point of `set` moved by the table at the set's magnitude; one that
 // the table would move out of [0,width) x [0,height) keeps its sampled
@@ -59,9 +64,9 @@ struct RuleBands {
 
 // correctPoints for every point of `samples`, band by band: the same positions
 // to the bit as for the whole set at once, when the halo is the rule's reach.
-// `shares`, when given, gets one share a point as correctPoints sets it.
+// `shares`, when given, gets one share a point as correctPoints sets it, in 255ths.
 size_t correctInBands(std::vector<Sample>& samples, Corrector& correct, Rect image, const PairRuleRun& pairs,
-                      const RuleBands& bands = {}, std::vector<float>* shares = nullptr);
+                      const RuleBands& bands = {}, std::vector<uint8_t>* shares = nullptr);
 
 // Exactly `count` corrected points inside the map (fewer only when it cannot
 // give that many): sampleCount's set, each point moved by the table unless

@@ -112,11 +112,9 @@ std::vector<Sample> placeSamples(const MaxPyramid& pyramid, const ImportanceMap&
 }
 
 void appendStipples(const CorrectedSet& placed, Layer& layer) {
-  const bool shared = placed.tableShares.size() == placed.samples.size();
   layer.points.reserve(layer.points.size() + placed.samples.size());
   for (size_t i = 0; i < placed.samples.size(); ++i)
-    layer.points.push_back({placed.samples[i].position, placed.samples[i].importance,
-                            shared ? placed.tableShares[i] : 1.0f});
+    layer.points.push_back({placed.samples[i].position, placed.samples[i].importance, placed.shareOf(i)});
 }
 
 Layer sampleLayer(const ImportanceMap& map, size_t count, const StippleJob& job, StippleReport& report) {
@@ -127,7 +125,6 @@ Layer sampleLayer(const MaxPyramid& pyramid, const ImportanceMap& map, size_t co
                   StippleReport& report) {
   CorrectedSet placed = placeCorrected(pyramid, map, count, job, report);
   std::vector<Sample>& samples = placed.samples;
-  const bool shared = placed.tableShares.size() == samples.size();
   Layer layer;
   layer.map = &map;
   layer.relaxed = job.correction != nullptr || job.relaxIterations > 0;
@@ -138,7 +135,7 @@ Layer sampleLayer(const MaxPyramid& pyramid, const ImportanceMap& map, size_t co
   for (size_t begin = 0; begin < samples.size(); begin += kPiece) {
     const size_t end = std::min(samples.size(), begin + kPiece);
     for (size_t i = begin; i < end; ++i)
-      layer.points.push_back({samples[i].position, samples[i].importance, shared ? placed.tableShares[i] : 1.0f});
+      layer.points.push_back({samples[i].position, samples[i].importance, placed.shareOf(i)});
     copied.releaseBefore(samples.data() + end);
   }
   report.points += layer.points.size();

@@ -226,10 +226,12 @@ CorrectedSet correctWithHalo(SampleSet band, SampleSet around, const BandMap& ma
   const Rect image{0, 0, static_cast<double>(plan.width), static_cast<double>(plan.height)};
   Corrector correct(*job.correction, band.magnitude, band.rootScale, &frame);
   const PairRuleRun rule{pairs, densityPerImportance(band.magnitude, band.rootScale), &frame};
-  CorrectedSet corrected;
-  report.dropped += correctPoints(points, bandPoints, correct, image, &rule, &corrected.tableShares);
+  std::vector<float> shares;
+  report.dropped += correctPoints(points, bandPoints, correct, image, &rule, &shares);
   points.resize(bandPoints);
-  corrected.tableShares.resize(bandPoints);
+  CorrectedSet corrected;
+  std::transform(shares.begin(), shares.begin() + static_cast<std::ptrdiff_t>(bandPoints),
+                 std::back_inserter(corrected.tableShares), shareByte);
   corrected.samples = std::move(points);
   return corrected;
 }
