@@ -3,21 +3,21 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <iterator>
 
 #include "core/exact_count.hpp"
 
 namespace stipple {
 
 size_t correctPoints(std::vector<Sample>& points, size_t own, Corrector& correct, Rect image,
-                     const PairRuleRun* pairs, std::vector<float>* shares) {
+                     const PairRuleRun* pairs, std::vector<uint8_t>* shares) {
   // A border point replaced by a spare from anywhere left the border short of
   // dots (the last rows drew 0.53 of the image's darkness where the first drew
   // 0.70): one the table would move out keeps its sampled position instead.
   size_t keptInPlace = 0;
   std::vector<TableMove> moves;
   if (pairs) moves.reserve(points.size());
-  if (shares) shares->resize(points.size());
+  std::vector<float> kept;  // the shares while the pair rule shortens them
+  if (shares) kept.resize(points.size());
   for (size_t i = 0; i < points.size(); ++i) {
     Sample& s = points[i];
     const Vec2 sampled = s.position, moved = correct(s);
@@ -26,10 +26,15 @@ size_t correctPoints(std::vector<Sample>& points, size_t own, Corrector& correct
       s.position = moved;
     else if (i < own)
       ++keptInPlace;
-    if (shares) (*shares)[i] = inside ? static_cast<float>(correct.lastWeight()) : 0.0f;
+    if (shares) kept[i] = inside ? static_cast<float>(correct.lastWeight()) : 0.0f;
     if (pairs) moves.push_back(tableMove(sampled, s.position));
   }
-  if (pairs) shortenClosePairs(points, moves, pairs->densityPerImportance, pairs->options, pairs->map, shares);
+  if (pairs)
+    shortenClosePairs(points, moves, pairs->densityPerImportance, pairs->options, pairs->map, shares ? &kept : nullptr);
+  if (shares) {
+    shares->resize(points.size());
+    std::transform(kept.begin(), kept.end(), shares->begin(), shareByte);
+  }
   return keptInPlace;
 }
 
@@ -115,13 +120,10 @@ size_t correctInBands(std::vector<Sample>& samples, Corrector& correct, Rect ima
   const int reachRows = static_cast<int>(std::ceil(std::min(reach, 1.0 * height))) + 1;
   const int halo = bands.halo >= 0 ? std::min(bands.halo, reachRows) : reachRows;
   const double bandRows = 1.0 * reachRows * std::max(1, bands.halosPerBand);
-  std::vector<float> bandShares;
-  std::vector<float>* ownShares = shares ? &bandShares : nullptr;
-  if (bandRows >= height || samples.size() < 2) {
-    const size_t dropped = correctPoints(samples, samples.size(), correct, image, &pairs, ownShares);
-    if (shares) std::transform(bandShares.begin(), bandShares.end(), std::back_inserter(*shares), shareByte);
-    return dropped;
-  }
+  if (bandRows >= height || samples.size() < 2)
+    return correctPoints(samples, samples.size(), correct, image, &pairs, shares);
+  std::vector<uint8_t> bandShares;
+  std::vector<uint8_t>* ownShares = shares ? &bandShares : nullptr;
   const Strips strips(samples, height, static_cast<int>(bandRows), halo);
   size_t dropped = 0;
   std::vector<Sample> points;
@@ -150,12 +152,12 @@ size_t correctInBands(std::vector<Sample>& samples, Corrector& correct, Rect ima
     heldStrips = strips.lastRows(b);
     size_t k = 0;
     strips.forEachPoint({strips.own(b).first, heldStrips.first}, [&](uint32_t i) {
-      if (shares) (*shares)[i] = shareByte(bandShares[k]);
+      if (shares) (*shares)[i] = bandShares[k];
       samples[i].position = points[k++].position;
     });
     for (; k < own; ++k) {
       held.push_back(points[k].position);
-      if (shares) heldShares.push_back(shareByte(bandShares[k]));
+      if (shares) heldShares.push_back(bandShares[k]);
     }
   }
   writeHeld();

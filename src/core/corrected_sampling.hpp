@@ -50,9 +50,9 @@ struct PairRuleRun {
 // close pairs shortened. Returns how many of the first `own` were left in place:
 // a streamed band's points come first, those of the rows around it after.
 // With `shares`, it is set to the share of its table move each point kept
-// (CorrectedSet::tableShares).
+// (CorrectedSet::tableShares, in 255ths).
 size_t correctPoints(std::vector<Sample>& points, size_t own, Corrector& correct, Rect image,
-                     const PairRuleRun* pairs = nullptr, std::vector<float>* shares = nullptr);
+                     const PairRuleRun* pairs = nullptr, std::vector<uint8_t>* shares = nullptr);
 
 // How the in-memory run applies the rule: in bands of rows, each with the
 // points of `halo` rows around it (those within the rule's reach), so that the

@@ -111,9 +111,8 @@ std::vector<Sample> placeSamples(const MaxPyramid& pyramid, const ImportanceMap&
   return std::move(placeCorrected(pyramid, map, count, job, report).samples);
 }
 
-void appendStipples(const CorrectedSet& placed, Layer& layer) {
-  layer.points.reserve(layer.points.size() + placed.samples.size());
-  for (size_t i = 0; i < placed.samples.size(); ++i)
+void appendStipples(const CorrectedSet& placed, size_t begin, size_t end, Layer& layer) {
+  for (size_t i = begin; i < end; ++i)
     layer.points.push_back({placed.samples[i].position, placed.samples[i].importance, placed.shareOf(i)});
 }
 
@@ -124,7 +123,7 @@ Layer sampleLayer(const ImportanceMap& map, size_t count, const StippleJob& job,
 Layer sampleLayer(const MaxPyramid& pyramid, const ImportanceMap& map, size_t count, const StippleJob& job,
                   StippleReport& report) {
   CorrectedSet placed = placeCorrected(pyramid, map, count, job, report);
-  std::vector<Sample>& samples = placed.samples;
+  const std::vector<Sample>& samples = placed.samples;
   Layer layer;
   layer.map = &map;
   layer.relaxed = job.correction != nullptr || job.relaxIterations > 0;
@@ -134,8 +133,7 @@ Layer sampleLayer(const MaxPyramid& pyramid, const ImportanceMap& map, size_t co
   constexpr size_t kPiece = size_t{1} << 16;
   for (size_t begin = 0; begin < samples.size(); begin += kPiece) {
     const size_t end = std::min(samples.size(), begin + kPiece);
-    for (size_t i = begin; i < end; ++i)
-      layer.points.push_back({samples[i].position, samples[i].importance, placed.shareOf(i)});
+    appendStipples(placed, begin, end, layer);
     copied.releaseBefore(samples.data() + end);
   }
   report.points += layer.points.size();

@@ -108,8 +108,8 @@ std::vector<Sample> placeSamples(const MaxPyramid& pyramid, const ImportanceMap&
 // The same with the share of the table's move each point kept (CorrectedSet::tableShares).
 CorrectedSet placeCorrected(const MaxPyramid& pyramid, const ImportanceMap& map, size_t count, const StippleJob& job,
                             StippleReport& report);
-// The placed points as a layer's stipples, each with its table share.
-void appendStipples(const CorrectedSet& placed, Layer& layer);
+// Placed points [begin, end) as a layer's stipples, each with its table share.
+void appendStipples(const CorrectedSet& placed, size_t begin, size_t end, Layer& layer);
 
 // The sample and relax stages of one map, as runStippleJob runs them for each ink:
 // placeSamples' points as a drawing's layer (relaxed when the table or Lloyd moved

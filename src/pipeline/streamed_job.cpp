@@ -226,12 +226,10 @@ CorrectedSet correctWithHalo(SampleSet band, SampleSet around, const BandMap& ma
   const Rect image{0, 0, static_cast<double>(plan.width), static_cast<double>(plan.height)};
   Corrector correct(*job.correction, band.magnitude, band.rootScale, &frame);
   const PairRuleRun rule{pairs, densityPerImportance(band.magnitude, band.rootScale), &frame};
-  std::vector<float> shares;
-  report.dropped += correctPoints(points, bandPoints, correct, image, &rule, &shares);
-  points.resize(bandPoints);
   CorrectedSet corrected;
-  std::transform(shares.begin(), shares.begin() + static_cast<std::ptrdiff_t>(bandPoints),
-                 std::back_inserter(corrected.tableShares), shareByte);
+  report.dropped += correctPoints(points, bandPoints, correct, image, &rule, &corrected.tableShares);
+  points.resize(bandPoints);
+  corrected.tableShares.resize(bandPoints);
   corrected.samples = std::move(points);
   return corrected;
 }
@@ -337,7 +335,8 @@ Layer bandLayer(const CorrectedSet& placed, const StippleJob& job, const StreamP
   Layer layer;
   layer.relaxed = job.correction != nullptr;
   layer.totals = Layer::Totals{plan.integral, plan.points};
-  appendStipples(placed, layer);
+  layer.points.reserve(placed.samples.size());
+  appendStipples(placed, 0, placed.samples.size(), layer);
   return layer;
 }
 
