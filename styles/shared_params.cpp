@@ -60,7 +60,7 @@ double densityFactor(double importance) { return importance > 1 ? 1 / importance
 
 // Coverage C(x) of stipple dots against x = density · dot area, measured by
 // rendering constant patches (800² px, 5000 and 20000 points, averaged;
-// printed by ToneCalibration.DISABLED_PrintCoverage*, checked by
+// printed by BM_CoverageOfDots in bench/tone_calibration_bench.cpp, checked by
 // tests/tone_reproduction_test.cpp). Equal dots of the plain area rule cover
 // C(t) where the darkness is t, less than t once they overlap; how much less
 // depends on the points: raw Penrose samples overlap more than relaxed ones.

@@ -45,7 +45,7 @@ std::vector<size_t> firstByRule(const std::vector<Sample>& candidates, size_t co
 
 std::vector<Sample> select(std::vector<Sample> candidates, size_t count, double candidateMagnitude, double* magnitude = nullptr) {
   ExactCountRule rule(candidates, count, candidateMagnitude);
-  keepAdmitted(candidates, rule, [](Sample&) {});
+  keepAdmitted(candidates, rule);
   if (magnitude) *magnitude = rule.magnitude();
   return candidates;
 }

@@ -208,7 +208,7 @@ CorrectedSet sampleCountCorrected(const MaxPyramid& importance, size_t count, co
   CorrectedSet result;
   result.magnitude = rule.magnitude();
   result.rootScale = set.rootScale;
-  keepAdmitted(set.samples, rule, [](Sample&) {});
+  keepAdmitted(set.samples, rule);
   if (table != nullptr) {
     const ImportanceView& map = importance.base();
     const Rect image{0, 0, static_cast<double>(map.width), static_cast<double>(map.height)};

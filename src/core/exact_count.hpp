@@ -62,17 +62,11 @@ class ExactCountRule {
   size_t tiesToAdmit_ = 0;
 };
 
-// Keeps the admitted candidates, in their order, in place; `transform(sample)`
-// is applied to each kept one (the corrected path moves it there, in the same pass).
-template <class Transform>
-void keepAdmitted(std::vector<Sample>& candidates, ExactCountRule& rule, Transform&& transform) {
+// Keeps the admitted candidates, in their order, in place.
+inline void keepAdmitted(std::vector<Sample>& candidates, ExactCountRule& rule) {
   size_t kept = 0;
   for (const Sample& candidate : candidates)
-    if (rule.admits(candidate)) {
-      Sample s = candidate;
-      transform(s);
-      candidates[kept++] = s;
-    }
+    if (rule.admits(candidate)) candidates[kept++] = candidate;
   candidates.resize(kept);
 }
 

@@ -289,7 +289,7 @@ SampleSet sampleByMagnitude(const MaxPyramid& importance, double magnitude, cons
 SampleSet sampleCount(const MaxPyramid& importance, size_t count, const SamplingDomain& domain, unsigned threads) {
   SampleSet set = sampleCandidates(importance, count, domain, threads);
   ExactCountRule rule(set.samples, count, set.magnitude);
-  keepAdmitted(set.samples, rule, [](Sample&) {});
+  keepAdmitted(set.samples, rule);
   set.magnitude = rule.magnitude();
   return set;
 }
