@@ -26,14 +26,16 @@ const Patch kPatches[] = {{"red", 255, 0, 0},          {"green", 0, 255, 0},    
                           {"dark red", 128, 64, 64},   {"grey 64", 64, 64, 64},     {"grey 128", 128, 128, 128},
                           {"grey 192", 192, 192, 192}};
 
+// 128 x 128 at 5000 points: the density of docs/colour.md's first table (256 x 256,
+// 20000 points) at a quarter of the work.
 LinearRgb drawnColour(const Patch& p, ColorMode mode, testing::TempDir& dir) {
-  constexpr int kSize = 256;
+  constexpr int kSize = 128;
   std::vector<float> pixels;
   for (int i = 0; i < kSize * kSize; ++i) pixels.insert(pixels.end(), {p.r / 255.0f, p.g / 255.0f, p.b / 255.0f});
   testing::writeImage(dir / "patch.png", kSize, kSize, 3, pixels);
   StippleJob job;
   job.importance.colorMode = mode;
-  job.points = 20000;
+  job.points = 5000;
   runStippleJob(dir / "patch.png", dir / "drawn.png", job);
   const cv::Mat light = fixtures::readLinearLight(dir / "drawn.png");
   const cv::Scalar mean = cv::mean(light);
