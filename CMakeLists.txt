@@ -226,7 +226,7 @@ find_program(STIPPLE_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(STIPPLE_SYSTEM_PYTHON)
   add_test(NAME preview_browser COMMAND ${STIPPLE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tests/preview_browser_test.py
     --stipple $<TARGET_FILE:stipple> --image ${CMAKE_CURRENT_SOURCE_DIR}/samples/camera.png --latency-runs 1
-    --png-200k-runs 0)
+    --png-200k-runs 0 --svg-20k-runs 0)
   set_tests_properties(preview_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 COST 60)
 endif()
 

@@ -270,6 +270,10 @@ def main():
     parser.add_argument("--png-200k-runs", type=int, default=None,
                         help="runs at 200 000 points as a PNG picture (default: a third of --latency-runs, "
                              "at least 1; ctest gives 0: the 20 000-point runs check the same)")
+    parser.add_argument("--svg-20k-runs", type=int, default=None,
+                        help="runs at 20 000 points as an SVG picture (default: --latency-runs; ctest gives 0: "
+                             "the first drawing and the draft check paint the SVG picture, and its full "
+                             "drawing alone took 5-6 s of a 28 s run here)")
     parser.add_argument("--svg-200k-runs", type=int, default=0,
                         help="also time 200 000 points as an SVG picture (slow in the browser)")
     args = parser.parse_args()
@@ -317,7 +321,9 @@ def main():
         check_error_messages(driver, stipple, work, args.screenshots)
         Select(driver.find_element("name", "style")).select_by_value("dots")
         latency = []
-        for points, picture, runs in ((20000, "png", args.latency_runs), (20000, "svg", args.latency_runs),
+        for points, picture, runs in ((20000, "png", args.latency_runs),
+                                      (20000, "svg", args.latency_runs if args.svg_20k_runs is None
+                                       else args.svg_20k_runs),
                                       (200000, "png", max(1, args.latency_runs // 3)
                                        if args.png_200k_runs is None else args.png_200k_runs),
                                       (200000, "svg", args.svg_200k_runs)):
