@@ -516,24 +516,39 @@ TEST(Replacing, AFailedFinalRenameLeavesNoTemporary) {
   EXPECT_TRUE(fs::is_empty(target));
 }
 
+// The working folder `path` until the end of the scope: runStipple with names relative to it.
+class WorkingFolder {
+ public:
+  explicit WorkingFolder(const fs::path& path) : saved_(fs::current_path()) { fs::current_path(path); }
+  WorkingFolder(const WorkingFolder&) = delete;
+  WorkingFolder& operator=(const WorkingFolder&) = delete;
+  ~WorkingFolder() { fs::current_path(saved_); }
+
+ private:
+  fs::path saved_;
+};
+
 TEST(Numbers, FileNamesThatReadAsNumbersAreNames) {
   TempDir dir;
   writeGrey(dir / "in.png");
   const std::string in = quoted(dir / "in.png") + " -n 20 ";
-  const std::string cd = "cd " + quoted(dir.path().string()) + " && ";
-  for (const std::string out : {"inf.svg", "nan.csv", "1e5.svg"}) {
-    const RunResult r = runCommand(cd + "'" + STIPPLE_EXE + "' " + in + "-o " + out);
-    EXPECT_EQ(r.exitCode, 0) << out << ": " << r.err;
-    EXPECT_TRUE(fs::exists(dir / out)) << out;
+  {
+    // In this process, in the folder: the names are the bare words (a process was 6 starts).
+    const WorkingFolder folder(dir.path());
+    for (const std::string out : {"inf.svg", "nan.csv", "1e5.svg"}) {
+      const RunResult r = runStipple(in + "-o " + out);
+      EXPECT_EQ(r.exitCode, 0) << out << ": " << r.err;
+      EXPECT_TRUE(fs::exists(dir / out)) << out;
+    }
+    const RunResult bare = runStipple(in + "--format svg -o nan");
+    EXPECT_EQ(bare.err.find("not a finite number"), std::string::npos) << bare.err;
+    const RunResult map = runStipple(in + "--save-importance inf.exr -o x.svg");
+    EXPECT_EQ(map.exitCode, 0) << map.err;
+    EXPECT_TRUE(fs::exists(dir / "inf.exr"));
+    fs::copy_file(std::string(STIPPLE_SOURCE_DIR) + "/fuzz/corpus/correction_table_fuzz/8x21.txt", dir / "inf");
+    const RunResult lut = runStipple(in + "--lut inf -o y.svg");
+    EXPECT_EQ(lut.exitCode, 0) << lut.err;
   }
-  const RunResult bare = runCommand(cd + "'" + STIPPLE_EXE + "' " + in + "--format svg -o nan");
-  EXPECT_EQ(bare.err.find("not a finite number"), std::string::npos) << bare.err;
-  const RunResult map = runCommand(cd + "'" + STIPPLE_EXE + "' " + in + "--save-importance inf.exr -o x.svg");
-  EXPECT_EQ(map.exitCode, 0) << map.err;
-  EXPECT_TRUE(fs::exists(dir / "inf.exr"));
-  fs::copy_file(std::string(STIPPLE_SOURCE_DIR) + "/fuzz/corpus/correction_table_fuzz/8x21.txt", dir / "inf");
-  const RunResult lut = runCommand(cd + "'" + STIPPLE_EXE + "' " + in + "--lut inf -o y.svg");
-  EXPECT_EQ(lut.exitCode, 0) << lut.err;
   // Numeric options still are numbers, and finite ones.
   for (const auto& [args, named] : std::vector<std::pair<std::string, std::string>>{
            {"--dpi nan", "--dpi"}, {"--dpi inf", "--dpi"}, {"--relax-step nan", "--relax-step"},
