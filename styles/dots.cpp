@@ -26,7 +26,7 @@ StyleInfo dotsStyle() {
   return {"dots", "round dots; by default sized so that their ink reproduces the image's tone",
           withSharedParams({numberParam("radius", "fixed radius in map pixels for every dot; 0: from the tone rule or "
                                         "min/max", 0, 0, 1000)}),
-          styleFrom(dotMarks), /*streamable=*/true};
+          styleFrom(dotMarks), fromPointsAlone};
 }
 
 }  // namespace stipple

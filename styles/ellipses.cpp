@@ -30,7 +30,7 @@ StyleInfo ellipsesStyle() {
           withSharedParams(joined({numberParam("aspect", "long axis / short axis", 2.5, 1, 50)},
                                   orientationParams("edge", 45)),
                            0, kMarkCalibrationRounds),
-          styleFrom(ellipseMarks)};
+          styleFrom(ellipseMarks), orientationNeeds};
 }
 
 }  // namespace stipple

@@ -48,7 +48,7 @@ StyleInfo glyphStyle() {
                                },
                                orientationParams("fixed", 0)),
                            0.7, kMarkCalibrationRounds),
-          [](const StyleOptions& o) { return std::make_unique<GlyphStyle>(o); }};
+          [](const StyleOptions& o) { return std::make_unique<GlyphStyle>(o); }, orientationNeeds};
 }
 
 }  // namespace stipple

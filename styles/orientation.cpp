@@ -18,6 +18,15 @@ std::vector<ParamSpec> orientationParams(const std::string& orientDefault, doubl
   };
 }
 
+int orientationRows(const StyleOptions& options) {
+  if (options.text("orient") == "fixed") return 0;
+  // OpenCV's float Gaussian: ksize = round(8 sigma + 1) | 1, so its reach is at most
+  // 4 sigma + 1 rows; the 3 x 3 Sobel under it reaches one row more.
+  return static_cast<int>(std::ceil(4 * options.number("sigma"))) + 2;
+}
+
+BandNeeds orientationNeeds(const StyleOptions& options) { return {orientationRows(options), ""}; }
+
 namespace {
 
 struct StructureTensor {
@@ -56,7 +65,8 @@ std::vector<double> markAngles(const StyleInput& input, const StyleOptions& opti
   for (size_t i = 0; i < angles.size(); ++i) {
     const Vec2 p = input.layer.points[i].position;
     const int x = std::clamp(static_cast<int>(p.x), 0, map->width() - 1);
-    const int y = std::clamp(static_cast<int>(p.y), 0, map->height() - 1);
+    const int top = input.layer.mapTop;  // a band's map: its rows' place in the image
+    const int y = std::clamp(static_cast<int>(p.y), top, top + map->height() - 1) - top;
     const double xx = t.xx.at<float>(y, x), xy = t.xy.at<float>(y, x), yy = t.yy.at<float>(y, x);
     const double spread = std::hypot(xx - yy, 2 * xy), trace = xx + yy;
     if (trace <= 1e-12 || spread < kMinCoherence * trace) continue;

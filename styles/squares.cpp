@@ -23,7 +23,7 @@ MarkLayer squareMarks(const StyleInput& input, const StyleOptions& options) {
 
 StyleInfo squaresStyle() {
   return {"squares", "squares of the tone-reproducing area, axis-aligned or turned along the image structure",
-          withSharedParams(orientationParams("fixed", 0)), styleFrom(squareMarks)};
+          withSharedParams(orientationParams("fixed", 0)), styleFrom(squareMarks), orientationNeeds};
 }
 
 }  // namespace stipple

@@ -30,6 +30,12 @@ MarkLayer strokeMarks(const StyleInput& input, const StyleOptions& options) {
   return out;
 }
 
+// The automatic width is the whole layer's mean mark area: a band's points alone do not give it.
+BandNeeds strokeNeeds(const StyleOptions& options) {
+  if (options.number("width") > 0) return orientationNeeds(options);
+  return {0, "width=0 (automatic) needs every mark of the drawing (their mean area): give --style-opt width=W"};
+}
+
 }  // namespace
 
 StyleInfo strokesStyle() {
@@ -41,7 +47,7 @@ StyleInfo strokesStyle() {
               },
               orientationParams("edge", 45)),
               0, kMarkCalibrationRounds),
-          styleFrom(strokeMarks)};
+          styleFrom(strokeMarks), strokeNeeds};
 }
 
 }  // namespace stipple

@@ -43,12 +43,24 @@ using MarkFunction = MarkLayer (*)(const StyleInput& input, const StyleOptions& 
 using StyleFactory = std::function<std::unique_ptr<Style>(const StyleOptions&)>;
 StyleFactory styleFrom(MarkFunction marks);
 
+// What a band of a layer's points needs besides the points and the layer's totals to be
+// drawn as the whole layer draws them (a streamed run's bands, the in-memory run's pieces):
+// `mapRows` rows of the map above and below each point's row, which its mark reads (the
+// orientation's structure tensor; 0: none). `wholeDrawing`: why these options need every
+// mark at once, a sentence that names the option; empty when they do not.
+struct BandNeeds {
+  int mapRows = 0;
+  std::string wholeDrawing;
+};
+using BandNeedsOf = BandNeeds (*)(const StyleOptions& options);
+BandNeeds fromPointsAlone(const StyleOptions& options);  // dots
+
 struct StyleInfo {
   std::string name;
   std::string summary;
   std::vector<ParamSpec> params;  // the style's own and the shared ones
   StyleFactory make;
-  bool streamable = false;  // draws a band's marks from its points alone: a streamed run (--band-rows) may use it
+  BandNeedsOf bandNeeds = fromPointsAlone;  // the options' params marked wholeDrawing are checked besides
 };
 
 // Every style, in the order `stipple list` shows them.

@@ -55,6 +55,8 @@ class FunctionStyle : public Style {
 
 }  // namespace
 
+BandNeeds fromPointsAlone(const StyleOptions&) { return {}; }
+
 StyleFactory styleFrom(MarkFunction marks) {
   return [marks](const StyleOptions& options) { return std::make_unique<FunctionStyle>(marks, options); };
 }

@@ -260,30 +260,29 @@ TEST(StreamedJob, RefusesWhatItCannotStreamInOneLine) {
   EXPECT_TRUE(dir.files().empty());
 }
 
-// What a streamed run may draw is what each style and style option declares: a style
-// that is not streamable, or an option that needs every mark, is refused in one line.
+// What a streamed run may draw is what each style and style option declares
+// (StyleInfo::bandNeeds, Param::wholeDrawing): every style streams once the options
+// that need every mark are 0, and each of them at 1 is refused in one line naming it.
 TEST(StreamedJob, RefusesStylesAndOptionsByWhatTheyDeclare) {
   TempDir dir;
   const std::string run = testing::quoted(samplePath("camera.png")) + " --band-rows 64 --relax 0 -o " +
                           testing::quoted(dir / "a.svg");
-  size_t streamable = 0;
-  for (const StyleInfo& style : styleCatalogue()) {
-    if (style.streamable) {
-      ++streamable;
-      for (const Param& p : style.params) {
-        if (!p.wholeDrawing) continue;
-        const auto r = runStipple(run + " --style " + style.name + " --style-opt " + p.name + "=1");
-        EXPECT_NE(r.exitCode, 0) << p.name;
-        EXPECT_NE(r.err.find("needs every mark of the drawing"), std::string::npos) << p.name << ": " << r.err;
-        EXPECT_EQ(testing::lineCount(r.err), 1) << r.err;
-      }
-      continue;
+  size_t refused = 0;
+  for (const StyleInfo& style : styleCatalogue())
+    for (const Param& one : style.params) {
+      if (!one.wholeDrawing) continue;
+      std::string options = style.name == "strokes" ? " --style-opt width=1" : "";  // its automatic width needs every mark
+      for (const Param& p : style.params)
+        if (p.wholeDrawing) options += " --style-opt " + p.name + (p.name == one.name ? "=1" : "=0");
+      const auto r = runStipple(run + " --style " + style.name + options);
+      EXPECT_NE(r.exitCode, 0) << style.name << options;
+      EXPECT_NE(r.err.find("--style " + style.name + " with --band-rows: " + one.name + "=1 needs every mark of the drawing"),
+                std::string::npos)
+          << style.name << options << ": " << r.err;
+      EXPECT_EQ(testing::lineCount(r.err), 1) << r.err;
+      ++refused;
     }
-    const auto r = runStipple(run + " --style " + style.name);
-    EXPECT_NE(r.exitCode, 0) << style.name;
-    EXPECT_NE(r.err.find("draws --style dots only"), std::string::npos) << style.name << ": " << r.err;
-  }
-  EXPECT_EQ(streamable, 1u) << "dots";
+  EXPECT_GE(refused, 2 * styleCatalogue().size()) << "calibrate and modulate, for each style";
   EXPECT_TRUE(dir.files().empty());
 }
 

@@ -107,8 +107,8 @@ std::vector<Param> batchOptions() {
 // pipeline/streamed_job.hpp, docs/cluster.md.
 std::vector<Param> streamOptions() {
   return {
-      integerParam("band-rows", "Stream one image too large for memory in bands of R rows (SVG, CSV, PDF, PNG; --relax 0, "
-                   "dots): memory holds one band, not the image", 0, 1, 1 << 24).spelled({"--band-rows"}).notSet(),
+      integerParam("band-rows", "Stream one image too large for memory in bands of R rows (SVG, CSV; PDF, PNG of "
+                   "dots; --relax 0, calibrate=0, modulate=0): memory holds one band, not the image", 0, 1, 1 << 24).spelled({"--band-rows"}).notSet(),
       textParam("tile", "K/N: draw only the K-th of N tiles (whole bands) of one image, for 'stipple merge'")
           .spelled({"--tile"}),
       textParam("stream-plan", "FILE: the first pass of a streamed run (integral, magnitude, count): read if it "

@@ -31,6 +31,9 @@ struct Layer {
     size_t points = 0;
   };
   std::optional<Totals> totals;
+  // The image row of the map's row 0: a streamed band's map holds only the rows around
+  // the band (those its style reads, StyleInfo::bandNeeds); the whole map's is 0.
+  int mapTop = 0;
 };
 
 struct Drawing {

@@ -21,8 +21,10 @@
 #include "core/tiling.hpp"
 #include "io/image_input.hpp"
 #include "io/image_output.hpp"
+#include "model_cv/importance_mat.hpp"
 #include "pipeline/drawing_output.hpp"
 #include "pipeline/importance_source.hpp"
+#include "pipeline/style_stage.hpp"
 #include "render/streamed_drawing.hpp"
 #include "styles/style.hpp"
 #include "util/atomic_file.hpp"
@@ -68,14 +70,17 @@ struct BandMap {
 
 class BandSource {
  public:
-  BandSource(const std::string& input, const StippleJob& job, int bandRows, std::vector<std::string>& warnings)
+  BandSource(const std::string& input, const StippleJob& job, int bandRows, int styleRows,
+             std::vector<std::string>& warnings)
       : input_(input), tone_(job.importance.tone), chain_(job.importance.filters), warnings_(warnings) {
     ReadOptions options;
     options.transfer = job.importance.transfer;
     options.luminanceWeights = chain_.readerWeights();
-    // The rows a band's read may span: its own, the pair rule's points around it, the probes, the filters'.
+    // The rows a band's read may span: its own, the pair rule's points around it, the probes,
+    // the style's look around its points, the filters'.
     const int pairRows = static_cast<int>(std::ceil(largestPairShorteningReach())) + 1;
-    bands_ = openImageBands(input, options, bandRows + 2 * (pairRows + kFirstHaloRows + chain_.rowsAround()));
+    bands_ = openImageBands(input, options,
+                            bandRows + 2 * (pairRows + kFirstHaloRows + styleRows + chain_.rowsAround()));
   }
   int width() const { return bands_->size().width; }
   int height() const { return bands_->size().height; }
@@ -234,51 +239,81 @@ CorrectedSet correctWithHalo(SampleSet band, SampleSet around, const BandMap& ma
   return corrected;
 }
 
+// The rows the style reads around the points' rows (`styleRows` each, BandNeeds) beyond
+// those the band's map holds, or 0: where the map reaches the image's edge, the edge is
+// the whole map's.
+int styleShortfall(const std::vector<Sample>& samples, int styleRows, const BandMap& map, int height) {
+  if (styleRows == 0) return 0;
+  const int bottom = map.top + map.values.rows;
+  int need = 0;
+  for (const Sample& s : samples) {
+    const int row = std::clamp(static_cast<int>(s.position.y), 0, height - 1);  // as markAngles picks it
+    if (map.top > 0) need = std::max(need, map.top - (row - styleRows));
+    if (bottom < height) need = std::max(need, row + styleRows + 1 - bottom);
+  }
+  return need;
+}
+
+// A band's points as placed, and the map they were placed on (the rows around the band).
+struct PlacedBand {
+  CorrectedSet points;
+  BandMap map;
+};
+
 // The band's points as the in-memory run places them: sampled in image coordinates,
 // the -n rank cut, then the table (with its look at the importance around each
 // point) and the pair rule, which needs the points within its reach of the band:
-// those rows are sampled too, and their points dropped after.
-CorrectedSet placeBand(BandSource& source, int y0, int y1, const StippleJob& job, unsigned threads,
-                       const StreamPlan& plan, StippleReport& report) {
+// those rows are sampled too, and their points dropped after. The map read holds the
+// rows the style reads around the placed points.
+PlacedBand placeBand(BandSource& source, int y0, int y1, const StippleJob& job, unsigned threads,
+                     const StreamPlan& plan, int styleRows, StippleReport& report) {
   if (!job.correction) {
-    CorrectedSet raw;
-    raw.samples = sampleRows(source.read(y0, y1, 0), y0, y1, plan, threads).samples;
-    return raw;
+    PlacedBand raw;
+    for (int halo = styleRows;;) {
+      raw.map = source.read(y0, y1, halo);
+      raw.points.samples = sampleRows(raw.map, y0, y1, plan, threads).samples;
+      const int more = styleShortfall(raw.points.samples, styleRows, raw.map, plan.height);
+      if (more == 0) return raw;
+      halo += more;
+    }
   }
   const PairShortening pairs = pairShorteningFor(plan.points, static_cast<double>(plan.width) * plan.height);
   const int reach = static_cast<int>(std::ceil(pairShorteningReach(pairs))) + 1;
   const int w0 = std::max(0, y0 - reach), w1 = std::min(plan.height, y1 + reach);
   // The rows the pair rule's probes look at, beyond the table's.
-  for (int halo = std::max(kFirstHaloRows, static_cast<int>(std::ceil(pairs.probeDistance)) + 2);;) {
-    const BandMap map = source.read(w0, w1, halo);
+  for (int halo = std::max({kFirstHaloRows, static_cast<int>(std::ceil(pairs.probeDistance)) + 2, styleRows + 8});;) {
+    BandMap map = source.read(w0, w1, halo);
     SampleSet band = sampleRows(map, y0, y1, plan, threads);
     SampleSet around = sampleRows(map, w0, y0, plan, threads);
     SampleSet below = sampleRows(map, y1, w1, plan, threads);
     around.samples.insert(around.samples.end(), below.samples.begin(), below.samples.end());
-    const int more = std::max(haloShortfall(band.samples, band.magnitude, band.rootScale, map, plan.height),
-                              haloShortfall(around.samples, band.magnitude, band.rootScale, map, plan.height));
+    int more = std::max(haloShortfall(band.samples, band.magnitude, band.rootScale, map, plan.height),
+                        haloShortfall(around.samples, band.magnitude, band.rootScale, map, plan.height));
     if (more > 0) {
       halo += more;
       continue;
     }
-    return correctWithHalo(std::move(band), std::move(around), map, job, plan, pairs, report);
+    StippleReport attempt;  // its drops counted once, for the read that holds the style's rows
+    CorrectedSet placed = correctWithHalo(std::move(band), std::move(around), map, job, plan, pairs, attempt);
+    more = styleShortfall(placed.samples, styleRows, map, plan.height);  // the table moved them
+    if (more > 0) {
+      halo += more;
+      continue;
+    }
+    report.dropped += attempt.dropped;
+    return {std::move(placed), std::move(map)};
   }
 }
 
-// The style declares whether it draws band by band, and each option whether it needs
-// every mark at once (styles/style.hpp, params/param.hpp). Resolved here, once a run.
+// The style declares what a band of points needs (StyleInfo::bandNeeds: the map rows
+// around each point), and each option whether it needs every mark at once
+// (params/param.hpp), given or by default. Resolved here, once a run.
 ResolvedStyle streamableStyle(const OutputOptions& output) {
   ResolvedStyle style = resolveStyle(output.style, output.styleOptions);
-  if (!style.info->streamable) {
-    std::string names;
-    for (const StyleInfo& info : styleCatalogue())
-      if (info.streamable) names += (names.empty() ? "" : ", ") + info.name;
-    throw UserError("a streamed run (--band-rows) draws --style " + names + " only");
-  }
-  for (const std::string& option : style.keyValues)
-    for (const Param& p : style.info->params)
-      if (p.wholeDrawing && option.rfind(p.name + "=", 0) == 0)
-        throw UserError("--style-opt " + option + " needs every mark of the drawing: not with --band-rows");
+  const StyleOptions options(style.info->name, style.info->params, style.keyValues);
+  const BandNeeds needs = bandNeedsOf(*style.info, options);
+  if (!needs.wholeDrawing.empty())
+    throw UserError("--style " + style.info->name + " with --band-rows: " + needs.wholeDrawing);
   return style;
 }
 
@@ -330,14 +365,49 @@ class PngFile : public PngRows {
   SrgbPngWriter png_;
 };
 
-// The band's points as the drawing takes them.
-Layer bandLayer(const CorrectedSet& placed, const StippleJob& job, const StreamPlan& plan) {
+// The band's points as the drawing takes them, on `map` (the rows around the band).
+Layer bandLayer(const CorrectedSet& placed, const StippleJob& job, const StreamPlan& plan, const ImportanceMap* map,
+                int mapTop) {
   Layer layer;
+  layer.map = map;
+  layer.mapTop = mapTop;
   layer.relaxed = job.correction != nullptr;
   layer.totals = Layer::Totals{plan.integral, plan.points};
   layer.points.reserve(placed.samples.size());
   appendStipples(placed, 0, placed.samples.size(), layer);
   return layer;
+}
+
+// The rows of the band's map that its style reads around the placed points (those the
+// band holds: placeBand read them), as the style takes them, with their first row's place
+// in the image; no rows when it reads none. Its ink and name are the in-memory map's defaults.
+struct StyleMap {
+  ImportanceMap map;
+  int top = 0;
+};
+StyleMap styleMapOf(const PlacedBand& band, int styleRows, int height) {
+  StyleMap out;
+  if (styleRows == 0 || band.points.samples.empty()) return out;
+  int first = height, last = 0;
+  for (const Sample& s : band.points.samples) {
+    const int row = std::clamp(static_cast<int>(s.position.y), 0, height - 1);
+    first = std::min(first, row), last = std::max(last, row);
+  }
+  out.top = std::max(band.map.top, first - styleRows);
+  const int bottom = std::min(band.map.top + band.map.values.rows, last + styleRows + 1);
+  out.map.values = floatImageOf(band.map.values.rowRange(out.top - band.map.top, bottom - band.map.top));
+  return out;
+}
+
+// A streamed PNG draws round dots in strips (render/streamed_drawing.hpp), a PDF strokes
+// them in a total order; other marks are drawn by writePng over the whole page, and
+// filled in the PDF in batches of 512 in the marks' order, which a band order changes.
+void checkDotsOnly(const PreparedStyle& style, const std::string& name, const std::string& output) {
+  Drawing empty;
+  empty.layers.emplace_back();
+  if (style.apply(empty).layers.front().shape != MarkShape::Circle)
+    throw UserError(output + ": a streamed " + (std::filesystem::path(output).extension() == ".png" ? "PNG" : "PDF") +
+                    " draws --style dots only, not " + name + ": write .svg or .csv, or leave out --band-rows");
 }
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
@@ -426,9 +496,11 @@ StippleReport runStreamedJob(const std::string& input, const std::string& output
   if (stream.tile.count > 1 && (extension == ".png" || extension == ".pdf"))
     throw UserError(output + ": --tile writes .svg or .csv tiles, which stipple merge joins; a PNG or PDF is one run's");
   const PreparedStyle style(resolved);  // checked, and resolved once for every band
+  const int styleRows = style.bandNeeds().mapRows;
+  if (extension == ".png" || extension == ".pdf") checkDotsOnly(style, resolved.info->name, output);
   StippleReport report;
   auto start = std::chrono::steady_clock::now();
-  BandSource source(input, job, stream.bandRows, report.warnings);
+  BandSource source(input, job, stream.bandRows, styleRows, report.warnings);
   const StreamPlan plan = planFor(source, job, stream);
   report.loadSeconds = secondsSince(start);
   report.magnitude = plan.cut ? plan.cutRatio : plan.magnitude;
@@ -451,14 +523,17 @@ StippleReport runStreamedJob(const std::string& input, const std::string& output
     StippleReport scratch;  // the pass is repeated below: its warnings and drops counted once
     for (int b = first; b < last; ++b) {
       const auto [y0, y1] = rowsOf(b, plan.bandRows, plan.height);
-      drawing.measureBand(bandLayer(placeBand(source, y0, y1, job, job.samplerThreads, plan, scratch), job, plan));
+      const PlacedBand placed = placeBand(source, y0, y1, job, job.samplerThreads, plan, styleRows, scratch);
+      const StyleMap map = styleMapOf(placed, styleRows, plan.height);
+      drawing.measureBand(bandLayer(placed.points, job, plan, &map.map, map.top));
     }
   }
   for (int b = first; b < last; ++b) {
     const auto [y0, y1] = rowsOf(b, plan.bandRows, plan.height);
-    const CorrectedSet placed = placeBand(source, y0, y1, job, job.samplerThreads, plan, report);
-    drawing.addBand(bandLayer(placed, job, plan), {y0, y1});
-    report.points += placed.samples.size();
+    const PlacedBand placed = placeBand(source, y0, y1, job, job.samplerThreads, plan, styleRows, report);
+    const StyleMap map = styleMapOf(placed, styleRows, plan.height);
+    drawing.addBand(bandLayer(placed.points, job, plan, &map.map, map.top), {y0, y1});
+    report.points += placed.points.samples.size();
   }
   drawing.finish();
   outputs.commitAll();

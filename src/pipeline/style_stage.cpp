@@ -4,6 +4,7 @@
 #include <array>
 #include <cctype>
 #include <map>
+#include <sstream>
 #include <string>
 
 #include "model_cv/importance_mat.hpp"
@@ -48,6 +49,18 @@ void applyInk(MarkLayer& out, const Layer& layer, const std::optional<RGB>& ink,
 
 }  // namespace
 
+BandNeeds bandNeedsOf(const StyleInfo& info, const StyleOptions& options) {
+  BandNeeds needs = info.bandNeeds(options);
+  for (const Param& p : info.params) {
+    if (!p.wholeDrawing || options.number(p.name) == 0 || !needs.wholeDrawing.empty()) continue;
+    std::ostringstream value;
+    value << options.number(p.name);
+    needs.wholeDrawing = p.name + "=" + value.str() + (options.isSet(p.name) ? "" : " (the style's default)") +
+                         " needs every mark of the drawing: give --style-opt " + p.name + "=0";
+  }
+  return needs;
+}
+
 PreparedStyle::PreparedStyle(const OutputOptions& o) : PreparedStyle(resolveStyle(o.style, o.styleOptions)) {}
 
 PreparedStyle::PreparedStyle(const ResolvedStyle& resolved) {
@@ -58,9 +71,8 @@ PreparedStyle::PreparedStyle(const ResolvedStyle& resolved) {
   penMm_ = options_->number("pen");
   const std::string& penDots = options_->text("pendots");
   penDots_ = penDots == "loop" ? PenDots::Loop : penDots == "tick" ? PenDots::Tick : PenDots::Auto;
-  streamable_ = resolved.info->streamable &&
-                std::none_of(resolved.info->params.begin(), resolved.info->params.end(),
-                             [&](const auto& p) { return p.wholeDrawing && options_->number(p.name) != 0; });
+  needs_ = bandNeedsOf(*resolved.info, *options_);
+  streamable_ = needs_.mapRows == 0 && needs_.wholeDrawing.empty();
 }
 
 MarkLayer PreparedStyle::styleLayer(const Layer& layer, int width, int height, size_t layers) const {

@@ -12,6 +12,11 @@
 
 namespace stipple {
 
+// What a band of points needs to be styled as the whole layer styles it (StyleInfo::
+// bandNeeds), with the options marked wholeDrawing (calibrate, modulate) at a value other
+// than 0, given or the style's default, as the reason they need every mark.
+BandNeeds bandNeedsOf(const StyleInfo& info, const StyleOptions& options);
+
 class PreparedStyle {
  public:
   // Throws UserError for an unknown style or preset, a bad style option or ink, or a
@@ -26,12 +31,14 @@ class PreparedStyle {
   MarkLayer styleLayer(const Layer& layer, int width, int height, size_t layers) const;
 
   // Whether MarkPieces gives apply's marks for `drawing`: a style that draws a band of
-  // points from the points alone (StyleInfo::streamable), no option that needs every
-  // mark at once (calibrate, modulate), and layers of a map whose totals are known.
+  // points from the points alone (bandNeedsOf: no map rows, nothing that needs every
+  // mark at once), and layers of a map whose totals are known.
   bool drawsInPieces(const Drawing& drawing) const;
+  const BandNeeds& bandNeeds() const { return needs_; }
 
  private:
   bool streamable_ = false;
+  BandNeeds needs_;
   std::shared_ptr<const StyleOptions> options_;  // the style may keep a reference
   std::shared_ptr<const Style> style_;
   std::optional<std::array<double, 3>> ink_;  // ink=, parsed

@@ -64,7 +64,7 @@ Scene StreamedDrawing::sceneOf(const Layer& band) const {
   drawing.height = height_;
   drawing.invert = invert_;
   drawing.layers.push_back(band);
-  drawing.layers.back().map = &ink_;
+  if (!band.map) drawing.layers.back().map = &ink_;
   Scene scene;
   scene.page = pageFor(width_, height_, options_);
   scene.invert = invert_;

@@ -97,8 +97,8 @@ class StreamedDrawing {
   StreamedDrawing& operator=(const StreamedDrawing&) = delete;
 
   // The marks of `band` (its points in drawing coordinates, with totals set), in order,
-  // drawn as one black "ink" layer (the map is not looked at: styles that read it,
-  // and tone calibration, cannot be streamed).
+  // drawn as one black "ink" layer. Its map, if set, is the rows around the band that
+  // its style reads (Layer::mapTop; oriented marks); tone calibration cannot be streamed.
   // `rows`: the band's rows [y0, y1) of the image, in order band after band.
   void addBand(const Layer& band, std::pair<int, int> rows);
   size_t marks() const { return marks_; }
