@@ -32,29 +32,35 @@ struct TwoInks {
   }
 };
 
+// Dots, and squares at orient=fixed (their marks need the points alone: StyleInfo::bandNeeds).
 TEST(MarkPieces, GiveTheMarksOfTheWholeLayerInOrder) {
   TwoInks inks;
-  const PreparedStyle style(dotsWith({"border=1"}));
-  ASSERT_TRUE(style.drawsInPieces(inks.drawing));
-  const StyledDrawing whole = style.apply(inks.drawing);
-  MarkPieces pieces(style, inks.drawing);
-  const StyledDrawing empty = pieces.layersWithoutMarks();
-  ASSERT_EQ(empty.layers.size(), 2u);
-  const NextMarks next = pieces.next();
-  for (size_t i = 0; i < 2; ++i) {
-    EXPECT_TRUE(empty.layers[i].marks.empty());
-    EXPECT_EQ(empty.layers[i].name, whole.layers[i].name);
-    EXPECT_EQ(empty.layers[i].shape, whole.layers[i].shape);
-    std::vector<Mark> marks, piece;
-    size_t pieceCount = 0;
-    while (next(i, piece)) {
-      marks.insert(marks.end(), piece.begin(), piece.end());
-      ++pieceCount;
+  OutputOptions squares = dotsWith({"border=1"});
+  squares.style = "squares";
+  for (const OutputOptions& options : {dotsWith({"border=1"}), squares}) {
+    const PreparedStyle style(options);
+    ASSERT_TRUE(style.drawsInPieces(inks.drawing)) << options.style;
+    const StyledDrawing whole = style.apply(inks.drawing);
+    MarkPieces pieces(style, inks.drawing);
+    const StyledDrawing empty = pieces.layersWithoutMarks();
+    ASSERT_EQ(empty.layers.size(), 2u);
+    const NextMarks next = pieces.next();
+    for (size_t i = 0; i < 2; ++i) {
+      EXPECT_TRUE(empty.layers[i].marks.empty());
+      EXPECT_EQ(empty.layers[i].name, whole.layers[i].name);
+      EXPECT_EQ(empty.layers[i].shape, whole.layers[i].shape);
+      std::vector<Mark> marks, piece;
+      size_t pieceCount = 0;
+      while (next(i, piece)) {
+        marks.insert(marks.end(), piece.begin(), piece.end());
+        ++pieceCount;
+      }
+      EXPECT_GE(pieceCount, 2u);
+      ASSERT_EQ(marks.size(), whole.layers[i].marks.size());
+      for (size_t k = 0; k < marks.size(); ++k)
+        ASSERT_TRUE(sameBits(marks[k], whole.layers[i].marks[k]))
+            << options.style << ", layer " << i << ", mark " << k;
     }
-    EXPECT_GE(pieceCount, 2u);
-    ASSERT_EQ(marks.size(), whole.layers[i].marks.size());
-    for (size_t k = 0; k < marks.size(); ++k)
-      ASSERT_TRUE(sameBits(marks[k], whole.layers[i].marks[k])) << "layer " << i << ", mark " << k;
   }
 }
 
@@ -78,6 +84,9 @@ TEST(MarkPieces, NotForOptionsThatNeedEveryMarkNorStylesThatReadTheMap) {
   OutputOptions ellipses;
   ellipses.style = "ellipses";
   EXPECT_FALSE(PreparedStyle(ellipses).drawsInPieces(inks.drawing));
+  OutputOptions squares = dotsWith({"orient=edge"});  // the structure tensor of the whole map, once
+  squares.style = "squares";
+  EXPECT_FALSE(PreparedStyle(squares).drawsInPieces(inks.drawing));
   inks.drawing.layers[1].map = nullptr;  // no map: toneArea's own rule, not the totals
   EXPECT_FALSE(PreparedStyle(dotsWith({})).drawsInPieces(inks.drawing));
 }
