@@ -23,7 +23,7 @@ endif()
 # ColourSeparation (128 x 128 patches) and Numbers (in-process) rescaled by their own
 # before/after ratio, run alone at load 4.
 set(kSuiteMs
-  StreamedJob 13000  StreamedStyles 9800  StreamedFilters 7600  ToneReproduction 5400  DotCounts/ToneReproduction 3900
+  StreamedJob 13000  StreamedStyles 10700  StreamedFilters 7600  ToneReproduction 5400  DotCounts/ToneReproduction 3900
   ColourSeparation 1100  LutLearning 3600  PngPlotter 3500  StreamedPdf 3300  Signals 2800  Sampler 2800
   LutRefinement 2300  ExtremeCases 2100  MemoryFailure 1800  Cli 1800  StippleJob 1800  MarkPieces 1600
   CliImportance 1500  FullDisk 1500  PreviewDraftTone 1500  LoadedLibraries 1400  Replacing 1300  PngOutput 1300

@@ -11,11 +11,14 @@ namespace stipple {
 
 namespace {
 
+double widthForMeanArea(double meanArea, const StyleOptions& options) {
+  return std::max(std::sqrt(meanArea / options.number("aspect")), 1e-3);
+}
+
 double lineWidth(const std::vector<double>& areas, const StyleOptions& options) {
   if (options.number("width") > 0) return options.number("width");
   if (areas.empty()) return 1;
-  const double meanArea = std::accumulate(areas.begin(), areas.end(), 0.0) / static_cast<double>(areas.size());
-  return std::max(std::sqrt(meanArea / options.number("aspect")), 1e-3);
+  return widthForMeanArea(std::accumulate(areas.begin(), areas.end(), 0.0) / static_cast<double>(areas.size()), options);
 }
 
 // One width for the layer (set once on the SVG group); the length carries the tone: area = length · width.
@@ -30,10 +33,12 @@ MarkLayer strokeMarks(const StyleInput& input, const StyleOptions& options) {
   return out;
 }
 
-// The automatic width is the whole layer's mean mark area: a band's points alone do not give it.
+// The automatic width is the whole layer's mean mark area: a band's points alone do not
+// give it, a first pass over the bands does.
 BandNeeds strokeNeeds(const StyleOptions& options) {
-  if (options.number("width") > 0) return orientationNeeds(options);
-  return {0, "width=0 (automatic) needs every mark of the drawing (their mean area): give --style-opt width=W"};
+  BandNeeds needs = orientationNeeds(options);
+  if (options.number("width") == 0) needs.meanAreaOption = "width", needs.fromMeanArea = widthForMeanArea;
+  return needs;
 }
 
 }  // namespace

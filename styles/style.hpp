@@ -48,9 +48,14 @@ StyleFactory styleFrom(MarkFunction marks);
 // `mapRows` rows of the map above and below each point's row, which its mark reads (the
 // orientation's structure tensor; 0: none). `wholeDrawing`: why these options need every
 // mark at once, a sentence that names the option; empty when they do not.
+// `meanAreaOption`: an option the style takes, when 0, from the mean mark area of every
+// point (strokes' width=0); a streamed run sums the areas in a first pass over the bands
+// and gives the option `fromMeanArea`'s value (the whole layer's own rule for it).
 struct BandNeeds {
   int mapRows = 0;
   std::string wholeDrawing;
+  std::string meanAreaOption;
+  double (*fromMeanArea)(double meanArea, const StyleOptions& options) = nullptr;
 };
 using BandNeedsOf = BandNeeds (*)(const StyleOptions& options);
 BandNeeds fromPointsAlone(const StyleOptions& options);  // dots

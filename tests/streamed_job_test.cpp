@@ -271,7 +271,7 @@ TEST(StreamedJob, RefusesStylesAndOptionsByWhatTheyDeclare) {
   for (const StyleInfo& style : styleCatalogue())
     for (const Param& one : style.params) {
       if (!one.wholeDrawing) continue;
-      std::string options = style.name == "strokes" ? " --style-opt width=1" : "";  // its automatic width needs every mark
+      std::string options;
       for (const Param& p : style.params)
         if (p.wholeDrawing) options += " --style-opt " + p.name + (p.name == one.name ? "=1" : "=0");
       const auto r = runStipple(run + " --style " + style.name + options);

@@ -185,7 +185,7 @@ const std::string kStyledRuns[] = {
     "--style glyph --style-opt modulate=0 --style-opt calibrate=0 --style-opt orient=gradient --style-opt sigma=2",
     "--style ellipses --style-opt calibrate=0",
     "--style ellipses --style-opt calibrate=0 --style-opt sigma=8",
-    "--style strokes --style-opt calibrate=0 --style-opt width=1.5",
+    "--style strokes --style-opt calibrate=0",  // its automatic width: a first pass sums the areas
 };
 
 // camera.png's 256 x 256 rows and columns 128..383 (the man, the tripod, the grass),
@@ -232,31 +232,34 @@ TEST(StreamedStyles, EveryStyleEqualsTheInMemoryRun) {
 }
 
 // Tiles of an oriented style (each reads its bands' maps with the style's rows) merge
-// into the bytes of the one streamed run, SVG and CSV.
+// into the bytes of the one streamed run, SVG and CSV; so do strokes of the automatic
+// width (each tile sums the areas of every band).
 TEST(StreamedStyles, TilesOfAnOrientedStyleMergeIntoTheSingleRun) {
   testing::TempDir dir;
-  const std::string run = quoted(cameraCrop(dir)) + " --relax 0 -n 1500 --band-rows 7 " + kStyledRuns[4] + " -o ";
-  for (const std::string ext : {".svg", ".csv"}) {
-    const std::string one = dir / ("one" + ext), plan = dir / "plan.txt";
-    ASSERT_EQ(runStipple(run + quoted(one)).exitCode, 0);
-    std::string tiles;
-    for (int k = 1; k <= 3; ++k) {
-      const std::string tile = dir / ("tile" + std::to_string(k) + ext);
-      const auto r = runStipple(run + quoted(tile) + " --tile " + std::to_string(k) + "/3 --stream-plan " + quoted(plan));
-      ASSERT_EQ(r.exitCode, 0) << r.err;
-      tiles += " " + quoted(tile);
+  const std::string image = quoted(cameraCrop(dir)) + " --relax 0 -n 1500 --band-rows 7 ";
+  for (const std::string& style : {kStyledRuns[4], kStyledRuns[5]})
+    for (const std::string ext : {".svg", ".csv"}) {
+      const std::string run = image + style + " -o ";
+      const std::string one = dir / ("one" + ext), plan = dir / "plan.txt";
+      ASSERT_EQ(runStipple(run + quoted(one)).exitCode, 0);
+      std::string tiles;
+      for (int k = 1; k <= 3; ++k) {
+        const std::string tile = dir / ("tile" + std::to_string(k) + ext);
+        const auto r = runStipple(run + quoted(tile) + " --tile " + std::to_string(k) + "/3 --stream-plan " + quoted(plan));
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        tiles += " " + quoted(tile);
+      }
+      const auto merged = runStipple("merge" + tiles + " -o " + quoted(dir / ("merged" + ext)));
+      ASSERT_EQ(merged.exitCode, 0) << merged.err;
+      EXPECT_TRUE(readFile(dir / ("merged" + ext)) == readFile(one)) << style << ext;
+      EXPECT_GT(testing::lineCount(readFile(one)), 1500) << ext;
     }
-    const auto merged = runStipple("merge" + tiles + " -o " + quoted(dir / ("merged" + ext)));
-    ASSERT_EQ(merged.exitCode, 0) << merged.err;
-    EXPECT_TRUE(readFile(dir / ("merged" + ext)) == readFile(one)) << ext;
-    EXPECT_GT(testing::lineCount(readFile(one)), 1500) << ext;
-  }
 }
 
 // What needs every mark is refused in one line that names the style and the option, and
 // nothing is written: the tone calibration (ellipses, strokes and glyph calibrate by
-// default), modulate (glyph's default), strokes' automatic width, and a PNG or PDF of
-// marks that are not round dots (a PDF fills them in batches in the marks' order).
+// default), modulate (glyph's default), and a PNG or PDF of marks that are not round
+// dots (a PDF fills them in batches in the marks' order).
 TEST(StreamedStyles, RefusesWhatNeedsEveryMarkNamingTheStyle) {
   testing::TempDir dir;
   const std::string camera = quoted(testing::samplePath("camera.png")) + " --relax 0 --band-rows 64 -o ";
@@ -266,8 +269,7 @@ TEST(StreamedStyles, RefusesWhatNeedsEveryMarkNamingTheStyle) {
   };
   for (const Refused& refused : std::vector<Refused>{
            {svg + "--style ellipses", "--style ellipses with --band-rows: calibrate=2 (the style's default)"},
-           {svg + "--style strokes --style-opt width=1", "--style strokes with --band-rows: calibrate=2"},
-           {svg + "--style strokes --style-opt calibrate=0", "--style strokes with --band-rows: width=0"},
+           {svg + "--style strokes", "--style strokes with --band-rows: calibrate=2"},
            {svg + "--style glyph --style-opt calibrate=0", "--style glyph with --band-rows: modulate=0.7"},
            {svg + "--style squares --style-opt modulate=0.5", "--style squares with --band-rows: modulate=0.5 needs"},
            {camera + quoted(dir / "a.png") + " --style squares", "a streamed PNG draws --style dots only, not squares"},

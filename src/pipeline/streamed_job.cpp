@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <numeric>
 #include <sstream>
 
 #include "core/corrected_sampling.hpp"
@@ -26,6 +27,7 @@
 #include "pipeline/importance_source.hpp"
 #include "pipeline/style_stage.hpp"
 #include "render/streamed_drawing.hpp"
+#include "styles/shared_params.hpp"
 #include "styles/style.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
@@ -399,6 +401,33 @@ StyleMap styleMapOf(const PlacedBand& band, int styleRows, int height) {
   return out;
 }
 
+// The style with the option it takes from the mean mark area of every point
+// (BandNeeds::meanAreaOption) given its value: the areas summed band by band over the
+// whole image (a tile's run too), so that each band is drawn as the whole layer is. The
+// sum runs in band order where the in-memory run's runs in the sampler's: the value may
+// differ in its last bits.
+ResolvedStyle withMeanAreaOption(ResolvedStyle resolved, const BandNeeds& needs, BandSource& source,
+                                 const StippleJob& job, const StreamPlan& plan) {
+  const StyleOptions options(resolved.info->name, resolved.info->params, resolved.keyValues);
+  double sum = 0;
+  size_t count = 0;
+  StippleReport scratch;  // the bands are placed again to be drawn: their drops counted then
+  for (int b = 0; b < bandCount(plan.height, plan.bandRows); ++b) {
+    const auto [y0, y1] = rowsOf(b, plan.bandRows, plan.height);
+    const PlacedBand placed = placeBand(source, y0, y1, job, job.samplerThreads, plan, 0, scratch);
+    const std::vector<double> areas = markAreas({bandLayer(placed.points, job, plan, nullptr, 0), plan.width, plan.height}, options);
+    sum += std::accumulate(areas.begin(), areas.end(), 0.0);
+    count += areas.size();
+  }
+  if (count == 0) return resolved;  // the style's own rule for no marks
+  const std::string name = needs.meanAreaOption + "=";
+  auto& values = resolved.keyValues;
+  values.erase(std::remove_if(values.begin(), values.end(), [&](const std::string& v) { return v.rfind(name, 0) == 0; }),
+               values.end());
+  values.push_back(OIIO::Strutil::fmt::format("{}{:.17g}", name, needs.fromMeanArea(sum / static_cast<double>(count), options)));
+  return resolved;
+}
+
 // A streamed PNG draws round dots in strips (render/streamed_drawing.hpp), a PDF strokes
 // them in a total order; other marks are drawn by writePng over the whole page, and
 // filled in the PDF in batches of 512 in the marks' order, which a band order changes.
@@ -495,8 +524,9 @@ StippleReport runStreamedJob(const std::string& input, const std::string& output
   const std::filesystem::path extension = std::filesystem::path(output).extension();
   if (stream.tile.count > 1 && (extension == ".png" || extension == ".pdf"))
     throw UserError(output + ": --tile writes .svg or .csv tiles, which stipple merge joins; a PNG or PDF is one run's");
-  const PreparedStyle style(resolved);  // checked, and resolved once for every band
-  const int styleRows = style.bandNeeds().mapRows;
+  PreparedStyle style(resolved);  // checked before the long work, and resolved once for every band
+  const BandNeeds needs = style.bandNeeds();
+  const int styleRows = needs.mapRows;
   if (extension == ".png" || extension == ".pdf") checkDotsOnly(style, resolved.info->name, output);
   StippleReport report;
   auto start = std::chrono::steady_clock::now();
@@ -507,6 +537,7 @@ StippleReport runStreamedJob(const std::string& input, const std::string& output
   report.countKept = !job.magnitude;
 
   start = std::chrono::steady_clock::now();
+  if (needs.fromMeanArea) style = PreparedStyle(withMeanAreaOption(resolved, needs, source, job, plan));
   OutputGroup outputs;
   const std::string note = stream.tile.count > 1 ? OIIO::Strutil::fmt::format("<!-- stipple tile {}/{} -->",
                                                                                stream.tile.index, stream.tile.count)

@@ -49,12 +49,12 @@ std::pair<int, int> tileBands(int bands, TileChoice tile);
 
 // Streams `input` to `output` (.svg, .csv, .pdf or .png). Every style streams: a band's
 // map is read with the rows its style reads around the band's points (StyleInfo::
-// bandNeeds: the orientation's structure tensor), so its marks are the in-memory run's.
+// bandNeeds: the orientation's structure tensor), and strokes' automatic width is summed
+// from every band's mark areas in a pass of its own, so the marks are the in-memory run's.
 // UserError for what cannot be streamed: colour modes, filters that need the whole
 // picture (BandChain), relaxation iterations (--relax 0), style options that need every
-// mark (calibrate, modulate, strokes' automatic width; calibrate is on by default for
-// ellipses, strokes and glyph, modulate for glyph), a PNG or PDF of marks other than
-// dots, --plotter.
+// mark (calibrate, modulate; calibrate is on by default for ellipses, strokes and glyph,
+// modulate for glyph), a PNG or PDF of marks other than dots, --plotter.
 StippleReport runStreamedJob(const std::string& input, const std::string& output, const StippleJob& job,
                              const StreamOptions& stream);
 
