@@ -25,7 +25,11 @@ int orientationRows(const StyleOptions& options) {
   return static_cast<int>(std::ceil(4 * options.number("sigma"))) + 2;
 }
 
-BandNeeds orientationNeeds(const StyleOptions& options) { return {orientationRows(options), ""}; }
+BandNeeds orientationNeeds(const StyleOptions& options) {
+  BandNeeds needs;
+  needs.mapRows = orientationRows(options);
+  return needs;
+}
 
 namespace {
 
