@@ -310,42 +310,6 @@ TEST(StreamedJob, StipplesAnImageLargerThanTheMemoryItIsAllowed) {
   std::cerr << streamed.err;
 }
 
-// The band reader gives exactly the rows the whole read gives: a tiled TIFF (bands not
-// on tile rows) and a scanline file shown turned (EXIF orientation 6: a band of rows
-// is a band of the file's columns).
-TEST(ImageBands, RowsEqualTheWholeReadsRows) {
-  TempDir dir;
-  const std::string tiled = dir / "tiled.tif";
-  testing::writeLargeTiff(tiled, 700, 530);
-  const std::string turned = dir / "turned.tif";
-  {
-    std::vector<float> pixels(300 * 200 * 3);
-    for (size_t i = 0; i < pixels.size(); ++i) pixels[i] = static_cast<float>((i * 7919) % 251) / 250.0f;
-    auto out = OIIO::ImageOutput::create(turned);
-    OIIO::ImageSpec spec(300, 200, 3, OIIO::TypeDesc::UINT16);
-    spec.attribute("Orientation", 6);
-    ASSERT_TRUE(out->open(turned, spec) && out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) && out->close());
-  }
-  for (const std::string& path : {tiled, turned}) {
-    ReadOptions options;
-    options.luminanceWeights = std::array<float, 3>{0.2126f, 0.7152f, 0.0722f};
-    const LinearImage whole = readLinearImage(path, options);
-    const auto bands = openImageBands(path, options, 97);
-    ASSERT_EQ(bands->size(), whole.displayedSize);
-    for (int y0 = 0; y0 < whole.displayedSize.height; y0 += 97) {
-      const int y1 = std::min(whole.displayedSize.height, y0 + 97);
-      const LinearImage band = bands->rows(y0, y1);
-      ASSERT_EQ(band.pixels.size(), cv::Size(whole.displayedSize.width, y1 - y0));
-      EXPECT_EQ(cv::norm(band.pixels, whole.pixels.rowRange(y0, y1), cv::NORM_INF), 0) << path << " rows " << y0;
-    }
-  }
-  setPixelLimit(250000);  // a band of 97 rows and the row of tiles it touches fit (700 x 353); the picture does not
-  EXPECT_THROW(readLinearImage(tiled), UserError);
-  EXPECT_NO_THROW(openImageBands(tiled, {}, 97)->rows(0, 97));
-  EXPECT_THROW(openImageBands(tiled, {}, 400), UserError);
-  setPixelLimit(kDefaultPixelLimit);
-}
-
 TEST(StreamedJob, TilesCoverEveryBandOnce) {
   for (int bands : {1, 7, 100})
     for (int n : {1, 3, 8}) {

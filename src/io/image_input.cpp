@@ -17,6 +17,7 @@
 
 #include "io/image_codec.hpp"
 #include "io/image_input_exr_guard.hpp"
+#include "io/row_window.hpp"
 #include "io/sample_decoding.hpp"
 #include "util/error.hpp"
 #include "util/memory_file.hpp"
@@ -167,9 +168,10 @@ struct FloatRepair {
 // is the output (no raw copy, no colour copy when reducing, no rotated copy).
 class StripReader {
  public:
+  // `window`: where a band reader's scanline rows go through (null: straight to the file).
   StripReader(OIIO::ImageInput& in, const Layout& l, const ReadOptions& options, int orientation,
-              const cv::Rect& shown, const std::string& path)
-      : in_(in), spec_(in.spec()), l_(l), options_(options), orientation_(orientation), shown_(shown),
+              const cv::Rect& shown, const std::string& path, RowWindow* window = nullptr)
+      : in_(in), spec_(in.spec()), l_(l), options_(options), orientation_(orientation), shown_(shown), window_(window),
         file_(fileRect(shown, displayedSizeOf(spec_, orientation), orientation)), path_(path),
         strip_(spec_.tile_width > 0 ? spec_.tile_height * ((kStrip + spec_.tile_height - 1) / spec_.tile_height)
                                     : kStrip) {}
@@ -239,8 +241,13 @@ class StripReader {
   // File rows [y0, y1), all columns, `rowSamples()` samples a row (only the region's are filled).
   void readStrip(int y0, int y1, OIIO::TypeDesc type, void* data) {
     // Some readers (a truncated JPEG) return true and only record the error.
-    const bool read = spec_.tile_width > 0 ? readTiles(y0, y1, type, static_cast<unsigned char*>(data))
-                                           : in_.read_scanlines(0, 0, spec_.y + y0, spec_.y + y1, 0, 0, l_.channels, type, data);
+    const auto decode = [&](int from, int to, void* rows) {
+      return in_.read_scanlines(0, 0, spec_.y + from, spec_.y + to, 0, 0, l_.channels, type, rows);
+    };
+    auto* bytes = static_cast<unsigned char*>(data);
+    const bool read = spec_.tile_width > 0 ? readTiles(y0, y1, type, bytes)
+                      : window_           ? window_->read(y0, y1, rowSamples() * type.size(), bytes, decode)
+                                          : decode(y0, y1, data);
     if (!read || in_.has_error())
       throw UserError(path_ + ": cannot decode image, truncated or corrupt (" + firstLine(in_.geterror()) + ")");
   }
@@ -287,6 +294,7 @@ class StripReader {
   const ReadOptions& options_;
   int orientation_;
   cv::Rect shown_;  // of the displayed picture
+  RowWindow* window_;
   cv::Rect file_;   // the same pixels in the file
   const std::string& path_;
   int strip_;                        // rows a strip: 64, or whole rows of tiles
@@ -371,12 +379,13 @@ OpenedImage openImageFile(const std::string& file, const std::string& path, doub
 }
 
 // The rectangle `region` of the picture as displayed.
-LinearImage readRegion(OpenedImage& opened, const ReadOptions& options, const cv::Rect& region, const std::string& path) {
+LinearImage readRegion(OpenedImage& opened, const ReadOptions& options, const cv::Rect& region, const std::string& path,
+                       RowWindow* window = nullptr) {
   LinearImage image = opened.header;
   image.region = region;
   image.pixels.create(image.region.size(), CV_32FC(outputChannels(opened.layout, options)));
   const OIIO::ImageSpec& spec = opened.in->spec();
-  StripReader reader(*opened.in, opened.layout, options, image.orientation, image.region, path);
+  StripReader reader(*opened.in, opened.layout, options, image.orientation, image.region, path, window);
   if (image.floatingPoint) {
     image.decoding = "linear";
     reader.readFloat(image.pixels, image.warnings);
@@ -404,22 +413,35 @@ LinearImage readImageFile(const std::string& file, const std::string& path, cons
   return readRegion(opened, options, region, path);
 }
 
+// The rows a band reader keeps at first of a file read through scanlines, its rows shown
+// in file order (orientation 1 or 2): the last `bandRows` rows decoded. Tiled files, read
+// where their tiles are, and files turned or flipped upside down, whose band of rows is a
+// band of the file's columns or its rows from the bottom up, keep none.
+int keptRows(const OpenedImage& opened, int bandRows) {
+  const OIIO::ImageSpec& spec = opened.in->spec();
+  if (spec.tile_width > 0 || opened.header.orientation > 2) return 0;
+  return std::min(bandRows, spec.height);
+}
+
 class OiioBands final : public ImageBands {
  public:
-  OiioBands(OpenedImage opened, const ReadOptions& options, const std::string& path)
-      : opened_(std::move(opened)), options_(options), path_(path) {}
+  OiioBands(OpenedImage opened, const ReadOptions& options, const std::string& path, int bandRows)
+      : opened_(std::move(opened)), options_(options), path_(path), window_(keptRows(opened_, bandRows)) {}
   cv::Size size() const override { return opened_.header.displayedSize; }
   LinearImage rows(int y0, int y1) override {
     const cv::Size shown = size();
     if (!(0 <= y0 && y0 < y1 && y1 <= shown.height))
       throw std::logic_error("ImageBands::rows: rows out of the picture");
-    return readRegion(opened_, options_, {0, y0, shown.width, y1 - y0}, path_);
+    window_.reserve(y1 - y0);  // a taller read than any before: its halo grew, and may grow again
+    return readRegion(opened_, options_, {0, y0, shown.width, y1 - y0}, path_, &window_);
   }
+  Decoding decoding() const override { return window_.decoding(); }
 
  private:
   OpenedImage opened_;
   ReadOptions options_;
   std::string path_;
+  RowWindow window_;
 };
 
 }  // namespace
@@ -430,7 +452,7 @@ std::unique_ptr<ImageBands> openImageBandsThroughOiio(const std::string& path, c
     throw UserError(path + ": a streamed run reads the file several times: give a regular file, not a named pipe");
   if (options.region) throw std::logic_error("openImageBands: a band reader reads whole rows");
   if (bandRows <= 0) throw std::logic_error("openImageBands: bands of no rows");
-  return std::make_unique<OiioBands>(openImageFile(path, path, pixelLimit, bandRows), options, path);
+  return std::make_unique<OiioBands>(openImageFile(path, path, pixelLimit, bandRows), options, path, bandRows);
 }
 
 cv::Size displayedSizeThroughOiio(const std::string& path, double pixelLimit) {

@@ -81,14 +81,32 @@ cv::Size readDisplayedSize(const std::string& path);
 // picture, except that a float file's +Inf becomes the largest finite value of the band.
 class ImageBands {
  public:
+  // What the reader asked of a scanline file's decoder so far: the rows it decoded and
+  // the times it went back above the last row decoded (a file without random access,
+  // PNG or JPEG, then decodes again from its first row; those rows are counted too), and
+  // the rows it keeps now.
+  struct Decoding {
+    long long rows = 0;
+    int restarts = 0;
+    int keptRows = 0;
+  };
   virtual ~ImageBands() = default;
   virtual cv::Size size() const = 0;  // of the picture as displayed
-  // Rows [y0, y1) of the displayed picture, every column (region = those rows).
+  // Rows [y0, y1) of the displayed picture, every column (region = those rows), in
+  // pixels of their own: never shared with the reader nor with another band.
   virtual LinearImage rows(int y0, int y1) = 0;
+  virtual Decoding decoding() const = 0;
 };
 
 // Opens `path` (a regular file; options.region unset) for bands of at most `bandRows`
 // rows: pixelLimit() holds for a band, not for the picture. Throws UserError naming the file.
+// A scanline file shown with its rows in file order (orientation 1 or 2) keeps its
+// decoder where it stopped and the last rows it decoded, as the file stores them (width x
+// channels x bytes a sample each): `bandRows` of them, or as many as the tallest read
+// asked for, so that bands that overlap, read top to bottom, decode each row once (a read
+// taller than any before that starts above the rows kept decodes the file again from its
+// first row). Tiled files are read where their tiles are; files turned or flipped upside
+// down are read as readLinearImage reads a region, every band.
 std::unique_ptr<ImageBands> openImageBands(const std::string& path, const ReadOptions& options, int bandRows);
 
 // The file extensions (".png", lower case) the installed OpenImageIO reads: opens the
