@@ -21,7 +21,7 @@ endif()
 # suite missing here counts kDefaultTestMs a test, and StreamedFilters (added without a
 # figure) made one shard 82 s of a 236 s run, started last for its small COST.
 # ColourSeparation (128 x 128 patches) and Numbers (in-process) rescaled by their own
-# before/after ratio, run alone at load 4.
+# before/after ratio, run alone at load 4. ImageBands from three runs alone (2.4-3.1 s, load 3-4).
 set(kSuiteMs
   StreamedJob 13000  StreamedStyles 10700  StreamedFilters 7600  ToneReproduction 5400  DotCounts/ToneReproduction 3900
   ColourSeparation 1100  LutLearning 3600  PngPlotter 3500  StreamedPdf 3300  Signals 2800  Sampler 2800
@@ -29,7 +29,7 @@ set(kSuiteMs
   CliImportance 1500  FullDisk 1500  PreviewDraftTone 1500  LoadedLibraries 1400  Replacing 1300  PngOutput 1300
   TileEdgeLines 1000  CompareCommand 800  NamedPipes 700  SvgOutput 600  PlotterOrder 400
   PdfOutput 400  PreviewServerTest 400  CliRoughEdges 400  CorrectionTable 400  PixelLloyd 400
-  EveryStyle/StyleTone 400  Glyphs 400  ReadFile 300  CompareMethods 300)
+  EveryStyle/StyleTone 400  Glyphs 400  ReadFile 300  CompareMethods 300  ImageBands 2000)
 set(kDefaultTestMs 15)
 # Follower, leader: suites that share a fixture built once per process
 # (tests/drawing_fixtures.hpp) go to the leader's shard, their costs summed.

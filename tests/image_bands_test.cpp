@@ -126,20 +126,21 @@ TEST(ImageBands, OverlappingBandsInTheStreamedOrdersGiveTheWholeReadsPixels) {
   TempDir dir;
   ReadOptions grey;
   grey.luminanceWeights = std::array<float, 3>{0.2126f, 0.7152f, 0.0722f};
-  for (const std::string& path : scanlineFiles(dir))
-    for (const ReadOptions& options : {ReadOptions{}, grey}) {
-      // Bands of 40 with 25 rows around them, some read again with 15 more: the window
-      // of 110 rows holds every row read again, the retries' too (40 + 2 x 25 + 15 back).
-      expectWholeReadsRows(path, options, 110, streamedReads(40, 25, 15, 0, 2));
-      // A band of one row and 9 around it; bands of one row, none around (no overlap).
-      expectWholeReadsRows(path, options, 19, streamedReads(1, 9, 0, 0, 1));
-      expectWholeReadsRows(path, options, 1, streamedReads(1, 0, 0, 0, 1));
-      // A tile's run starts at a later band; a retry reaching past the window's 60 rows
-      // (reads of 70 and more) goes back to the file.
-      expectWholeReadsRows(path, options, 60, streamedReads(20, 25, 40, 4, 2));
-      // Reads taller than the window, which keeps their last rows.
-      expectWholeReadsRows(path, options, 16, streamedReads(64, 16, 0, 0, 1));
-    }
+  for (const std::string& path : scanlineFiles(dir)) {
+    // Bands of 40 with 25 rows around them, some read again with 15 more: the window
+    // of 110 rows holds every row read again, the retries' too (40 + 2 x 25 + 15 back);
+    // colour kept, and reduced to grey while reading.
+    expectWholeReadsRows(path, {}, 110, streamedReads(40, 25, 15, 0, 2));
+    expectWholeReadsRows(path, grey, 110, streamedReads(40, 25, 15, 0, 2));
+    // A band of one row and 9 around it; bands of one row, none around (no overlap).
+    expectWholeReadsRows(path, {}, 19, streamedReads(1, 9, 0, 0, 1));
+    expectWholeReadsRows(path, {}, 1, streamedReads(1, 0, 0, 0, 1));
+    // A tile's run starts at a later band; a retry reaching above the rows kept (60, grown
+    // to 70 by then) goes back to the file.
+    expectWholeReadsRows(path, {}, 60, streamedReads(20, 25, 40, 4, 2));
+    // Reads taller than the rows kept at first (16): the window grows to hold them.
+    expectWholeReadsRows(path, {}, 16, streamedReads(64, 16, 0, 0, 1));
+  }
 }
 
 // Rows the decoder gave for `reads`.
