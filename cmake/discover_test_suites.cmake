@@ -26,7 +26,7 @@ set(kSuiteMs
   StreamedJob 13000  StreamedStyles 10700  StreamedFilters 7600  ToneReproduction 5400  DotCounts/ToneReproduction 3900
   ColourSeparation 1100  LutLearning 3600  PngPlotter 3500  StreamedPdf 3300  Signals 2800  Sampler 2800
   LutRefinement 2300  ExtremeCases 2100  MemoryFailure 1800  Cli 1800  StippleJob 1800  MarkPieces 1600
-  CliImportance 1500  FullDisk 1500  PreviewDraftTone 1500  LoadedLibraries 1400  Replacing 1300  PngOutput 1300
+  CliImportance 1500  FullDisk 1500  PreviewDraftPng 1500  LoadedLibraries 1400  Replacing 1300  PngOutput 1300
   TileEdgeLines 1000  CompareCommand 800  NamedPipes 700  SvgOutput 600  PlotterOrder 400
   PdfOutput 400  PreviewServerTest 400  CliRoughEdges 400  CorrectionTable 400  PixelLloyd 400
   EveryStyle/StyleTone 400  Glyphs 400  ReadFile 300  CompareMethods 300  ImageBands 2000)

@@ -61,14 +61,17 @@ double densityFactor(double importance) { return importance > 1 ? 1 / importance
 // Coverage C(x) of stipple dots against x = density · dot area, measured by
 // rendering constant patches (800² px, 5000 and 20000 points, averaged;
 // printed by BM_CoverageOfDots in bench/tone_calibration_bench.cpp, checked by
-// tests/tone_reproduction_test.cpp). Equal dots of the plain area rule cover
-// C(t) where the darkness is t, less than t once they overlap; how much less
-// depends on the points: raw Penrose samples overlap more than relaxed ones.
+// tests/tone_reproduction_test.cpp), as the PNG draws dots: the exact union at
+// 8 x 8 samples a pixel (Cairo's fills, measured before, lost ink on small
+// dots: 0.0975 for 0.1; the 0.1004 is the border rule's growth). Equal dots of
+// the plain area rule cover C(t) where the darkness is t, less than t once they
+// overlap; how much less depends on the points: raw Penrose samples overlap
+// more than relaxed ones.
 constexpr double kCoverageX[] = {0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2, 1.4, 1.6, 1.8};
-constexpr double kCoverageRaw[] = {0,     0.0975, 0.1965, 0.2955, 0.394, 0.487, 0.576, 0.653,
-                                   0.719, 0.779,  0.832,  0.878,  0.909, 0.959, 0.991, 0.998};
-constexpr double kCoverageRelaxed[] = {0,      0.0974, 0.1982, 0.2989, 0.3981, 0.4984, 0.5994, 0.6981,
-                                       0.7871, 0.8651, 0.9212, 0.9560, 0.9762, 0.9916, 0.9960, 0.9973};
+constexpr double kCoverageRaw[] = {0,      0.1004, 0.2010, 0.3016, 0.4018, 0.4960, 0.5860, 0.6629,
+                                   0.7288, 0.7874, 0.8399, 0.8843, 0.9152, 0.9632, 0.9938, 0.9993};
+constexpr double kCoverageRelaxed[] = {0,      0.1004, 0.2010, 0.3018, 0.4025, 0.5029, 0.6027, 0.7014,
+                                       0.7972, 0.8739, 0.9267, 0.9603, 0.9790, 0.9937, 0.9977, 0.9988};
 
 // Area factor C⁻¹(t) / t that makes the local coverage t instead of C(t).
 double overlapFactor(double t, bool relaxed) {

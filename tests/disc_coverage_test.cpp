@@ -1,4 +1,4 @@
-// DiscCoverage (the preview's draft dots): a disc's samples add up to its area, overlapping
+// DiscCoverage (the dots of every PNG): a disc's samples add up to its area, overlapping
 // discs count once, a disc is cut at the grid's edge, and many dots keep their ink.
 #include "render/disc_coverage.hpp"
 

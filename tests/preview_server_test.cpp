@@ -6,16 +6,12 @@
 #include <gtest/gtest.h>
 #include <httplib.h>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include <atomic>
-#include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <set>
 #include <thread>
 
-#include "drawing_fixtures.hpp"
 #include "pipeline/stipple_job.hpp"
 #include "test_support.hpp"
 
@@ -299,11 +295,11 @@ TEST(PreviewCommandTest, AMissingImageIsOneLineAndNoServer) {
   EXPECT_NE(r.err.find("/nonexistent/none.png"), std::string::npos) << r.err;
 }
 
-// A draft PNG's dots are sampled (render/disc_coverage.hpp), not drawn by Cairo with
-// subpixels as every other PNG: as a viewer sees it (linear light, blurred over a few
-// dots) it must keep the tone of the same points drawn in full, at 20 000 points on a
-// 512^2 photo and at 200 000 (dots smaller than a pixel).
-TEST(PreviewDraftTone, ADraftPngHasTheToneOfTheSamePointsDrawnInFull) {
+// A draft PNG is the command line's PNG of the same settings without relaxation,
+// stored (--png-level 0), byte for byte: every PNG's dots are disc samples
+// (render/disc_coverage.hpp), so the draft is not drawn in a cheaper way of its own. At
+// 20 000 points on a 512^2 photo and at 200 000 (dots smaller than a pixel).
+TEST(PreviewDraftPng, ADraftPngIsTheCommandLinesPngWithoutRelaxation) {
   const std::string photo = testing::samplePath("camera.png");
   PreviewServer server(photo);
   const int port = server.bind(0);
@@ -316,31 +312,14 @@ TEST(PreviewDraftTone, ADraftPngHasTheToneOfTheSamePointsDrawnInFull) {
                        {"id", points}, {"draft", true}};
     const auto draft = client.Post("/api/render", request.dump(), "application/json");
     ASSERT_TRUE(draft && draft->status == 200);
-    const std::string draftPath = dir / "draft.png", fullPath = dir / "full.png";
-    {
-      std::ofstream out(draftPath, std::ios::binary);
-      out << draft->body;
-    }
-    ASSERT_EQ(testing::runStipple(testing::quoted(photo) + " -n " + std::to_string(points) + " --relax 0 -o " +
-                                  testing::quoted(fullPath)).exitCode, 0);
-    const cv::Mat shown = fixtures::readLinearLight(draftPath), full = fixtures::readLinearLight(fullPath);
-    ASSERT_EQ(shown.size(), full.size()) << "the draft is the PNG's own size";
-    const double sigma = 2 * std::sqrt(512.0 * 512.0 / points);
-    const auto blurred = [sigma](const cv::Mat& light) {
-      cv::Mat out;
-      cv::GaussianBlur(light, out, cv::Size(0, 0), sigma, sigma, cv::BORDER_REFLECT);
-      return out;
-    };
-    const cv::Mat seen = blurred(shown), wanted = blurred(full), input = blurred(fixtures::readLinearLight(photo));
-    const double bias = cv::mean(seen - wanted)[0], error = cv::mean(cv::abs(seen - wanted))[0];
-    const double draftError = cv::mean(cv::abs(seen - input))[0], fullError = cv::mean(cv::abs(wanted - input))[0];
-    std::printf("%d points, blurred linear light: draft - full: bias %+.4f, mean |error| %.4f; against the input: "
-                "draft bias %+.4f, |error| %.4f; full bias %+.4f, |error| %.4f\n",
-                points, bias, error, cv::mean(seen - input)[0], draftError, cv::mean(wanted - input)[0], fullError);
-    EXPECT_LT(std::abs(bias), 0.006) << points;
-    EXPECT_LT(error, 0.01) << points;
-    EXPECT_LT(draftError, fullError + 0.002) << points << ": the draft is no farther from the input than the full";
-    EXPECT_NE(draft->body, testing::readFile(fullPath)) << "the draft is drawn its own way";
+    const std::string fullPath = dir / "full.png";
+    ASSERT_EQ(testing::runStipple(testing::quoted(photo) + " -n " + std::to_string(points) +
+                                  " --relax 0 --png-level 0 -o " + testing::quoted(fullPath)).exitCode, 0);
+    EXPECT_TRUE(draft->body == testing::readFile(fullPath)) << points << " points";
+    const std::string relaxedPath = dir / "relaxed.png";
+    ASSERT_EQ(testing::runStipple(testing::quoted(photo) + " -n " + std::to_string(points) + " --png-level 0 -o " +
+                                  testing::quoted(relaxedPath)).exitCode, 0);
+    EXPECT_FALSE(draft->body == testing::readFile(relaxedPath)) << "the draft is not relaxed";
   }
   server.stop();
   serving.join();

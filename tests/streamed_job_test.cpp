@@ -138,8 +138,8 @@ TEST(StreamedJob, PngInBandsOfOneRowEqualsTheInMemoryRun) {
 }
 
 // What the streamed PNG rests on: a strip of discs is the same bytes whatever the order
-// of its discs and however the PNG is cut into strips (Cairo's scan conversion under a
-// translation by whole subpixel rows, discs clipped at the strip's edges).
+// of its discs and however the PNG is cut into strips (the union of the discs at fixed
+// samples, discs clipped at the strip's edges).
 Scene sceneWith(const Page& page, const MarkLayer& layer) {
   Scene scene;
   scene.page = page;
@@ -157,7 +157,7 @@ TEST(StreamedJob, PngStripsDoNotDependOnTheCutNorOnTheOrder) {
   scene.layers = {withoutMarks(layer)};
   const auto draw = [&](int stripRows, bool reversed) {
     PngRaster r = pngRaster(scene, 150, meanMarkRadius(sceneWith(scene.page, layer)), layer.marks.size(), "t.png");
-    EXPECT_GT(r.subpixels, 1);
+    EXPECT_EQ(r.subpixels, 1) << "discs smaller than a pixel are sampled at the PNG's size";
     r.stripRows = stripRows;
     std::vector<unsigned char> pixels(static_cast<size_t>(r.width) * r.height);
     for (int j = 0; j < r.strips(); ++j) {

@@ -182,7 +182,6 @@ PreviewResult PreviewSession::run(const std::vector<std::string>& argv, const st
     parsed.job.samplerThreads = parsed.threads ? parsed.threads : defaultThreadCount();
     if (mode == Mode::Draft) {
       parsed.job.relaxIterations = 0;
-      parsed.job.output.draft = true;   // dots sampled, not Cairo's subpixels (same tone)
       parsed.job.output.pngLevel = 0;   // stored: zlib's time matters more than loopback's
     }
     const fs::path answer = folder_ / (importance ? "importance.png" : "drawing." + format);

@@ -194,41 +194,31 @@ void drawLayerCoverage(CoverageMask& mask, const Scene& scene, size_t i, double 
   });
 }
 
-// The union of a layer's discs, in one fill: its coverage does not depend on the order
-// of the discs (nor on discs outside the mask), so the in-memory run, which has the
-// marks in the whole image's sampling order, and a streamed run, which has them band
-// by band, draw the same strip.
-void drawDiscUnion(CoverageMask& mask, const Scene& scene, const MarkLayer& layer, double dpi, int firstRow,
-                   const std::string& path) {
-  drawCoverage(mask, scene, dpi, firstRow, path, [&](cairo_t* cr) {
-    for (const Mark& m : layer.marks) traceMark(cr, layer, m);
-    cairo_fill(cr);
-  });
-}
-
-// A draft's layer of dots, sampled (render/disc_coverage.hpp) instead of scan converted:
-// at the PNG's own size, without Cairo's subpixels, in a few milliseconds.
-void drawDiscCoverage(CoverageMask& mask, const Scene& scene, size_t i, double dpi, const std::string& path) {
+// A layer's discs as the share of each pixel's 8 x 8 samples inside their union
+// (render/disc_coverage.hpp): the exact union at the samples, whatever the discs' order
+// (so the in-memory run, which has the marks in the sampling order, and a streamed run,
+// which has them band by band, draw the same strip), and the mean area right at any
+// radius. Cairo's fill of the same arcs (flattened to polygons inside the circle) drew
+// 0.6 % less ink at radius 6.6 px, more below, and took 58 % of a 12 MP PNG run.
+// `firstRow`: the PNG row of the mask's row 0.
+void drawDiscSamples(CoverageMask& mask, const Scene& scene, const MarkLayer& layer, double dpi, int firstRow,
+                     const std::string& path) {
   check(cairo_surface_status(mask.surface), path);
   DiscCoverage coverage(cairo_image_surface_get_width(mask.surface), cairo_image_surface_get_height(mask.surface));
   const double perMm = dpi / 25.4, scale = scene.page.mmPerPixel() * perMm;
   const Vec2 offset = scene.page.offsetMm();
-  for (const Mark& m : scene.layers[i].marks)
-    coverage.add(offset.x * perMm + m.center.x * scale, offset.y * perMm + m.center.y * scale, m.radius * scale);
+  for (const Mark& m : layer.marks)
+    coverage.add(offset.x * perMm + m.center.x * scale, offset.y * perMm + m.center.y * scale - firstRow,
+                 m.radius * scale);
   cairo_surface_flush(mask.surface);
   coverage.toAlpha(cairo_image_surface_get_data(mask.surface), cairo_image_surface_get_stride(mask.surface));
   cairo_surface_mark_dirty(mask.surface);
 }
 
-// Every layer is dots and no pen draws them: the PNG can be drawn as disc coverage.
+// Every layer is dots and no pen draws them: the PNG is drawn as disc samples, in strips.
 bool onlyDiscs(const Scene& scene) {
   return !scene.plotter && std::all_of(scene.layers.begin(), scene.layers.end(),
                                        [](const MarkLayer& layer) { return layer.shape == MarkShape::Circle; });
-}
-
-// A draft is sampled when it is only discs, at most 2^25 pixels (8 bytes each).
-bool draftsAsDiscs(const Scene& scene, int w, int h) {
-  return onlyDiscs(scene) && static_cast<double>(w) * h <= 33554432;
 }
 
 // Linear light -> 8-bit sRGB through a table fine enough for the darkest steps
@@ -311,9 +301,28 @@ std::string sizeText(double wide, double high) {
   return text;
 }
 
+// Discs as the PNG draws them (drawDiscSamples), in strips of rows: the samples take 8
+// bytes a pixel, the strip's alone.
+cv::Mat discCoverageOf(const MarkLayer& layer, int width, int height) {
+  constexpr int kRows = 512;
+  cv::Mat alpha(height, width, CV_8UC1);
+  for (int top = 0; top < height; top += kRows) {
+    const int rows = std::min(kRows, height - top);
+    DiscCoverage samples(width, rows);
+    for (const Mark& m : layer.marks)
+      if (m.center.y + m.radius >= top && m.center.y - m.radius <= top + rows)
+        samples.add(m.center.x, m.center.y - top, m.radius);
+    samples.toAlpha(alpha.ptr(top), static_cast<int>(alpha.step));
+  }
+  cv::Mat coverage;
+  alpha.convertTo(coverage, CV_32F, 1.0 / 255);
+  return coverage;
+}
+
 }  // namespace
 
 cv::Mat coverageOf(const MarkLayer& layer, int width, int height) {
+  if (layer.shape == MarkShape::Circle) return discCoverageOf(layer, width, height);
   cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_A8, width, height);
   cairo_t* cr = cairo_create(surface);
   drawMarkLayer(cr, layer, Surface::Raster);
@@ -374,16 +383,15 @@ void writePdf(const Scene& scene, const std::string& path) {
 
 namespace {
 
-// Each strip's masks, a layer each, hold at most this many subpixels (4 MB a layer), and
-// a strip as many rows as hold this many of the drawing's marks on average: Cairo holds a
-// fill's path whole, and fills of many discs were slower. 200 000 dots on camera.png at
-// 4 x 4 subpixels, whole runs at a load of 8 (2026-12): one strip 6.7-7.0 s and 430 MB;
-// 1024 dots a strip 2.4-2.6 s and 49 MB, 2048 2.5-3.5 s, 65536 4.7 s and 190 MB; the
-// batches of 512 dots before, composed over each other, 3.2-4.3 s and 158 MB.
-constexpr double kStripSubpixels = 4194304;
+// A strip holds at most this many pixels (a byte of mask and 8 of disc samples each, a
+// layer: 4.5 MB), and as many rows as hold this many of the drawing's marks on average,
+// which bounds the dots a streamed run keeps until their strip is drawn. (Chosen when
+// Cairo filled the discs, whose path it held whole: 200 000 dots on camera.png, one
+// strip 6.7-7.0 s and 430 MB, 1024 dots a strip 2.4-2.6 s and 49 MB, 65536 4.7 s.)
+constexpr double kStripSubpixels = 524288;
 constexpr double kStripMarks = 1024;
 
-PngRaster pngRasterOf(const Scene& scene, double dpi, std::optional<double> meanRadius, size_t marks, bool draft,
+PngRaster pngRasterOf(const Scene& scene, double dpi, std::optional<double> meanRadius, size_t marks,
                       const std::string& path) {
   // Sides in double first: an int would overflow for --width 1e9mm and slip past the check.
   const double wide = std::max(1.0, std::round(scene.page.widthMm / 25.4 * dpi));
@@ -397,26 +405,24 @@ PngRaster pngRasterOf(const Scene& scene, double dpi, std::optional<double> mean
                     "size, or write PDF or SVG");
   PngRaster r;
   r.width = static_cast<int>(wide), r.height = static_cast<int>(high);
-  r.sampled = draft && draftsAsDiscs(scene, r.width, r.height);
-  r.subpixels = r.sampled ? 1
-                          : subpixelsPerPixel(scene, meanRadius, dpi, r.width, r.height, kMaxPixels,
-                                              static_cast<int>(kCairoLimit));
+  r.inStrips = onlyDiscs(scene);
+  r.subpixels = r.inStrips ? 1
+                           : subpixelsPerPixel(scene, meanRadius, dpi, r.width, r.height, kMaxPixels,
+                                               static_cast<int>(kCairoLimit));
   r.channels = isGrey(scene) ? 1 : 3;
-  r.inStrips = !r.sampled && onlyDiscs(scene);
   const double subpixelsPerRow = static_cast<double>(r.width) * r.subpixels * r.subpixels;
   const double rows = std::min(kStripSubpixels / subpixelsPerRow, high * kStripMarks / std::max<double>(1, marks));
   r.stripRows = r.inStrips ? static_cast<int>(std::clamp(std::floor(rows), 1.0, high)) : r.height;
   return r;
 }
 
-// The whole PNG's masks at once: pen paths, a draft's sampled discs, marks other than discs.
+// The whole PNG's masks at once, drawn by Cairo: pen paths and marks other than discs.
 void composeWhole(const Scene& scene, const PngRaster& r, double dpi, const std::string& path, unsigned char* out) {
   const int k = r.subpixels;
   std::vector<std::unique_ptr<CoverageMask>> masks;
   for (size_t i = 0; i < scene.layers.size(); ++i) {
     masks.push_back(std::make_unique<CoverageMask>(r.width * k, r.height * k));
-    if (r.sampled) drawDiscCoverage(*masks.back(), scene, i, dpi, path);
-    else drawLayerCoverage(*masks.back(), scene, i, dpi * k, path);
+    drawLayerCoverage(*masks.back(), scene, i, dpi * k, path);
   }
   composeRows(scene, masks, r.width, r.height, r.channels, k, out);
 }
@@ -469,7 +475,7 @@ std::optional<double> meanMarkRadius(const Scene& scene) {
 
 PngRaster pngRaster(const Scene& scene, double dpi, std::optional<double> meanRadius, size_t marks,
                     const std::string& path) {
-  return pngRasterOf(scene, dpi, meanRadius, marks, false, path);
+  return pngRasterOf(scene, dpi, meanRadius, marks, path);
 }
 
 std::pair<int, int> stripsReachedByRows(const PngRaster& r, const Scene& scene, double dpi, double top, double bottom) {
@@ -493,15 +499,15 @@ void drawPngStrip(const PngRaster& r, const Scene& scene, double dpi, int strip,
   std::vector<std::unique_ptr<CoverageMask>> masks;
   for (const MarkLayer& layer : layers) {
     masks.push_back(std::make_unique<CoverageMask>(r.width * k, rows * k));
-    drawDiscUnion(*masks.back(), scene, layer, dpi * k, first * k, path);
+    drawDiscSamples(*masks.back(), scene, layer, dpi * k, first * k, path);
   }
   composeRows(scene, masks, r.width, rows, r.channels, k, out);
 }
 
-void writePng(const Scene& scene, const std::string& path, double dpi, const RasterWriter& writeRaster, bool draft) {
+void writePng(const Scene& scene, const std::string& path, double dpi, const RasterWriter& writeRaster) {
   size_t marks = 0;
   for (const MarkLayer& layer : scene.layers) marks += layer.marks.size();
-  const PngRaster r = pngRasterOf(scene, dpi, meanMarkRadius(scene), marks, draft, path);
+  const PngRaster r = pngRasterOf(scene, dpi, meanMarkRadius(scene), marks, path);
   std::vector<unsigned char> pixels(static_cast<size_t>(r.width) * r.height * r.channels);
   if (r.inStrips) composeStrips(scene, r, dpi, path, pixels.data());
   else composeWhole(scene, r, dpi, path, pixels.data());

@@ -1,7 +1,7 @@
 #pragma once
-// Coverage of many discs on a pixel grid, for the preview's draft PNG: each pixel holds
-// 8 x 8 sample points (one bit each), a disc sets the bits of the samples inside it, and a
-// pixel's coverage is the share of its bits set. Overlapping discs are their union, exactly
+// Coverage of many discs on a pixel grid, for PNGs of dots (render/cairo_render.cpp): each
+// pixel holds 8 x 8 sample points (one bit each), a disc sets the bits of the samples inside
+// it, and a pixel's coverage is the share of its bits set. Overlapping discs are their union, exactly
 // at the samples, and the mean area is right for any position (the samples are a grid),
 // so the tone in linear light is that of the exact drawing; one pass, no scan converter.
 // Internal to src/render.

@@ -44,7 +44,7 @@ const OutputFormat kFormats[] = {
        writeViaTemporary(path, [&](const std::string& tmp) { writePdf(s, tmp); });
      }},
     {".png", [](const Scene& s, const std::string& path, const OutputOptions& o, const RasterWriter& raster) {
-       writeViaTemporary(path, [&](const std::string& tmp) { writePng(s, tmp, o.dpi, raster, o.draft); });
+       writeViaTemporary(path, [&](const std::string& tmp) { writePng(s, tmp, o.dpi, raster); });
      }},
     {".csv", [](const Scene& s, const std::string& path, const OutputOptions&, const RasterWriter&) {
        writeTextAtomically(path, [&](TextSink& out) { writeCsv(s, out); });

@@ -34,9 +34,6 @@ struct OutputOptions {
   int pngLevel = 1;      // zlib level of PNG output: 1 is the fastest that compresses, 9 the smallest
   bool plotter = false;  // pen-plotter paths in a travel-optimised order (SVG)
   double plotterSeconds = 4;  // time limit of the tour improvement
-  // The preview's draft while a slider moves: a PNG of dots is drawn from sampled coverage
-  // (render/disc_coverage.hpp), same tone, a few ms; never set by the command line or exports.
-  bool draft = false;
 };
 
 inline constexpr double kDefaultMarginMm = 10;

@@ -87,8 +87,7 @@ void writeCsv(const Scene& scene, TextSink& out);
 std::string svgText(const Scene& scene);
 std::string csvText(const Scene& scene);
 void writePdf(const Scene& scene, const std::string& path);
-// draft (OutputOptions::draft): dots sampled at the PNG's size instead of Cairo's subpixels.
-void writePng(const Scene& scene, const std::string& path, double dpi, const RasterWriter& writeRaster,
-              bool draft = false);
+// Dots as disc samples (render/disc_coverage.hpp) in strips; other marks and pen paths by Cairo.
+void writePng(const Scene& scene, const std::string& path, double dpi, const RasterWriter& writeRaster);
 
 }  // namespace stipple

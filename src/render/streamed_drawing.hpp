@@ -29,9 +29,9 @@ struct Scene;
 // every mark that reaches it is known, so both write the same pixels.
 struct PngRaster {
   int width = 0, height = 0, channels = 1;
-  int subpixels = 1;  // k x k subpixels a PNG pixel (from the marks' mean radius)
+  int subpixels = 1;  // k x k subpixels a PNG pixel (from the marks' mean radius; 1 for discs)
   int stripRows = 1;  // PNG rows a strip; the strips are the same for any band height
-  bool sampled = false, inStrips = false;  // writePng's draft; discs drawn in strips
+  bool inStrips = false;  // discs, drawn in strips
   int strips() const { return (height + stripRows - 1) / stripRows; }
 };
 // The raster writePng draws for `scene` (page, inks; the marks are not looked at) at
