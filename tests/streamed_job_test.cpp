@@ -250,7 +250,7 @@ TEST(StreamedJob, RefusesWhatItCannotStreamInOneLine) {
            {"--relax 0 -o -", "writes .svg, .csv, .pdf or .png files"},
            {"--relax 0 --tile 1/2 -o " + testing::quoted(dir / "a.png"), "--tile writes .svg or .csv tiles"},
            {"--relax 0 --filter resize=0.5 -o " + testing::quoted(dir / "a.svg"), "cannot run --filter resize=0.5"},
-           {"--relax 0 --color cmyk -o " + testing::quoted(dir / "a.svg"), "one ink"},
+           {"--relax 0 --color cmyk --tile 1/2 -o " + testing::quoted(dir / "a.svg"), "--tile draws one ink"},
            {"--relax 0 --tile 3/2 -o " + testing::quoted(dir / "a.svg"), "bad --tile '3/2'"}}) {
     const auto r = runStipple(image + args);
     EXPECT_NE(r.exitCode, 0) << args;

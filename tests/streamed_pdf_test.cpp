@@ -65,8 +65,7 @@ TEST(StreamedPdf, TilesAreRefusedAndAFailedWriteLeavesNothing) {
   const auto tile = runStipple(run + "--tile 1/2 -o " + quoted(dir / "t.pdf"));
   EXPECT_EQ(tile.exitCode, 1);
   EXPECT_NE(tile.err.find("t.pdf: --tile writes .svg or .csv tiles"), std::string::npos) << tile.err;
-  const auto full = testing::runCommand("trap '' XFSZ; ulimit -f 8; " + quoted(STIPPLE_EXE) + " " + run + "-o " +
-                                        quoted(dir / "a.pdf"));
+  const auto full = testing::runStippleUnderFileLimit(run + "-o " + quoted(dir / "a.pdf"), 8);
   EXPECT_EQ(full.exitCode, 1);
   EXPECT_NE(full.err.find("a.pdf: "), std::string::npos) << full.err;
   EXPECT_EQ(testing::lineCount(full.err), 1) << full.err;

@@ -123,6 +123,12 @@ inline RunResult runStippleProcess(const std::string& args) {
   return runCommand(std::string("'") + STIPPLE_EXE + "' " + args);
 }
 
+// The built binary with `args` under a file size limit of `blocks` (`ulimit -f`, SIGXFSZ
+// ignored), so that its writes fail part way.
+inline RunResult runStippleUnderFileLimit(const std::string& args, int blocks) {
+  return runCommand("trap '' XFSZ; ulimit -f " + std::to_string(blocks) + "; '" + STIPPLE_EXE + "' " + args);
+}
+
 // `text` split into words as /bin/sh splits them: blanks, '...' and "..." quoting,
 // backslash escapes. Anything else the shell would interpret is refused (the command
 // then belongs in runStippleProcess).

@@ -166,10 +166,7 @@ std::vector<FilterImage> cmykInks(const cv::Mat& light, const SamplingDomain& do
 // places, hiding colour inks under black): ink i's map is moved by i times an
 // offset no lattice translation matches, a few percent of the image's size.
 void decorrelateInks(std::vector<FilterImage>& inks) {
-  for (size_t i = 1; i < inks.size(); ++i) {
-    const double shift = static_cast<double>(i) * inks[i].domain.referenceSize;
-    inks[i].domain.origin = inks[i].domain.origin + Vec2{0.0618034 * shift, 0.0381966 * shift};
-  }
+  for (size_t i = 1; i < inks.size(); ++i) inks[i].domain.origin = inks[i].domain.origin + inkShift(i, inks[i].domain.referenceSize);
 }
 
 // The darkness of each of the mode's inks, in the order of inksOf(mode).
@@ -212,6 +209,11 @@ ImportanceMap finishedMap(FilterImage image, const Ink& ink) {
 }
 
 }  // namespace
+
+Vec2 inkShift(size_t ink, double referenceSize) {
+  const double shift = static_cast<double>(ink) * referenceSize;
+  return {0.0618034 * shift, 0.0381966 * shift};
+}
 
 cv::Mat darknessOf(cv::Mat light, Tone tone) {
   clampValues(light, 0, 1);
@@ -265,13 +267,26 @@ bool BandChain::takesHighDynamicRange() const { return steps_->plan.defaultsOff 
 // mirrors its borders at the band's edges as at the picture's: the rows cut away are
 // the ones those mirrored rows reach.
 cv::Mat BandChain::importance(cv::Mat light, Tone tone, int above, int below, const std::string& path) const {
+  return std::move(inks(std::move(light), ColorMode::Luminance, tone, above, below, path).front());
+}
+
+// The same for each ink of `mode`, as loadImportance separates them (its domains' shifts
+// are the caller's: inkShift).
+std::vector<cv::Mat> BandChain::inks(cv::Mat light, ColorMode mode, Tone tone, int above, int below,
+                                     const std::string& path) const {
   const SamplingDomain domain = SamplingDomain::forImage(light.cols, light.rows);  // no streamed step moves it
   FilterImage image{std::move(light), domain};
   runSteps(steps_->plan.light, image, path, nullptr);
-  FilterImage ink = std::move(darknessImages(image, ColorMode::Luminance, tone).front());
-  runSteps(steps_->plan.importance, ink, path, nullptr);
-  guardImportance(ink.pixels);
-  return ink.pixels.rowRange(above, ink.pixels.rows - below);
+  std::vector<FilterImage> darkness = darknessImages(image, mode, tone);
+  image.pixels.release();
+  std::vector<cv::Mat> inks;
+  for (FilterImage& ink : darkness) {
+    runSteps(steps_->plan.importance, ink, path, nullptr);
+    guardImportance(ink.pixels);
+    inks.push_back(ink.pixels.rowRange(above, ink.pixels.rows - below));
+    ink.pixels.release();
+  }
+  return inks;
 }
 
 std::vector<ImportanceMap> loadImportance(const std::string& path, const ImportanceOptions& options,

@@ -24,6 +24,10 @@ struct Ink {
 std::vector<Ink> inksOf(ColorMode mode);
 std::vector<std::string> inkNames(ColorMode mode);
 
+// Where ink `ink` (its index in inksOf) of a colour mode sits in the tiling, beyond the
+// light's origin: 0 for the first, so that the inks' dots do not coincide.
+Vec2 inkShift(size_t ink, double referenceSize);
+
 // Darkness from light: Linear, 1 - linear light (what ink on paper reflects:
 // a mid-grey photo, sRGB 0.45, gets 83 % ink); Perceptual, 1 - the sRGB-encoded
 // value (the pixel values as they are, as StippleGen uses them: 55 % ink there).
@@ -62,7 +66,8 @@ std::vector<ImportanceMap> loadImportance(const std::string& path, const Importa
 
 // The chain as a streamed run (--band-rows) runs it, one band of rows at a time, each
 // step as its filter declares (FilterRole::streaming): a band's importance is then the
-// same rows of loadImportance's map (luminance mode). Light read with readerWeights().
+// same rows of loadImportance's map. Light read with readerWeights() in luminance mode,
+// in colour for the colour modes.
 class BandChain {
  public:
   // UserError for a bad spec, as loadImportance says it, and naming the first step
@@ -81,6 +86,10 @@ class BandChain {
   // its first `above` and last `below` rows, which were read only for the steps.
   // UserError naming `path` for a step that finds the image unfit.
   cv::Mat importance(cv::Mat light, Tone tone, int above, int below, const std::string& path) const;
+  // The same for each ink of `mode` (colour `light` for rgb and cmyk), in inksOf's order:
+  // the same rows of each of loadImportance's maps.
+  std::vector<cv::Mat> inks(cv::Mat light, ColorMode mode, Tone tone, int above, int below,
+                            const std::string& path) const;
 
  private:
   struct Steps;

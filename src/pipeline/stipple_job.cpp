@@ -81,15 +81,28 @@ void warnIfNoPoints(const std::string& input, size_t imagePoints, const StippleJ
   if (imagePoints == 0 && !askedForNone) report.warnings.push_back(input + ": importance is zero everywhere: no points");
 }
 
+void addRowSums(const ImportanceView& view, double& sum) {
+  for (int y = 0; y < view.height; ++y) {
+    double row = 0;
+    for (int x = 0; x < view.width; ++x) row += view.at(x, y);
+    sum += row;
+  }
+}
+
 std::vector<size_t> pointsPerInk(const std::vector<ImportanceMap>& maps, size_t total) {
-  std::vector<double> ink;
+  std::vector<double> integrals;
+  for (const ImportanceMap& map : maps) addRowSums(map.view(), integrals.emplace_back(0));
+  return pointsPerInk(integrals, total);
+}
+
+std::vector<size_t> pointsPerInk(const std::vector<double>& ink, size_t total) {
   double sum = 0;
-  for (const ImportanceMap& map : maps) sum += ink.emplace_back(importanceSum(map));
-  std::vector<size_t> counts(maps.size(), 0);
+  for (const double integral : ink) sum += integral;
+  std::vector<size_t> counts(ink.size(), 0);
   if (!(sum > 0)) return counts;
   std::vector<std::pair<double, size_t>> remainders;
   size_t given = 0;
-  for (size_t i = 0; i < maps.size(); ++i) {
+  for (size_t i = 0; i < ink.size(); ++i) {
     const double share = static_cast<double>(total) * ink[i] / sum;
     counts[i] = static_cast<size_t>(share);
     given += counts[i];

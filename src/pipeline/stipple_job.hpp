@@ -137,6 +137,11 @@ void warnIfNoPoints(const std::string& input, size_t imagePoints, const StippleJ
 // -n N for several inks: N in all, shared by how much of each ink the image
 // needs (∫I per map; largest remainders), so all inks' dots have one size.
 std::vector<size_t> pointsPerInk(const std::vector<ImportanceMap>& maps, size_t total);
+// The same from each ink's ∫I summed as addRowSums sums it (a streamed run's, band by band).
+std::vector<size_t> pointsPerInk(const std::vector<double>& integrals, size_t total);
+// Σ I of `view` added to `sum` as MaxPyramid sums it: row by row, each row's sum added in
+// order, so that a streamed run summing band after band gets the same bits.
+void addRowSums(const ImportanceView& view, double& sum);
 
 // Every file a job writes: the drawing, then the importance maps (one per ink).
 std::vector<std::string> jobOutputs(const std::string& output, const StippleJob& job);

@@ -65,8 +65,9 @@ struct BandMap {
     const auto stride = static_cast<std::ptrdiff_t>(values.step1());
     return {values.ptr<float>(0) - static_cast<std::ptrdiff_t>(top) * stride, values.cols, height, stride};
   }
-  SamplingDomain domain(int height) const {
-    return {static_cast<double>(std::max(values.cols, height)), {0, static_cast<double>(y0)}};
+  // The whole image's domain moved to the band's first row (and by the ink's shift).
+  SamplingDomain domain(int height, Vec2 inkShift) const {
+    return {static_cast<double>(std::max(values.cols, height)), inkShift + Vec2{0, static_cast<double>(y0)}};
   }
 };
 
@@ -74,10 +75,11 @@ class BandSource {
  public:
   BandSource(const std::string& input, const StippleJob& job, int bandRows, int styleRows,
              std::vector<std::string>& warnings)
-      : input_(input), tone_(job.importance.tone), chain_(job.importance.filters), warnings_(warnings) {
+      : input_(input), tone_(job.importance.tone), mode_(job.importance.colorMode), chain_(job.importance.filters),
+        warnings_(warnings) {
     ReadOptions options;
     options.transfer = job.importance.transfer;
-    options.luminanceWeights = chain_.readerWeights();
+    if (mode_ == ColorMode::Luminance) options.luminanceWeights = chain_.readerWeights();  // colour modes read colour
     // The rows a band's read may span: its own, the pair rule's points around it, the probes,
     // the style's look around its points, the filters'.
     const int pairRows = static_cast<int>(std::ceil(largestPairShorteningReach())) + 1;
@@ -87,14 +89,27 @@ class BandSource {
   int width() const { return bands_->size().width; }
   int height() const { return bands_->size().height; }
 
-  // Rows [y0 - halo, y1 + halo) of the importance (those in the picture). The filters'
-  // rows around them are read too, and cut away once the chain has run.
-  BandMap read(int y0, int y1, int halo) {
+  size_t inks() const { return inkNames(mode_).size(); }
+
+  // Rows [y0 - halo, y1 + halo) of ink `ink`'s importance (those in the picture). Every
+  // ink of the last rows read is kept until other rows are read, so the inks of one band
+  // are read and separated once (its rows of a wider read are the same values).
+  BandMap read(int y0, int y1, int halo, size_t ink = 0) {
     BandMap band;
     band.y0 = y0, band.y1 = y1;
     band.top = std::max(0, y0 - halo);
     const int bottom = std::min(height(), y1 + halo);
-    const int readTop = std::max(0, band.top - chain_.rowsAround());
+    if (inks_.empty() || band.top < inksTop_ || bottom > inksTop_ + inks_.front().rows) load(band.top, bottom);
+    band.values = inks_[ink].rowRange(band.top - inksTop_, bottom - inksTop_);
+    return band;
+  }
+
+ private:
+  // Every ink of rows [top, bottom). The filters' rows around them are read too, and cut
+  // away once the chain has run.
+  void load(int top, int bottom) {
+    inks_.clear();  // the last rows' memory goes before the next rows are read
+    const int readTop = std::max(0, top - chain_.rowsAround());
     const int readBottom = std::min(height(), bottom + chain_.rowsAround());
     LinearImage light = bands_->rows(readTop, readBottom);
     for (const std::string& w : light.warnings)
@@ -103,14 +118,16 @@ class BandSource {
       throw UserError(input_ + ": high dynamic range (values up to " + shortNumber(static_cast<float>(light.peak)) +
                       "): a streamed run cannot tone map the whole picture; give --filter none or exposure, or "
                       "tone map it first");
-    band.values = chain_.importance(std::move(light.pixels), tone_, band.top - readTop, readBottom - bottom, input_);
-    return band;
+    inks_ = chain_.inks(std::move(light.pixels), mode_, tone_, top - readTop, readBottom - bottom, input_);
+    inksTop_ = top;
   }
 
- private:
   std::string input_;
   Tone tone_;
+  ColorMode mode_;
   BandChain chain_;
+  std::vector<cv::Mat> inks_;  // the last rows read, one map an ink
+  int inksTop_ = 0;
   std::vector<std::string>& warnings_;
   std::unique_ptr<ImageBands> bands_;
 };
@@ -121,72 +138,103 @@ std::pair<int, int> rowsOf(int band, int bandRows, int height) {
   return {band * bandRows, std::min(height, (band + 1) * bandRows)};
 }
 
-// Σ I as MaxPyramid sums it (row by row, rows added in order), carried across bands.
-void addRows(const ImportanceView& view, double& sum) {
-  for (int y = 0; y < view.height; ++y) {
-    double row = 0;
-    for (int x = 0; x < view.width; ++x) row += view.at(x, y);
-    sum += row;
-  }
-}
-
 std::string requestOf(const StippleJob& job) {
   const std::string tone = job.importance.tone == Tone::Perceptual ? " tone=perceptual" : "";
   if (job.magnitude) return OIIO::Strutil::fmt::format("m={:.17g}{}", *job.magnitude, tone);
   return "n=" + std::to_string(job.points.value_or(kDefaultPoints)) + tone;
 }
 
-// -m: one look at every band, for the count and the integral.
-void planMagnitude(BandSource& source, const StippleJob& job, unsigned threads, StreamPlan& plan) {
-  plan.magnitude = *job.magnitude;
-  for (int b = 0; b < bandCount(plan.height, plan.bandRows); ++b) {
-    const auto [y0, y1] = rowsOf(b, plan.bandRows, plan.height);
-    const BandMap band = source.read(y0, y1, 0);
-    const MaxPyramid pyramid(band.core());
-    addRows(band.core(), plan.integral);
-    plan.points += sampleByMagnitude(pyramid, plan.magnitude, band.domain(plan.height), threads).samples.size();
-    if (plan.points > kMaxPoints)
-      throw UserError(OIIO::Strutil::fmt::format("-m {:g} gives more than the limit of {} points: lower -m",
-                                                 plan.magnitude, kMaxPoints));
+// -m: one look at every band, for each layer's count and integral.
+void planMagnitude(BandSource& source, const StippleJob& job, unsigned threads, std::vector<StreamPlan>& plans) {
+  const StreamPlan& shape = plans.front();
+  for (StreamPlan& plan : plans) plan.magnitude = *job.magnitude;
+  for (int b = 0; b < bandCount(shape.height, shape.bandRows); ++b) {
+    const auto [y0, y1] = rowsOf(b, shape.bandRows, shape.height);
+    for (StreamPlan& plan : plans) {
+      const BandMap band = source.read(y0, y1, 0, plan.ink);
+      const MaxPyramid pyramid(band.core());
+      addRowSums(band.core(), plan.integral);
+      plan.points +=
+          sampleByMagnitude(pyramid, plan.magnitude, band.domain(plan.height, plan.inkShift), threads).samples.size();
+      if (plan.points > kMaxPoints)
+        throw UserError(OIIO::Strutil::fmt::format("-m {:g} gives more than the limit of {} points{}: lower -m",
+                                                   plan.magnitude, kMaxPoints,
+                                                   plans.size() > 1 ? " in one layer" : ""));
+    }
   }
 }
 
-// -n: the integral, then the candidates' ranks at a magnitude that gives more than N,
-// as sampleCount and sampleCountCorrected choose it: the N smallest (ratio, value) are kept.
-void planCount(BandSource& source, const StippleJob& job, unsigned threads, StreamPlan& plan) {
-  const size_t count = job.points.value_or(kDefaultPoints);
-  const int bands = bandCount(plan.height, plan.bandRows);
+// One layer's search for the magnitude of -n, as sampleCandidates searches it.
+struct CountSearch {
+  size_t count = 0;
+  double magnitude = 0;
+  std::vector<RankKey> keys;  // the candidates' ranks at `magnitude`
+  bool exhausted = false, done = false;
+};
+
+// The N smallest (ratio, value) of the search are kept: the plan's cut.
+void finishCount(CountSearch& search, StreamPlan& plan) {
+  plan.magnitude = search.magnitude;
+  plan.points = std::min(search.count, search.keys.size());
+  search.done = true;
+  if (search.keys.size() > search.count) {
+    const auto nth = search.keys.begin() + static_cast<std::ptrdiff_t>(search.count);
+    std::nth_element(search.keys.begin(), nth, search.keys.end());
+    plan.cut = true;
+    plan.cutRatio = nth->ratio;
+    plan.cutValue = nth->value;
+  }
+  search.keys = {};
+}
+
+// -n: the integrals (one a layer), N shared among the layers by them (pointsPerInk), then
+// each layer's candidates' ranks at a magnitude that gives more than its count, as
+// sampleCount and sampleCountCorrected choose it. The layers search together: each pass
+// reads every band once.
+void planCount(BandSource& source, const StippleJob& job, unsigned threads, std::vector<StreamPlan>& plans) {
+  const int height = plans.front().height, bandRows = plans.front().bandRows, bands = bandCount(height, bandRows);
   for (int b = 0; b < bands; ++b) {
-    const auto [y0, y1] = rowsOf(b, plan.bandRows, plan.height);
-    addRows(source.read(y0, y1, 0).core(), plan.integral);
+    const auto [y0, y1] = rowsOf(b, bandRows, height);
+    for (StreamPlan& plan : plans) addRowSums(source.read(y0, y1, 0, plan.ink).core(), plan.integral);
   }
-  if (count == 0 || !(plan.integral > 0)) return;
-  const SamplingDomain whole = SamplingDomain::forImage(plan.width, plan.height);
-  const double margin = 1.03 + 4 / std::sqrt(static_cast<double>(count));
-  double magnitude = magnitudeForCount(plan.integral, static_cast<double>(count), whole) * margin;
-  std::vector<RankKey> keys;
-  for (int pass = 0;; ++pass) {
-    keys.clear();
-    bool exhausted = pass >= 63;
+  const size_t total = job.points.value_or(kDefaultPoints);
+  std::vector<double> integrals;
+  for (const StreamPlan& plan : plans) integrals.push_back(plan.integral);
+  const std::vector<size_t> counts = plans.size() == 1 ? std::vector<size_t>{total} : pointsPerInk(integrals, total);
+  const SamplingDomain whole = SamplingDomain::forImage(plans.front().width, height);
+  std::vector<CountSearch> searches(plans.size());
+  for (size_t k = 0; k < plans.size(); ++k) {
+    const size_t count = searches[k].count = counts[k];
+    searches[k].done = count == 0 || !(plans[k].integral > 0);
+    const double margin = 1.03 + 4 / std::sqrt(static_cast<double>(count));
+    if (!searches[k].done)
+      searches[k].magnitude = magnitudeForCount(plans[k].integral, static_cast<double>(count), whole) * margin;
+  }
+  const auto searching = [&] { return std::any_of(searches.begin(), searches.end(), [](const CountSearch& c) { return !c.done; }); };
+  for (int pass = 0; searching(); ++pass) {
+    for (CountSearch& search : searches) search.keys.clear(), search.exhausted = pass >= 63;
     for (int b = 0; b < bands; ++b) {
-      const auto [y0, y1] = rowsOf(b, plan.bandRows, plan.height);
-      const BandMap band = source.read(y0, y1, 0);
-      const SampleSet set = sampleByMagnitude(MaxPyramid(band.core()), magnitude, band.domain(plan.height), threads);
-      exhausted = exhausted || set.stats.depthLimitReached;
-      for (const Sample& s : set.samples) keys.push_back(rankOf(s));
+      const auto [y0, y1] = rowsOf(b, bandRows, height);
+      for (size_t k = 0; k < plans.size(); ++k) {
+        if (searches[k].done) continue;
+        const BandMap band = source.read(y0, y1, 0, plans[k].ink);
+        const SampleSet set = sampleByMagnitude(MaxPyramid(band.core()), searches[k].magnitude,
+                                                band.domain(height, plans[k].inkShift), threads);
+        searches[k].exhausted = searches[k].exhausted || set.stats.depthLimitReached;
+        for (const Sample& s : set.samples) searches[k].keys.push_back(rankOf(s));
+      }
     }
-    if (keys.size() > count || exhausted) break;
-    const double have = static_cast<double>(std::max<size_t>(keys.size(), 1));
-    magnitude *= std::clamp(1.2 * static_cast<double>(count + 1) / have, 1.5, 1e6);
+    for (size_t k = 0; k < plans.size(); ++k) {
+      CountSearch& search = searches[k];
+      if (search.done) continue;
+      if (search.keys.size() > search.count || search.exhausted) {
+        finishCount(search, plans[k]);
+        continue;
+      }
+      const double have = static_cast<double>(std::max<size_t>(search.keys.size(), 1));
+      search.magnitude *= std::clamp(1.2 * static_cast<double>(search.count + 1) / have, 1.5, 1e6);
+    }
   }
-  plan.magnitude = magnitude;
-  plan.points = std::min(count, keys.size());
-  if (keys.size() <= count) return;
-  const auto nth = keys.begin() + static_cast<std::ptrdiff_t>(count);
-  std::nth_element(keys.begin(), nth, keys.end());
-  plan.cut = true;
-  plan.cutRatio = nth->ratio;
-  plan.cutValue = nth->value;
 }
 
 // The rows the table looks at around the band's points (two tile scales each), or 0
@@ -206,7 +254,8 @@ int haloShortfall(const std::vector<Sample>& samples, double magnitude, double r
 // The points of rows [r0, r1) as the in-memory run has them: sampled in image
 // coordinates, then the -n rank cut.
 SampleSet sampleRows(const BandMap& band, int r0, int r1, const StreamPlan& plan, unsigned threads) {
-  const SamplingDomain domain{static_cast<double>(std::max(plan.width, plan.height)), {0, static_cast<double>(r0)}};
+  const SamplingDomain domain{static_cast<double>(std::max(plan.width, plan.height)),
+                              plan.inkShift + Vec2{0, static_cast<double>(r0)}};
   SampleSet set;
   set.rootScale = rootTile(domain.referenceSize).scale;
   if (r1 > r0) set = sampleByMagnitude(MaxPyramid(band.rows(r0, r1)), plan.magnitude, domain, threads);
@@ -269,10 +318,11 @@ struct PlacedBand {
 // rows the style reads around the placed points.
 PlacedBand placeBand(BandSource& source, int y0, int y1, const StippleJob& job, unsigned threads,
                      const StreamPlan& plan, int styleRows, StippleReport& report) {
+  if (plan.points == 0) return {};  // a layer without points (an ink the picture does not need)
   if (!job.correction) {
     PlacedBand raw;
     for (int halo = styleRows;;) {
-      raw.map = source.read(y0, y1, halo);
+      raw.map = source.read(y0, y1, halo, plan.ink);
       raw.points.samples = sampleRows(raw.map, y0, y1, plan, threads).samples;
       const int more = styleShortfall(raw.points.samples, styleRows, raw.map, plan.height);
       if (more == 0) return raw;
@@ -284,7 +334,7 @@ PlacedBand placeBand(BandSource& source, int y0, int y1, const StippleJob& job, 
   const int w0 = std::max(0, y0 - reach), w1 = std::min(plan.height, y1 + reach);
   // The rows the pair rule's probes look at, beyond the table's.
   for (int halo = std::max({kFirstHaloRows, static_cast<int>(std::ceil(pairs.probeDistance)) + 2, styleRows + 8});;) {
-    BandMap map = source.read(w0, w1, halo);
+    BandMap map = source.read(w0, w1, halo, plan.ink);
     SampleSet band = sampleRows(map, y0, y1, plan, threads);
     SampleSet around = sampleRows(map, w0, y0, plan, threads);
     SampleSet below = sampleRows(map, y1, w1, plan, threads);
@@ -322,8 +372,10 @@ ResolvedStyle streamableStyle(const OutputOptions& output) {
 // The run's style, once everything else about the run is known to stream.
 ResolvedStyle checkStreamable(const StippleJob& job, const StreamOptions& stream) {
   if (stream.bandRows <= 0) throw UserError("--band-rows must be at least 1");
-  if (job.importance.colorMode != ColorMode::Luminance)
-    throw UserError("a streamed run (--band-rows) draws one ink: leave --color at luminance");
+  if (job.importance.colorMode != ColorMode::Luminance && stream.tile.count > 1)
+    throw UserError("--tile draws one ink: stipple merge joins one-layer drawings; leave out --color or --tile");
+  if (job.importance.colorMode != ColorMode::Luminance && !stream.planPath.empty())
+    throw UserError("--stream-plan holds one ink's plan: leave out --color or --stream-plan");
   static_cast<void>(BandChain(job.importance.filters));  // a filter that needs the whole picture is named
   if (job.relaxIterations != 0)
     throw UserError("a streamed run (--band-rows) does not relax across bands yet: give --relax 0 "
@@ -332,27 +384,34 @@ ResolvedStyle checkStreamable(const StippleJob& job, const StreamOptions& stream
   return streamableStyle(job.output);
 }
 
-StreamPlan planFor(BandSource& source, const StippleJob& job, const StreamOptions& stream) {
-  StreamPlan plan;
-  plan.width = source.width();
-  plan.height = source.height();
-  plan.bandRows = stream.bandRows;
-  plan.request = requestOf(job);
+// One plan a layer (ink), in inksOf's order; luminance's may be read from or written to
+// --stream-plan.
+std::vector<StreamPlan> planFor(BandSource& source, const StippleJob& job, const StreamOptions& stream) {
+  StreamPlan shape;
+  shape.width = source.width();
+  shape.height = source.height();
+  shape.bandRows = stream.bandRows;
+  shape.request = requestOf(job);
   if (!stream.planPath.empty() && std::filesystem::exists(stream.planPath)) {
     const StreamPlan read = parseStreamPlan(readSmallFile(stream.planPath, "stream plan"), stream.planPath);
-    if (read.width != plan.width || read.height != plan.height || read.bandRows != plan.bandRows ||
-        read.request != plan.request)
+    if (read.width != shape.width || read.height != shape.height || read.bandRows != shape.bandRows ||
+        read.request != shape.request)
       throw UserError(stream.planPath + ": a plan for another image or request (" + std::to_string(read.width) + " x " +
                       std::to_string(read.height) + ", " + std::to_string(read.bandRows) + " rows a band, " +
                       read.request + "): remove it to compute a new one");
-    return read;
+    return {read};
+  }
+  std::vector<StreamPlan> plans(source.inks(), shape);
+  for (size_t k = 0; k < plans.size(); ++k) {
+    plans[k].ink = k;
+    plans[k].inkShift = inkShift(k, std::max(shape.width, shape.height));
   }
   if (job.magnitude)
-    planMagnitude(source, job, job.samplerThreads, plan);
+    planMagnitude(source, job, job.samplerThreads, plans);
   else
-    planCount(source, job, job.samplerThreads, plan);
-  if (!stream.planPath.empty()) writeFileAtomically(stream.planPath, formatStreamPlan(plan));
-  return plan;
+    planCount(source, job, job.samplerThreads, plans);
+  if (!stream.planPath.empty()) writeFileAtomically(stream.planPath, formatStreamPlan(plans.front()));
+  return plans;
 }
 
 // A streamed PNG's rows, to the I/O layer's row-by-row writer (the in-memory run's too).
@@ -382,13 +441,15 @@ Layer bandLayer(const CorrectedSet& placed, const StippleJob& job, const StreamP
 
 // The rows of the band's map that its style reads around the placed points (those the
 // band holds: placeBand read them), as the style takes them, with their first row's place
-// in the image; no rows when it reads none. Its ink and name are the in-memory map's defaults.
+// in the image; no rows when it reads none. Its ink and name are the layer's (inksOf).
 struct StyleMap {
   ImportanceMap map;
   int top = 0;
 };
-StyleMap styleMapOf(const PlacedBand& band, int styleRows, int height) {
+StyleMap styleMapOf(const PlacedBand& band, int styleRows, int height, const Ink& ink) {
   StyleMap out;
+  out.map.name = ink.name;
+  std::copy(ink.rgb, ink.rgb + 3, out.map.inkRgb);
   if (styleRows == 0 || band.points.samples.empty()) return out;
   int first = height, last = 0;
   for (const Sample& s : band.points.samples) {
@@ -528,12 +589,16 @@ StippleReport runStreamedJob(const std::string& input, const std::string& output
   const BandNeeds needs = style.bandNeeds();
   const int styleRows = needs.mapRows;
   if (extension == ".png" || extension == ".pdf") checkDotsOnly(style, resolved.info->name, output);
+  if (needs.fromMeanArea && job.importance.colorMode != ColorMode::Luminance)  // in memory each layer takes its own
+    throw UserError("--style " + resolved.info->name + " with --band-rows and --color: " + needs.meanAreaOption +
+                    "=0 takes each layer's own value from all its marks; give --style-opt " + needs.meanAreaOption + "=W");
   StippleReport report;
   auto start = std::chrono::steady_clock::now();
   BandSource source(input, job, stream.bandRows, styleRows, report.warnings);
-  const StreamPlan plan = planFor(source, job, stream);
+  const std::vector<StreamPlan> plans = planFor(source, job, stream);
+  const StreamPlan& plan = plans.front();  // the image's size and bands: every layer's
   report.loadSeconds = secondsSince(start);
-  report.magnitude = plan.cut ? plan.cutRatio : plan.magnitude;
+  report.magnitude = plans.back().cut ? plans.back().cutRatio : plans.back().magnitude;  // as in memory: the last layer's
   report.countKept = !job.magnitude;
 
   start = std::chrono::steady_clock::now();
@@ -543,39 +608,55 @@ StippleReport runStreamedJob(const std::string& input, const std::string& output
                                                                                stream.tile.index, stream.tile.count)
                                                  : "";
   const int pngLevel = job.output.pngLevel;
+  const std::vector<Ink> inks = inksOf(job.importance.colorMode);
+  std::vector<ImportanceMap> inkMaps;
+  for (const Ink& ink : inks) inkMaps.push_back(styleMapOf({}, 0, plan.height, ink).map);
   StreamedDrawing drawing(
       output, job.output, plan.width, plan.height, job.invert,
       [&style](const Drawing& d) { return style.apply(d).layers; }, note,
       [pngLevel](const std::string& path, int width, int height, int channels) -> std::unique_ptr<PngRows> {
         return std::make_unique<PngFile>(path, width, height, channels, pngLevel);
-      });
+      },
+      inkMaps);
+  // Every layer of band b, placed and styled as the in-memory run's layers (their maps
+  // are kept while `visit` draws them).
+  const auto eachBand = [&](int b, StippleReport& counted, const auto& visit) {
+    const auto [y0, y1] = rowsOf(b, plan.bandRows, plan.height);
+    std::vector<StyleMap> maps;
+    std::vector<PlacedBand> placed;
+    for (const StreamPlan& layer : plans) {
+      placed.push_back(placeBand(source, y0, y1, job, job.samplerThreads, layer, styleRows, counted));
+      maps.push_back(styleMapOf(placed.back(), styleRows, plan.height, inks[layer.ink]));
+      placed.back().map = BandMap{};  // what the style reads is in maps
+    }
+    std::vector<Layer> layers;
+    for (size_t k = 0; k < plans.size(); ++k)
+      layers.push_back(bandLayer(placed[k].points, job, plans[k], &maps[k].map, maps[k].top));
+    visit(layers, std::pair{y0, y1});
+  };
   const auto [first, last] = tileBands(bandCount(plan.height, plan.bandRows), stream.tile);
   if (drawing.measuresFirst()) {
     StippleReport scratch;  // the pass is repeated below: its warnings and drops counted once
-    for (int b = first; b < last; ++b) {
-      const auto [y0, y1] = rowsOf(b, plan.bandRows, plan.height);
-      const PlacedBand placed = placeBand(source, y0, y1, job, job.samplerThreads, plan, styleRows, scratch);
-      const StyleMap map = styleMapOf(placed, styleRows, plan.height);
-      drawing.measureBand(bandLayer(placed.points, job, plan, &map.map, map.top));
-    }
+    for (int b = first; b < last; ++b)
+      eachBand(b, scratch, [&](const std::vector<Layer>& layers, std::pair<int, int>) { drawing.measureBand(layers); });
   }
-  for (int b = first; b < last; ++b) {
-    const auto [y0, y1] = rowsOf(b, plan.bandRows, plan.height);
-    const PlacedBand placed = placeBand(source, y0, y1, job, job.samplerThreads, plan, styleRows, report);
-    const StyleMap map = styleMapOf(placed, styleRows, plan.height);
-    drawing.addBand(bandLayer(placed.points, job, plan, &map.map, map.top), {y0, y1});
-    report.points += placed.points.samples.size();
-  }
+  size_t imagePoints = 0;
+  for (const StreamPlan& layer : plans) imagePoints += layer.points;
+  for (int b = first; b < last; ++b)
+    eachBand(b, report, [&](const std::vector<Layer>& layers, std::pair<int, int> rows) {
+      drawing.addBand(layers, rows);
+      for (const Layer& layer : layers) report.points += layer.points.size();
+    });
   drawing.finish();
   outputs.commitAll();
   report.sampleSeconds = secondsSince(start);
-  warnIfNoPoints(input, std::max(report.points, plan.points), job, report);  // a tile may hold none of many
+  warnIfNoPoints(input, std::max(report.points, imagePoints), job, report);  // a tile may hold none of many
   rusage usage{};
   if (getrusage(RUSAGE_SELF, &usage) == 0) report.loadPeakMegabytes = usage.ru_maxrss / 1024.0;
   report.notes.push_back(OIIO::Strutil::fmt::format(
-      "streamed {} x {} in bands of {} rows (bands {}..{} of {}): {} points; peak memory {:.0f} MB", plan.width,
+      "streamed {} x {} in bands of {} rows (bands {}..{} of {}): {} points{}; peak memory {:.0f} MB", plan.width,
       plan.height, plan.bandRows, first + 1, last, bandCount(plan.height, plan.bandRows), report.points,
-      report.loadPeakMegabytes));
+      plans.size() > 1 ? OIIO::Strutil::fmt::format(" in {} layers", plans.size()) : "", report.loadPeakMegabytes));
   return report;
 }
 

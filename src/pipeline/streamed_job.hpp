@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <string>
 
+#include "core/geometry.hpp"
 #include "pipeline/stipple_job.hpp"
 
 namespace stipple {
@@ -30,7 +31,8 @@ struct StreamOptions {
   std::string planPath;  // --stream-plan: read when it exists, else written
 };
 
-// What the first pass finds: the same for every tile of one image and request.
+// What the first pass finds for one layer (an ink of a colour mode): the same for every
+// tile of one image and request.
 struct StreamPlan {
   int width = 0, height = 0, bandRows = 0;
   std::string request;      // "n=20000" or "m=1e+07": a plan answers one request
@@ -39,7 +41,10 @@ struct StreamPlan {
   double cutRatio = 0;      // -n: a candidate is kept when (ratio, value) < (cutRatio, cutValue)
   uint64_t cutValue = 0;
   bool cut = false;         // false: every candidate is kept
-  size_t points = 0;        // in the whole drawing
+  size_t points = 0;        // in the whole layer
+  // Not in the file: the layer's ink (inksOf's index) and its shift in the tiling (inkShift).
+  size_t ink = 0;
+  Vec2 inkShift;
 };
 std::string formatStreamPlan(const StreamPlan& plan);
 StreamPlan parseStreamPlan(const std::string& text, const std::string& path);
@@ -51,7 +56,11 @@ std::pair<int, int> tileBands(int bands, TileChoice tile);
 // map is read with the rows its style reads around the band's points (StyleInfo::
 // bandNeeds: the orientation's structure tensor), and strokes' automatic width is summed
 // from every band's mark areas in a pass of its own, so the marks are the in-memory run's.
-// UserError for what cannot be streamed: colour modes, filters that need the whole
+// Colour modes stream too, one layer an ink: each band is read once and separated into
+// every ink's rows, each layer sampled with the whole image's domain moved by its ink's
+// shift and its own plan (-n: N shared among the inks by their integrals, as in memory).
+// UserError for what cannot be streamed: colour modes with --tile or --stream-plan or
+// strokes' automatic width, filters that need the whole
 // picture (BandChain), relaxation iterations (--relax 0), style options that need every
 // mark (calibrate, modulate; calibrate is on by default for ellipses, strokes and glyph,
 // modulate for glyph), a PNG or PDF of marks other than dots, --plotter.

@@ -40,11 +40,54 @@ DrawingParts splitDrawing(const std::string& text, bool svg, const std::string& 
   return parts;
 }
 
+// Each layer's document (documentOf) taken apart: layer 0's header (through its group's
+// opening tag, or the CSV's first line) and footer, and each layer's marks.
+std::vector<DrawingParts> splitLayers(const std::vector<std::string>& documents, bool svg, const std::string& path) {
+  std::vector<DrawingParts> parts;
+  if (documents.size() == 1) return {splitDrawing(documents.front(), svg, path)};
+  const std::string bad = path + ": not a layered drawing as stipple writes it";
+  for (size_t k = 0; k < documents.size(); ++k) {
+    const std::string& text = documents[k];
+    DrawingParts p;
+    if (!svg) {
+      const size_t line = text.find('\n');
+      if (line == std::string::npos) throw UserError(bad);
+      p.header = text.substr(0, line + 1), p.body = text.substr(line + 1);
+    } else {
+      size_t open = 0;
+      for (size_t g = 0; g <= k; ++g, ++open)
+        if ((open = text.find("<g inkscape:groupmode=\"layer\"", open)) == std::string::npos) throw UserError(bad);
+      const size_t start = text.find('\n', open), end = start == std::string::npos ? start : text.find("</g>\n", start);
+      if (end == std::string::npos || !endsWith(text, "</g>\n</svg>\n")) throw UserError(bad);
+      p.header = text.substr(0, text.find('\n', text.find("<g inkscape:groupmode=\"layer\"")) + 1);
+      p.body = text.substr(start + 1, end - start - 1);
+      p.footer = "</g>\n</svg>\n";
+    }
+    parts.push_back(std::move(p));
+  }
+  return parts;
+}
+
+// What comes between layer k - 1's marks and layer k's in an SVG: "</g>" and layer k's
+// opening tag, from a document of every layer (documentOf).
+std::string layerSeparator(const std::string& document, size_t k, const std::string& path) {
+  size_t open = 0;
+  for (size_t g = 0; g <= k; ++g, ++open)
+    if ((open = document.find("<g inkscape:groupmode=\"layer\"", open)) == std::string::npos)
+      throw UserError(path + ": not a layered drawing as stipple writes it");
+  --open;
+  const size_t end = document.find('\n', open);
+  if (open < 5 || end == std::string::npos || document.compare(open - 5, 5, "</g>\n") != 0)
+    throw UserError(path + ": not a layered drawing as stipple writes it");
+  return document.substr(open - 5, end + 1 - (open - 5));
+}
+
 StreamedDrawing::StreamedDrawing(const std::string& path, const OutputOptions& options, int width, int height,
-                                 bool invert, MarksOfDrawing marksOf, const std::string& note, OpenPngRows openPng)
+                                 bool invert, MarksOfDrawing marksOf, const std::string& note, OpenPngRows openPng,
+                                 std::vector<ImportanceMap> inks)
     : path_(path), options_(options), marksOf_(std::move(marksOf)), width_(width), height_(height), invert_(invert),
       svg_(std::filesystem::path(path).extension() == ".svg"), png_(std::filesystem::path(path).extension() == ".png"),
-      pdf_(std::filesystem::path(path).extension() == ".pdf"), note_(note), file_(path),
+      pdf_(std::filesystem::path(path).extension() == ".pdf"), note_(note), inks_(std::move(inks)), file_(path),
       openPng_(std::move(openPng)) {
   if (path == "-" || (!svg_ && !pdf_ && !(png_ && openPng_) && std::filesystem::path(path).extension() != ".csv"))
     throw UserError(path + ": a streamed run writes .svg, .csv, .pdf or .png files");
@@ -56,15 +99,18 @@ StreamedDrawing::StreamedDrawing(const std::string& path, const OutputOptions& o
 
 StreamedDrawing::~StreamedDrawing() {
   if (out_) std::fclose(out_);
+  for (std::FILE* out : layerOut_)
+    if (out) std::fclose(out);
 }
 
-Scene StreamedDrawing::sceneOf(const Layer& band) const {
+Scene StreamedDrawing::sceneOf(const std::vector<Layer>& band) const {
   Drawing drawing;
   drawing.width = width_;
   drawing.height = height_;
   drawing.invert = invert_;
-  drawing.layers.push_back(band);
-  if (!band.map) drawing.layers.back().map = &ink_;
+  drawing.layers = band;
+  for (size_t k = 0; k < band.size(); ++k)
+    if (!band[k].map) drawing.layers[k].map = &inks_[k];
   Scene scene;
   scene.page = pageFor(width_, height_, options_);
   scene.invert = invert_;
@@ -72,33 +118,75 @@ Scene StreamedDrawing::sceneOf(const Layer& band) const {
   return scene;
 }
 
-std::string StreamedDrawing::documentOf(const Layer& band) const {
-  const Scene scene = sceneOf(band);
+// The document of every layer with only `layer`'s points: its marks alone in their
+// group (the SVG) or lines (the CSV), which the layers' files take apart.
+std::string StreamedDrawing::documentOf(const std::vector<Layer>& band, size_t layer) const {
+  std::vector<Layer> one(band.size());
+  for (size_t k = 0; k < band.size(); ++k) {
+    one[k].map = band[k].map, one[k].relaxed = band[k].relaxed, one[k].totals = band[k].totals;
+    one[k].mapTop = band[k].mapTop;
+  }
+  one[layer].points = band[layer].points;
+  const Scene scene = sceneOf(one);
   return svg_ ? svgText(scene) : csvText(scene);
 }
 
-void StreamedDrawing::write(const std::string& text) {
-  if (std::fwrite(text.data(), 1, text.size(), out_) != text.size())
+void StreamedDrawing::write(std::FILE* out, const std::string& text) {
+  if (std::fwrite(text.data(), 1, text.size(), out) != text.size())
     throw UserError(withReason(path_ + ": cannot write", errno));
 }
 
-void StreamedDrawing::addBand(const Layer& band, std::pair<int, int> rows) {
+void StreamedDrawing::addBand(const std::vector<Layer>& band, std::pair<int, int> rows) {
   if (png_) return addPngBand(band, rows);
   if (pdf_) return addPdfBand(band);
-  DrawingParts parts = splitDrawing(documentOf(band), svg_, path_);
+  std::vector<std::string> documents;
+  for (size_t k = 0; k < band.size(); ++k) documents.push_back(documentOf(band, k));
+  const std::vector<DrawingParts> parts = splitLayers(documents, svg_, path_);
   if (!started_) {
-    write(parts.header);
-    if (svg_ && !note_.empty()) write(note_ + "\n");
+    write(out_, parts.front().header);
+    if (svg_ && !note_.empty()) write(out_, note_ + "\n");
+    startLayerFiles(documents);
     started_ = true;
   }
-  write(parts.body);
-  marks_ += band.points.size();
+  write(out_, parts.front().body);
+  for (size_t k = 1; k < parts.size(); ++k) write(layerOut_[k], parts[k].body);
+  for (const Layer& layer : band) marks_ += layer.points.size();
+}
+
+// Layer k's temporary (for k >= 1) and what comes before its marks in the file.
+void StreamedDrawing::startLayerFiles(const std::vector<std::string>& documents) {
+  layerFiles_.resize(documents.size());
+  layerOut_.assign(documents.size(), nullptr);
+  separators_.assign(documents.size(), "");
+  for (size_t k = 1; k < documents.size(); ++k) {
+    if (svg_) separators_[k] = layerSeparator(documents[k], k, path_);
+    layerFiles_[k] = std::make_unique<AtomicFile>(path_ + ".layer" + std::to_string(k + 1));
+    layerOut_[k] = std::fopen(layerFiles_[k]->temporaryPath().c_str(), "w+b");
+    if (!layerOut_[k]) throw UserError(withReason(path_ + ": cannot write a temporary beside it", errno));
+  }
+}
+
+// The other layers' marks after the first's, each after its separator, in order.
+void StreamedDrawing::appendLayerFiles() {
+  std::vector<char> buffer(size_t{1} << 20);
+  for (size_t k = 1; k < layerOut_.size(); ++k) {
+    std::FILE* in = layerOut_[k];
+    if (std::fflush(in) != 0 || std::ferror(in) || std::fseek(in, 0, SEEK_SET) != 0)
+      throw UserError(withReason(path_ + ": cannot write a temporary beside it", errno));
+    write(out_, separators_[k]);
+    for (size_t got; (got = std::fread(buffer.data(), 1, buffer.size(), in)) > 0;)
+      if (std::fwrite(buffer.data(), 1, got, out_) != got) throw UserError(withReason(path_ + ": cannot write", errno));
+    if (std::ferror(in)) throw UserError(withReason(path_ + ": cannot read its temporary back", errno));
+    std::fclose(in);
+    layerOut_[k] = nullptr;
+    layerFiles_[k].reset();  // removed once appended
+  }
 }
 
 // The sum runs over the marks in band order where writePng's runs in the whole image's
 // order: the mean may differ in its last bits, which changes the subpixels only if
 // 1.8 / radius were within them of a whole number.
-void StreamedDrawing::measureBand(const Layer& band) {
+void StreamedDrawing::measureBand(const std::vector<Layer>& band) {
   const Scene scene = sceneOf(band);
   for (const MarkLayer& layer : scene.layers)
     for (const Mark& m : layer.marks) radiusSum_ += equivalentRadius(layer, m), ++measured_;
@@ -118,7 +206,7 @@ std::vector<MarkLayer> StreamedDrawing::inksWithoutMarks() const {
   return layers;
 }
 
-void StreamedDrawing::addPngBand(const Layer& band, std::pair<int, int> rows) {
+void StreamedDrawing::addPngBand(const std::vector<Layer>& band, std::pair<int, int> rows) {
   const Scene scene = sceneOf(band);
   const double dpi = options_.dpi;
   if (!started_) {
@@ -143,7 +231,7 @@ void StreamedDrawing::addPngBand(const Layer& band, std::pair<int, int> rows) {
       }
       reachUp_ = std::max(reachUp_, rows.first - (m.center.y - m.radius));
     }
-  marks_ += band.points.size();
+  for (const Layer& layer : band) marks_ += layer.points.size();
   // The strips no later dot reaches: later bands' points lie below this band, and no dot
   // so far has reached farther than reachUp_ above its band's first row (twice that,
   // and 64 rows, to spare; a dot that reaches farther is an error, above).
@@ -154,7 +242,7 @@ void StreamedDrawing::addPngBand(const Layer& band, std::pair<int, int> rows) {
 // The band's dots join the page's (40 bytes each), drawn at the end: writePdf strokes
 // every dot of one radius at once, in one order, and so does this. Cairo would hold
 // them anyway: it records a PDF page whole until the page is finished.
-void StreamedDrawing::addPdfBand(const Layer& band) {
+void StreamedDrawing::addPdfBand(const std::vector<Layer>& band) {
   Scene scene = sceneOf(band);
   if (!started_) {
     try {
@@ -169,7 +257,7 @@ void StreamedDrawing::addPdfBand(const Layer& band) {
     std::vector<Mark>& marks = pageScene_->layers[i].marks;
     marks.insert(marks.end(), scene.layers[i].marks.begin(), scene.layers[i].marks.end());
   }
-  marks_ += band.points.size();
+  for (const Layer& layer : band) marks_ += layer.points.size();
 }
 
 void StreamedDrawing::writePngStrips(int end) {
@@ -190,7 +278,7 @@ void StreamedDrawing::writePngStrips(int end) {
 }
 
 void StreamedDrawing::finish() {
-  if (!started_) addBand(Layer{}, {0, 0});
+  if (!started_) addBand(std::vector<Layer>(inks_.size()), {0, 0});
   if (png_) {
     writePngStrips(raster_.strips());
     return pngRows_->finish();
@@ -205,7 +293,8 @@ void StreamedDrawing::finish() {
     }
     return file_.commit();
   }
-  if (svg_) write("</g>\n</svg>\n");
+  appendLayerFiles();
+  if (svg_) write(out_, "</g>\n</svg>\n");
   std::FILE* out = out_;
   out_ = nullptr;
   if (std::fflush(out) != 0 || std::ferror(out)) {

@@ -1,7 +1,10 @@
 #pragma once
 // A drawing written band by band (streamed runs, pipeline/streamed_job.hpp): the
-// same bytes as writeDrawing writes for the whole layer, with only one band's marks
-// in memory. SVG, CSV and PNG, one layer, no --plotter (its tour needs every mark);
+// same bytes as writeDrawing writes for the whole drawing, with only one band's marks
+// in memory. SVG, CSV and PNG, one layer or several (a colour mode's inks), no
+// --plotter (its tour needs every mark). An SVG or CSV of several layers writes the
+// first layer's marks to the file and each other layer's to a temporary file of its own
+// beside it, appended in order at the end (each layer's group is whole in the file);
 // PDF too: the bands' dots are kept (40 bytes each, no map) and drawn into Cairo's page
 // at the end, as writePdf draws them (Cairo records a page whole until it is finished).
 #include <cstdio>
@@ -90,31 +93,36 @@ class StreamedDrawing {
   // which `stipple merge` reads and drops; empty for none. Throws UserError for an
   // output it cannot stream.
   // `openPng`: how to write a .png (refused without).
+  // `inks`: each layer's name and colour (no pixels), in order; one black "ink" by default.
   StreamedDrawing(const std::string& path, const OutputOptions& options, int width, int height, bool invert,
-                  MarksOfDrawing marksOf, const std::string& note = "", OpenPngRows openPng = {});
+                  MarksOfDrawing marksOf, const std::string& note = "", OpenPngRows openPng = {},
+                  std::vector<ImportanceMap> inks = {ImportanceMap{}});
   ~StreamedDrawing();
   StreamedDrawing(const StreamedDrawing&) = delete;
   StreamedDrawing& operator=(const StreamedDrawing&) = delete;
 
-  // The marks of `band` (its points in drawing coordinates, with totals set), in order,
-  // drawn as one black "ink" layer. Its map, if set, is the rows around the band that
-  // its style reads (Layer::mapTop; oriented marks); tone calibration cannot be streamed.
+  // The marks of `band` (one Layer a layer, in the inks' order: its points in drawing
+  // coordinates, with totals set), in order. A layer's map, if set, is the rows around
+  // the band that its style reads (Layer::mapTop; oriented marks) with the layer's name
+  // and ink; unset, the ink's. Tone calibration cannot be streamed.
   // `rows`: the band's rows [y0, y1) of the image, in order band after band.
-  void addBand(const Layer& band, std::pair<int, int> rows);
+  void addBand(const std::vector<Layer>& band, std::pair<int, int> rows);
   size_t marks() const { return marks_; }
   // A PNG's subpixels follow the mean radius of every mark (as in memory): a PNG needs
   // every band measured, in order, before the first addBand.
   bool measuresFirst() const { return png_; }
-  void measureBand(const Layer& band);
+  void measureBand(const std::vector<Layer>& band);
   // The footer, then the file appears (in the open OutputGroup, if any).
   void finish();
 
  private:
-  void write(const std::string& text);
-  Scene sceneOf(const Layer& band) const;
-  std::string documentOf(const Layer& band) const;
-  void addPngBand(const Layer& band, std::pair<int, int> rows);
-  void addPdfBand(const Layer& band);
+  void write(std::FILE* out, const std::string& text);
+  Scene sceneOf(const std::vector<Layer>& band) const;
+  std::string documentOf(const std::vector<Layer>& band, size_t layer) const;
+  void startLayerFiles(const std::vector<std::string>& documents);
+  void appendLayerFiles();
+  void addPngBand(const std::vector<Layer>& band, std::pair<int, int> rows);
+  void addPdfBand(const std::vector<Layer>& band);
   void startPageScene(const Scene& band);
   std::vector<MarkLayer> inksWithoutMarks() const;  // pageScene_'s layers, empty
   void writePngStrips(int end);
@@ -125,9 +133,14 @@ class StreamedDrawing {
   int width_, height_;
   bool invert_, svg_, png_, pdf_;
   std::string note_;
-  ImportanceMap ink_;  // the layer's name and colour, no pixels
+  std::vector<ImportanceMap> inks_;  // the layers' names and colours, no pixels
   AtomicFile file_;
   std::FILE* out_ = nullptr;
+  // SVG and CSV of several layers: layer k >= 1's marks until finish() appends them, after
+  // separators_[k] (the SVG's "</g>" and layer k's opening tag; nothing in a CSV).
+  std::vector<std::unique_ptr<AtomicFile>> layerFiles_;  // never committed: removed
+  std::vector<std::FILE*> layerOut_;
+  std::vector<std::string> separators_;
   bool started_ = false;
   size_t marks_ = 0;
   // PNG and PDF: the page and the layers' inks; a PDF's also holds every band's marks
@@ -153,5 +166,11 @@ struct DrawingParts {
   std::string header, body, footer;
 };
 DrawingParts splitDrawing(const std::string& text, bool svg, const std::string& path);
+// The same for each document of a drawing of several layers whose layer k holds marks in
+// the k-th document only (a streamed band): layer k's marks are the k-th part's body;
+// the first part has the header and footer.
+std::vector<DrawingParts> splitLayers(const std::vector<std::string>& documents, bool svg, const std::string& path);
+// An SVG's "</g>\n" and layer k's opening tag line, from one of those documents.
+std::string layerSeparator(const std::string& document, size_t k, const std::string& path);
 
 }  // namespace stipple
