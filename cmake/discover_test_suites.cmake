@@ -16,14 +16,14 @@ endif()
 # Suite, milliseconds of CPU: the suites that take 0.25 s or more on the 2-core VM, from
 # two ctest runs' logs (each suite's "ms total" line, the mean of the two, scaled by 0.19,
 # the median ratio of the earlier table's figures to these: at load 5-9 wall time is
-# inflated about fivefold); StreamedJob, StreamedStyles and StreamedFilters from a run of each alone
+# inflated about fivefold); StreamedJob, StreamedColour, StreamedStyles and StreamedFilters from a run of each alone
 # (user + system, less the 0.45 s start). December 2026; remeasure when a suite grows: a
 # suite missing here counts kDefaultTestMs a test, and StreamedFilters (added without a
 # figure) made one shard 82 s of a 236 s run, started last for its small COST.
 # ColourSeparation (128 x 128 patches) and Numbers (in-process) rescaled by their own
 # before/after ratio, run alone at load 4.
 set(kSuiteMs
-  StreamedJob 13000  StreamedStyles 10700  StreamedFilters 7600  ToneReproduction 5400  DotCounts/ToneReproduction 3900
+  StreamedJob 13000  StreamedColour 11300  StreamedStyles 10700  StreamedFilters 7600  ToneReproduction 5400  DotCounts/ToneReproduction 3900
   ColourSeparation 1100  LutLearning 3600  PngPlotter 3500  StreamedPdf 3300  Signals 2800  Sampler 2800
   LutRefinement 2300  ExtremeCases 2100  MemoryFailure 1800  Cli 1800  StippleJob 1800  MarkPieces 1600
   CliImportance 1500  FullDisk 1500  PreviewDraftTone 1500  LoadedLibraries 1400  Replacing 1300  PngOutput 1300

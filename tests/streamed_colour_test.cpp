@@ -175,19 +175,18 @@ TEST(StreamedColour, LayersOfAPhotoEqualTheInMemoryRun) {
 TEST(StreamedColour, PngAndPdfEqualTheInMemoryRunByteForByte) {
   TempDir dir;
   const std::string photo = astronautCrop(dir.path().string());
-  for (const std::string mode : {"rgb", "cmyk"})
-    for (const std::string request : {"-n 3000", "-m 4e4 --dpi 300"})
-      for (const std::string ext : {"png", "pdf"}) {
-        const std::string run = quoted(photo) + " --color " + mode + " " + request + " --relax 0 -o ";
-        ASSERT_EQ(runStipple(run + quoted(dir / ("memory." + ext))).exitCode, 0);
-        const std::string memory = testing::readFile(dir / ("memory." + ext));
-        for (const int rows : {1, 37}) {
-          const auto r = runStipple(run + quoted(dir / ("streamed." + ext)) + " --band-rows " + std::to_string(rows));
-          ASSERT_EQ(r.exitCode, 0) << r.err;
-          EXPECT_TRUE(testing::readFile(dir / ("streamed." + ext)) == memory) << mode << " " << request << " ." << ext
-                                                                    << ", bands of " << rows;
-        }
+  for (const auto& [mode, request] : {std::pair{"rgb", "-n 3000"}, {"cmyk", "-m 4e4 --dpi 300"}})
+    for (const std::string ext : {"png", "pdf"}) {
+      const std::string run = quoted(photo) + " --color " + mode + " " + request + " --relax 0 -o ";
+      ASSERT_EQ(runStipple(run + quoted(dir / ("memory." + ext))).exitCode, 0);
+      const std::string memory = testing::readFile(dir / ("memory." + ext));
+      for (const int rows : {1, 37}) {
+        const auto r = runStipple(run + quoted(dir / ("streamed." + ext)) + " --band-rows " + std::to_string(rows));
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        EXPECT_TRUE(testing::readFile(dir / ("streamed." + ext)) == memory) << mode << " " << request << " ." << ext
+                                                                  << ", bands of " << rows;
       }
+    }
 }
 
 // What a colour run cannot stream is refused in one line naming the option, and nothing

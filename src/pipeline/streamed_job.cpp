@@ -91,6 +91,15 @@ class BandSource {
 
   size_t inks() const { return inkNames(mode_).size(); }
 
+  // Rows [top, bottom) of every ink (those in the picture) read now, unless held: the
+  // layers of one band ask for rows a little apart (each its own pair rule's reach), and
+  // the band is then read once for all of them.
+  void hold(int top, int bottom) {
+    top = std::max(0, top), bottom = std::min(height(), bottom);
+    if (top < bottom && (inks_.empty() || top < inksTop_ || bottom > heldBottom())) load(top, bottom);
+  }
+  std::pair<int, int> held() const { return {inksTop_, heldBottom()}; }
+
   // Rows [y0 - halo, y1 + halo) of ink `ink`'s importance (those in the picture). Every
   // ink of the last rows read is kept until other rows are read, so the inks of one band
   // are read and separated once (its rows of a wider read are the same values).
@@ -99,7 +108,7 @@ class BandSource {
     band.y0 = y0, band.y1 = y1;
     band.top = std::max(0, y0 - halo);
     const int bottom = std::min(height(), y1 + halo);
-    if (inks_.empty() || band.top < inksTop_ || bottom > inksTop_ + inks_.front().rows) load(band.top, bottom);
+    hold(band.top, bottom);
     band.values = inks_[ink].rowRange(band.top - inksTop_, bottom - inksTop_);
     return band;
   }
@@ -128,6 +137,7 @@ class BandSource {
   BandChain chain_;
   std::vector<cv::Mat> inks_;  // the last rows read, one map an ink
   int inksTop_ = 0;
+  int heldBottom() const { return inks_.empty() ? inksTop_ : inksTop_ + inks_.front().rows; }
   std::vector<std::string>& warnings_;
   std::unique_ptr<ImageBands> bands_;
 };
@@ -311,6 +321,31 @@ struct PlacedBand {
   BandMap map;
 };
 
+PairShortening pairsOf(const StreamPlan& plan) {
+  return pairShorteningFor(plan.points, static_cast<double>(plan.width) * plan.height);
+}
+
+// The rows sampled for the band's points' neighbours within the pair rule's reach.
+std::pair<int, int> pairRows(int y0, int y1, const PairShortening& pairs, const StreamPlan& plan) {
+  const int reach = static_cast<int>(std::ceil(pairShorteningReach(pairs))) + 1;
+  return {std::max(0, y0 - reach), std::min(plan.height, y1 + reach)};
+}
+
+// The rows read around those at first: the table's halo, the pair rule's probes, the style's.
+int firstHalo(const PairShortening& pairs, int styleRows) {
+  return std::max({kFirstHaloRows, static_cast<int>(std::ceil(pairs.probeDistance)) + 2, styleRows + 8});
+}
+
+// The rows placeBand reads first for the band's layer of `plan`.
+std::pair<int, int> firstRead(int y0, int y1, const StippleJob& job, const StreamPlan& plan, int styleRows) {
+  if (plan.points == 0) return {y0, y0};
+  if (!job.correction) return {y0 - styleRows, y1 + styleRows};
+  const PairShortening pairs = pairsOf(plan);
+  const auto [w0, w1] = pairRows(y0, y1, pairs, plan);
+  const int halo = firstHalo(pairs, styleRows);
+  return {w0 - halo, w1 + halo};
+}
+
 // The band's points as the in-memory run places them: sampled in image coordinates,
 // the -n rank cut, then the table (with its look at the importance around each
 // point) and the pair rule, which needs the points within its reach of the band:
@@ -329,11 +364,9 @@ PlacedBand placeBand(BandSource& source, int y0, int y1, const StippleJob& job, 
       halo += more;
     }
   }
-  const PairShortening pairs = pairShorteningFor(plan.points, static_cast<double>(plan.width) * plan.height);
-  const int reach = static_cast<int>(std::ceil(pairShorteningReach(pairs))) + 1;
-  const int w0 = std::max(0, y0 - reach), w1 = std::min(plan.height, y1 + reach);
-  // The rows the pair rule's probes look at, beyond the table's.
-  for (int halo = std::max({kFirstHaloRows, static_cast<int>(std::ceil(pairs.probeDistance)) + 2, styleRows + 8});;) {
+  const PairShortening pairs = pairsOf(plan);
+  const auto [w0, w1] = pairRows(y0, y1, pairs, plan);
+  for (int halo = firstHalo(pairs, styleRows);;) {
     BandMap map = source.read(w0, w1, halo, plan.ink);
     SampleSet band = sampleRows(map, y0, y1, plan, threads);
     SampleSet around = sampleRows(map, w0, y0, plan, threads);
@@ -620,15 +653,26 @@ StippleReport runStreamedJob(const std::string& input, const std::string& output
       inkMaps);
   // Every layer of band b, placed and styled as the in-memory run's layers (their maps
   // are kept while `visit` draws them).
+  // The rows of every ink are read once a band: those every layer reads first, and as many
+  // around the band as the last band's layers needed in the end (sparse inks' tiles reach
+  // far; rows read and not looked at change nothing).
+  std::pair<int, int> lastReach{0, 0};
   const auto eachBand = [&](int b, StippleReport& counted, const auto& visit) {
     const auto [y0, y1] = rowsOf(b, plan.bandRows, plan.height);
     std::vector<StyleMap> maps;
     std::vector<PlacedBand> placed;
+    int top = y0 - lastReach.first, bottom = y1 + lastReach.second;
+    for (const StreamPlan& layer : plans) {
+      const auto [first, last] = firstRead(y0, y1, job, layer, styleRows);
+      top = std::min(top, first), bottom = std::max(bottom, last);
+    }
+    if (plans.size() > 1) source.hold(top, bottom);
     for (const StreamPlan& layer : plans) {
       placed.push_back(placeBand(source, y0, y1, job, job.samplerThreads, layer, styleRows, counted));
       maps.push_back(styleMapOf(placed.back(), styleRows, plan.height, inks[layer.ink]));
       placed.back().map = BandMap{};  // what the style reads is in maps
     }
+    if (y0 > 0 && y1 < plan.height) lastReach = {y0 - source.held().first, source.held().second - y1};
     std::vector<Layer> layers;
     for (size_t k = 0; k < plans.size(); ++k)
       layers.push_back(bandLayer(placed[k].points, job, plans[k], &maps[k].map, maps[k].top));
