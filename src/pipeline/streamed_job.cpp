@@ -679,13 +679,9 @@ StippleReport runStreamedJob(const std::string& input, const std::string& output
     visit(layers, std::pair{y0, y1});
   };
   const auto [first, last] = tileBands(bandCount(plan.height, plan.bandRows), stream.tile);
-  if (drawing.measuresFirst()) {
-    StippleReport scratch;  // the pass is repeated below: its warnings and drops counted once
-    for (int b = first; b < last; ++b)
-      eachBand(b, scratch, [&](const std::vector<Layer>& layers, std::pair<int, int>) { drawing.measureBand(layers); });
-  }
   size_t imagePoints = 0;
   for (const StreamPlan& layer : plans) imagePoints += layer.points;
+  drawing.expectMarks(imagePoints);
   for (int b = first; b < last; ++b)
     eachBand(b, report, [&](const std::vector<Layer>& layers, std::pair<int, int> rows) {
       drawing.addBand(layers, rows);

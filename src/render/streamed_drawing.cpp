@@ -183,15 +183,6 @@ void StreamedDrawing::appendLayerFiles() {
   }
 }
 
-// The sum runs over the marks in band order where writePng's runs in the whole image's
-// order: the mean may differ in its last bits, which changes the subpixels only if
-// 1.8 / radius were within them of a whole number.
-void StreamedDrawing::measureBand(const std::vector<Layer>& band) {
-  const Scene scene = sceneOf(band);
-  for (const MarkLayer& layer : scene.layers)
-    for (const Mark& m : layer.marks) radiusSum_ += equivalentRadius(layer, m), ++measured_;
-}
-
 // The page and the layers' inks, from the first band's scene, without its marks.
 void StreamedDrawing::startPageScene(const Scene& band) {
   pageScene_ = std::make_unique<Scene>();
@@ -211,9 +202,7 @@ void StreamedDrawing::addPngBand(const std::vector<Layer>& band, std::pair<int, 
   const double dpi = options_.dpi;
   if (!started_) {
     startPageScene(scene);
-    const std::optional<double> mean =
-        measured_ ? std::optional<double>(radiusSum_ / static_cast<double>(measured_)) : std::nullopt;
-    raster_ = pngRaster(*pageScene_, dpi, mean, measured_, path_);
+    raster_ = pngRaster(*pageScene_, dpi, std::nullopt, expectedMarks_, path_);  // discs: no subpixels
     if (!raster_.inStrips) throw UserError(path_ + ": a streamed PNG draws dots only");
     pngRows_ = openPng_(path_, raster_.width, raster_.height, raster_.channels);
     started_ = true;

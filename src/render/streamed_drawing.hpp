@@ -108,10 +108,9 @@ class StreamedDrawing {
   // `rows`: the band's rows [y0, y1) of the image, in order band after band.
   void addBand(const std::vector<Layer>& band, std::pair<int, int> rows);
   size_t marks() const { return marks_; }
-  // A PNG's subpixels follow the mean radius of every mark (as in memory): a PNG needs
-  // every band measured, in order, before the first addBand.
-  bool measuresFirst() const { return png_; }
-  void measureBand(const std::vector<Layer>& band);
+  // The marks every band will add, for a PNG's strip height (about 1024 marks a strip on
+  // average, as in memory; the strips' bytes do not depend on it). Before the first addBand.
+  void expectMarks(size_t marks) { expectedMarks_ = marks; }
   // The footer, then the file appears (in the open OutputGroup, if any).
   void finish();
 
@@ -150,8 +149,7 @@ class StreamedDrawing {
   OpenPngRows openPng_;
   std::unique_ptr<PngRows> pngRows_;
   PngRaster raster_;
-  double radiusSum_ = 0;
-  size_t measured_ = 0;
+  size_t expectedMarks_ = 0;
   std::map<int, std::vector<MarkLayer>> pending_;  // strip -> the marks that reach it, by layer
   int nextStrip_ = 0;                              // strips before it are written
   double reachUp_ = 0;                             // the farthest a disc reached above its band's first row
