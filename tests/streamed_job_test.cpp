@@ -289,17 +289,19 @@ TEST(StreamedJob, RefusesStylesAndOptionsByWhatTheyDeclare) {
 // A grey gradient with circles, `w` x `h`, 8-bit, written as a tiled TIFF a row of
 // tiles at a time: the test never holds the picture either.
 // 12000 x 9000 (108 megapixels): the in-memory run's float map alone is 432 MB. Under an
-// address-space limit (ulimit -v) of 750 MB, of which the process takes about 480 MB before
+// address-space limit (ulimit -v) of 850 MB, of which the process takes about 480 MB before
 // it reads a pixel (the image module's ~200 libraries mapped, OpenImageIO's threads), the
 // in-memory run fails and the streamed run succeeds, with every point asked for. On the
-// 2-core VM the streamed 512-row run passes under 500 MB and the in-memory run fails
-// under 1000 MB. (8000 x 6000 under 600 MB left 110 MB each way, bisected, and in a
-// pristine Debian 12 root the streamed run died of SIGSEGV under it.)
+// 2-core VM (a 12000 x 9000 tiled grey TIFF, 18 December 2026) the streamed 512-row run
+// passes from 560 MB and the in-memory run fails below 1200 MB; 850 MB leaves about 300 MB
+// each way. (Under 750 MB, 190 MB above the streamed run's need, the streamed run ran out
+// of address space once in a pristine Debian 12 root; 8000 x 6000 under 600 MB left 110 MB
+// each way and died of SIGSEGV there.)
 TEST(StreamedJob, StipplesAnImageLargerThanTheMemoryItIsAllowed) {
   TempDir dir;
   const std::string image = dir / "large.tif";
   testing::writeLargeTiff(image, 12000, 9000);
-  const std::string limit = "ulimit -v 750000; ";
+  const std::string limit = "ulimit -v 850000; ";
   const std::string run = testing::quoted(image) + " -n 200000 --relax 0 -j 1 -o ";
   const auto memory = testing::runCommand(limit + testing::quoted(STIPPLE_EXE) + " " + run + testing::quoted(dir / "memory.csv"));
   EXPECT_NE(memory.exitCode, 0) << "the limit does not bind: the in-memory run succeeded";
