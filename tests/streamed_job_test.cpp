@@ -156,7 +156,7 @@ TEST(StreamedJob, PngStripsDoNotDependOnTheCutNorOnTheOrder) {
   for (int i = 0; i < 4000; ++i) layer.marks.push_back({{300 * next(), 200 * next()}, 0.2 + 0.6 * next()});
   scene.layers = {withoutMarks(layer)};
   const auto draw = [&](int stripRows, bool reversed) {
-    PngRaster r = pngRaster(scene, 150, meanMarkRadius(sceneWith(scene.page, layer)), layer.marks.size(), "t.png");
+    PngRaster r = pngRaster(sceneWith(scene.page, layer), 150, layer.marks.size(), "t.png");
     EXPECT_EQ(r.subpixels, 1) << "discs smaller than a pixel are sampled at the PNG's size";
     r.stripRows = stripRows;
     std::vector<unsigned char> pixels(static_cast<size_t>(r.width) * r.height);

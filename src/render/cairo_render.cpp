@@ -73,8 +73,7 @@ void drawPenLayer(cairo_t* cr, const Scene& scene, const PenLayer& pen) {
 // PDF dots as zero-length round-capped strokes, one stroke per distinct
 // radius: viewers render those as exact discs (PDF 1.7, 8.5.3.2) and the file
 // holds one point per dot instead of four Bézier curves, which is what makes
-// 10^5 dots cheap to write and to compress. (Cairo's own rasteriser draws
-// such caps slightly small, so PNG dots are filled arcs.)
+// 10^5 dots cheap to write and to compress.
 void drawDots(cairo_t* cr, const MarkLayer& layer) {
   std::vector<std::pair<double, Vec2>> dots;
   dots.reserve(layer.marks.size());
@@ -391,8 +390,19 @@ namespace {
 constexpr double kStripSubpixels = 524288;
 constexpr double kStripMarks = 1024;
 
-PngRaster pngRasterOf(const Scene& scene, double dpi, std::optional<double> meanRadius, size_t marks,
-                      const std::string& path) {
+// The mean radius of the equal-area circle of every mark, in map pixels (none: no marks).
+std::optional<double> meanMarkRadius(const Scene& scene) {
+  double radiusSum = 0;
+  size_t marks = 0;
+  for (const MarkLayer& layer : scene.layers)
+    for (const Mark& m : layer.marks) radiusSum += std::sqrt(markArea(layer, m) / kPi), ++marks;
+  if (marks == 0) return std::nullopt;
+  return radiusSum / static_cast<double>(marks);
+}
+
+}  // namespace
+
+PngRaster pngRaster(const Scene& scene, double dpi, size_t marks, const std::string& path) {
   // Sides in double first: an int would overflow for --width 1e9mm and slip past the check.
   const double wide = std::max(1.0, std::round(scene.page.widthMm / 25.4 * dpi));
   const double high = std::max(1.0, std::round(scene.page.heightMm / 25.4 * dpi));
@@ -407,7 +417,7 @@ PngRaster pngRasterOf(const Scene& scene, double dpi, std::optional<double> mean
   r.width = static_cast<int>(wide), r.height = static_cast<int>(high);
   r.inStrips = onlyDiscs(scene);
   r.subpixels = r.inStrips ? 1
-                           : subpixelsPerPixel(scene, meanRadius, dpi, r.width, r.height, kMaxPixels,
+                           : subpixelsPerPixel(scene, meanMarkRadius(scene), dpi, r.width, r.height, kMaxPixels,
                                                static_cast<int>(kCairoLimit));
   r.channels = isGrey(scene) ? 1 : 3;
   const double subpixelsPerRow = static_cast<double>(r.width) * r.subpixels * r.subpixels;
@@ -415,6 +425,8 @@ PngRaster pngRasterOf(const Scene& scene, double dpi, std::optional<double> mean
   r.stripRows = r.inStrips ? static_cast<int>(std::clamp(std::floor(rows), 1.0, high)) : r.height;
   return r;
 }
+
+namespace {
 
 // The whole PNG's masks at once, drawn by Cairo: pen paths and marks other than discs.
 void composeWhole(const Scene& scene, const PngRaster& r, double dpi, const std::string& path, unsigned char* out) {
@@ -462,22 +474,6 @@ MarkLayer withoutMarks(const MarkLayer& layer) {
   return empty;
 }
 
-double equivalentRadius(const MarkLayer& layer, const Mark& mark) { return std::sqrt(markArea(layer, mark) / kPi); }
-
-std::optional<double> meanMarkRadius(const Scene& scene) {
-  double radiusSum = 0;
-  size_t marks = 0;
-  for (const MarkLayer& layer : scene.layers)
-    for (const Mark& m : layer.marks) radiusSum += equivalentRadius(layer, m), ++marks;
-  if (marks == 0) return std::nullopt;
-  return radiusSum / static_cast<double>(marks);
-}
-
-PngRaster pngRaster(const Scene& scene, double dpi, std::optional<double> meanRadius, size_t marks,
-                    const std::string& path) {
-  return pngRasterOf(scene, dpi, meanRadius, marks, path);
-}
-
 std::pair<int, int> stripsReachedByRows(const PngRaster& r, const Scene& scene, double dpi, double top, double bottom) {
   // In PNG rows, one row wider each way than the disc: Cairo's arcs are Bézier curves,
   // which bulge out of the circle by up to 0.03 % of its radius.
@@ -507,7 +503,7 @@ void drawPngStrip(const PngRaster& r, const Scene& scene, double dpi, int strip,
 void writePng(const Scene& scene, const std::string& path, double dpi, const RasterWriter& writeRaster) {
   size_t marks = 0;
   for (const MarkLayer& layer : scene.layers) marks += layer.marks.size();
-  const PngRaster r = pngRasterOf(scene, dpi, meanMarkRadius(scene), marks, path);
+  const PngRaster r = pngRaster(scene, dpi, marks, path);
   std::vector<unsigned char> pixels(static_cast<size_t>(r.width) * r.height * r.channels);
   if (r.inStrips) composeStrips(scene, r, dpi, path, pixels.data());
   else composeWhole(scene, r, dpi, path, pixels.data());

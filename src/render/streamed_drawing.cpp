@@ -40,6 +40,15 @@ DrawingParts splitDrawing(const std::string& text, bool svg, const std::string& 
   return parts;
 }
 
+// Where layer k's opening tag starts in an SVG of every layer (documentOf).
+size_t layerTagAt(const std::string& document, size_t k, const std::string& path) {
+  size_t at = 0;
+  for (size_t g = 0; g <= k; ++g, ++at)
+    if ((at = document.find("<g inkscape:groupmode=\"layer\"", at)) == std::string::npos)
+      throw UserError(path + ": not a layered drawing as stipple writes it");
+  return at - 1;
+}
+
 // Each layer's document (documentOf) taken apart: layer 0's header (through its group's
 // opening tag, or the CSV's first line) and footer, and each layer's marks.
 std::vector<DrawingParts> splitLayers(const std::vector<std::string>& documents, bool svg, const std::string& path) {
@@ -54,12 +63,10 @@ std::vector<DrawingParts> splitLayers(const std::vector<std::string>& documents,
       if (line == std::string::npos) throw UserError(bad);
       p.header = text.substr(0, line + 1), p.body = text.substr(line + 1);
     } else {
-      size_t open = 0;
-      for (size_t g = 0; g <= k; ++g, ++open)
-        if ((open = text.find("<g inkscape:groupmode=\"layer\"", open)) == std::string::npos) throw UserError(bad);
-      const size_t start = text.find('\n', open), end = start == std::string::npos ? start : text.find("</g>\n", start);
+      const size_t start = text.find('\n', layerTagAt(text, k, path));
+      const size_t end = start == std::string::npos ? start : text.find("</g>\n", start);
       if (end == std::string::npos || !endsWith(text, "</g>\n</svg>\n")) throw UserError(bad);
-      p.header = text.substr(0, text.find('\n', text.find("<g inkscape:groupmode=\"layer\"")) + 1);
+      p.header = text.substr(0, text.find('\n', layerTagAt(text, 0, path)) + 1);
       p.body = text.substr(start + 1, end - start - 1);
       p.footer = "</g>\n</svg>\n";
     }
@@ -71,11 +78,7 @@ std::vector<DrawingParts> splitLayers(const std::vector<std::string>& documents,
 // What comes between layer k - 1's marks and layer k's in an SVG: "</g>" and layer k's
 // opening tag, from a document of every layer (documentOf).
 std::string layerSeparator(const std::string& document, size_t k, const std::string& path) {
-  size_t open = 0;
-  for (size_t g = 0; g <= k; ++g, ++open)
-    if ((open = document.find("<g inkscape:groupmode=\"layer\"", open)) == std::string::npos)
-      throw UserError(path + ": not a layered drawing as stipple writes it");
-  --open;
+  const size_t open = layerTagAt(document, k, path);
   const size_t end = document.find('\n', open);
   if (open < 5 || end == std::string::npos || document.compare(open - 5, 5, "</g>\n") != 0)
     throw UserError(path + ": not a layered drawing as stipple writes it");
@@ -202,7 +205,7 @@ void StreamedDrawing::addPngBand(const std::vector<Layer>& band, std::pair<int, 
   const double dpi = options_.dpi;
   if (!started_) {
     startPageScene(scene);
-    raster_ = pngRaster(*pageScene_, dpi, std::nullopt, expectedMarks_, path_);  // discs: no subpixels
+    raster_ = pngRaster(*pageScene_, dpi, expectedMarks_, path_);
     if (!raster_.inStrips) throw UserError(path_ + ": a streamed PNG draws dots only");
     pngRows_ = openPng_(path_, raster_.width, raster_.height, raster_.channels);
     started_ = true;

@@ -32,19 +32,16 @@ struct Scene;
 // every mark that reaches it is known, so both write the same pixels.
 struct PngRaster {
   int width = 0, height = 0, channels = 1;
-  int subpixels = 1;  // k x k subpixels a PNG pixel (from the marks' mean radius; 1 for discs)
+  int subpixels = 1;  // k x k subpixels a PNG pixel (1 for discs; else from the marks' mean radius)
   int stripRows = 1;  // PNG rows a strip; the strips are the same for any band height
   bool inStrips = false;  // discs, drawn in strips
   int strips() const { return (height + stripRows - 1) / stripRows; }
 };
-// The raster writePng draws for `scene` (page, inks; the marks are not looked at) at
-// `dpi`, whose `marks` marks (all layers) have the mean radius `meanRadius`
-// (equivalentRadius, map pixels; none: no marks). Throws UserError naming `path` for a
-// PNG too large.
-PngRaster pngRaster(const Scene& scene, double dpi, std::optional<double> meanRadius, size_t marks,
-                    const std::string& path);
-double equivalentRadius(const MarkLayer& layer, const Mark& mark);  // sqrt(area / π)
-std::optional<double> meanMarkRadius(const Scene& scene);
+// The raster writePng draws for `scene` (page, inks; its marks are looked at only when
+// they are not all discs, whose mean size sets Cairo's subpixels) at `dpi`, with `marks`
+// marks in all layers (the strips' height). Throws UserError naming `path` for a PNG too
+// large.
+PngRaster pngRaster(const Scene& scene, double dpi, size_t marks, const std::string& path);
 // The strips [first, last] a disc reaches into (first > last: none), with a row to spare;
 // ...ByRows: of a disc covering map rows [top, bottom].
 std::pair<int, int> stripsReached(const PngRaster& raster, const Scene& scene, double dpi, const Mark& mark);
